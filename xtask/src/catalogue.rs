@@ -1,0 +1,73 @@
+//! Every figure and table of both papers, in order, with how far we reproduce it.
+
+use crate::report::{Report, Status};
+
+fn pending(what: &str) -> Status {
+    Status::Pending(what.to_owned())
+}
+
+fn drawing(what: &str) -> Status {
+    Status::NotReproducible(format!("{what}; a drawing, it carries no data"))
+}
+
+/// Lists every item in the report's summary table.
+pub fn list_all(report: &mut Report) {
+    let items: Vec<(&str, &str, Status)> = vec![
+        ("p1-fig1.1", "p1 Figure 1.1", drawing("waterline change along a passing wave")),
+        ("p1-fig1.2", "p1 Figure 1.2", pending("roll in the resonant state (ship models)")),
+        ("p1-fig1.3", "p1 Figure 1.3", drawing("cross-section of a floating container")),
+        ("p1-fig1.4", "p1 Figure 1.4", drawing("sketch of the spring-pendulum model")),
+        (
+            "p1-fig1.5",
+            "p1 Figure 1.5",
+            pending("threshold curves; MARIN's vessels X, Y, Z are not public, a C11-based stand-in will be used"),
+        ),
+        ("p1-fig1.6", "p1 Figure 1.6", drawing("sketch of the spring–double pendulum")),
+        ("p1-fig1.7a", "p1 Figure 1.7a", Status::Reproduced),
+        ("p1-fig1.7b", "p1 Figure 1.7b", Status::Reproduced),
+        (
+            "p1-fig1.8-hs",
+            "p1 Figures 1.8–1.9 (printed Hs)",
+            Status::Partial(
+                "the printed Hs is compared with the standard PM spectrum; the records, heave and roll panels need synthesis and ship models".to_owned(),
+            ),
+        ),
+        ("p1-fig1.10", "p1 Figure 1.10", pending("risk against wind speed (risk crate)")),
+        ("p2-table1", "p2 Table 1", pending("6th-order filter coefficients (filter crate)")),
+        (
+            "p2-fig1",
+            "p2 Figure 1",
+            Status::Partial("S_w and S_eff; S_6 and S_SDE need the filter crate".to_owned()),
+        ),
+        ("p2-fig2", "p2 Figure 2", pending("effective-wave time series (synth and filter crates)")),
+        ("p2-table2", "p2 Table 2", pending("effective-wave statistics (synth and filter crates)")),
+        ("p2-fig3", "p2 Figure 3", pending("effective-wave PDFs (synth and filter crates)")),
+        ("p2-fig4", "p2 Figure 4", pending("ΔGM against elevation (hull crate, stand-in hull)")),
+        ("p2-fig5", "p2 Figure 5", pending("GM variation series (hull crate, stand-in hull)")),
+        ("p2-fig6", "p2 Figure 6", pending("GM variation PDFs (hull crate, stand-in hull)")),
+        ("p2-fig7", "p2 Figure 7", pending("GM variation spectra (hull crate, stand-in hull)")),
+        ("p2-table3", "p2 Table 3", pending("C11 particulars met by the stand-in hull (hull crate)")),
+        (
+            "p2-fig8",
+            "p2 Figure 8",
+            Status::NotReproducible("the C11 body plan is not public; the stand-in's body plan will be shown instead".to_owned()),
+        ),
+        ("p2-fig9", "p2 Figure 9", pending("GZ curve (hull crate, stand-in hull)")),
+        ("p2-table4", "p2 Table 4", pending("Monte Carlo moments, Fn = 0 (end-to-end chain)")),
+        ("p2-table5", "p2 Table 5", pending("2nd-order closure, Fn = 0 (closure crate)")),
+        ("p2-fig10", "p2 Figure 10", pending("E[X1²] transient (closure crate)")),
+        ("p2-fig11", "p2 Figure 11", pending("moments of X1–X3 (closure crate)")),
+        ("p2-table6", "p2 Table 6", pending("2nd-order closure, Fn = 0.04 (closure crate)")),
+        ("p2-fig12", "p2 Figure 12", pending("roll time series from the SDE (ship crate)")),
+        ("p2-fig13", "p2 Figure 13", pending("roll PDFs (risk crate)")),
+        ("p2-fig14", "p2 Figure 14", pending("type 1/2 PDFs from closure moments (risk crate)")),
+        ("p2-fig15", "p2 Figure 15", pending("type 2 PDF from SDE moments (risk crate)")),
+        ("p2-fig16", "p2 Figure 16", pending("PDFs at Fn = 0.04 (risk crate)")),
+        ("p2-fig17", "p2 Figure 17", pending("ARMA orders 2, 4, 6 (filter crate)")),
+        ("p2-table7", "p2 Table 7", pending("3rd-order closure (closure crate)")),
+        ("p2-fig18", "p2 Figure 18", pending("3rd-order closure transients (closure crate)")),
+    ];
+    for (id, label, status) in items {
+        report.catalogue(id, label, status);
+    }
+}

@@ -1,0 +1,19 @@
+//! One module per figure (or group of panels) of the papers, in the papers' order.
+
+mod p1_fig1_7;
+mod p1_printed_hs;
+mod p2_fig1;
+
+use crate::context::Context;
+use crate::report::Report;
+
+/// A figure builder: computes, plots, writes data and its report section.
+pub type Build = fn(&Context, &mut Report) -> anyhow::Result<()>;
+
+/// Every figure builder with the id prefix `--only` matches against, in the papers' order.
+pub const ALL: &[(&str, Build)] = &[
+    ("p1-fig1.7a", p1_fig1_7::pierson_moskowitz),
+    ("p1-fig1.7b", p1_fig1_7::jonswap),
+    ("p1-fig1.8-hs", p1_printed_hs::printed_hs),
+    ("p2-fig1", p2_fig1::effective_wave),
+];

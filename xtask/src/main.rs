@@ -1,0 +1,42 @@
+//! `cargo xtask`: project automation. One module per command.
+//!
+//! - `cargo xtask reproduce-figures [--quick] [--only ID] [--out DIR]` regenerates every
+//!   figure and table of both reference papers with a report (see docs/reproduction.md).
+
+mod catalogue;
+mod context;
+mod csv_table;
+mod figures;
+mod plot;
+mod reference;
+mod report;
+mod reproduce_figures;
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Debug, Parser)]
+#[command(name = "xtask", about = "pararoll project automation")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Regenerate every figure and table of both papers, with REPORT.md and summary.json.
+    ReproduceFigures(reproduce_figures::Options),
+}
+
+/// The workspace root (the parent of `xtask/`).
+pub fn project_root() -> PathBuf {
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    manifest.parent().map_or(manifest.clone(), PathBuf::from)
+}
+
+fn main() -> anyhow::Result<()> {
+    match Cli::parse().command {
+        Command::ReproduceFigures(options) => reproduce_figures::run(&options).map(|_| ()),
+    }
+}

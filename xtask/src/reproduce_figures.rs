@@ -1,0 +1,107 @@
+//! `cargo xtask reproduce-figures`: every figure and table of both papers, with a report.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use anyhow::{Context as _, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::context::Context;
+use crate::figures;
+use crate::reference::Reference;
+use crate::report::Report;
+
+/// Options of `reproduce-figures`.
+#[derive(Debug, clap::Args)]
+pub struct Options {
+    /// Fewer realisations (for CI); the same code runs.
+    #[arg(long)]
+    pub quick: bool,
+    /// Only the figures whose id starts with this (e.g. `p2-fig1`, `p1`).
+    #[arg(long, value_name = "ID")]
+    pub only: Option<String>,
+    /// Output directory [default: target/reproduction].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Runs the reproduction and returns the report (also written to disk).
+pub fn run(options: &Options) -> anyhow::Result<Report> {
+    let out = options
+        .out
+        .clone()
+        .unwrap_or_else(|| crate::project_root().join("target").join("reproduction"));
+    for sub in ["fig", "data"] {
+        std::fs::create_dir_all(out.join(sub))
+            .with_context(|| format!("creating {}", out.join(sub).display()))?;
+    }
+    let ctx = Context::new(out, Reference::load()?);
+    let mut report = Report::new(if options.quick { "quick" } else { "full" });
+    crate::catalogue::list_all(&mut report);
+
+    let selected: Vec<_> = figures::ALL
+        .iter()
+        .filter(|(id, _)| options.only.as_deref().is_none_or(|p| id.starts_with(p)))
+        .collect();
+    if selected.is_empty() {
+        let ids: Vec<&str> = figures::ALL.iter().map(|(id, _)| *id).collect();
+        bail!(
+            "--only {:?} matches no figure; ids are: {}",
+            options.only.as_deref().unwrap_or(""),
+            ids.join(", ")
+        );
+    }
+    let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
+        ProgressBar::new(selected.len() as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    progress.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    for (id, build) in selected {
+        progress.set_message(*id);
+        build(&ctx, &mut report).with_context(|| format!("reproducing {id}"))?;
+        progress.inc(1);
+    }
+    progress.finish_and_clear();
+    report.write(ctx.out())?;
+    eprintln!("wrote {}", ctx.out().join("REPORT.md").display());
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every summary.json key must be documented in docs/reproduction.md.
+    #[test]
+    fn every_summary_key_is_documented() {
+        let dir = std::env::temp_dir().join(format!("pararoll-repro-{}", std::process::id()));
+        let report = run(&Options {
+            quick: true,
+            only: None,
+            out: Some(dir.clone()),
+        })
+        .unwrap();
+        let docs =
+            std::fs::read_to_string(crate::project_root().join("docs/reproduction.md")).unwrap();
+        let missing: Vec<&String> = report
+            .meanings()
+            .keys()
+            .filter(|k| !docs.contains(&format!("`{k}`")))
+            .collect();
+        assert!(missing.is_empty(), "undocumented keys: {missing:?}");
+        for f in [
+            "REPORT.md",
+            "summary.json",
+            "fig/p2-fig1.png",
+            "fig/p2-fig1.svg",
+            "data/p2-fig1.csv",
+        ] {
+            assert!(dir.join(f).is_file(), "{f} missing");
+        }
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
