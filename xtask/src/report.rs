@@ -102,6 +102,15 @@ impl Report {
         self.sections.last_mut().expect("just pushed")
     }
 
+    /// Appends a paragraph to the last section, after what it already holds.
+    pub fn text_on_last(&mut self, markdown: &str) -> anyhow::Result<()> {
+        self.sections
+            .last_mut()
+            .context("text_on_last() before any section")?
+            .text(markdown);
+        Ok(())
+    }
+
     /// Records `value` under `key` in summary.json and, with the paper's value when it has
     /// one, as a row of the comparison table of the last section.
     pub fn quote(

@@ -1,6 +1,6 @@
 //! Spectral moments and the sea-state parameters derived from them.
 
-use crate::quadrature::integrate_split_offset;
+use crate::quadrature::integrate_pieces;
 use crate::{SpectralShape, Spectrum, SpectrumError};
 
 /// Moments m_n = ∫ ωⁿ S(ω) dω (units m²·(rad/s)ⁿ) of a spectrum and the periods built on them.
@@ -184,7 +184,7 @@ pub(crate) fn integrate_band<S: Spectrum + ?Sized>(
     if upper.is_infinite() {
         plain_splits.push(4.0 * shape.peak_hint_rad_s);
     }
-    let integral = integrate_split_offset(
+    let integral = integrate_pieces(
         integrand,
         lower,
         upper,

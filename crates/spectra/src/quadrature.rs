@@ -54,36 +54,24 @@ pub fn integrate_with_breakpoints<F: Fn(f64) -> f64>(
     breakpoints: &[f64],
     rel_tol: f64,
 ) -> Result<Integral, SpectrumError> {
-    integrate_split(f, lower, upper, breakpoints, &[], rel_tol, 0.0)
-}
-
-/// As [`integrate_with_breakpoints`], with extra `plain_splits` where the interval is cut
-/// without clustering (e.g. at a spectral peak). One global adaptive pass serves every piece,
-/// so the tolerance is relative to the whole integral; `abs_tol` is an absolute error that
-/// is accepted too (0 for none).
-pub(crate) fn integrate_split<F: Fn(f64) -> f64>(
-    f: F,
-    lower: f64,
-    upper: f64,
-    breakpoints: &[f64],
-    plain_splits: &[f64],
-    rel_tol: f64,
-    abs_tol: f64,
-) -> Result<Integral, SpectrumError> {
-    integrate_split_offset(
+    integrate_pieces(
         |base, offset| f(base + offset),
         lower,
         upper,
         breakpoints,
-        plain_splits,
+        &[],
         rel_tol,
-        abs_tol,
+        0.0,
     )
 }
 
-/// As [`integrate_split`] with an integrand g(base, offset) = f(base + offset), where `base`
-/// is a breakpoint and `offset` exact next to it (else `offset` = 0).
-pub(crate) fn integrate_split_offset<G: Fn(f64, f64) -> f64>(
+/// The general form behind [`integrate_with_breakpoints`]: extra `plain_splits` cut the
+/// interval without clustering (e.g. at a spectral peak); one global adaptive pass serves
+/// every piece, so the tolerance is relative to the whole integral, and `abs_tol` is an
+/// absolute error accepted too (0 for none). The integrand is g(base, offset) =
+/// f(base + offset), where next to a breakpoint `base` is the breakpoint and `offset` exact;
+/// elsewhere `offset` = 0.
+pub(crate) fn integrate_pieces<G: Fn(f64, f64) -> f64>(
     g: G,
     lower: f64,
     upper: f64,
