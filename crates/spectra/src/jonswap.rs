@@ -13,8 +13,9 @@ pub const JONSWAP_MEAN_GAMMA: f64 = 3.3;
 /// How the (Hs, Tp, γ) form sets its level.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum JonswapNormalisation {
-    /// The factor (1 − 0.287 ln γ) of offshore standards (DNV-RP-C205 style). Its Hs is off by
-    /// at most about 1.3 % for γ in [1, 7] (measured in this crate's tests; exact at γ = 1).
+    /// The factor (1 − 0.287 ln γ) of offshore standards (DNV-RP-C205 style). Over γ in
+    /// [1, 7] its Hs is off by at most 0.9 %: −0.16 % at γ = 1.5, +0.14 % at γ = 4, −0.88 % at
+    /// γ = 7, exact at γ = 1 (measured in this crate's tests).
     #[default]
     Standard,
     /// Scale numerically so that 4√m0 = Hs to 1e-9 relative.
@@ -201,7 +202,7 @@ mod tests {
             worst = worst.max((hs - 1.0).abs());
         }
         // Documented on JonswapNormalisation::Standard.
-        assert!(worst < 0.013, "worst Hs error {worst}");
+        assert!(worst < 0.009, "worst Hs error {worst}");
         assert!(worst > 0.001, "the approximation is not exact: {worst}");
     }
 
