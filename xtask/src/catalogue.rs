@@ -26,12 +26,20 @@ pub fn list_all(report: &mut Report) {
         ("p1-fig1.7a", "p1 Figure 1.7a", Status::Reproduced),
         ("p1-fig1.7b", "p1 Figure 1.7b", Status::Reproduced),
         (
+            "p1-fig1.8",
+            "p1 Figure 1.8",
+            Status::Partial(
+                "wave record and spectrum; the heave and roll panels need the ship models".to_owned(),
+            ),
+        ),
+        (
             "p1-fig1.8-hs",
             "p1 Figures 1.8–1.9 (printed Hs)",
             Status::Partial(
-                "the printed Hs is compared with the standard PM spectrum; the records, heave and roll panels need synthesis and ship models".to_owned(),
+                "the printed Hs is compared with the standard PM spectrum; it cannot be matched without the paper's random spectra".to_owned(),
             ),
         ),
+        ("p1-fig1.9", "p1 Figure 1.9", pending("U10 = 22 m/s record with heave and roll (ship models)")),
         ("p1-fig1.10", "p1 Figure 1.10", pending("risk against wind speed (risk crate)")),
         ("p2-table1", "p2 Table 1", pending("6th-order filter coefficients (filter crate)")),
         (
@@ -39,7 +47,11 @@ pub fn list_all(report: &mut Report) {
             "p2 Figure 1",
             Status::Partial("S_w and S_eff; S_6 and S_SDE need the filter crate".to_owned()),
         ),
-        ("p2-fig2", "p2 Figure 2", pending("effective-wave time series (synth and filter crates)")),
+        (
+            "p2-fig2",
+            "p2 Figure 2",
+            Status::Partial("the superposition curve; the SDE curve needs the filter crate".to_owned()),
+        ),
         ("p2-table2", "p2 Table 2", pending("effective-wave statistics (synth and filter crates)")),
         ("p2-fig3", "p2 Figure 3", pending("effective-wave PDFs (synth and filter crates)")),
         ("p2-fig4", "p2 Figure 4", pending("ΔGM against elevation (hull crate, stand-in hull)")),

@@ -8,6 +8,7 @@ mod context;
 mod csv_table;
 mod figures;
 mod plot;
+mod record_moments;
 mod reference;
 mod report;
 mod reproduce_figures;

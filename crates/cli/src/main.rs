@@ -3,9 +3,12 @@
 //! Output goes to stdout (CSV by default, JSON with `--json`); errors go to stderr and the
 //! process exits with status 1.
 
+mod analysis_command;
 mod omega_grid;
+mod series_csv;
 mod spectrum_args;
 mod spectrum_command;
+mod synth_command;
 
 use clap::{Parser, Subcommand};
 
@@ -22,12 +25,21 @@ struct Cli {
 enum Command {
     /// Wave spectra: print S(ω) on a grid, or its moments with `spectrum moments`.
     Spectrum(spectrum_command::SpectrumCommand),
+    /// Wave time series from a spectrum: CSV `t_s,eta_m`.
+    Synth(synth_command::SynthCommand),
+    /// Welch power spectral density of a series CSV: CSV `omega_rad_s,s_m2s_rad`.
+    Psd(analysis_command::PsdCommand),
+    /// Mean, variance, skewness and kurtosis of a series CSV, with standard errors (JSON).
+    Stats(analysis_command::StatsCommand),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Spectrum(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Synth(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Psd(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Stats(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         eprintln!("error: {error:#}");

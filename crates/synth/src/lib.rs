@@ -1,8 +1,8 @@
 //! # pararoll-synth
 //!
 //! Time series of the sea surface (or of Grim's effective wave) from any
-//! [`pararoll_spectra::Spectrum`], and their sample statistics: the step from a spectrum to
-//! the excitation that drives a ship model.
+//! [`pararoll_spectra::Spectrum`], and the signal analysis that measures them back: the step
+//! from a spectrum to the excitation that drives a ship model.
 //!
 //! Conventions are those of `pararoll-spectra`: one-sided spectra, ω in rad/s, t in s,
 //! elevation in m. Every random choice comes from an explicit [`rand::Rng`]; the same seed
@@ -10,17 +10,41 @@
 //!
 //! ## Contents
 //! - [`Superposition`]: Rice's sum of cosines with [`AmplitudeRule::Fixed`] (p2 eq 12) or
-//!   [`AmplitudeRule::Rayleigh`] (p1 eq 1.24) amplitudes, on any
+//!   [`AmplitudeRule::Rayleigh`] (p1 eq 1.24) amplitudes on any
 //!   [`pararoll_spectra::Discretisation`] (uniform, equal energy, random frequencies of
-//!   p1 eq 1.25); evaluable at any t and, fast, on a uniform grid.
-//! - [`SampleMoments`]: mean, variance, skewness, kurtosis with standard errors.
+//!   p1 eq 1.25), or on components of your own; evaluable at any t, on a uniform grid by
+//!   phasor rotation, or by FFT on an [`FftGrid`].
+//! - [`DisorderedProcess`]: cosines with diffusing phases (p1 eq 1.26), its spectrum and
+//!   fitted amplitudes.
+//! - [`SeaStateChain`] and [`NonStationarySea`]: Markov switching between sea states
+//!   (p1 §1.5.3) without jumps in elevation.
+//! - [`DiscreteArma`]: ARMA(P, Q) recursions (p1 eq 1.27).
+//! - [`NonMemoryTransform`]: pointwise polynomial or tabulated maps (p2 §2).
+//! - Signal analysis: [`WelchPsd`], [`SampleMoments`], [`HistogramDensity`].
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod arma;
+mod disordered;
 mod error;
+mod fft_synthesis;
+mod histogram;
+mod markov;
+mod nonstationary;
+mod parameter;
 mod sample_moments;
 mod superposition;
+mod transform;
+mod welch;
 
+pub use arma::DiscreteArma;
+pub use disordered::DisorderedProcess;
 pub use error::SynthError;
+pub use fft_synthesis::FftGrid;
+pub use histogram::HistogramDensity;
+pub use markov::{SeaStateChain, Stay};
+pub use nonstationary::NonStationarySea;
 pub use sample_moments::SampleMoments;
 pub use superposition::{AmplitudeRule, Superposition};
+pub use transform::NonMemoryTransform;
+pub use welch::{WelchOptions, WelchPsd, Window};

@@ -4,6 +4,7 @@ use pararoll_spectra::Discretisation;
 use rand::{Rng, RngExt};
 
 use crate::SynthError;
+use crate::parameter::finite;
 
 /// How component amplitudes are set from the component variances S(ω_k)Δω_k.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,6 +65,55 @@ impl Superposition {
         }
         Self {
             omega_rad_s: bins.omega_rad_s().to_vec(),
+            amplitude_m,
+            phase_rad,
+        }
+    }
+
+    /// Components given directly: frequencies `omega_rad_s` (rad/s, any order, zero
+    /// allowed), amplitudes `amplitude_m` (m, ≥ 0) and phases `phase_rad`.
+    ///
+    /// # Errors
+    /// [`SynthError::OutOfRange`] for columns of different lengths (parameter `components`)
+    /// or a non-finite value or negative amplitude (named by its column).
+    pub fn from_components(
+        omega_rad_s: Vec<f64>,
+        amplitude_m: Vec<f64>,
+        phase_rad: Vec<f64>,
+    ) -> Result<Self, SynthError> {
+        if omega_rad_s.len() != amplitude_m.len() || omega_rad_s.len() != phase_rad.len() {
+            return Err(SynthError::OutOfRange {
+                name: "components",
+                value: omega_rad_s.len() as f64,
+                allowed: "frequency, amplitude and phase columns of one length",
+            });
+        }
+        for &w in &omega_rad_s {
+            finite("omega_rad_s", w)?;
+        }
+        for &p in &phase_rad {
+            finite("phase_rad", p)?;
+        }
+        for &a in &amplitude_m {
+            if !(a.is_finite() && a >= 0.0) {
+                return Err(SynthError::OutOfRange {
+                    name: "amplitude_m",
+                    value: a,
+                    allowed: "[0, inf), finite",
+                });
+            }
+        }
+        Ok(Self::from_parts(omega_rad_s, amplitude_m, phase_rad))
+    }
+
+    /// Unchecked assembly for values this crate has already validated.
+    pub(crate) fn from_parts(
+        omega_rad_s: Vec<f64>,
+        amplitude_m: Vec<f64>,
+        phase_rad: Vec<f64>,
+    ) -> Self {
+        Self {
+            omega_rad_s,
             amplitude_m,
             phase_rad,
         }

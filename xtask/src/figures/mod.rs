@@ -1,8 +1,10 @@
 //! One module per figure (or group of panels) of the papers, in the papers' order.
 
 mod p1_fig1_7;
+mod p1_fig1_8;
 mod p1_printed_hs;
 mod p2_fig1;
+mod p2_fig2;
 
 use crate::context::Context;
 use crate::report::Report;
@@ -14,6 +16,8 @@ pub type Build = fn(&Context, &mut Report) -> anyhow::Result<()>;
 pub const ALL: &[(&str, Build)] = &[
     ("p1-fig1.7a", p1_fig1_7::pierson_moskowitz),
     ("p1-fig1.7b", p1_fig1_7::jonswap),
+    ("p1-fig1.8", p1_fig1_8::wave_record),
     ("p1-fig1.8-hs", p1_printed_hs::printed_hs),
     ("p2-fig1", p2_fig1::effective_wave),
+    ("p2-fig2", p2_fig2::effective_wave_record),
 ];
