@@ -90,18 +90,22 @@ proptest! {
     }
 }
 
-#[test]
-fn welch_psd_of_a_long_record_lies_in_its_band() {
-    let sea = Jonswap::from_hs_tp(4.0, 9.0, 2.0, JonswapNormalisation::Exact).unwrap();
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(6))]
+
+    /// The Welch PSD of a long Rayleigh record lies within its χ² band of S.
+    #[test]
+    fn welch_psd_of_a_long_record_lies_in_its_band(seed in 0u64..1_000_000, gamma in 1.0f64..4.0) {
+    let sea = Jonswap::from_hs_tp(4.0, 9.0, gamma, JonswapNormalisation::Exact).unwrap();
     let bins = Discretisation::equal_energy(&sea, 3000).unwrap();
     let dt = 0.5;
     let grid = FftGrid::for_record(8.0 * 3600.0, dt).unwrap();
-    let wave = Superposition::new(&bins, AmplitudeRule::Rayleigh, &mut rng(99)).snapped_to(&grid);
+    let wave = Superposition::new(&bins, AmplitudeRule::Rayleigh, &mut rng(seed)).snapped_to(&grid);
     let record = wave
         .sample_fft(0.0, &grid, (8.0 * 3600.0 / dt) as usize)
         .unwrap();
     let psd = WelchPsd::estimate(&record, dt, WelchOptions::new(1024)).unwrap();
-    assert!(psd.averages > 100, "{}", psd.averages);
+    prop_assert!(psd.averages > 100, "{}", psd.averages);
     let band = 5.0 * (1.0 / psd.averages as f64).sqrt();
     let peak = sea.density(2.0 * std::f64::consts::PI / 9.0);
     let mut ratios = Vec::new();
@@ -109,7 +113,7 @@ fn welch_psd_of_a_long_record_lies_in_its_band() {
         let s = sea.density(w);
         if s > 0.2 * peak {
             let ratio = s_hat / s;
-            assert!(
+            prop_assert!(
                 (ratio - 1.0).abs() < band,
                 "omega {w}: ratio {ratio}, band {band}"
             );
@@ -117,12 +121,13 @@ fn welch_psd_of_a_long_record_lies_in_its_band() {
         }
     }
     let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    assert!((mean - 1.0).abs() < 0.05, "mean ratio {mean}");
+    prop_assert!((mean - 1.0).abs() < 0.05, "mean ratio {mean}");
     // The estimate integrates to the record's variance (Parseval, up to window leakage).
     let dw = psd.omega_rad_s[1];
     let integral: f64 = psd.density.iter().sum::<f64>() * dw;
     let var = SampleMoments::of(&record).unwrap().variance;
-    assert!((integral / var - 1.0).abs() < 0.02, "{integral} vs {var}");
+    prop_assert!((integral / var - 1.0).abs() < 0.02, "{integral} vs {var}");
+}
 }
 
 #[test]
