@@ -91,13 +91,16 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(6))]
+    #![proptest_config(ProptestConfig::with_cases(12))]
 
-    /// The Welch PSD of a long Rayleigh record lies within its χ² band of S.
+    /// The Welch PSD of a long Rayleigh record lies within its χ² band of S. The amplitudes
+    /// are drawn once per record, so each Welch bin also carries the scatter of the few
+    /// hundred R_k² inside it (about 5 % with 20 000 components); the 5σ band of the
+    /// segment average covers both.
     #[test]
     fn welch_psd_of_a_long_record_lies_in_its_band(seed in 0u64..1_000_000, gamma in 1.0f64..4.0) {
     let sea = Jonswap::from_hs_tp(4.0, 9.0, gamma, JonswapNormalisation::Exact).unwrap();
-    let bins = Discretisation::equal_energy(&sea, 3000).unwrap();
+    let bins = Discretisation::equal_energy(&sea, 20_000).unwrap();
     let dt = 0.5;
     let grid = FftGrid::for_record(8.0 * 3600.0, dt).unwrap();
     let wave = Superposition::new(&bins, AmplitudeRule::Rayleigh, &mut rng(seed)).snapped_to(&grid);
@@ -120,12 +123,15 @@ proptest! {
             ratios.push(ratio);
         }
     }
+    // The mean ratio follows the record's own variance, which for a narrow-band sea scatters
+    // by about 5 % over 8 hours (some 900 degrees of freedom): compare with that.
+    let var = SampleMoments::of(&record).unwrap().variance;
     let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
-    prop_assert!((mean - 1.0).abs() < 0.05, "mean ratio {mean}");
+    prop_assert!((mean / var - 1.0).abs() < 0.05, "mean ratio {mean}, record variance {var}");
+    prop_assert!((var - 1.0).abs() < 0.2, "record variance {var}");
     // The estimate integrates to the record's variance (Parseval, up to window leakage).
     let dw = psd.omega_rad_s[1];
     let integral: f64 = psd.density.iter().sum::<f64>() * dw;
-    let var = SampleMoments::of(&record).unwrap().variance;
     prop_assert!((integral / var - 1.0).abs() < 0.02, "{integral} vs {var}");
 }
 }
