@@ -22,7 +22,8 @@
 //!   [`CumulativeEnergy`].
 //! - Discretisations for synthesis: [`Discretisation`] (uniform, equal energy, random
 //!   frequencies from p(ω) = S/σ², p1 eq 1.25).
-//! - Numerical quadrature: [`integrate`], [`integrate_with_breakpoints`].
+//! - Numerical quadrature: [`integrate`], [`integrate_with_breakpoints`],
+//!   [`integrate_with_tolerance`].
 //!
 //! ```
 //! use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc, SpectralMoments};
@@ -65,7 +66,7 @@ pub use jonswap::{
 };
 pub use moments::{SpectralMoments, peak_frequency};
 pub use pierson_moskowitz::{PM_ALPHA, PM_EXPONENT_COEFFICIENT, PiersonMoskowitz, U19_5_OVER_U10};
-pub use quadrature::{Integral, integrate, integrate_with_breakpoints};
+pub use quadrature::{Integral, integrate, integrate_with_breakpoints, integrate_with_tolerance};
 pub use spectrum::{SpectralShape, Spectrum};
 pub use sum::SpectrumSum;
 pub use tabulated::TabulatedSpectrum;

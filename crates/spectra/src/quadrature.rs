@@ -65,6 +65,38 @@ pub fn integrate_with_breakpoints<F: Fn(f64) -> f64>(
     )
 }
 
+/// As [`integrate_with_breakpoints`], also accepting an absolute error `abs_tol` (useful for
+/// integrals that may be near zero, such as an autocovariance at a long lag): the quadrature
+/// stops when the estimated error is below `rel_tol`·|value| or below `abs_tol`.
+///
+/// # Errors
+/// As [`integrate`]; `abs_tol` must be finite and ≥ 0.
+pub fn integrate_with_tolerance<F: Fn(f64) -> f64>(
+    f: F,
+    lower: f64,
+    upper: f64,
+    breakpoints: &[f64],
+    rel_tol: f64,
+    abs_tol: f64,
+) -> Result<Integral, SpectrumError> {
+    if !(abs_tol.is_finite() && abs_tol >= 0.0) {
+        return Err(SpectrumError::OutOfRange {
+            name: "abs_tol",
+            value: abs_tol,
+            allowed: "[0, inf), finite",
+        });
+    }
+    integrate_pieces(
+        |base, offset| f(base + offset),
+        lower,
+        upper,
+        breakpoints,
+        &[],
+        rel_tol,
+        abs_tol,
+    )
+}
+
 /// The general form behind [`integrate_with_breakpoints`]: extra `plain_splits` cut the
 /// interval without clustering (e.g. at a spectral peak); one global adaptive pass serves
 /// every piece, so the tolerance is relative to the whole integral, and `abs_tol` is an

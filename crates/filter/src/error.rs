@@ -1,0 +1,63 @@
+//! The error type of the filter crate.
+
+use pararoll_spectra::SpectrumError;
+
+/// Everything that can go wrong when building, fitting or simulating a filter.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FilterError {
+    /// A scalar parameter is NaN, infinite or outside its range.
+    #[error("parameter `{name}` = {value} is out of range: allowed {allowed}")]
+    OutOfRange {
+        /// Name of the parameter.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The allowed range, in words.
+        allowed: &'static str,
+    },
+    /// A filter order that is zero or odd.
+    #[error("filter order {order} is not allowed: the order must be even and at least 2")]
+    InvalidOrder {
+        /// The rejected order.
+        order: usize,
+    },
+    /// Coefficients whose denominator has a pole with a non-negative real part.
+    #[error("the filter is unstable: pole {re} + {im}i has a non-negative real part")]
+    Unstable {
+        /// Real part of the offending pole, 1/s.
+        re: f64,
+        /// Imaginary part, rad/s.
+        im: f64,
+    },
+    /// A target spectrum with no energy in the fitting band.
+    #[error(
+        "the target spectrum has zero variance in the band [{lower_rad_s}, {upper_rad_s}] rad/s"
+    )]
+    ZeroVarianceTarget {
+        /// Lower edge of the band, rad/s.
+        lower_rad_s: f64,
+        /// Upper edge, rad/s.
+        upper_rad_s: f64,
+    },
+    /// A fitting band that is empty, not finite or negative.
+    #[error(
+        "invalid fitting band [{lower_rad_s}, {upper_rad_s}] rad/s: need 0 <= lower < upper, finite"
+    )]
+    InvalidBand {
+        /// Lower edge, rad/s.
+        lower_rad_s: f64,
+        /// Upper edge, rad/s.
+        upper_rad_s: f64,
+    },
+    /// A linear-algebra step failed (a singular system or a covariance that is not positive
+    /// definite).
+    #[error("linear algebra failed: {0}")]
+    LinearAlgebra(&'static str),
+    /// The optimiser reported an error.
+    #[error("optimiser: {0}")]
+    Optimiser(String),
+    /// An error of the spectrum layer.
+    #[error(transparent)]
+    Spectrum(#[from] SpectrumError),
+}

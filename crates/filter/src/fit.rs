@@ -1,0 +1,419 @@
+//! Fitting a filter to a target spectrum under the stability constraint (p2 §2, eqs 10–11).
+
+use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use nalgebra::{DMatrix, DVector};
+use pararoll_spectra::{CumulativeEnergy, Spectrum, peak_frequency};
+
+use crate::lyapunov::solve_lyapunov;
+use crate::quadratic_factors::QuadraticFactors;
+use crate::{FilterError, LinearFilter};
+
+/// How the squared errors of the fit are weighted across the band.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Weighting {
+    /// Every grid point counts the same (default).
+    #[default]
+    Uniform,
+    /// Weight S_target(ω)/max S_target: the peak matters more than the flanks.
+    Target,
+}
+
+/// Options of [`fit_filter`]. Defaults: band between the target's energy quantiles 0.001 and
+/// 0.999, 400 grid points, uniform weights, k by least squares (not by variance).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitOptions {
+    /// Filter order n (even, ≥ 2).
+    pub order: usize,
+    /// Fitting band (rad/s); `None` for the default.
+    pub band_rad_s: Option<(f64, f64)>,
+    /// Number of uniformly spaced frequencies in the band.
+    pub points: usize,
+    /// Weights of the squared errors.
+    pub weighting: Weighting,
+    /// Choose k so that the filter's variance equals the target's (∫ over all ω) instead of
+    /// by least squares; the shape is still fitted by least squares.
+    pub match_variance: bool,
+}
+
+impl FitOptions {
+    /// The defaults for order `order`.
+    pub fn new(order: usize) -> Self {
+        Self {
+            order,
+            band_rad_s: None,
+            points: 400,
+            weighting: Weighting::Uniform,
+            match_variance: false,
+        }
+    }
+}
+
+/// A fitted filter and how well it fits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilterFit {
+    /// The filter (stable by construction).
+    pub filter: LinearFilter,
+    /// Objective J = Σ w (S_n − S)² / Σ w S² on the band grid.
+    pub objective: f64,
+    /// √J, the relative L2 error of the spectrum on the band.
+    pub relative_l2_error: f64,
+    /// (Var_filter − Var_target)/Var_target, variances over all frequencies.
+    pub variance_error: f64,
+    /// The band used, rad/s.
+    pub band_rad_s: (f64, f64),
+    /// Nelder–Mead iterations summed over all starts, plus the polishing iterations.
+    pub iterations: u64,
+    /// Number of starting points tried.
+    pub starts: usize,
+}
+
+/// The band grid and target values an objective is evaluated on.
+#[derive(Debug, Clone)]
+struct Grid {
+    omega: Vec<f64>,
+    target: Vec<f64>,
+    weight: Vec<f64>,
+    norm: f64,
+    target_variance: f64,
+    order: usize,
+    match_variance: bool,
+}
+
+impl Grid {
+    fn new<S: Spectrum + ?Sized>(
+        target: &S,
+        options: &FitOptions,
+    ) -> Result<(Self, (f64, f64)), FilterError> {
+        let n = options.order;
+        if n == 0 || n % 2 == 1 {
+            return Err(FilterError::InvalidOrder { order: n });
+        }
+        if options.points < 4 * n {
+            return Err(FilterError::OutOfRange {
+                name: "points",
+                value: options.points as f64,
+                allowed: "at least 4 x order grid points",
+            });
+        }
+        let energy = CumulativeEnergy::new(target).map_err(|e| match e {
+            pararoll_spectra::SpectrumError::ZeroVariance => FilterError::ZeroVarianceTarget {
+                lower_rad_s: 0.0,
+                upper_rad_s: f64::INFINITY,
+            },
+            other => other.into(),
+        })?;
+        let (lo, hi) = match options.band_rad_s {
+            Some((lo, hi)) => {
+                if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
+                    return Err(FilterError::InvalidBand {
+                        lower_rad_s: lo,
+                        upper_rad_s: hi,
+                    });
+                }
+                (lo, hi)
+            }
+            None => (energy.quantile(1e-3)?, energy.quantile(1.0 - 1e-3)?),
+        };
+        let omega: Vec<f64> = (0..options.points)
+            .map(|i| lo + (hi - lo) * (i as f64 + 0.5) / options.points as f64)
+            .collect();
+        let values: Vec<f64> = omega.iter().map(|&w| target.density(w)).collect();
+        if let Some(bad) = values.iter().find(|v| !v.is_finite() || **v < 0.0) {
+            return Err(FilterError::OutOfRange {
+                name: "target density",
+                value: *bad,
+                allowed: "finite and >= 0 on the band",
+            });
+        }
+        let max = values.iter().copied().fold(0.0, f64::max);
+        if !(max > 0.0) {
+            return Err(FilterError::ZeroVarianceTarget {
+                lower_rad_s: lo,
+                upper_rad_s: hi,
+            });
+        }
+        let weight: Vec<f64> = match options.weighting {
+            Weighting::Uniform => vec![1.0; omega.len()],
+            Weighting::Target => values.iter().map(|v| v / max).collect(),
+        };
+        let norm = weight.iter().zip(&values).map(|(w, s)| w * s * s).sum();
+        Ok((
+            Self {
+                omega,
+                target: values,
+                weight,
+                norm,
+                target_variance: energy.variance_m2(),
+                order: n,
+                match_variance: options.match_variance,
+            },
+            (lo, hi),
+        ))
+    }
+
+    /// g_i = ω^{2m}/|D(iω)|² for the factors.
+    fn shape(&self, factors: &QuadraticFactors) -> Vec<f64> {
+        let m = (self.order / 2) as i32;
+        self.omega
+            .iter()
+            .map(|&w| w.powi(2 * m) / factors.magnitude_squared(w))
+            .collect()
+    }
+
+    /// (objective, k²) for log-parameters θ.
+    fn evaluate(&self, theta: &[f64]) -> (f64, f64) {
+        if theta.iter().any(|t| !t.is_finite() || t.abs() > 50.0) {
+            return (f64::INFINITY, f64::NAN);
+        }
+        let factors = QuadraticFactors::from_log_params(theta);
+        let g = self.shape(&factors);
+        let k2 = if self.match_variance {
+            match unit_variance(&factors.alpha(), self.order) {
+                Some(v) if v > 0.0 => self.target_variance / v,
+                _ => return (f64::INFINITY, f64::NAN),
+            }
+        } else {
+            let num: f64 = self
+                .weight
+                .iter()
+                .zip(&self.target)
+                .zip(&g)
+                .map(|((w, s), g)| w * s * g)
+                .sum();
+            let den: f64 = self.weight.iter().zip(&g).map(|(w, g)| w * g * g).sum();
+            if !(den > 0.0) {
+                return (f64::INFINITY, f64::NAN);
+            }
+            (num / den).max(0.0)
+        };
+        let cost = self.cost_with(&g, k2);
+        if cost.is_finite() {
+            (cost, k2)
+        } else {
+            (f64::INFINITY, f64::NAN)
+        }
+    }
+
+    fn cost_with(&self, g: &[f64], k2: f64) -> f64 {
+        self.weight
+            .iter()
+            .zip(&self.target)
+            .zip(g)
+            .map(|((w, s), g)| w * (k2 * g - s).powi(2))
+            .sum::<f64>()
+            / self.norm
+    }
+
+    fn residuals(&self, theta: &[f64]) -> Option<DVector<f64>> {
+        let (cost, k2) = self.evaluate(theta);
+        if !cost.is_finite() {
+            return None;
+        }
+        let g = self.shape(&QuadraticFactors::from_log_params(theta));
+        let scale = 1.0 / self.norm.sqrt();
+        Some(DVector::from_iterator(
+            g.len(),
+            self.weight
+                .iter()
+                .zip(&self.target)
+                .zip(&g)
+                .map(|((w, s), g)| w.sqrt() * (k2 * g - s) * scale),
+        ))
+    }
+}
+
+/// Var x_1 of the filter with k = 1, from the Lyapunov equation; `None` if it fails.
+fn unit_variance(alpha: &[f64], order: usize) -> Option<f64> {
+    let mut a = DMatrix::<f64>::zeros(order, order);
+    for i in 0..order {
+        a[(i, 0)] = -alpha[i];
+        if i + 1 < order {
+            a[(i, i + 1)] = 1.0;
+        }
+    }
+    let mut q = DMatrix::<f64>::zeros(order, order);
+    q[(order / 2 - 1, order / 2 - 1)] = std::f64::consts::PI;
+    solve_lyapunov(&a, &q).ok().map(|p| p[(0, 0)])
+}
+
+/// The argmin adapter: the objective as a function of θ alone (k eliminated).
+struct ShapeProblem<'a> {
+    grid: &'a Grid,
+}
+
+impl CostFunction for ShapeProblem<'_> {
+    type Param = DVector<f64>;
+    type Output = f64;
+
+    fn cost(&self, theta: &Self::Param) -> Result<f64, ArgminError> {
+        Ok(self.grid.evaluate(theta.as_slice()).0)
+    }
+}
+
+/// Fits a filter of `options.order` to `target` (normally Grim's effective-wave spectrum,
+/// in encounter frequency when the ship moves).
+///
+/// Method: the denominator is a product of m = n/2 quadratics s² + a_j s + b_j with
+/// a_j, b_j > 0 parameterised by their logarithms, so every iterate is stable (p2's stability
+/// constraint, eq 11, holds by construction). For a given denominator the optimal k² is a
+/// closed-form least-squares value (or set by the variance), so only the 2m logarithms are
+/// searched. Starts: natural frequencies spread around the target's peak (ratios 1.15 and
+/// 1.3 between neighbours) with damping ratios 0.05, 0.15 and 0.3, six starts in all. Each
+/// start runs argmin's Nelder–Mead (≤ 4000 iterations) then a Levenberg–Marquardt polish on
+/// the residuals; the best result is kept. Deterministic.
+///
+/// # Errors
+/// [`FilterError::InvalidOrder`], [`FilterError::InvalidBand`],
+/// [`FilterError::ZeroVarianceTarget`], [`FilterError::OutOfRange`] for too few grid points
+/// or a non-finite target, [`FilterError::Optimiser`].
+pub fn fit_filter<S: Spectrum + ?Sized>(
+    target: &S,
+    options: FitOptions,
+) -> Result<FilterFit, FilterError> {
+    let (grid, band) = Grid::new(target, &options)?;
+    let m = options.order / 2;
+    let peak = peak_frequency(target);
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    let mut iterations = 0;
+    let mut starts = 0;
+    for spread in [1.15f64, 1.3] {
+        for zeta in [0.05, 0.15, 0.3] {
+            let omega_n: Vec<f64> = (0..m)
+                .map(|j| peak * spread.powf(j as f64 - 0.5 * (m as f64 - 1.0)))
+                .collect();
+            let theta0 = QuadraticFactors::log_params(&omega_n, zeta);
+            let (theta, iters) = nelder_mead(&grid, theta0)?;
+            let (theta, polish) = levenberg_marquardt(&grid, theta);
+            iterations += iters + polish;
+            starts += 1;
+            let cost = grid.evaluate(&theta).0;
+            if best.as_ref().is_none_or(|(c, _)| cost < *c) {
+                best = Some((cost, theta));
+            }
+        }
+    }
+    let (objective, theta) =
+        best.ok_or_else(|| FilterError::Optimiser("no start converged".into()))?;
+    if !objective.is_finite() {
+        return Err(FilterError::Optimiser("every start diverged".into()));
+    }
+    let k2 = grid.evaluate(&theta).1;
+    let filter = LinearFilter::new(QuadraticFactors::from_log_params(&theta).alpha(), k2.sqrt())?;
+    let variance = filter.output_variance_m2()?;
+    Ok(FilterFit {
+        variance_error: variance / grid.target_variance - 1.0,
+        filter,
+        objective,
+        relative_l2_error: objective.sqrt(),
+        band_rad_s: band,
+        iterations,
+        starts,
+    })
+}
+
+/// The objective [`fit_filter`] minimises, for any filter (e.g. published coefficients), with
+/// the same band, grid and weights; its k is used as given.
+///
+/// # Errors
+/// As the grid construction of [`fit_filter`]; the filter's order must equal
+/// `options.order`.
+pub fn fit_objective<S: Spectrum + ?Sized>(
+    target: &S,
+    filter: &LinearFilter,
+    options: FitOptions,
+) -> Result<f64, FilterError> {
+    if filter.order() != options.order {
+        return Err(FilterError::InvalidOrder {
+            order: filter.order(),
+        });
+    }
+    let (grid, _) = Grid::new(target, &options)?;
+    let g: Vec<f64> = grid
+        .omega
+        .iter()
+        .map(|&w| filter.density(w) / (filter.k() * filter.k()))
+        .collect();
+    Ok(grid.cost_with(&g, filter.k() * filter.k()))
+}
+
+fn nelder_mead(grid: &Grid, theta0: Vec<f64>) -> Result<(Vec<f64>, u64), FilterError> {
+    let dim = theta0.len();
+    let start = DVector::from_vec(theta0);
+    let mut simplex = vec![start.clone()];
+    for i in 0..dim {
+        let mut p = start.clone();
+        p[i] += 0.25;
+        simplex.push(p);
+    }
+    let solver = NelderMead::new(simplex)
+        .with_sd_tolerance(1e-14)
+        .map_err(|e| FilterError::Optimiser(e.to_string()))?;
+    let result = Executor::new(ShapeProblem { grid }, solver)
+        .configure(|state| state.max_iters(4000))
+        .run()
+        .map_err(|e| FilterError::Optimiser(e.to_string()))?;
+    let state = result.state();
+    let theta = state
+        .get_best_param()
+        .map_or_else(|| start.as_slice().to_vec(), |p| p.as_slice().to_vec());
+    Ok((theta, state.get_iter()))
+}
+
+/// Levenberg–Marquardt on the weighted residuals with a central-difference Jacobian.
+fn levenberg_marquardt(grid: &Grid, mut theta: Vec<f64>) -> (Vec<f64>, u64) {
+    let Some(mut r) = grid.residuals(&theta) else {
+        return (theta, 0);
+    };
+    let mut cost = r.norm_squared();
+    let mut lambda = 1e-3;
+    let dim = theta.len();
+    let mut iterations = 0;
+    for _ in 0..300 {
+        iterations += 1;
+        let mut jac = DMatrix::<f64>::zeros(r.len(), dim);
+        for j in 0..dim {
+            let h = 1e-6;
+            let mut plus = theta.clone();
+            let mut minus = theta.clone();
+            plus[j] += h;
+            minus[j] -= h;
+            let (Some(rp), Some(rm)) = (grid.residuals(&plus), grid.residuals(&minus)) else {
+                return (theta, iterations);
+            };
+            jac.set_column(j, &((rp - rm) / (2.0 * h)));
+        }
+        let jtj = jac.transpose() * &jac;
+        let jtr = jac.transpose() * &r;
+        let mut improved = false;
+        while lambda < 1e12 {
+            let mut lhs = jtj.clone();
+            for i in 0..dim {
+                lhs[(i, i)] += lambda * jtj[(i, i)].max(1e-12);
+            }
+            let Some(step) = lhs.lu().solve(&(-&jtr)) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, s)| t + s).collect();
+            if let Some(rt) = grid.residuals(&trial) {
+                let c = rt.norm_squared();
+                if c < cost {
+                    let gain = (cost - c) / cost.max(1e-300);
+                    theta = trial;
+                    r = rt;
+                    cost = c;
+                    lambda = (lambda / 3.0).max(1e-12);
+                    improved = gain > 1e-15;
+                    break;
+                }
+            }
+            lambda *= 4.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    (theta, iterations)
+}
