@@ -1,21 +1,40 @@
 //! What every figure needs: where to write, which mode, the papers' numbers.
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
+use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter};
 use crate::reference::Reference;
 
 /// The shared inputs of the figure builders.
 #[derive(Debug)]
 pub struct Context {
     out: PathBuf,
+    /// Fewer realisations (CI); the same code runs.
+    pub quick: bool,
     /// The papers' printed numbers.
     pub reference: Reference,
+    /// p2's fitted effective-wave filter, computed once for every item that uses it.
+    pub p2_filter: OnceLock<P2Filter>,
+    /// p2's effective-wave records (superposition and SDE), computed once.
+    pub p2_records: OnceLock<EffectiveWaveRecords>,
 }
 
 impl Context {
     /// A context writing below `out` (which must contain `fig/` and `data/`).
-    pub fn new(out: PathBuf, reference: Reference) -> Self {
-        Self { out, reference }
+    pub fn new(out: PathBuf, quick: bool, reference: Reference) -> Self {
+        Self {
+            out,
+            quick,
+            reference,
+            p2_filter: OnceLock::new(),
+            p2_records: OnceLock::new(),
+        }
+    }
+
+    /// `full` realisations normally, `quick` with `--quick`.
+    pub fn realisations(&self, full: usize, quick: usize) -> usize {
+        if self.quick { quick } else { full }
     }
 
     /// `fig/<id>` without extension.

@@ -35,7 +35,7 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         std::fs::create_dir_all(out.join(sub))
             .with_context(|| format!("creating {}", out.join(sub).display()))?;
     }
-    let ctx = Context::new(out, Reference::load()?);
+    let ctx = Context::new(out, options.quick, Reference::load()?);
     let mut report = Report::new(if options.quick { "quick" } else { "full" });
     crate::catalogue::list_all(&mut report);
 

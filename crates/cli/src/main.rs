@@ -4,6 +4,7 @@
 //! process exits with status 1.
 
 mod analysis_command;
+mod filter_command;
 mod omega_grid;
 mod series_csv;
 mod spectrum_args;
@@ -31,6 +32,8 @@ enum Command {
     Psd(analysis_command::PsdCommand),
     /// Mean, variance, skewness and kurtosis of a series CSV, with standard errors (JSON).
     Stats(analysis_command::StatsCommand),
+    /// Linear (ARMA) filters: fit to a spectrum, simulate.
+    Filter(filter_command::FilterCommand),
 }
 
 fn main() {
@@ -40,6 +43,7 @@ fn main() {
         Command::Synth(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Psd(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Stats(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Filter(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         eprintln!("error: {error:#}");

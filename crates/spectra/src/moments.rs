@@ -180,10 +180,12 @@ pub(crate) fn integrate_band<S: Spectrum + ?Sized>(
             (base + offset).powi(n) * s
         }
     };
-    let mut plain_splits = vec![shape.peak_hint_rad_s];
-    if upper.is_infinite() {
-        plain_splits.push(4.0 * shape.peak_hint_rad_s);
-    }
+    // An initial partition in quarter octaves from ωp/8 to 16 ωp: a coarse first panel could
+    // step over a narrow lobe (Grim's transfer function has a zero between lobes) and report
+    // convergence without having seen it.
+    let plain_splits: Vec<f64> = (-12..=16)
+        .map(|k| shape.peak_hint_rad_s * 2f64.powf(f64::from(k) / 4.0))
+        .collect();
     let integral = integrate_pieces(
         integrand,
         lower,

@@ -4,7 +4,11 @@ mod p1_fig1_7;
 mod p1_fig1_8;
 mod p1_printed_hs;
 mod p2_fig1;
+mod p2_fig17;
 mod p2_fig2;
+pub mod p2_shared;
+mod p2_table1;
+mod p2_table2;
 
 use crate::context::Context;
 use crate::report::Report;
@@ -18,6 +22,10 @@ pub const ALL: &[(&str, Build)] = &[
     ("p1-fig1.7b", p1_fig1_7::jonswap),
     ("p1-fig1.8", p1_fig1_8::wave_record),
     ("p1-fig1.8-hs", p1_printed_hs::printed_hs),
+    ("p2-table1", p2_table1::coefficients),
     ("p2-fig1", p2_fig1::effective_wave),
-    ("p2-fig2", p2_fig2::effective_wave_record),
+    ("p2-fig2", p2_fig2::effective_wave_records_figure),
+    ("p2-table2", p2_table2::statistics),
+    ("p2-fig3", p2_table2::densities),
+    ("p2-fig17", p2_fig17::orders),
 ];

@@ -1,58 +1,102 @@
-//! p2 Figure 1: the ITTC spectrum S_w and Grim's effective wave spectrum S_eff (the fitted
-//! ARMA spectra S_6 and S_SDE come with the filter crate).
+//! p2 Figure 1: the ITTC spectrum S_w, Grim's effective wave S_eff, the fitted 6th-order
+//! spectrum S_6 and the spectrum S_SDE of simulated filter records.
 
-use std::f64::consts::PI;
-
-use pararoll_spectra::{GrimEffectiveWave, Ittc, SpectralMoments, Spectrum};
+use pararoll_spectra::{SpectralMoments, Spectrum};
+use pararoll_synth::{WelchOptions, WelchPsd};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
+use crate::figures::p2_shared::{effective_wave_records, p2_filter};
 use crate::plot::{LineChart, Series};
 use crate::report::Report;
 
-/// S_w and S_eff for p2's sea state, head seas, Fn = 0.
+/// Welch segment for S_SDE, samples of 0.1 s.
+const SEGMENT: usize = 4096;
+
+/// S_w, S_eff, S_6 (ours and the paper's coefficients), S_SDE.
 pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p2-fig1";
-    let r = &ctx.reference;
-    let h13 = r.p2("/sea_state/H13_m")?;
-    let t01 = r.p2("/sea_state/T01_s")?;
-    let length = r.p2("/sea_state/effective_wave_length_m")?;
-    let sea = Ittc::new(h13, t01)?;
-    let effective = GrimEffectiveWave::new(sea, length, PI)?;
+    let p2 = p2_filter(ctx)?;
+    let records = effective_wave_records(ctx)?;
+    // S_SDE: Welch estimates of every SDE record, averaged.
+    let mut s_sde: Option<WelchPsd> = None;
+    for x in &records.sde {
+        let psd = WelchPsd::estimate(x, records.dt_s, WelchOptions::new(SEGMENT))?;
+        s_sde = Some(match s_sde {
+            None => psd,
+            Some(mut acc) => {
+                for (a, b) in acc.density.iter_mut().zip(&psd.density) {
+                    *a += b;
+                }
+                acc.averages += psd.averages;
+                acc
+            }
+        });
+    }
+    let mut s_sde = s_sde.ok_or_else(|| anyhow::anyhow!("no SDE records"))?;
+    let count = records.sde.len() as f64;
+    for v in &mut s_sde.density {
+        *v /= count;
+    }
 
     let omega: Vec<f64> = (1..=600).map(|i| 0.0025 * f64::from(i)).collect();
-    let sw: Vec<f64> = omega.iter().map(|&w| sea.density(w)).collect();
-    let seff: Vec<f64> = omega.iter().map(|&w| effective.density(w)).collect();
+    let column = |f: &dyn Fn(f64) -> f64| -> Vec<f64> { omega.iter().map(|&w| f(w)).collect() };
+    let sw = column(&|w| p2.sea.density(w));
+    let seff = column(&|w| p2.effective.density(w));
+    let s6 = column(&|w| p2.fit.filter.density(w));
+    let s6_paper = column(&|w| p2.paper.density(w));
+    let sde: Vec<(f64, f64)> = s_sde
+        .omega_rad_s
+        .iter()
+        .copied()
+        .zip(s_sde.density.iter().copied())
+        .filter(|(w, _)| *w > 0.0 && *w <= 1.5)
+        .collect();
     CsvTable::new()
         .column("omega_rad_s", omega.clone())
         .column("s_w_m2s_rad", sw.clone())
         .column("s_eff_m2s_rad", seff.clone())
+        .column("s_6_ours_m2s_rad", s6.clone())
+        .column("s_6_paper_coefficients_m2s_rad", s6_paper.clone())
+        .column(
+            "s_sde_welch_interpolated_m2s_rad",
+            omega.iter().map(|&w| interpolate(&sde, w)).collect(),
+        )
         .write(&ctx.data_path(id))?;
     let zip = |v: &[f64]| omega.iter().copied().zip(v.iter().copied()).collect();
+    let mut sde_series = Series::line("S_SDE (Welch of our filter's records)", sde);
+    sde_series.markers = true;
     LineChart {
-        title: format!("p2 Fig 1: ITTC H1/3 = {h13} m, T01 = {t01} s, L = {length} m, head seas"),
+        title: "p2 Fig 1: ITTC H1/3 = 5 m, T01 = 9.99 s, L = 262 m, head seas".to_owned(),
         x_label: "ω [rad/s]".to_owned(),
         y_label: "S(ω) [m²·s/rad]".to_owned(),
         series: vec![
             Series::line("S_w (ITTC)", zip(&sw)),
             Series::line("S_eff (Grim)", zip(&seff)),
+            Series::line("S_6 (our fit)", zip(&s6)),
+            Series::line("S_6 (p2 Table 1)", zip(&s6_paper)),
+            sde_series,
         ],
     }
     .render(&ctx.figure_stem(id))?;
 
-    let m_w = SpectralMoments::of(&sea, None)?;
-    let m_eff = SpectralMoments::of(&effective, None)?;
-    let table2_variance = r.p2("/table2_effective_wave/superposition/variance")?;
+    let m_w = SpectralMoments::of(&p2.sea, None)?;
+    let m_eff = SpectralMoments::of(&p2.effective, None)?;
+    let r = &ctx.reference;
     report
-        .section(id, "p2 Figure 1 — ITTC and effective wave spectra")
-        .text(
-            "S_w is p2 eq 1; S_eff = |H_ζ|² S_w with Grim's transfer function of p2 eq 2 for \
-             L = 262 m in head seas at Fn = 0 (p2 eq 3, no encounter shift). The fitted 6th-order \
-             ARMA spectrum S_6 and the spectrum of the simulated SDE, S_SDE, are added by the \
-             filter crate. p2 prints no variance for S_eff; the nearest printed number is the \
-             sample variance of its superposition time series in Table 2, quoted beside our \
-             exact ∫S_eff dω.",
+        .section(
+            id,
+            "p2 Figure 1 — ITTC, effective wave, 6th-order and SDE spectra",
         )
+        .text(&format!(
+            "S_w is p2 eq 1; S_eff = |H_ζ|² S_w with Grim's transfer function of p2 eq 2 for \
+             L = 262 m in head seas at Fn = 0 (p2 eq 3, no encounter shift). S_6 is p2 eq 10 \
+             with our coefficients (Table 1 section) and with the paper's. S_SDE is the Welch \
+             estimate (Hann, {SEGMENT} samples of 0.1 s) averaged over the {} SDE records of \
+             Table 2. p2 prints no variance for S_eff; the nearest printed number is the sample \
+             variance of its superposition series in Table 2, quoted beside our exact ∫S_eff dω.",
+            records.sde.len()
+        ))
         .figure(id);
     report.quote(
         "p2.fig1.sw.variance",
@@ -65,14 +109,14 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
         "p2.fig1.sw.hs_m",
         "Hs = 4√m0 of S_w",
         "m",
-        Some(h13),
+        Some(r.p2("/sea_state/H13_m")?),
         m_w.hs_m(),
     )?;
     report.quote(
         "p2.fig1.sw.t01_s",
         "T01 of S_w",
         "s",
-        Some(t01),
+        Some(r.p2("/sea_state/T01_s")?),
         m_w.t01_s(),
     )?;
     report.quote("p2.fig1.sw.tp_s", "Tp of S_w", "s", None, m_w.tp_s())?;
@@ -80,7 +124,7 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
         "p2.fig1.seff.variance",
         "variance of S_eff (paper: Table 2 sample variance)",
         "m²",
-        Some(table2_variance),
+        Some(r.p2("/table2_effective_wave/superposition/variance")?),
         m_eff.m0(),
     )?;
     report.quote(
@@ -98,5 +142,23 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
         m_eff.peak_rad_s(),
     )?;
     report.quote("p2.fig1.seff.tp_s", "Tp of S_eff", "s", None, m_eff.tp_s())?;
+    let sde_integral: f64 = s_sde.density.iter().sum::<f64>() * s_sde.omega_rad_s[1];
+    report.quote(
+        "p2.fig1.ssde.variance",
+        "∫S_SDE dω of the simulated records",
+        "m²",
+        None,
+        sde_integral,
+    )?;
     Ok(())
+}
+
+/// Linear interpolation in sorted (x, y) points; 0 outside.
+fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    let i = points.partition_point(|p| p.0 <= x);
+    if i == 0 || i >= points.len() {
+        return 0.0;
+    }
+    let ((x0, y0), (x1, y1)) = (points[i - 1], points[i]);
+    y0 + (y1 - y0) * (x - x0) / (x1 - x0)
 }

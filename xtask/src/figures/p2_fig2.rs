@@ -1,75 +1,48 @@
-//! p2 Figure 2, superposition curve: the effective wave by equal-energy superposition
-//! (p2 eq 12). The SDE curve comes with the filter crate.
-
-use std::f64::consts::PI;
-
-use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc};
-use pararoll_synth::{AmplitudeRule, Superposition};
-use rand::SeedableRng;
-use rand_xoshiro::Xoshiro256PlusPlus;
+//! p2 Figure 2: effective-wave time series by superposition and by the SDE.
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
+use crate::figures::p2_shared::{COMPONENTS, EM_DT_S, effective_wave_records};
 use crate::plot::{LineChart, Series};
-use crate::record_moments;
 use crate::report::Report;
 
-const COMPONENTS: usize = 1000;
-const DURATION_S: f64 = 3600.0;
-const DT_S: f64 = 0.1;
-const SEED: u64 = 2_002;
 const SHOWN_S: f64 = 400.0;
 
-/// One hour of the effective wave by superposition.
-pub fn effective_wave_record(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+/// The first record of each kind, first 400 s.
+pub fn effective_wave_records_figure(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p2-fig2";
-    let r = &ctx.reference;
-    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
-    let effective = GrimEffectiveWave::new(sea, r.p2("/sea_state/effective_wave_length_m")?, PI)?;
-    let bins = Discretisation::equal_energy(&effective, COMPONENTS)?;
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(SEED);
-    let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng);
-    let n = (DURATION_S / DT_S) as usize;
-    let eta = wave.sample_uniform(0.0, DT_S, n)?;
-    let t: Vec<f64> = (0..n).map(|j| j as f64 * DT_S).collect();
-    let shown = (SHOWN_S / DT_S) as usize;
+    let records = effective_wave_records(ctx)?;
+    let shown = (SHOWN_S / records.dt_s) as usize;
+    let t: Vec<f64> = (0..shown).map(|j| j as f64 * records.dt_s).collect();
+    let sup = records.superposition[0][..shown].to_vec();
+    let sde = records.sde[0][..shown].to_vec();
     CsvTable::new()
-        .column("t_s", t[..shown].to_vec())
-        .column("eta_eff_superposition_m", eta[..shown].to_vec())
+        .column("t_s", t.clone())
+        .column("eta_eff_superposition_m", sup.clone())
+        .column("eta_eff_sde_m", sde.clone())
         .write(&ctx.data_path(id))?;
+    let zip = |v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
     LineChart {
-        title: "p2 Fig 2: effective wave by superposition (equal energy, 1000 components)"
-            .to_owned(),
+        title: "p2 Fig 2: effective wave amidships, superposition and SDE".to_owned(),
         x_label: "t [s]".to_owned(),
-        y_label: "effective wave amidships [m]".to_owned(),
-        series: vec![Series::line(
-            "superposition",
-            t.iter()
-                .copied()
-                .zip(eta.iter().copied())
-                .take(shown)
-                .collect(),
-        )],
+        y_label: "effective wave [m]".to_owned(),
+        series: vec![
+            Series::line("superposition", zip(&sup)),
+            Series::line("SDE", zip(&sde)),
+        ],
     }
     .render(&ctx.figure_stem(id))?;
     report
-        .section(
-            id,
-            "p2 Figure 2 — effective wave time series (superposition)",
-        )
+        .section(id, "p2 Figure 2 — effective wave time series")
         .text(&format!(
-            "p2 eq 12 on S_eff (p2 Fig 1) with {COMPONENTS} equal-energy components (p2 ref. 38; \
-             the paper does not give N) and uniform phases, seed {SEED}, one hour at \
-             dt = {DT_S} s; the first {SHOWN_S} s are drawn. The statistics below are of this \
-             one record; p2 Table 2's columns (100 realisations, superposition and SDE) come \
-             with the filter crate. The SDE curve of the figure also comes with it.",
+            "Superposition: p2 eq 12 on S_eff with {COMPONENTS} equal-energy components (p2 ref. \
+             38; the paper does not give N), uniform phases, frequencies moved onto the FFT grid \
+             of the one-hour record (by at most 4.8·10⁻⁴ rad/s) and evaluated by FFT. SDE: our \
+             6th-order filter (Table 1) by Euler–Maruyama at dt = {EM_DT_S} s from a stationary \
+             start, kept every {} s. The first {SHOWN_S} s of realisation 0 of each are drawn; the \
+             two are independent realisations, so only their character can be compared.",
+            records.dt_s
         ))
         .figure(id);
-    record_moments::quote(
-        report,
-        "p2.fig2.superposition",
-        "the superposition record",
-        &eta,
-    )?;
     Ok(())
 }

@@ -1,0 +1,145 @@
+//! Results several p2 items share: the fitted effective-wave filter and the effective-wave
+//! records, each computed once per run.
+
+use std::f64::consts::PI;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use pararoll_filter::{FilterFit, FitOptions, LinearFilter, Recording, Start, fit_filter};
+use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc};
+use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use crate::context::Context;
+
+/// The sea state, its effective wave, our 6th-order fit and p2's Table 1 filter.
+#[derive(Debug)]
+pub struct P2Filter {
+    /// ITTC spectrum, H1/3 = 5 m, T01 = 9.99 s.
+    pub sea: Ittc,
+    /// Grim's effective wave, L = 262 m, head seas, Fn = 0.
+    pub effective: GrimEffectiveWave<Ittc>,
+    /// The options of the fit (defaults of `FitOptions::new(6)`).
+    pub options: FitOptions,
+    /// Our fit.
+    pub fit: FilterFit,
+    /// Wall time of the fit, s.
+    pub fit_seconds: f64,
+    /// p2 Table 1's coefficients as a filter.
+    pub paper: LinearFilter,
+}
+
+/// 100 (quick: 10) one-hour effective-wave records by superposition and by the SDE.
+#[derive(Debug)]
+pub struct EffectiveWaveRecords {
+    /// Sample interval of the records, s.
+    pub dt_s: f64,
+    /// Superposition records (p2 eq 12, 1000 equal-energy components, FFT evaluation).
+    pub superposition: Vec<Vec<f64>>,
+    /// SDE records (our filter, Euler–Maruyama at 0.001 s, kept every 0.1 s).
+    pub sde: Vec<Vec<f64>>,
+}
+
+/// Record length, s (p2 §4.2).
+pub const RECORD_S: f64 = 3600.0;
+/// Sample interval kept, s.
+pub const RECORD_DT_S: f64 = 0.1;
+/// Euler–Maruyama step, s (p2 §2).
+pub const EM_DT_S: f64 = 0.001;
+/// Superposition components.
+pub const COMPONENTS: usize = 1000;
+
+/// The shared filter, fitted on first use.
+pub fn p2_filter(ctx: &Context) -> anyhow::Result<&P2Filter> {
+    if let Some(f) = ctx.p2_filter.get() {
+        return Ok(f);
+    }
+    let r = &ctx.reference;
+    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
+    let effective = GrimEffectiveWave::new(sea, r.p2("/sea_state/effective_wave_length_m")?, PI)?;
+    let options = FitOptions::new(6);
+    let start = Instant::now();
+    let fit = fit_filter(&effective, options)?;
+    let fit_seconds = start.elapsed().as_secs_f64();
+    let alpha = (1..=6)
+        .map(|i| r.p2(&format!("/table1_arma6/alpha{i}")))
+        .collect::<anyhow::Result<Vec<f64>>>()?;
+    let paper = LinearFilter::new(alpha, r.p2("/table1_arma6/k")?)?;
+    let _ = ctx.p2_filter.set(P2Filter {
+        sea,
+        effective,
+        options,
+        fit,
+        fit_seconds,
+        paper,
+    });
+    ctx.p2_filter.get().context("filter cache")
+}
+
+/// The shared records, simulated on first use, in parallel over realisations; each record is
+/// a function of its own seed only, so the result does not depend on the thread count.
+pub fn effective_wave_records(ctx: &Context) -> anyhow::Result<&EffectiveWaveRecords> {
+    if let Some(r) = ctx.p2_records.get() {
+        return Ok(r);
+    }
+    let p2 = p2_filter(ctx)?;
+    let realisations = ctx.realisations(100, 10);
+    let n = (RECORD_S / RECORD_DT_S) as usize;
+    let grid = FftGrid::for_record(RECORD_S, RECORD_DT_S)?;
+    let bins = Discretisation::equal_energy(&p2.effective, COMPONENTS)?;
+    let every = (RECORD_DT_S / EM_DT_S).round() as usize;
+    let superposition = parallel_map(realisations, |i| {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(10_000 + i as u64);
+        let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng).snapped_to(&grid);
+        Ok(wave.sample_fft(0.0, &grid, n)?)
+    })?;
+    let sde = parallel_map(realisations, |i| {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(20_000 + i as u64);
+        let plan = Recording {
+            dt_s: EM_DT_S,
+            steps: n * every,
+            record_every: every,
+        };
+        Ok(p2
+            .fit
+            .filter
+            .simulate_euler_maruyama(plan, Start::Stationary, &mut rng)?)
+    })?;
+    let _ = ctx.p2_records.set(EffectiveWaveRecords {
+        dt_s: RECORD_DT_S,
+        superposition,
+        sde,
+    });
+    ctx.p2_records.get().context("records cache")
+}
+
+/// `f(0..count)` on all cores, results in index order.
+fn parallel_map<T: Send>(
+    count: usize,
+    f: impl Fn(usize) -> anyhow::Result<T> + Sync,
+) -> anyhow::Result<Vec<T>> {
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(count.max(1));
+    let mut slots: Vec<Option<anyhow::Result<T>>> = (0..count).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let chunks: Vec<_> = slots
+            .chunks_mut(count.div_ceil(workers).max(1))
+            .enumerate()
+            .collect();
+        let size = count.div_ceil(workers).max(1);
+        for (c, chunk) in chunks {
+            let f = &f;
+            scope.spawn(move || {
+                for (j, slot) in chunk.iter_mut().enumerate() {
+                    *slot = Some(f(c * size + j));
+                }
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|s| s.context("a worker did not finish")?)
+        .collect()
+}
