@@ -1,0 +1,90 @@
+//! Parallel ensembles of independent realisations, bit-identical for any thread count.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rayon::prelude::*;
+
+/// The random generator of realisation `index` of an ensemble seeded with `seed`: a
+/// Xoshiro256++ stream whose seed is SplitMix64-mixed from (seed, index), so streams are
+/// independent and depend on nothing else (not on the thread that runs them).
+pub fn realisation_rng(seed: u64, index: u64) -> Xoshiro256PlusPlus {
+    let mut z = seed
+        ^ index
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .wrapping_add(0xD1B5_4A32_D192_ED03);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    Xoshiro256PlusPlus::seed_from_u64(z)
+}
+
+/// An ensemble of `realisations` independent runs seeded by `seed`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ensemble {
+    /// Number of realisations.
+    pub realisations: usize,
+    /// Master seed.
+    pub seed: u64,
+}
+
+impl Ensemble {
+    /// Runs `run(index, rng)` for every realisation on rayon's current pool and returns the
+    /// results in index order. Each realisation owns its generator
+    /// ([`realisation_rng`]), and results are combined by the caller in index order, so the
+    /// output is the same bit for bit with 1 thread or many. `progress(done, total)` is called
+    /// after each realisation (from worker threads).
+    pub fn run<T, F>(&self, run: F, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Vec<T>
+    where
+        T: Send,
+        F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
+    {
+        self.run_indices((0..self.realisations).collect(), run, progress)
+    }
+
+    /// As [`Ensemble::run`] for the realisations `shard`, `shard + shards`, … only: the
+    /// partial ensemble a batch job with index `shard` of `shards` computes. The results for
+    /// a realisation are the same as in the full run.
+    pub fn run_shard<T, F>(
+        &self,
+        shard: usize,
+        shards: usize,
+        run: F,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Vec<(usize, T)>
+    where
+        T: Send,
+        F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
+    {
+        let indices: Vec<usize> = (shard..self.realisations).step_by(shards.max(1)).collect();
+        let results = self.run_indices(indices.clone(), run, progress);
+        indices.into_iter().zip(results).collect()
+    }
+
+    fn run_indices<T, F>(
+        &self,
+        indices: Vec<usize>,
+        run: F,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Vec<T>
+    where
+        T: Send,
+        F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
+    {
+        let done = AtomicUsize::new(0);
+        let total = indices.len();
+        indices
+            .into_par_iter()
+            .map(|i| {
+                let mut rng = realisation_rng(self.seed, i as u64);
+                let out = run(i, &mut rng);
+                let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if let Some(p) = progress {
+                    p(d, total);
+                }
+                out
+            })
+            .collect()
+    }
+}

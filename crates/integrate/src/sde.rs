@@ -1,0 +1,62 @@
+//! Itô SDEs dX = a(t, X) dt + b(t, X) dW on fixed-size states.
+
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// An Itô SDE with `N` states driven by `M` independent standard Wiener processes.
+pub trait SdeSystem<const N: usize, const M: usize>: Sync {
+    /// Drift a(t, x).
+    fn drift(&self, t: f64, x: &[f64; N]) -> [f64; N];
+
+    /// b(t, x)·dW for the increments `dw` (√dt scaled): the diffusion applied to the noise.
+    /// Writing the product (rather than returning the N×M matrix) lets sparse systems such as
+    /// p2 eq 20, whose only noise enters one state, cost one multiply.
+    fn diffusion_times(&self, t: f64, x: &[f64; N], dw: &[f64; M]) -> [f64; N];
+
+    /// True when b does not depend on x (additive noise); enables [`SdeScheme::AdditiveHeun`].
+    fn additive(&self) -> bool;
+}
+
+/// The time-stepping scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SdeScheme {
+    /// X ← X + a dt + b ΔW. Strong order ½ (1 for additive noise), weak order 1.
+    EulerMaruyama,
+    /// For additive noise: predictor X̃ = X + a(X) dt + b ΔW, corrector
+    /// X ← X + ½(a(X) + a(X̃)) dt + b ΔW. Strong order 1, weak order 2; twice the drift
+    /// evaluations of Euler–Maruyama, which pays when the drift is cheap relative to the
+    /// step-size reduction it allows. Falls back to Euler–Maruyama for multiplicative noise.
+    AdditiveHeun,
+}
+
+/// One step of `scheme` of size `dt` from (t, x), drawing the M increments from `rng`.
+#[inline]
+pub fn sde_step<S, R, const N: usize, const M: usize>(
+    system: &S,
+    scheme: SdeScheme,
+    t: f64,
+    x: &[f64; N],
+    dt: f64,
+    rng: &mut R,
+) -> [f64; N]
+where
+    S: SdeSystem<N, M> + ?Sized,
+    R: Rng + ?Sized,
+{
+    let sq = dt.sqrt();
+    let dw: [f64; M] = std::array::from_fn(|_| {
+        let z: f64 = StandardNormal.sample(rng);
+        sq * z
+    });
+    let a = system.drift(t, x);
+    let noise = system.diffusion_times(t, x, &dw);
+    match scheme {
+        SdeScheme::AdditiveHeun if system.additive() => {
+            let predictor: [f64; N] = std::array::from_fn(|i| x[i] + a[i] * dt + noise[i]);
+            let a2 = system.drift(t + dt, &predictor);
+            std::array::from_fn(|i| x[i] + 0.5 * (a[i] + a2[i]) * dt + noise[i])
+        }
+        _ => std::array::from_fn(|i| x[i] + a[i] * dt + noise[i]),
+    }
+}

@@ -1,0 +1,246 @@
+//! Streaming statistics of a path: moments, histograms, extremes and exceedances, mergeable in
+//! a fixed order so that ensemble results do not depend on the thread count.
+
+/// Running count, mean and central moments M2…M4 (Welford/Pébay updates), mergeable.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RunningMoments {
+    count: u64,
+    mean: f64,
+    m2: f64,
+    m3: f64,
+    m4: f64,
+}
+
+impl RunningMoments {
+    /// No samples yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds one sample.
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        let n1 = self.count as f64;
+        self.count += 1;
+        let n = self.count as f64;
+        let delta = x - self.mean;
+        let dn = delta / n;
+        let dn2 = dn * dn;
+        let term = delta * dn * n1;
+        self.mean += dn;
+        self.m4 += term * dn2 * (n * n - 3.0 * n + 3.0) + 6.0 * dn2 * self.m2 - 4.0 * dn * self.m3;
+        self.m3 += term * dn * (n - 2.0) - 3.0 * dn * self.m2;
+        self.m2 += term;
+    }
+
+    /// Combines two sets of samples (Chan et al. / Pébay formulas).
+    pub fn merge(&self, other: &Self) -> Self {
+        if self.count == 0 {
+            return *other;
+        }
+        if other.count == 0 {
+            return *self;
+        }
+        let (na, nb) = (self.count as f64, other.count as f64);
+        let n = na + nb;
+        let d = other.mean - self.mean;
+        let d2 = d * d;
+        let mean = self.mean + d * nb / n;
+        let m2 = self.m2 + other.m2 + d2 * na * nb / n;
+        let m3 = self.m3
+            + other.m3
+            + d * d2 * na * nb * (na - nb) / (n * n)
+            + 3.0 * d * (na * other.m2 - nb * self.m2) / n;
+        let m4 = self.m4
+            + other.m4
+            + d2 * d2 * na * nb * (na * na - na * nb + nb * nb) / (n * n * n)
+            + 6.0 * d2 * (na * na * other.m2 + nb * nb * self.m2) / (n * n)
+            + 4.0 * d * (na * other.m3 - nb * self.m3) / n;
+        Self {
+            count: self.count + other.count,
+            mean,
+            m2,
+            m3,
+            m4,
+        }
+    }
+
+    /// Number of samples.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+    /// Mean.
+    pub fn mean(&self) -> f64 {
+        self.mean
+    }
+    /// Variance with divisor n.
+    pub fn variance(&self) -> f64 {
+        self.m2 / self.count as f64
+    }
+    /// E[x²] = variance + mean².
+    pub fn second_moment(&self) -> f64 {
+        self.variance() + self.mean * self.mean
+    }
+    /// Skewness m3/m2^{3/2}.
+    pub fn skewness(&self) -> f64 {
+        let n = self.count as f64;
+        (self.m3 / n) / self.variance().powf(1.5)
+    }
+    /// Kurtosis m4/m2² (3 for a Gaussian).
+    pub fn kurtosis(&self) -> f64 {
+        let n = self.count as f64;
+        (self.m4 / n) / (self.variance() * self.variance())
+    }
+}
+
+/// A histogram on fixed, equal bins over [lower, upper]; samples outside are counted apart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StreamingHistogram {
+    lower: f64,
+    width: f64,
+    counts: Vec<u64>,
+    below: u64,
+    above: u64,
+}
+
+impl StreamingHistogram {
+    /// `bins` bins over [`lower`, `upper`]; `None` unless bins > 0 and lower < upper, finite.
+    pub fn new(lower: f64, upper: f64, bins: usize) -> Option<Self> {
+        (bins > 0 && lower.is_finite() && upper.is_finite() && upper > lower).then(|| Self {
+            lower,
+            width: (upper - lower) / bins as f64,
+            counts: vec![0; bins],
+            below: 0,
+            above: 0,
+        })
+    }
+
+    /// Adds one sample.
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        let k = (x - self.lower) / self.width;
+        if k < 0.0 {
+            self.below += 1;
+        } else if k >= self.counts.len() as f64 {
+            if k == self.counts.len() as f64 {
+                *self.counts.last_mut().expect("bins > 0") += 1;
+            } else {
+                self.above += 1;
+            }
+        } else {
+            self.counts[k as usize] += 1;
+        }
+    }
+
+    /// Adds the counts of a histogram with the same bins.
+    pub fn merge(&mut self, other: &Self) {
+        for (a, b) in self.counts.iter_mut().zip(&other.counts) {
+            *a += b;
+        }
+        self.below += other.below;
+        self.above += other.above;
+    }
+
+    /// Bin counts.
+    pub fn counts(&self) -> &[u64] {
+        &self.counts
+    }
+
+    /// Density per unit of x in each bin, normalised over all samples (inside and outside).
+    pub fn density(&self) -> Vec<f64> {
+        let total = (self.counts.iter().sum::<u64>() + self.below + self.above).max(1) as f64;
+        self.counts
+            .iter()
+            .map(|&c| c as f64 / (total * self.width))
+            .collect()
+    }
+
+    /// Bin centres.
+    pub fn centres(&self) -> Vec<f64> {
+        (0..self.counts.len())
+            .map(|k| self.lower + (k as f64 + 0.5) * self.width)
+            .collect()
+    }
+
+    /// Samples below and above the range.
+    pub fn outside(&self) -> (u64, u64) {
+        (self.below, self.above)
+    }
+}
+
+/// The largest |x| of a path and the first time |x| exceeded each of a set of thresholds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Extremes {
+    thresholds: Vec<f64>,
+    first_exceedance_s: Vec<Option<f64>>,
+    max_abs: f64,
+}
+
+impl Extremes {
+    /// Tracks the given thresholds of |x|.
+    pub fn new(thresholds: Vec<f64>) -> Self {
+        let n = thresholds.len();
+        Self {
+            thresholds,
+            first_exceedance_s: vec![None; n],
+            max_abs: 0.0,
+        }
+    }
+
+    /// Adds the sample x at time t.
+    #[inline]
+    pub fn push(&mut self, t_s: f64, x: f64) {
+        let a = x.abs();
+        if a > self.max_abs {
+            self.max_abs = a;
+            for (th, first) in self
+                .thresholds
+                .iter()
+                .zip(self.first_exceedance_s.iter_mut())
+            {
+                if first.is_none() && a > *th {
+                    *first = Some(t_s);
+                }
+            }
+        }
+    }
+
+    /// Largest |x| seen.
+    pub fn max_abs(&self) -> f64 {
+        self.max_abs
+    }
+
+    /// First exceedance time of each threshold, s (`None` if never exceeded).
+    pub fn first_exceedance_s(&self) -> &[Option<f64>] {
+        &self.first_exceedance_s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn merge_equals_pushing_everything() {
+        let xs: Vec<f64> = (0..1000)
+            .map(|i| ((i * 37 % 101) as f64).sin() * 3.0 + 1.0)
+            .collect();
+        let mut all = RunningMoments::new();
+        xs.iter().for_each(|&x| all.push(x));
+        let (mut a, mut b) = (RunningMoments::new(), RunningMoments::new());
+        xs[..313].iter().for_each(|&x| a.push(x));
+        xs[313..].iter().for_each(|&x| b.push(x));
+        let m = a.merge(&b);
+        assert!((m.mean() - all.mean()).abs() < 1e-12);
+        assert!((m.variance() / all.variance() - 1.0).abs() < 1e-12);
+        assert!((m.skewness() - all.skewness()).abs() < 1e-10);
+        assert!((m.kurtosis() / all.kurtosis() - 1.0).abs() < 1e-10);
+        // Two-pass reference.
+        let n = xs.len() as f64;
+        let mean = xs.iter().sum::<f64>() / n;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+        let k = xs.iter().map(|x| (x - mean).powi(4)).sum::<f64>() / n / (var * var);
+        assert!((all.variance() / var - 1.0).abs() < 1e-12);
+        assert!((all.kurtosis() / k - 1.0).abs() < 1e-10);
+    }
+}
