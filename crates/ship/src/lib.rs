@@ -1,0 +1,48 @@
+//! # pararoll-ship
+//!
+//! Roll models of parametric resonance and their stability analysis. Angles in radians, time
+//! in seconds, SI units; "p1" and "p2" equation numbers refer to the two reference papers.
+//!
+//! ## Models
+//! - [`DampedMathieu`] (p1 eqs 1.3–1.4) with Floquet multipliers.
+//! - [`ParametricPendulum`] (p1 eqs 1.1–1.2), nonlinear.
+//! - [`RollModel`] (p2 eqs 18–21, p1 eq 1.28): linear + cubic damping, an odd polynomial or
+//!   tabulated GZ and a polynomial or tabulated GM variation, driven by any excitation
+//!   ([`DrivenRoll`]) or coupled with a linear filter into one Itô system ([`RollFilterSde`],
+//!   8 states for p2's 6th-order filter).
+//! - [`SpringPendulum`] (p1 eq 1.5), its linearisation [`LinearisedSpringPendulum`]
+//!   (eq 1.6) with the threshold a_lin (eq 1.7) and [`threshold_wave_amplitude_m`] (eq 1.8).
+//! - [`SpringDoublePendulum`] (p1 eqs 1.9–1.12) and [`LinearisedDoublePendulum`] (eq 1.13).
+//! - [`run_to_outcome`]: threshold exceedance and capsize as diagnosed outcomes.
+//!
+//! ## Stability
+//! - Ince–Strutt charts [`chart_aq`], [`chart_ratio_p`]; [`floquet_threshold`] and the 1-DOF
+//!   threshold [`one_dof_threshold`] (p1 §1.2.1).
+//! - Mathieu characteristic values [`mathieu_characteristic`].
+#![deny(missing_docs)]
+#![doc(test(attr(deny(warnings))))]
+
+mod characteristic;
+mod double_pendulum;
+mod error;
+mod mathieu;
+mod outcome;
+mod pendulum;
+mod roll;
+mod spring_pendulum;
+mod stability_chart;
+
+pub use characteristic::{MathieuFamily, mathieu_characteristic};
+pub use double_pendulum::{LinearisedDoublePendulum, SpringDoublePendulum};
+pub use error::ShipError;
+pub use mathieu::{DampedMathieu, FloquetMultipliers};
+pub use outcome::{RollOutcome, run_to_outcome};
+pub use pendulum::ParametricPendulum;
+pub use roll::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
+pub use spring_pendulum::{
+    LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
+    threshold_wave_amplitude_m,
+};
+pub use stability_chart::{
+    ChartPoint, chart_aq, chart_ratio_p, floquet_threshold, one_dof_threshold,
+};

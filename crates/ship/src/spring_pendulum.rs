@@ -1,0 +1,140 @@
+//! The heave–roll spring-pendulum (p1 eqs 1.5–1.8).
+
+use pararoll_integrate::OdeSystem;
+
+use crate::ShipError;
+use crate::error::{non_negative, positive};
+
+/// p1 eq 1.5: a mass M on a damped spring (stiffness k, damping b) carrying a pendulum of mass m,
+/// length l and rotational damping c, on a floor moved as α cos ωt:
+/// (M + m)(z̈ − αω² cos ωt) + b ż + k z + m l (φ̈ sin φ + φ̇² cos φ) = 0,
+/// m l² φ̈ + c φ̇ + m g l sin φ + m l (z̈ − αω² cos ωt) sin φ = 0. SI units; state (z, ż, φ, φ̇).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpringPendulum {
+    /// Oscillator mass M, kg.
+    pub mass_m_kg: f64,
+    /// Pendulum mass m, kg.
+    pub pendulum_mass_kg: f64,
+    /// Pendulum length l, m.
+    pub length_m: f64,
+    /// Spring stiffness k, N/m.
+    pub stiffness_n_m: f64,
+    /// Heave damping b, N·s/m.
+    pub heave_damping: f64,
+    /// Roll damping c, N·m·s.
+    pub roll_damping: f64,
+    /// Floor amplitude α, m.
+    pub amplitude_m: f64,
+    /// Forcing frequency ω, rad/s.
+    pub omega: f64,
+}
+
+impl SpringPendulum {
+    /// Validates the parameters.
+    ///
+    /// # Errors
+    /// [`ShipError::OutOfRange`] for masses, length, stiffness or ω not > 0, or negative
+    /// damping or amplitude.
+    pub fn validated(self) -> Result<Self, ShipError> {
+        positive("mass_m_kg", self.mass_m_kg)?;
+        positive("pendulum_mass_kg", self.pendulum_mass_kg)?;
+        positive("length_m", self.length_m)?;
+        positive("stiffness_n_m", self.stiffness_n_m)?;
+        non_negative("heave_damping", self.heave_damping)?;
+        non_negative("roll_damping", self.roll_damping)?;
+        non_negative("amplitude_m", self.amplitude_m)?;
+        positive("omega", self.omega)?;
+        Ok(self)
+    }
+
+    /// Eigenfrequency ω0 = √(k/(M + m)) of the oscillator, rad/s.
+    pub fn oscillator_frequency(&self) -> f64 {
+        (self.stiffness_n_m / (self.mass_m_kg + self.pendulum_mass_kg)).sqrt()
+    }
+
+    /// The dimensionless parameters of the linearisation (p1 eq 1.6).
+    pub fn linearised(&self) -> LinearisedSpringPendulum {
+        let w0 = self.oscillator_frequency();
+        let total = self.mass_m_kg + self.pendulum_mass_kg;
+        LinearisedSpringPendulum {
+            kappa: self.heave_damping / (w0 * total),
+            kappa0: self.roll_damping
+                / (w0 * self.pendulum_mass_kg * self.length_m * self.length_m),
+            q2: self.stiffness_n_m / (w0 * w0 * total),
+            a: self.amplitude_m / self.length_m,
+            eta: self.omega / w0,
+        }
+    }
+}
+
+impl OdeSystem<4> for SpringPendulum {
+    fn rhs(&self, t: f64, x: &[f64; 4]) -> [f64; 4] {
+        let (z, zd, phi, phid) = (x[0], x[1], x[2], x[3]);
+        let (mm, m, l) = (self.mass_m_kg, self.pendulum_mass_kg, self.length_m);
+        let floor = self.amplitude_m * self.omega * self.omega * (self.omega * t).cos();
+        let (s, c) = phi.sin_cos();
+        // Unknowns u = z̈ − floor and φ̈:
+        // (M + m) u + m l s φ̈ = −b ż − k z − m l φ̇² c − (…)·0
+        // m l s u + m l² φ̈ = −c_r φ̇ − m g l s
+        let r1 = -self.heave_damping * zd - self.stiffness_n_m * z - m * l * phid * phid * c;
+        let r2 = -self.roll_damping * phid - m * 9.81 * l * s;
+        let (a11, a12, a21, a22) = (mm + m, m * l * s, m * l * s, m * l * l);
+        let det = a11 * a22 - a12 * a21;
+        let u = (r1 * a22 - a12 * r2) / det;
+        let phidd = (a11 * r2 - a21 * r1) / det;
+        [zd, u + floor, phid, phidd]
+    }
+}
+
+/// The dimensionless linearisation of p1 eq 1.6: u'' + κu' + q²u = 0 and
+/// ψ'' + κ0 ψ' + ψ − aη²[(1 + A) cos ητ + B sin ητ] ψ = 0, τ = ω0 t.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearisedSpringPendulum {
+    /// κ = b/(ω0 (M + m)).
+    pub kappa: f64,
+    /// κ0 = c/(ω0 m l²).
+    pub kappa0: f64,
+    /// q² = k/(ω0² (M + m)).
+    pub q2: f64,
+    /// a = α/l.
+    pub a: f64,
+    /// η = ω/ω0.
+    pub eta: f64,
+}
+
+impl LinearisedSpringPendulum {
+    /// (A, B) of p1 eq 1.6 at the frequency ratio `eta`: A = η²(q² − η²)/Δ, B = κη³/Δ with
+    /// Δ = (q² − η²)² + (κη)².
+    pub fn a_b(&self, eta: f64) -> (f64, f64) {
+        let d = (self.q2 - eta * eta).powi(2) + (self.kappa * eta).powi(2);
+        (
+            eta * eta * (self.q2 - eta * eta) / d,
+            self.kappa * eta.powi(3) / d,
+        )
+    }
+
+    /// The instability threshold a_lin(η) of p1 eq 1.7 (dimensionless floor amplitude α/l).
+    pub fn threshold_a_lin(&self, eta: f64) -> f64 {
+        let (a, b) = self.a_b(eta);
+        let num = (1.0 - 0.25 * eta * eta).powi(2) + 0.25 * self.kappa0 * self.kappa0 * eta * eta;
+        2.0 / (eta * eta) * (num / ((1.0 + a).powi(2) + b * b)).sqrt()
+    }
+}
+
+/// p1 eq 1.8: the threshold wave amplitude a_thr = a_lin l ω² M_h / S(ω), m, from a_lin, the
+/// equivalent pendulum length l = g T²/(4π²) (m), the frequency ω (rad/s), the heaving mass
+/// M_h (kg) and the heave transfer function S(ω) (N/m: force per unit wave amplitude).
+pub fn threshold_wave_amplitude_m(
+    a_lin: f64,
+    length_m: f64,
+    omega: f64,
+    heave_mass_kg: f64,
+    transfer_n_m: f64,
+) -> f64 {
+    a_lin * length_m * omega * omega * heave_mass_kg / transfer_n_m
+}
+
+/// The equivalent pendulum length l = g T²/(4π²) of a roll period T (s), m (p1 §1.3.1).
+pub fn equivalent_pendulum_length_m(roll_period_s: f64) -> f64 {
+    9.81 * roll_period_s * roll_period_s / (4.0 * std::f64::consts::PI * std::f64::consts::PI)
+}
