@@ -43,7 +43,7 @@ pub fn mathieu_characteristic(family: MathieuFamily, n: usize, q: f64) -> Result
             allowed: "0..=40 for a_n, 1..=40 for b_n",
         });
     }
-    let even_index = n % 2 == 0;
+    let even_index = n.is_multiple_of(2);
     let mut m = DMatrix::<f64>::zeros(TERMS, TERMS);
     let wave = |k: usize| -> f64 {
         match (family, even_index) {
