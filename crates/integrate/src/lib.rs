@@ -7,7 +7,7 @@
 //! - ODEs ([`OdeSystem`]): [`rk4_step`] / [`rk4_integrate`] with a fixed step (order 4);
 //!   [`DormandPrince`] 5(4) with adaptive steps, cubic Hermite dense output and event
 //!   location (e.g. the first time |roll| reaches 20°).
-//! - Itô SDEs ([`SdeSystem`]): [`sde_step`] with [`SdeScheme::EulerMaruyama`] (strong ½,
+//! - Itô SDEs ([`SdeSystem`]): [`SdeStepper`] / [`sde_step`] with [`SdeScheme::EulerMaruyama`] (strong ½,
 //!   weak 1; strong 1 for additive noise) and [`SdeScheme::AdditiveHeun`] (additive noise:
 //!   strong 1, weak 2).
 //! - Ensembles: [`Ensemble`] runs realisations on rayon, each with its own generator
@@ -32,5 +32,5 @@ pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
 pub use ode::OdeSystem;
 pub use rk4::{rk4_integrate, rk4_step};
-pub use sde::{SdeScheme, SdeSystem, sde_step};
+pub use sde::{SdeScheme, SdeStepper, SdeSystem, sde_step};
 pub use statistics::{Extremes, RunningMoments, StreamingHistogram};

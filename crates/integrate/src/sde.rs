@@ -30,7 +30,52 @@ pub enum SdeScheme {
     AdditiveHeun,
 }
 
-/// One step of `scheme` of size `dt` from (t, x), drawing the M increments from `rng`.
+/// A scheme with a fixed step dt (s), its √dt computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SdeStepper {
+    scheme: SdeScheme,
+    dt: f64,
+    sqrt_dt: f64,
+}
+
+impl SdeStepper {
+    /// `scheme` with step `dt_s`.
+    ///
+    /// # Errors
+    /// [`crate::IntegrateError::OutOfRange`] unless `dt_s` is finite and > 0.
+    pub fn new(scheme: SdeScheme, dt_s: f64) -> Result<Self, crate::IntegrateError> {
+        let dt = crate::error::check_step("dt_s", dt_s)?;
+        Ok(Self {
+            scheme,
+            dt,
+            sqrt_dt: dt.sqrt(),
+        })
+    }
+
+    /// The step, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt
+    }
+
+    /// One step from (t, x), drawing the M increments from `rng`.
+    #[inline(always)]
+    pub fn step<S, R, const N: usize, const M: usize>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &[f64; N],
+        rng: &mut R,
+    ) -> [f64; N]
+    where
+        S: SdeSystem<N, M> + ?Sized,
+        R: Rng + ?Sized,
+    {
+        step_with(system, self.scheme, t, x, self.dt, self.sqrt_dt, rng)
+    }
+}
+
+/// One step of `scheme` of size `dt` from (t, x), drawing the M increments from `rng`
+/// (computes √dt each call; [`SdeStepper`] does not).
 #[inline]
 pub fn sde_step<S, R, const N: usize, const M: usize>(
     system: &S,
@@ -44,7 +89,23 @@ where
     S: SdeSystem<N, M> + ?Sized,
     R: Rng + ?Sized,
 {
-    let sq = dt.sqrt();
+    step_with(system, scheme, t, x, dt, dt.sqrt(), rng)
+}
+
+#[inline(always)]
+fn step_with<S, R, const N: usize, const M: usize>(
+    system: &S,
+    scheme: SdeScheme,
+    t: f64,
+    x: &[f64; N],
+    dt: f64,
+    sq: f64,
+    rng: &mut R,
+) -> [f64; N]
+where
+    S: SdeSystem<N, M> + ?Sized,
+    R: Rng + ?Sized,
+{
     let dw: [f64; M] = std::array::from_fn(|_| {
         let z: f64 = StandardNormal.sample(rng);
         sq * z

@@ -37,6 +37,23 @@ pub enum GmVariation {
     },
 }
 
+/// Σ_{i<16} c_i yⁱ by Estrin's scheme, fully unrolled: pairs c_{2i} + c_{2i+1} y, then pairs
+/// of pairs with y², y⁴, y⁸. The same value as Horner's rule to rounding, with a dependency
+/// chain of four multiply-adds instead of sixteen: on the hot path of an ensemble the latency
+/// of Horner's chain, not the arithmetic, sets the speed.
+#[inline(always)]
+fn estrin16(c: &[f64; 16], y: f64) -> f64 {
+    let y2 = y * y;
+    let y4 = y2 * y2;
+    let y8 = y4 * y4;
+    let p = |i: usize| c[2 * i] + c[2 * i + 1] * y;
+    let q0 = p(0) + p(1) * y2;
+    let q1 = p(2) + p(3) * y2;
+    let q2 = p(4) + p(5) * y2;
+    let q3 = p(6) + p(7) * y2;
+    (q0 + q1 * y4) + (q2 + q3 * y4) * y8
+}
+
 fn interpolate(x: &[f64], y: &[f64], v: f64) -> f64 {
     let last = x.len() - 1;
     if v <= x[0] {
@@ -76,6 +93,8 @@ pub struct RollModel {
     gm_m: f64,
     restoring: Restoring,
     gm_variation: GmVariation,
+    /// ρ_1…ρ_16 zero-padded, when the GM polynomial has at most 16 coefficients.
+    gm_fast: Option<[f64; 16]>,
 }
 
 impl RollModel {
@@ -130,7 +149,16 @@ impl RollModel {
                 check_table("gm variation table", y_m, delta_gm_m)?
             }
         }
+        let gm_fast = match &gm_variation {
+            GmVariation::Polynomial(r) if r.len() <= 16 => {
+                let mut c = [0.0; 16];
+                c[..r.len()].copy_from_slice(r);
+                Some(c)
+            }
+            _ => None,
+        };
         Ok(Self {
+            gm_fast,
             beta1: non_negative("beta1", beta1)?,
             beta3: non_negative("beta3", beta3)?,
             omega0: positive("omega0", omega0)?,
@@ -146,11 +174,16 @@ impl RollModel {
     }
 
     /// GZ(φ)/GM.
+    #[inline(always)]
     pub fn gz_over_gm(&self, phi: f64) -> f64 {
         match &self.restoring {
             Restoring::OddPolynomial(g) => {
+                // Estrin in φ²: a short dependency chain (see `estrin16`).
                 let p2 = phi * phi;
-                phi * (g[0] + p2 * (g[1] + p2 * (g[2] + p2 * (g[3] + p2 * g[4]))))
+                let p4 = p2 * p2;
+                let low = g[0] + g[1] * p2;
+                let high = g[2] + g[3] * p2 + g[4] * p4;
+                phi * (low + high * p4)
             }
             Restoring::Table {
                 phi_rad,
@@ -160,7 +193,11 @@ impl RollModel {
     }
 
     /// ΔGM(y), m.
+    #[inline(always)]
     pub fn delta_gm_m(&self, y: f64) -> f64 {
+        if let Some(c) = &self.gm_fast {
+            return y * estrin16(c, y);
+        }
         match &self.gm_variation {
             GmVariation::Polynomial(r) => y * r.iter().rev().fold(0.0, |acc, &c| acc * y + c),
             GmVariation::Table { y_m, delta_gm_m } => interpolate(y_m, delta_gm_m, y),
@@ -168,7 +205,7 @@ impl RollModel {
     }
 
     /// Roll acceleration φ̈ at (φ, φ̇) for effective-wave elevation y (p2 eqs 20–21).
-    #[inline]
+    #[inline(always)]
     pub fn acceleration(&self, phi: f64, phi_dot: f64, y: f64) -> f64 {
         let w2 = self.omega0 * self.omega0;
         let g = self.beta1 * phi_dot
@@ -227,7 +264,8 @@ impl<E: Fn(f64) -> f64 + Sync> OdeSystem<2> for DrivenRoll<'_, E> {
 #[derive(Debug, Clone)]
 pub struct RollFilterSde<'a, const N: usize> {
     model: &'a RollModel,
-    alpha: Vec<f64>,
+    /// α_1…α_n in the first N − 2 places.
+    alpha: [f64; N],
     noise: f64,
 }
 
@@ -242,29 +280,31 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
                 "the state size must be 2 + the filter order",
             ));
         }
+        let mut alpha = [0.0; N];
+        alpha[..N - 2].copy_from_slice(filter.alpha());
         Ok(Self {
             model,
-            alpha: filter.alpha().to_vec(),
+            alpha,
             noise: filter.k() * std::f64::consts::PI.sqrt(),
         })
     }
 }
 
 impl<const N: usize> SdeSystem<N, 1> for RollFilterSde<'_, N> {
-    #[inline]
+    #[inline(always)]
     fn drift(&self, _t: f64, x: &[f64; N]) -> [f64; N] {
         let mut a = [0.0; N];
         a[0] = x[1];
         a[1] = self.model.acceleration(x[0], x[1], x[2]);
-        let n = N - 2;
-        for i in 0..n {
-            let next = if i + 1 < n { x[3 + i] } else { 0.0 };
-            a[2 + i] = next - self.alpha[i] * x[2];
+        let y = x[2];
+        for i in 2..N - 1 {
+            a[i] = x[i + 1] - self.alpha[i - 2] * y;
         }
+        a[N - 1] = -self.alpha[N - 3] * y;
         a
     }
 
-    #[inline]
+    #[inline(always)]
     fn diffusion_times(&self, _t: f64, _x: &[f64; N], dw: &[f64; 1]) -> [f64; N] {
         let mut b = [0.0; N];
         b[2 + (N - 2) / 2 - 1] = self.noise * dw[0];
