@@ -21,7 +21,10 @@ proptest! {
         let err = |steps: usize| {
             let h = t_end / steps as f64;
             let (_, x) = rk4_integrate(&sys, 0.0, [1.0, 0.0], h, steps, |_, _| ControlFlow::Continue(())).unwrap();
-            (x[0] - (omega * t_end).cos()).abs()
+            // The error vector's norm (velocity scaled by 1/ω) avoids chance cancellations.
+            let e0 = x[0] - (omega * t_end).cos();
+            let e1 = (x[1] + omega * (omega * t_end).sin()) / omega;
+            e0.hypot(e1)
         };
         let n = (40.0 * omega * t_end) as usize + 20;
         let ratio = err(n) / err(2 * n);
