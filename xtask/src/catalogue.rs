@@ -14,7 +14,16 @@ fn drawing(what: &str) -> Status {
 pub fn list_all(report: &mut Report) {
     let items: Vec<(&str, &str, Status)> = vec![
         ("p1-fig1.1", "p1 Figure 1.1", drawing("waterline change along a passing wave")),
-        ("p1-fig1.2", "p1 Figure 1.2", pending("roll in the resonant state (ship models)")),
+        (
+            "p1-fig1.2",
+            "p1 Figure 1.2",
+            Status::StandIn("p1 gives no parameters; C11 roll period with a chosen damping and GM modulation".to_owned()),
+        ),
+        (
+            "p1-ince-strutt",
+            "p1 §1.2.1 threshold (no figure in p1)",
+            Status::Reproduced,
+        ),
         ("p1-fig1.3", "p1 Figure 1.3", drawing("cross-section of a floating container")),
         ("p1-fig1.4", "p1 Figure 1.4", drawing("sketch of the spring-pendulum model")),
         (
@@ -23,6 +32,11 @@ pub fn list_all(report: &mut Report) {
             pending("threshold curves; MARIN's vessels X, Y, Z are not public, a C11-based stand-in will be used"),
         ),
         ("p1-fig1.6", "p1 Figure 1.6", drawing("sketch of the spring–double pendulum")),
+        (
+            "p1-sdpm-energy",
+            "p1 §1.4 energy exchange (no figure in p1)",
+            Status::StandIn("p1 gives no parameters; a pendulum tuned to the 2:1 internal resonance".to_owned()),
+        ),
         ("p1-fig1.7a", "p1 Figure 1.7a", Status::Reproduced),
         ("p1-fig1.7b", "p1 Figure 1.7b", Status::Reproduced),
         (

@@ -11,6 +11,8 @@ use anyhow::{Context, bail};
 pub enum Status {
     /// From the paper's own inputs.
     Reproduced,
+    /// Reproduced with a documented stand-in for inputs the paper does not publish.
+    StandIn(String),
     /// Part of the item is reproduced; what is still missing.
     Partial(String),
     /// Cannot be reproduced, and why.
@@ -23,6 +25,7 @@ impl Status {
     fn label(&self) -> String {
         match self {
             Status::Reproduced => "reproduced".to_owned(),
+            Status::StandIn(why) => format!("reproduced with a stand-in: {why}"),
             Status::Partial(what) => format!("partly reproduced: {what}"),
             Status::NotReproducible(why) => format!("not reproducible: {why}"),
             Status::Pending(what) => format!("not yet reproduced: {what}"),

@@ -5,6 +5,8 @@
 
 mod analysis_command;
 mod filter_command;
+mod linear_range;
+mod mathieu_command;
 mod omega_grid;
 mod series_csv;
 mod spectrum_args;
@@ -34,6 +36,8 @@ enum Command {
     Stats(analysis_command::StatsCommand),
     /// Linear (ARMA) filters: fit to a spectrum, simulate.
     Filter(filter_command::FilterCommand),
+    /// Mathieu equation: stability charts and characteristic values.
+    Mathieu(mathieu_command::MathieuCommand),
 }
 
 fn main() {
@@ -44,6 +48,7 @@ fn main() {
         Command::Psd(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Stats(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Filter(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Mathieu(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         eprintln!("error: {error:#}");

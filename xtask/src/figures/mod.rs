@@ -2,6 +2,7 @@
 
 mod p1_fig1_7;
 mod p1_fig1_8;
+mod p1_models;
 mod p1_printed_hs;
 mod p2_fig1;
 mod p2_fig17;
@@ -18,6 +19,9 @@ pub type Build = fn(&Context, &mut Report) -> anyhow::Result<()>;
 
 /// Every figure builder with the id prefix `--only` matches against, in the papers' order.
 pub const ALL: &[(&str, Build)] = &[
+    ("p1-fig1.2", p1_models::resonant_roll),
+    ("p1-ince-strutt", p1_models::stability_chart),
+    ("p1-sdpm-energy", p1_models::energy_exchange),
     ("p1-fig1.7a", p1_fig1_7::pierson_moskowitz),
     ("p1-fig1.7b", p1_fig1_7::jonswap),
     ("p1-fig1.8", p1_fig1_8::wave_record),

@@ -1,0 +1,269 @@
+//! p1 §1.2–1.4 model figures: Fig 1.2 (roll in the resonant state), a damped Ince–Strutt chart
+//! with the 1-DOF threshold, and the spring–double pendulum's energy exchange.
+
+use std::ops::ControlFlow;
+
+use pararoll_integrate::rk4_integrate;
+use pararoll_ship::{
+    ParametricPendulum, SpringDoublePendulum, chart_ratio_p, floquet_threshold, one_dof_threshold,
+};
+
+use crate::context::Context;
+use crate::csv_table::CsvTable;
+use crate::plot::{LineChart, Series};
+use crate::report::Report;
+
+/// Stand-in roll period: the C11's 25.1 s (p2 Table 3).
+const ROLL_PERIOD_S: f64 = 25.1;
+/// Damping ratio μ/ω0 of the stand-in.
+const MU_OVER_OMEGA0: f64 = 0.02;
+/// GM modulation p = GM_a/GM_m of Fig 1.2 (above the threshold 4μ/ω0 = 0.08).
+const MODULATION: f64 = 0.3;
+
+/// Fig 1.2: roll of the parametric pendulum at ω = 2ω0 with GM(t).
+pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let id = "p1-fig1.2";
+    let omega0 = std::f64::consts::TAU / ROLL_PERIOD_S;
+    let p = ParametricPendulum::new(
+        2.0 * MU_OVER_OMEGA0 * omega0,
+        omega0,
+        MODULATION,
+        2.0 * omega0,
+    )?;
+    let dt = 0.05;
+    let (mut t, mut roll, mut gm) = (vec![0.0], vec![1.0], vec![p.gm_ratio(0.0)]);
+    let mut crossings = Vec::new();
+    let mut last = 1f64.to_radians();
+    rk4_integrate(
+        &p,
+        0.0,
+        [1f64.to_radians(), 0.0],
+        dt,
+        (800.0 / dt) as usize,
+        |time, x| {
+            if last < 0.0 && x[0] >= 0.0 {
+                crossings.push(time);
+            }
+            last = x[0];
+            t.push(time);
+            roll.push(x[0].to_degrees());
+            gm.push(p.gm_ratio(time));
+            ControlFlow::Continue(())
+        },
+    )?;
+    let late: Vec<f64> = crossings.iter().copied().filter(|c| *c > 400.0).collect();
+    let roll_period = if late.len() >= 2 {
+        (late[late.len() - 1] - late[0]) / (late.len() - 1) as f64
+    } else {
+        f64::NAN
+    };
+    let max_roll = roll.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    CsvTable::new()
+        .column("t_s", t.clone())
+        .column("roll_deg", roll.clone())
+        .column("gm_over_gm_mean", gm.clone())
+        .write(&ctx.data_path(id))?;
+    let scale = max_roll / MODULATION;
+    let mut gm_series = Series::line(
+        format!("(GM/GM_m − 1) × {scale:.0}"),
+        t.iter()
+            .zip(&gm)
+            .map(|(a, g)| (*a, (g - 1.0) * scale))
+            .collect(),
+    );
+    gm_series.markers = true;
+    LineChart {
+        title: "p1 Fig 1.2: roll in the resonant state (ω = 2ω0)".to_owned(),
+        x_label: "t [s]".to_owned(),
+        y_label: "roll [deg]".to_owned(),
+        series: vec![
+            Series::line(
+                "roll φ",
+                t.iter().copied().zip(roll.iter().copied()).collect(),
+            ),
+            gm_series,
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
+    report
+        .section(id, "p1 Figure 1.2 — roll in the resonant state")
+        .text(&format!(
+            "The nonlinear parametric pendulum of p1 eqs 1.1–1.2 per unit inertia, with a \
+             stand-in: ω0 from the C11's roll period {ROLL_PERIOD_S} s (p2 Table 3), damping \
+             ratio μ/ω0 = {MU_OVER_OMEGA0}, GM modulation GM_a/GM_m = {MODULATION} (above the \
+             1-DOF threshold 4μ/ω0 = {:.2}), encounter frequency ω = 2ω0, roll starting at 1°. \
+             The roll grows and saturates through the sin φ nonlinearity. Its period is twice \
+             the GM period, the period doubling the figure shows. p1 gives no parameters \
+             for its figure.",
+            one_dof_threshold(MU_OVER_OMEGA0)
+        ))
+        .figure(id);
+    report.quote(
+        "p1.fig1.2.gm_period_s",
+        "period of the GM variation",
+        "s",
+        None,
+        ROLL_PERIOD_S / 2.0,
+    )?;
+    report.quote(
+        "p1.fig1.2.roll_period_s",
+        "measured roll period after 400 s (zero up-crossings)",
+        "s",
+        None,
+        roll_period,
+    )?;
+    report.quote(
+        "p1.fig1.2.max_roll_deg",
+        "largest roll",
+        "deg",
+        None,
+        max_roll,
+    )?;
+    Ok(())
+}
+
+/// A damped Ince–Strutt chart in (ω/ω0, p) with the Floquet boundary and the 1-DOF threshold.
+pub fn stability_chart(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let id = "p1-ince-strutt";
+    let (n_ratio, n_p) = if ctx.quick { (61, 31) } else { (161, 81) };
+    let points = chart_ratio_p((0.5, 4.5), (0.0, 1.0), n_ratio, n_p, MU_OVER_OMEGA0)?;
+    let unstable: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.spectral_radius > 1.0 + 1e-9)
+        .map(|p| (p.x, p.y))
+        .collect();
+    let ratios: Vec<f64> = (0..=80).map(|i| 1.2 + 1.6 * f64::from(i) / 80.0).collect();
+    let mut boundary = Vec::new();
+    for &r in &ratios {
+        if let Some(p) = floquet_threshold(r, MU_OVER_OMEGA0, 1.0)? {
+            boundary.push((r, p));
+        }
+    }
+    let threshold = one_dof_threshold(MU_OVER_OMEGA0);
+    let at_two = floquet_threshold(2.0, MU_OVER_OMEGA0, 1.0)?.unwrap_or(f64::NAN);
+    CsvTable::new()
+        .column("omega_ratio", points.iter().map(|p| p.x).collect())
+        .column("p", points.iter().map(|p| p.y).collect())
+        .column(
+            "spectral_radius",
+            points.iter().map(|p| p.spectral_radius).collect(),
+        )
+        .write(&ctx.data_path(id))?;
+    let mut unstable_series = Series::line("unstable (Floquet radius > 1)", unstable);
+    unstable_series.markers = true;
+    LineChart {
+        title: format!("Damped Ince–Strutt chart, μ/ω0 = {MU_OVER_OMEGA0}"),
+        x_label: "ω/ω0".to_owned(),
+        y_label: "p = GM_a/GM_m".to_owned(),
+        series: vec![
+            unstable_series,
+            Series::line("Floquet boundary (principal region)", boundary),
+            Series::line(
+                "1-DOF threshold p = 4μ/ω0",
+                vec![(1.8, threshold), (2.2, threshold)],
+            ),
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
+    report
+        .section(id, "p1 §1.2.1 — damped Ince–Strutt chart with the 1-DOF threshold (p1 states it, draws none)")
+        .text("Floquet multipliers of φ̈ + 2μφ̇ + ω0²(1 + p cos ωt)φ = 0 over one period (RK4 monodromy), on a grid of ω/ω0 and p; the principal boundary is found by bisection in p. p1 states that parametric roll starts when p > 4μ/ω0; the Floquet boundary at ω = 2ω0 is quoted beside it.")
+        .figure(id);
+    report.quote(
+        "p1.ince_strutt.one_dof_threshold",
+        "1-DOF threshold 4μ/ω0",
+        "—",
+        None,
+        threshold,
+    )?;
+    report.quote(
+        "p1.ince_strutt.floquet_threshold_at_2",
+        "Floquet boundary at ω = 2ω0",
+        "—",
+        None,
+        at_two,
+    )?;
+    Ok(())
+}
+
+/// The spring–double pendulum's energies near the 2:1 internal resonance (p1 §1.4).
+pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let id = "p1-sdpm-energy";
+    let (mass, m1, m2, l1): (f64, f64, f64, f64) = (1000.0, 50.0, 100.0, 10.0);
+    let omega_roll: f64 = (9.81f64 / l1).sqrt();
+    let omega_heave = 2.0 * omega_roll;
+    let sdp = SpringDoublePendulum {
+        mass_kg: mass,
+        stiffness_n_m: (mass + m1 + m2) * omega_heave * omega_heave,
+        heave_damping: 0.0,
+        pendulum_mass_kg: [m1, m2],
+        length_m: [l1, 9.81 / (omega_heave * omega_heave)],
+        pendulum_damping: [0.0, 0.0],
+    }
+    .validated()?;
+    let x0 = [0.5, 0.0, 0.01, 0.0, 0.2, 0.0];
+    let e0 = sdp.energies(&x0)[3];
+    let dt = 0.005;
+    let (mut t, mut e) = (vec![0.0], vec![sdp.energies(&x0)]);
+    let mut worst_drift: f64 = 0.0;
+    rk4_integrate(&sdp, 0.0, x0, dt, (400.0 / dt) as usize, |time, x| {
+        let en = sdp.energies(x);
+        worst_drift = worst_drift.max((en[3] / e0 - 1.0).abs());
+        if ((time / dt).round() as usize).is_multiple_of(20) {
+            t.push(time);
+            e.push(en);
+        }
+        ControlFlow::Continue(())
+    })?;
+    let column = |k: usize| e.iter().map(|v| v[k]).collect::<Vec<f64>>();
+    let (heave, roll, pitch) = (column(0), column(1), column(2));
+    CsvTable::new()
+        .column("t_s", t.clone())
+        .column("heave_energy_j", heave.clone())
+        .column("roll_energy_j", roll.clone())
+        .column("pitch_energy_j", pitch.clone())
+        .write(&ctx.data_path(id))?;
+    let zip = |v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
+    LineChart {
+        title: "Spring–double pendulum: energy from heave and pitch into roll (ω_heave = 2ω_roll)"
+            .to_owned(),
+        x_label: "t [s]".to_owned(),
+        y_label: "energy [J]".to_owned(),
+        series: vec![
+            Series::line("heave", zip(&heave)),
+            Series::line("roll", zip(&roll)),
+            Series::line("pitch", zip(&pitch)),
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
+    let max_roll_share = roll.iter().fold(0.0f64, |m, r| m.max(*r)) / e0;
+    report
+        .section(
+            id,
+            "p1 §1.4 — spring–double pendulum: energy flowing into roll",
+        )
+        .text(&format!(
+            "p1 eq 1.12 without damping, a stand-in: M = {mass} kg, m1 = {m1} kg (roll, \
+             l1 = {l1} m), m2 = {m2} kg (pitch), heave and pitch tuned to twice the roll \
+             frequency ({omega_roll:.3} rad/s). Start: 0.5 m heave, 0.2 rad pitch, 0.01 rad roll. \
+             The energies follow eqs 1.9–1.10 (the cross terms of eq 1.9 are booked with each \
+             pendulum). Near the 2:1 internal resonance, heave and pitch energy flows into roll \
+             and back."
+        ))
+        .figure(id);
+    report.quote(
+        "p1.sdpm.max_roll_energy_share",
+        "largest share of the total energy in roll",
+        "—",
+        None,
+        max_roll_share,
+    )?;
+    report.quote(
+        "p1.sdpm.energy_drift",
+        "largest relative drift of the total energy (RK4, dt = 0.005 s)",
+        "—",
+        None,
+        worst_drift,
+    )?;
+    Ok(())
+}
