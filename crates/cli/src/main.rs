@@ -9,6 +9,8 @@ mod linear_range;
 mod mathieu_command;
 mod omega_grid;
 mod series_csv;
+mod simulate_command;
+mod simulate_config;
 mod spectrum_args;
 mod spectrum_command;
 mod synth_command;
@@ -38,6 +40,8 @@ enum Command {
     Filter(filter_command::FilterCommand),
     /// Mathieu equation: stability charts and characteristic values.
     Mathieu(mathieu_command::MathieuCommand),
+    /// Simulate a ship model described in a TOML file: CSV per realisation or JSON summary.
+    Simulate(simulate_command::SimulateCommand),
 }
 
 fn main() {
@@ -49,8 +53,17 @@ fn main() {
         Command::Stats(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Filter(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Mathieu(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Simulate(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
+        // A closed pipe (e.g. `| head`) is the reader's choice, not an error.
+        let broken_pipe = error.chain().any(|e| {
+            e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+        });
+        if broken_pipe {
+            return;
+        }
         eprintln!("error: {error:#}");
         std::process::exit(1);
     }

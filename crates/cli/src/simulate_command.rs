@@ -1,0 +1,327 @@
+//! `pararoll simulate --config FILE.toml`.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use clap::Args;
+use pararoll_filter::LinearFilter;
+use pararoll_integrate::{Ensemble, OdeSystem, RunningMoments, SdeScheme, SdeStepper, rk4_step};
+use pararoll_ship::{
+    DampedMathieu, DrivenRoll, GmVariation, ParametricPendulum, Restoring, RollFilterSde,
+    RollModel, SpringDoublePendulum, SpringPendulum,
+};
+use serde::Serialize;
+
+use crate::simulate_config::{ExcitationConfig, ModelConfig, OutputKind, SimulateConfig};
+
+/// `pararoll simulate --config FILE.toml`.
+#[derive(Debug, Args)]
+pub struct SimulateCommand {
+    /// The simulation TOML (see docs/simulate.md and examples/).
+    #[arg(long, value_name = "FILE")]
+    config: PathBuf,
+}
+
+/// One realisation: recorded rows, roll statistics and outcome.
+#[derive(Debug, Serialize)]
+struct Realisation {
+    realisation: usize,
+    #[serde(skip)]
+    rows: Vec<(f64, Vec<f64>)>,
+    roll_mean_rad: f64,
+    roll_variance_rad2: f64,
+    max_roll_deg: f64,
+    first_exceedance_s: Option<f64>,
+    blew_up_at_s: Option<f64>,
+}
+
+struct Tracker {
+    roll: RunningMoments,
+    max_roll: f64,
+    exceedance: Option<f64>,
+    blew_up: Option<f64>,
+    threshold: f64,
+    rows: Vec<(f64, Vec<f64>)>,
+    keep_rows: bool,
+    every: usize,
+}
+
+impl Tracker {
+    fn observe(&mut self, step: usize, t: f64, x: &[f64], roll_index: usize) -> bool {
+        if x.iter().any(|v| !v.is_finite()) {
+            self.blew_up = Some(t);
+            return false;
+        }
+        let roll = x[roll_index];
+        self.roll.push(roll);
+        self.max_roll = self.max_roll.max(roll.abs());
+        if self.exceedance.is_none() && roll.abs() >= self.threshold {
+            self.exceedance = Some(t);
+        }
+        if self.keep_rows && step % self.every == 0 {
+            self.rows.push((t, x.to_vec()));
+        }
+        true
+    }
+
+    fn finish(self, realisation: usize) -> Realisation {
+        Realisation {
+            realisation,
+            rows: self.rows,
+            roll_mean_rad: self.roll.mean(),
+            roll_variance_rad2: self.roll.variance(),
+            max_roll_deg: self.max_roll.to_degrees(),
+            first_exceedance_s: self.exceedance,
+            blew_up_at_s: self.blew_up,
+        }
+    }
+}
+
+fn run_ode<S: OdeSystem<N>, const N: usize>(
+    system: &S,
+    x0: [f64; N],
+    cfg: &SimulateConfig,
+    roll_index: usize,
+    mut tracker: Tracker,
+) -> Realisation {
+    let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
+    let mut x = x0;
+    tracker.observe(0, 0.0, &x, roll_index);
+    for i in 1..=steps {
+        x = rk4_step(system, (i - 1) as f64 * cfg.dt_s, &x, cfg.dt_s);
+        if !tracker.observe(i, i as f64 * cfg.dt_s, &x, roll_index) {
+            break;
+        }
+    }
+    tracker.finish(0)
+}
+
+impl SimulateCommand {
+    /// Runs the simulation, writing CSV or JSON to `out`.
+    pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let text = std::fs::read_to_string(&self.config)
+            .with_context(|| format!("reading {}", self.config.display()))?;
+        let cfg: SimulateConfig = toml::from_str(&text)
+            .with_context(|| format!("{}: invalid simulation file", self.config.display()))?;
+        if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
+            bail!("duration_s = {} must be finite and > 0", cfg.duration_s);
+        }
+        if !(cfg.dt_s.is_finite() && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.duration_s) {
+            bail!(
+                "dt_s = {} must be finite, > 0 and at most duration_s",
+                cfg.dt_s
+            );
+        }
+        if cfg.record_every == 0 || cfg.realisations == 0 {
+            bail!("record_every and realisations must be at least 1");
+        }
+        if (cfg.duration_s / cfg.dt_s) > 1e9 {
+            bail!("more than 1e9 steps: raise dt_s or shorten duration_s");
+        }
+        let tracker = || Tracker {
+            roll: RunningMoments::new(),
+            max_roll: 0.0,
+            exceedance: None,
+            blew_up: None,
+            threshold: cfg.threshold_deg.to_radians(),
+            rows: Vec::new(),
+            keep_rows: cfg.output == OutputKind::Csv,
+            every: cfg.record_every,
+        };
+        let deterministic = |r: &Realisation| -> anyhow::Result<()> {
+            if cfg.realisations > 1 {
+                bail!(
+                    "realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")"
+                );
+            }
+            let _ = r;
+            Ok(())
+        };
+        let (names, results): (Vec<&str>, Vec<Realisation>) = match &cfg.model {
+            ModelConfig::Mathieu {
+                b,
+                c,
+                d,
+                omega,
+                initial,
+            } => {
+                let m = DampedMathieu::new(*b, *c, *d, *omega)?;
+                let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
+                let r = run_ode(&sys, *initial, &cfg, 0, tracker());
+                deterministic(&r)?;
+                (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
+            }
+            ModelConfig::ParametricPendulum {
+                b,
+                omega0,
+                h,
+                omega,
+                initial,
+            } => {
+                let p = ParametricPendulum::new(*b, *omega0, *h, *omega)?;
+                let r = run_ode(&p, *initial, &cfg, 0, tracker());
+                deterministic(&r)?;
+                (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
+            }
+            ModelConfig::SpringPendulum {
+                mass_kg,
+                pendulum_mass_kg,
+                length_m,
+                stiffness_n_m,
+                heave_damping,
+                roll_damping,
+                amplitude_m,
+                omega,
+                initial,
+            } => {
+                let sp = SpringPendulum {
+                    mass_m_kg: *mass_kg,
+                    pendulum_mass_kg: *pendulum_mass_kg,
+                    length_m: *length_m,
+                    stiffness_n_m: *stiffness_n_m,
+                    heave_damping: *heave_damping,
+                    roll_damping: *roll_damping,
+                    amplitude_m: *amplitude_m,
+                    omega: *omega,
+                }
+                .validated()?;
+                let r = run_ode(&sp, *initial, &cfg, 2, tracker());
+                deterministic(&r)?;
+                (
+                    vec!["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"],
+                    vec![r],
+                )
+            }
+            ModelConfig::SpringDoublePendulum {
+                mass_kg,
+                stiffness_n_m,
+                heave_damping,
+                pendulum_mass_kg,
+                length_m,
+                pendulum_damping,
+                initial,
+            } => {
+                let sdp = SpringDoublePendulum {
+                    mass_kg: *mass_kg,
+                    stiffness_n_m: *stiffness_n_m,
+                    heave_damping: *heave_damping,
+                    pendulum_mass_kg: *pendulum_mass_kg,
+                    length_m: *length_m,
+                    pendulum_damping: *pendulum_damping,
+                }
+                .validated()?;
+                let r = run_ode(&sdp, *initial, &cfg, 2, tracker());
+                deterministic(&r)?;
+                (
+                    vec![
+                        "z_m",
+                        "z_dot_m_s",
+                        "phi1_rad",
+                        "phi1_dot_rad_s",
+                        "phi2_rad",
+                        "phi2_dot_rad_s",
+                    ],
+                    vec![r],
+                )
+            }
+            ModelConfig::Roll {
+                beta1,
+                beta3,
+                omega0,
+                gm_m,
+                gamma,
+                rho,
+                initial,
+                excitation,
+            } => {
+                let model = RollModel::new(
+                    *beta1,
+                    *beta3,
+                    *omega0,
+                    *gm_m,
+                    Restoring::OddPolynomial(*gamma),
+                    GmVariation::Polynomial(rho.clone()),
+                )?;
+                match excitation {
+                    ExcitationConfig::Regular { amplitude_m, omega } => {
+                        let (a, w) = (*amplitude_m, *omega);
+                        let sys = DrivenRoll {
+                            model: &model,
+                            excitation: move |t: f64| a * (w * t).cos(),
+                        };
+                        let r = run_ode(&sys, *initial, &cfg, 0, tracker());
+                        deterministic(&r)?;
+                        (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
+                    }
+                    ExcitationConfig::Filter { alpha, k } => {
+                        let filter = LinearFilter::new(alpha.clone(), *k)?;
+                        if filter.order() != 6 {
+                            bail!(
+                                "model.excitation: the roll + filter SDE is built for p2's 6th-order filter; got order {}",
+                                filter.order()
+                            );
+                        }
+                        let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter)?;
+                        let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
+                        let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
+                        let ensemble = Ensemble {
+                            realisations: cfg.realisations,
+                            seed: cfg.seed,
+                        };
+                        let results = ensemble.run(
+                            |index, rng| {
+                                let mut tr = tracker();
+                                let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+                                tr.observe(0, 0.0, &x, 0);
+                                for i in 1..=steps {
+                                    x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
+                                    if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
+                                        break;
+                                    }
+                                }
+                                tr.finish(index)
+                            },
+                            None,
+                        );
+                        (
+                            vec![
+                                "phi_rad",
+                                "phi_dot_rad_s",
+                                "y1_m",
+                                "y2",
+                                "y3",
+                                "y4",
+                                "y5",
+                                "y6",
+                            ],
+                            results,
+                        )
+                    }
+                }
+            }
+        };
+        match cfg.output {
+            OutputKind::Csv => {
+                writeln!(out, "realisation,t_s,{}", names.join(","))?;
+                for r in &results {
+                    for (t, x) in &r.rows {
+                        let values: Vec<String> = x.iter().map(f64::to_string).collect();
+                        writeln!(out, "{},{},{}", r.realisation, t, values.join(","))?;
+                    }
+                }
+            }
+            OutputKind::Summary => {
+                serde_json::to_writer_pretty(
+                    &mut *out,
+                    &serde_json::json!({
+                        "threshold_deg": cfg.threshold_deg,
+                        "realisations": results,
+                    }),
+                )?;
+                writeln!(out)?;
+            }
+        }
+        Ok(())
+    }
+}
