@@ -59,7 +59,7 @@ impl Tracker {
         if self.exceedance.is_none() && roll.abs() >= self.threshold {
             self.exceedance = Some(t);
         }
-        if self.keep_rows && step % self.every == 0 {
+        if self.keep_rows && step.is_multiple_of(self.every) {
             self.rows.push((t, x.to_vec()));
         }
         true
