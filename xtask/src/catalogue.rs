@@ -29,7 +29,7 @@ pub fn list_all(report: &mut Report) {
         (
             "p1-fig1.5",
             "p1 Figure 1.5",
-            pending("threshold curves; MARIN's vessels X, Y, Z are not public, a C11-based stand-in will be used"),
+            Status::StandIn("MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11 particulars; only the shape is comparable".to_owned()),
         ),
         ("p1-fig1.6", "p1 Figure 1.6", drawing("sketch of the spring–double pendulum")),
         (
@@ -39,13 +39,7 @@ pub fn list_all(report: &mut Report) {
         ),
         ("p1-fig1.7a", "p1 Figure 1.7a", Status::Reproduced),
         ("p1-fig1.7b", "p1 Figure 1.7b", Status::Reproduced),
-        (
-            "p1-fig1.8",
-            "p1 Figure 1.8",
-            Status::Partial(
-                "wave record and spectrum; the heave and roll panels need the ship models".to_owned(),
-            ),
-        ),
+        ("p1-fig1.8", "p1 Figure 1.8 (wave panels)", Status::Reproduced),
         (
             "p1-fig1.8-hs",
             "p1 Figures 1.8–1.9 (printed Hs)",
@@ -53,7 +47,11 @@ pub fn list_all(report: &mut Report) {
                 "the printed Hs is compared with the standard PM spectrum; it cannot be matched without the paper's random spectra".to_owned(),
             ),
         ),
-        ("p1-fig1.9", "p1 Figure 1.9", pending("U10 = 22 m/s record with heave and roll (ship models)")),
+        (
+            "p1-fig1.8-1.9-ship",
+            "p1 Figures 1.8–1.9 (heave and roll panels)",
+            Status::StandIn("p1's effective vessel parameters are not public: the C11-based spring-pendulum stand-in".to_owned()),
+        ),
         ("p1-fig1.10", "p1 Figure 1.10", pending("risk against wind speed (risk crate)")),
         ("p2-table1", "p2 Table 1", Status::Reproduced),
         ("p2-fig1", "p2 Figure 1", Status::Reproduced),

@@ -114,6 +114,15 @@ impl Report {
         Ok(())
     }
 
+    /// Embeds a figure in the last section.
+    pub fn figure_on_last(&mut self, figure_id: &str) -> anyhow::Result<()> {
+        self.sections
+            .last_mut()
+            .context("figure_on_last() before any section")?
+            .figure(figure_id);
+        Ok(())
+    }
+
     /// Records `value` under `key` in summary.json and, with the paper's value when it has
     /// one, as a row of the comparison table of the last section.
     pub fn quote(

@@ -40,7 +40,7 @@ pub use outcome::{RollOutcome, run_to_outcome};
 pub use pendulum::ParametricPendulum;
 pub use roll::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
 pub use spring_pendulum::{
-    LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
+    ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
     threshold_wave_amplitude_m,
 };
 pub use stability_chart::{

@@ -52,9 +52,17 @@ impl SpringPendulum {
         (self.stiffness_n_m / (self.mass_m_kg + self.pendulum_mass_kg)).sqrt()
     }
 
-    /// The dimensionless parameters of the linearisation (p1 eq 1.6).
+    /// Small-angle pendulum frequency √(g/l), rad/s: the time scale τ = ω0 t of p1 eq 1.6.
+    pub fn pendulum_frequency(&self) -> f64 {
+        (9.81 / self.length_m).sqrt()
+    }
+
+    /// The dimensionless parameters of the linearisation (p1 eq 1.6), with time scaled by
+    /// the pendulum frequency ω0 = √(g/l) (so that the ψ equation has unit stiffness and
+    /// resonance sits at η = ω/ω0 ≈ 2); q² = k/(ω0²(M + m)) is then the squared ratio of the
+    /// heave and roll frequencies.
     pub fn linearised(&self) -> LinearisedSpringPendulum {
-        let w0 = self.oscillator_frequency();
+        let w0 = self.pendulum_frequency();
         let total = self.mass_m_kg + self.pendulum_mass_kg;
         LinearisedSpringPendulum {
             kappa: self.heave_damping / (w0 * total),
@@ -67,11 +75,12 @@ impl SpringPendulum {
     }
 }
 
-impl OdeSystem<4> for SpringPendulum {
-    fn rhs(&self, t: f64, x: &[f64; 4]) -> [f64; 4] {
+impl SpringPendulum {
+    /// The accelerations for a given floor acceleration `floor` (m/s²): the right-hand side of
+    /// p1 eq 1.5 with αω² cos ωt replaced by any forcing.
+    pub fn rhs_with_floor(&self, x: &[f64; 4], floor: f64) -> [f64; 4] {
         let (z, zd, phi, phid) = (x[0], x[1], x[2], x[3]);
         let (mm, m, l) = (self.mass_m_kg, self.pendulum_mass_kg, self.length_m);
-        let floor = self.amplitude_m * self.omega * self.omega * (self.omega * t).cos();
         let (s, c) = phi.sin_cos();
         // Unknowns u = z̈ − floor and φ̈:
         // (M + m) u + m l s φ̈ = −b ż − k z − m l φ̇² c − (…)·0
@@ -83,6 +92,29 @@ impl OdeSystem<4> for SpringPendulum {
         let u = (r1 * a22 - a12 * r2) / det;
         let phidd = (a11 * r2 - a21 * r1) / det;
         [zd, u + floor, phid, phidd]
+    }
+}
+
+impl OdeSystem<4> for SpringPendulum {
+    fn rhs(&self, t: f64, x: &[f64; 4]) -> [f64; 4] {
+        let floor = self.amplitude_m * self.omega * self.omega * (self.omega * t).cos();
+        self.rhs_with_floor(x, floor)
+    }
+}
+
+/// The spring-pendulum with an arbitrary floor acceleration a(t) (m/s²), e.g. the heave force
+/// of an irregular sea divided by the heaving mass (p1 §1.5.6).
+#[derive(Debug, Clone)]
+pub struct ForcedSpringPendulum<'a, F> {
+    /// The model (its `amplitude_m` and `omega` are unused).
+    pub model: &'a SpringPendulum,
+    /// Floor acceleration a(t), m/s².
+    pub floor_acceleration: F,
+}
+
+impl<F: Fn(f64) -> f64 + Sync> OdeSystem<4> for ForcedSpringPendulum<'_, F> {
+    fn rhs(&self, t: f64, x: &[f64; 4]) -> [f64; 4] {
+        self.model.rhs_with_floor(x, (self.floor_acceleration)(t))
     }
 }
 

@@ -156,12 +156,12 @@ fn capsize_and_threshold_are_diagnosed_outcomes() {
 
 #[test]
 fn spring_pendulum_threshold_has_its_closed_form_at_eta_two() {
-    // With q² = 1 (and κ = 0), η = 2: A = −4/3, B = 0, so a_lin = 1.5 κ0.
+    // With q² = 1 (k = (M + m) g/l) and κ = 0, η = 2: A = −4/3, B = 0, so a_lin = 1.5 κ0.
     let sp = SpringPendulum {
         mass_m_kg: 1.0,
         pendulum_mass_kg: 1.0,
         length_m: 1.0,
-        stiffness_n_m: 2.0,
+        stiffness_n_m: 2.0 * 9.81,
         heave_damping: 0.0,
         roll_damping: 0.1,
         amplitude_m: 0.01,

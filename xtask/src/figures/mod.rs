@@ -4,6 +4,7 @@ mod p1_fig1_7;
 mod p1_fig1_8;
 mod p1_models;
 mod p1_printed_hs;
+mod p1_vessel;
 mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
@@ -21,11 +22,13 @@ pub type Build = fn(&Context, &mut Report) -> anyhow::Result<()>;
 pub const ALL: &[(&str, Build)] = &[
     ("p1-fig1.2", p1_models::resonant_roll),
     ("p1-ince-strutt", p1_models::stability_chart),
+    ("p1-fig1.5", p1_vessel::thresholds),
     ("p1-sdpm-energy", p1_models::energy_exchange),
     ("p1-fig1.7a", p1_fig1_7::pierson_moskowitz),
     ("p1-fig1.7b", p1_fig1_7::jonswap),
     ("p1-fig1.8", p1_fig1_8::wave_record),
     ("p1-fig1.8-hs", p1_printed_hs::printed_hs),
+    ("p1-fig1.8-1.9-ship", p1_vessel::random_seas),
     ("p2-table1", p2_table1::coefficients),
     ("p2-fig1", p2_fig1::effective_wave),
     ("p2-fig2", p2_fig2::effective_wave_records_figure),
