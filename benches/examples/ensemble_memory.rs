@@ -4,11 +4,14 @@
 //! --example ensemble_memory` and read "Maximum resident set size".
 
 use pararoll_filter::LinearFilter;
-use pararoll_integrate::{Ensemble, Extremes, RunningMoments, SdeScheme, SdeStepper, StreamingHistogram};
+use pararoll_integrate::{
+    Ensemble, Extremes, RunningMoments, SdeScheme, SdeStepper, StreamingHistogram,
+};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
 
 fn main() {
-    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).expect("p2 Table 1 filter");
+    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)
+        .expect("p2 Table 1 filter");
     let model = RollModel::new(
         3.64e-3,
         4.25,
@@ -22,7 +25,11 @@ fn main() {
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001).expect("step");
     let steps = 3_600_000;
     let start = std::time::Instant::now();
-    let per = Ensemble { realisations: 100, seed: 1 }.run(
+    let per = Ensemble {
+        realisations: 100,
+        seed: 1,
+    }
+    .run(
         |_, rng| {
             let mut x = [5f64.to_radians(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
             let mut moments = RunningMoments::new();
@@ -40,11 +47,16 @@ fn main() {
         },
         None,
     );
-    let total = per.iter().fold(RunningMoments::new(), |acc, (m, _, _)| acc.merge(m));
+    let total = per
+        .iter()
+        .fold(RunningMoments::new(), |acc, (m, _, _)| acc.merge(m));
     println!(
         "100 realisations x 3.6e6 steps in {:.1} s: E[X1^2] = {:.4e} rad^2, largest roll {:.2} deg",
         start.elapsed().as_secs_f64(),
         total.second_moment(),
-        per.iter().map(|(_, _, e)| e.max_abs()).fold(0.0, f64::max).to_degrees()
+        per.iter()
+            .map(|(_, _, e)| e.max_abs())
+            .fold(0.0, f64::max)
+            .to_degrees()
     );
 }

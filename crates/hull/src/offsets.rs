@@ -1,0 +1,164 @@
+//! Hull offsets: stations along the length, each a list of (z, half-breadth) from keel to deck.
+
+use crate::HullError;
+use crate::polygon::Polygon;
+
+/// One transverse station: its position and its half-breadths.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Station {
+    /// Longitudinal position, m (any origin; x grows forward).
+    pub x_m: f64,
+    /// (z, half-breadth) points, m, z measured up from the baseline, strictly increasing.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A hull given by offsets. Stations may be given in any order; they are sorted by x.
+///
+/// Each station's section is the closed polygon keel → starboard side up to the deck edge →
+/// across the deck → port side down, symmetric about the centreline. Sections are
+/// integrated along x by the trapezoidal rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HullOffsets {
+    stations: Vec<Station>,
+    sections: Vec<Polygon>,
+}
+
+impl HullOffsets {
+    /// Validates and sorts the stations.
+    ///
+    /// # Errors
+    /// [`HullError::TooFewStations`] for fewer than 3 stations; [`HullError::InvalidStation`]
+    /// naming the station for fewer than 2 points, non-finite values, negative half-breadths,
+    /// z not strictly increasing, or two stations at the same x.
+    pub fn new(mut stations: Vec<Station>) -> Result<Self, HullError> {
+        if stations.len() < 3 {
+            return Err(HullError::TooFewStations(stations.len()));
+        }
+        for (i, s) in stations.iter().enumerate() {
+            let bad = |reason| HullError::InvalidStation {
+                station: i,
+                x_m: s.x_m,
+                reason,
+            };
+            if !s.x_m.is_finite() {
+                return Err(bad("x is not finite"));
+            }
+            if s.points.len() < 2 {
+                return Err(bad("needs at least 2 points"));
+            }
+            for (j, &(z, y)) in s.points.iter().enumerate() {
+                if !z.is_finite() || !y.is_finite() {
+                    return Err(bad("a point is not finite"));
+                }
+                if y < 0.0 {
+                    return Err(bad("half-breadths must be >= 0"));
+                }
+                if j > 0 && z <= s.points[j - 1].0 {
+                    return Err(bad("z must increase strictly from keel to deck"));
+                }
+            }
+        }
+        stations.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
+        for i in 1..stations.len() {
+            if stations[i].x_m == stations[i - 1].x_m {
+                return Err(HullError::InvalidStation {
+                    station: i,
+                    x_m: stations[i].x_m,
+                    reason: "two stations at the same x",
+                });
+            }
+        }
+        let sections = stations.iter().map(section_polygon).collect();
+        Ok(Self { stations, sections })
+    }
+
+    /// The stations, sorted by x.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    pub(crate) fn sections(&self) -> &[Polygon] {
+        &self.sections
+    }
+
+    /// Length between the first and last station, m.
+    pub fn length_m(&self) -> f64 {
+        self.stations[self.stations.len() - 1].x_m - self.stations[0].x_m
+    }
+
+    /// Half-breadth of a station at height z (linear between points; 0 outside), m.
+    pub fn half_breadth_m(&self, station: usize, z_m: f64) -> f64 {
+        let p = &self.stations[station].points;
+        if z_m < p[0].0 || z_m > p[p.len() - 1].0 {
+            return 0.0;
+        }
+        let i = p.partition_point(|q| q.0 <= z_m).clamp(1, p.len() - 1);
+        let (z0, y0) = p[i - 1];
+        let (z1, y1) = p[i];
+        y0 + (y1 - y0) * (z_m - z0) / (z1 - z0)
+    }
+
+    /// Reads offsets from CSV text with a header and rows `x_m,z_m,half_breadth_m`; rows of one
+    /// station share x (see docs and examples/c11_standin_offsets.csv).
+    ///
+    /// # Errors
+    /// [`HullError::Parse`] naming the line, then the validation of [`HullOffsets::new`].
+    pub fn from_csv(text: &str) -> Result<Self, HullError> {
+        let mut stations: Vec<Station> = Vec::new();
+        for (i, line) in text.lines().enumerate().skip(1) {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if fields.len() != 3 {
+                return Err(HullError::Parse {
+                    line: i + 1,
+                    reason: format!(
+                        "expected 3 columns x_m,z_m,half_breadth_m, got {}",
+                        fields.len()
+                    ),
+                });
+            }
+            let mut v = [0.0; 3];
+            for (k, f) in fields.iter().enumerate() {
+                v[k] = f.parse().map_err(|_| HullError::Parse {
+                    line: i + 1,
+                    reason: format!("`{f}` is not a number"),
+                })?;
+            }
+            match stations.last_mut() {
+                Some(s) if s.x_m == v[0] => s.points.push((v[1], v[2])),
+                _ => stations.push(Station {
+                    x_m: v[0],
+                    points: vec![(v[1], v[2])],
+                }),
+            }
+        }
+        Self::new(stations)
+    }
+
+    /// The offsets as CSV text (the format [`HullOffsets::from_csv`] reads).
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("x_m,z_m,half_breadth_m\n");
+        for st in &self.stations {
+            for (z, y) in &st.points {
+                s.push_str(&format!("{},{},{}\n", st.x_m, z, y));
+            }
+        }
+        s
+    }
+}
+
+fn section_polygon(s: &Station) -> Polygon {
+    let mut poly = Vec::with_capacity(2 * s.points.len() + 2);
+    let z0 = s.points[0].0;
+    poly.push((0.0, z0));
+    for &(z, y) in &s.points {
+        poly.push((y, z));
+    }
+    for &(z, y) in s.points.iter().rev() {
+        poly.push((-y, z));
+    }
+    poly
+}
