@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter};
+use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;
 
 /// The shared inputs of the figure builders.
@@ -18,6 +18,8 @@ pub struct Context {
     pub p2_filter: OnceLock<P2Filter>,
     /// p2's effective-wave records (superposition and SDE), computed once.
     pub p2_records: OnceLock<EffectiveWaveRecords>,
+    /// The C11 stand-in hull and its fitted restoring terms, computed once.
+    pub p2_restoring: OnceLock<P2Restoring>,
 }
 
 impl Context {
@@ -29,6 +31,7 @@ impl Context {
             reference,
             p2_filter: OnceLock::new(),
             p2_records: OnceLock::new(),
+            p2_restoring: OnceLock::new(),
         }
     }
 

@@ -5,6 +5,7 @@
 
 mod analysis_command;
 mod filter_command;
+mod hull_command;
 mod linear_range;
 mod mathieu_command;
 mod omega_grid;
@@ -42,6 +43,8 @@ enum Command {
     Mathieu(mathieu_command::MathieuCommand),
     /// Simulate a ship model described in a TOML file: CSV per realisation or JSON summary.
     Simulate(simulate_command::SimulateCommand),
+    /// Hull hydrostatics from offsets: particulars, GZ, GM in waves, the C11 stand-in.
+    Hull(hull_command::HullCommand),
 }
 
 fn main() {
@@ -54,6 +57,7 @@ fn main() {
         Command::Filter(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Mathieu(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Simulate(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Hull(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         // A closed pipe (e.g. `| head`) is the reader's choice, not an error.

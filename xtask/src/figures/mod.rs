@@ -8,6 +8,7 @@ mod p1_vessel;
 mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
+mod p2_hull;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;
@@ -34,5 +35,9 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig2", p2_fig2::effective_wave_records_figure),
     ("p2-table2", p2_table2::statistics),
     ("p2-fig3", p2_table2::densities),
+    ("p2-fig4", p2_hull::delta_gm),
+    ("p2-fig5", p2_hull::gm_variation),
+    ("p2-table3", p2_hull::particulars),
+    ("p2-fig9", p2_hull::gz_curve),
     ("p2-fig17", p2_fig17::orders),
 ];

@@ -41,6 +41,81 @@ pub struct EffectiveWaveRecords {
     pub sde: Vec<Vec<f64>>,
 }
 
+/// The C11 stand-in hull, its GZ and ΔGM curves and their fits (γ of p2 eq 18, ρ of eq 19).
+#[derive(Debug)]
+pub struct P2Restoring {
+    /// The stand-in, loaded to p2's draught and GM.
+    pub ship: pararoll_hull::LoadedHull,
+    /// Heel angles of the GZ curve, rad.
+    pub heels_rad: Vec<f64>,
+    /// GZ at those heels, m.
+    pub gz_m: Vec<f64>,
+    /// Odd 9th-order fit of GZ/GM (γ1…γ9).
+    pub gz_fit: pararoll_hull::PolynomialFit,
+    /// Effective-wave elevations amidships, m (trough positive).
+    pub elevations_m: Vec<f64>,
+    /// ΔGM at those elevations, m.
+    pub delta_gm_m: Vec<f64>,
+    /// 12th-order fit of ΔGM (ρ1…ρ12).
+    pub dgm_fit: pararoll_hull::PolynomialFit,
+    /// Wall time of the GZ curve and of the ΔGM curve, s.
+    pub seconds: (f64, f64),
+}
+
+/// Largest |elevation| of the ΔGM curve, m.
+pub const DGM_ELEVATION_MAX_M: f64 = 6.0;
+
+/// The shared stand-in restoring terms, computed on first use and written to
+/// `data/c11-standin-restoring.json` for the crates downstream.
+pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
+    if let Some(r) = ctx.p2_restoring.get() {
+        return Ok(r);
+    }
+    let ship = pararoll_hull::c11_standin(&pararoll_hull::C11Particulars::TABLE3)?;
+    let heels_rad: Vec<f64> = (0..=40)
+        .map(|i| (2.0 * f64::from(i)).to_radians())
+        .collect();
+    let start = Instant::now();
+    let gz_m = ship.gz_curve(&heels_rad, None)?;
+    let t_gz = start.elapsed().as_secs_f64();
+    let gm = ship.particulars().gm_m;
+    let ratio: Vec<f64> = gz_m.iter().map(|g| g / gm).collect();
+    let gz_fit = pararoll_hull::fit_odd_polynomial(&heels_rad, &ratio, 5)?;
+    let elevations_m: Vec<f64> = (0..=40)
+        .map(|i| -DGM_ELEVATION_MAX_M + 0.3 * f64::from(i))
+        .collect();
+    let start = Instant::now();
+    let curve = ship.delta_gm_curve(&elevations_m, ship.hull().length_m())?;
+    let t_dgm = start.elapsed().as_secs_f64();
+    let delta_gm_m: Vec<f64> = curve.iter().map(|c| c.1).collect();
+    let dgm_fit = pararoll_hull::fit_polynomial_without_constant(&elevations_m, &delta_gm_m, 12)?;
+    let restoring = serde_json::json!({
+        "note": "C11-class stand-in built from p2 Table 3 particulars; not the C11 hull",
+        "gm_m": gm,
+        "kg_m": ship.kg_m(),
+        "gamma": gz_fit.coefficients,
+        "gamma_of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, n = 1..5",
+        "rho": dgm_fit.coefficients,
+        "rho_of": "delta GM (m) = sum rho_n y^n, n = 1..12, y effective elevation amidships (m, trough positive)",
+    });
+    std::fs::write(
+        ctx.data_path("c11-standin-restoring")
+            .with_extension("json"),
+        serde_json::to_string_pretty(&restoring)?,
+    )?;
+    let _ = ctx.p2_restoring.set(P2Restoring {
+        ship,
+        heels_rad,
+        gz_m,
+        gz_fit,
+        elevations_m,
+        delta_gm_m,
+        dgm_fit,
+        seconds: (t_gz, t_dgm),
+    });
+    ctx.p2_restoring.get().context("restoring cache")
+}
+
 /// Record length, s (p2 §4.2).
 pub const RECORD_S: f64 = 3600.0;
 /// Sample interval kept, s.
