@@ -68,18 +68,15 @@ pub fn list_all(report: &mut Report) {
         ),
         ("p2-fig9", "p2 Figure 9", Status::StandIn("GZ of the stand-in hull".to_owned())),
         ("p2-table4", "p2 Table 4", pending("Monte Carlo moments, Fn = 0 (end-to-end chain)")),
-        ("p2-table5", "p2 Table 5", pending("2nd-order closure, Fn = 0 (closure crate)")),
-        ("p2-fig10", "p2 Figure 10", pending("E[X1²] transient (closure crate)")),
-        ("p2-fig11", "p2 Figure 11", pending("moments of X1–X3 (closure crate)")),
-        ("p2-table6", "p2 Table 6", pending("2nd-order closure, Fn = 0.04 (closure crate)")),
+        ("p2-table5", "p2 Tables 5–6", Status::Partial("closure columns with the stand-in hull; the Monte Carlo columns come with the end-to-end chain".to_owned())),
+        ("p2-fig10", "p2 Figures 10, 11, 18", Status::StandIn("moment transients with the stand-in hull's restoring terms".to_owned())),
         ("p2-fig12", "p2 Figure 12", pending("roll time series from the SDE (ship crate)")),
         ("p2-fig13", "p2 Figure 13", pending("roll PDFs (risk crate)")),
         ("p2-fig14", "p2 Figure 14", pending("type 1/2 PDFs from closure moments (risk crate)")),
         ("p2-fig15", "p2 Figure 15", pending("type 2 PDF from SDE moments (risk crate)")),
         ("p2-fig16", "p2 Figure 16", pending("PDFs at Fn = 0.04 (risk crate)")),
         ("p2-fig17", "p2 Figure 17", Status::Reproduced),
-        ("p2-table7", "p2 Table 7", pending("3rd-order closure (closure crate)")),
-        ("p2-fig18", "p2 Figure 18", pending("3rd-order closure transients (closure crate)")),
+        ("p2-table7", "p2 Table 7 (+ our 4th order)", Status::StandIn("3rd- and 4th-order closure with the stand-in hull's restoring terms".to_owned())),
     ];
     for (id, label, status) in items {
         report.catalogue(id, label, status);

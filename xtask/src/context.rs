@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use crate::figures::p2_closure::ClosureResults;
 use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;
 
@@ -20,6 +21,8 @@ pub struct Context {
     pub p2_records: OnceLock<EffectiveWaveRecords>,
     /// The C11 stand-in hull and its fitted restoring terms, computed once.
     pub p2_restoring: OnceLock<P2Restoring>,
+    /// The moment-closure solutions of p2 Tables 5–7, computed once.
+    pub p2_closure: OnceLock<ClosureResults>,
 }
 
 impl Context {
@@ -32,6 +35,7 @@ impl Context {
             p2_filter: OnceLock::new(),
             p2_records: OnceLock::new(),
             p2_restoring: OnceLock::new(),
+            p2_closure: OnceLock::new(),
         }
     }
 

@@ -8,6 +8,7 @@ mod filter_command;
 mod hull_command;
 mod linear_range;
 mod mathieu_command;
+mod moments_command;
 mod omega_grid;
 mod series_csv;
 mod simulate_command;
@@ -45,6 +46,8 @@ enum Command {
     Simulate(simulate_command::SimulateCommand),
     /// Hull hydrostatics from offsets: particulars, GZ, GM in waves, the C11 stand-in.
     Hull(hull_command::HullCommand),
+    /// Moment equations of a polynomial Itô SDE with cumulant-neglect closure: JSON.
+    Moments(moments_command::MomentsCommand),
 }
 
 fn main() {
@@ -58,6 +61,7 @@ fn main() {
         Command::Mathieu(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Simulate(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Hull(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Moments(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         // A closed pipe (e.g. `| head`) is the reader's choice, not an error.

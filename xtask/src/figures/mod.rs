@@ -5,6 +5,7 @@ mod p1_fig1_8;
 mod p1_models;
 mod p1_printed_hs;
 mod p1_vessel;
+pub mod p2_closure;
 mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
@@ -39,5 +40,8 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig5", p2_hull::gm_variation),
     ("p2-table3", p2_hull::particulars),
     ("p2-fig9", p2_hull::gz_curve),
+    ("p2-table5", p2_closure::tables_5_6),
+    ("p2-fig10", p2_closure::figures),
     ("p2-fig17", p2_fig17::orders),
+    ("p2-table7", p2_closure::table_7),
 ];

@@ -1,0 +1,258 @@
+//! Cumulant-neglect closure of order K as a compiled plan, and its right-hand side.
+
+use std::collections::HashMap;
+
+use crate::multi_index::{multi_binomial, sub_indices, up_to_order};
+use crate::polynomial::{Exponents, order};
+use crate::{ClosureError, PolynomialSde};
+
+/// One product term coef · κ[kappa] · value[source] of a recursion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Product {
+    coef: f64,
+    kappa: usize,
+    source: usize,
+}
+
+/// The moment equations d/dt E[X^c] = E[L x^c] for every c with 1 ≤ |c| ≤ K, closed by
+/// setting every cumulant of order above K to zero (K = 2 is p2's Gaussian closure, K = 3 its
+/// App. 4). Moments of order above K that the right-hand sides need are computed, at every
+/// evaluation, from the cumulants of order ≤ K by the moment recursion restricted to
+/// cumulants of order ≤ K — a compiled plan of products, never an expansion into symbols.
+///
+/// Value layout: `values[0] = 1`, `values[1..=S]` the S state moments (graded order, see
+/// [`ClosedMomentSystem::indices`]), then the higher moments.
+#[derive(Debug, Clone)]
+pub struct ClosedMomentSystem {
+    order: usize,
+    indices: Vec<Exponents>,
+    /// κ[s] = value[1 + s] − Σ products, for s in state order.
+    cumulant_plan: Vec<Vec<Product>>,
+    /// value[1 + S + h] = Σ products, in order.
+    high_plan: Vec<Vec<Product>>,
+    high_indices: Vec<Exponents>,
+    /// RHS of equation s: Σ coef · value[source].
+    equations: Vec<Vec<(f64, usize)>>,
+}
+
+impl ClosedMomentSystem {
+    /// Generates and compiles the closed equations of `sde` at closure order `k`.
+    ///
+    /// # Errors
+    /// [`ClosureError::OutOfRange`] for k = 0 or k > 8.
+    pub fn new(sde: &PolynomialSde, k: usize) -> Result<Self, ClosureError> {
+        if !(1..=8).contains(&k) {
+            return Err(ClosureError::OutOfRange {
+                name: "closure order",
+                value: k as f64,
+                allowed: "1..=8",
+            });
+        }
+        let n = sde.dimension();
+        let indices = up_to_order(n, k);
+        let state: HashMap<Exponents, usize> = indices
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.clone(), i))
+            .collect();
+        let s_len = indices.len();
+        let mut high: HashMap<Exponents, usize> = HashMap::new();
+        let mut high_indices: Vec<Exponents> = Vec::new();
+        // Sources: 0 for the constant, 1 + s for a state moment, 1 + S + h for a higher moment.
+        fn source_of(
+            c: &Exponents,
+            k: usize,
+            state: &HashMap<Exponents, usize>,
+            s_len: usize,
+            high: &mut HashMap<Exponents, usize>,
+            high_indices: &mut Vec<Exponents>,
+        ) -> usize {
+            let o = order(c);
+            if o == 0 {
+                0
+            } else if o <= k {
+                1 + state[c]
+            } else if let Some(h) = high.get(c) {
+                1 + s_len + h
+            } else {
+                high.insert(c.clone(), high_indices.len());
+                high_indices.push(c.clone());
+                1 + s_len + high_indices.len() - 1
+            }
+        }
+        let mut equations = Vec::with_capacity(s_len);
+        for c in &indices {
+            let lc = sde.generator(c);
+            let eq: Vec<(f64, usize)> = lc
+                .terms()
+                .map(|(e, coef)| {
+                    (
+                        coef,
+                        source_of(e, k, &state, s_len, &mut high, &mut high_indices),
+                    )
+                })
+                .collect();
+            equations.push(eq);
+        }
+        // Cumulant plan.
+        let mut cumulant_plan = Vec::with_capacity(s_len);
+        for c in &indices {
+            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
+            let mut cp = c.clone();
+            cp[i] -= 1;
+            let mut terms = Vec::new();
+            for d in sub_indices(&cp) {
+                if d == cp {
+                    continue;
+                }
+                let mut de = d.clone();
+                de[i] += 1;
+                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
+                terms.push(Product {
+                    coef: multi_binomial(&cp, &d),
+                    kappa: state[&de],
+                    source: source_of(&rest, k, &state, s_len, &mut high, &mut high_indices),
+                });
+            }
+            cumulant_plan.push(terms);
+        }
+        // Higher moments: the recursion m(c' + e_i) = Σ_{d ≤ c', |d| < K} B κ(d + e_i) m(c' − d),
+        // which may ask for more higher moments; process until closed.
+        let mut high_plan: Vec<Vec<Product>> = Vec::new();
+        let mut next = 0;
+        while next < high_indices.len() {
+            let c = high_indices[next].clone();
+            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
+            let mut cp = c.clone();
+            cp[i] -= 1;
+            let mut terms = Vec::new();
+            for d in sub_indices(&cp) {
+                if order(&d) >= k {
+                    continue;
+                }
+                let mut de = d.clone();
+                de[i] += 1;
+                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
+                terms.push(Product {
+                    coef: multi_binomial(&cp, &d),
+                    kappa: state[&de],
+                    source: source_of(&rest, k, &state, s_len, &mut high, &mut high_indices),
+                });
+            }
+            high_plan.push(terms);
+            next += 1;
+        }
+        // Every higher moment depends only on moments of lower order: evaluate in order of
+        // total order, remapping the sources.
+        let mut by_order: Vec<usize> = (0..high_indices.len()).collect();
+        by_order.sort_by_key(|&h| (order(&high_indices[h]), h));
+        let mut new_of_old = vec![0; high_indices.len()];
+        for (new, &old) in by_order.iter().enumerate() {
+            new_of_old[old] = new;
+        }
+        let remap = |src: usize| {
+            if src > s_len {
+                1 + s_len + new_of_old[src - 1 - s_len]
+            } else {
+                src
+            }
+        };
+        let high_plan: Vec<Vec<Product>> = by_order
+            .iter()
+            .map(|&old| {
+                high_plan[old]
+                    .iter()
+                    .map(|p| Product {
+                        source: remap(p.source),
+                        ..*p
+                    })
+                    .collect()
+            })
+            .collect();
+        let high_indices: Vec<Exponents> = by_order
+            .iter()
+            .map(|&old| high_indices[old].clone())
+            .collect();
+        let equations = equations
+            .into_iter()
+            .map(|eq| eq.into_iter().map(|(c, src)| (c, remap(src))).collect())
+            .collect();
+        Ok(Self {
+            order: k,
+            indices,
+            cumulant_plan,
+            high_plan,
+            high_indices,
+            equations,
+        })
+    }
+
+    /// Closure order K.
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// The state moments' multi-indices, in the order of the state vector.
+    pub fn indices(&self) -> &[Exponents] {
+        &self.indices
+    }
+
+    /// Number of equations (state moments).
+    pub fn len(&self) -> usize {
+        self.indices.len()
+    }
+
+    /// Never true: a system has at least one equation.
+    pub fn is_empty(&self) -> bool {
+        self.indices.is_empty()
+    }
+
+    /// Number of moments of order above K the right-hand sides compute.
+    pub fn higher_moments(&self) -> usize {
+        self.high_indices.len()
+    }
+
+    /// The position of E[X^c] in the state vector, if 1 ≤ |c| ≤ K.
+    pub fn position(&self, c: &[u8]) -> Option<usize> {
+        self.indices.iter().position(|e| e.as_slice() == c)
+    }
+
+    /// A scratch buffer sized for [`ClosedMomentSystem::rhs`].
+    pub fn workspace(&self) -> Workspace {
+        Workspace {
+            values: vec![0.0; 1 + self.indices.len() + self.high_indices.len()],
+            kappa: vec![0.0; self.indices.len()],
+        }
+    }
+
+    /// dm/dt for the state moments `m`, writing into `out` (no allocation).
+    pub fn rhs(&self, m: &[f64], out: &mut [f64], ws: &mut Workspace) {
+        let s = self.indices.len();
+        ws.values[0] = 1.0;
+        ws.values[1..=s].copy_from_slice(m);
+        for (j, plan) in self.cumulant_plan.iter().enumerate() {
+            let mut v = ws.values[1 + j];
+            for p in plan {
+                v -= p.coef * ws.kappa[p.kappa] * ws.values[p.source];
+            }
+            ws.kappa[j] = v;
+        }
+        for (h, plan) in self.high_plan.iter().enumerate() {
+            let mut v = 0.0;
+            for p in plan {
+                v += p.coef * ws.kappa[p.kappa] * ws.values[p.source];
+            }
+            ws.values[1 + s + h] = v;
+        }
+        for (o, eq) in out.iter_mut().zip(&self.equations) {
+            *o = eq.iter().map(|&(c, src)| c * ws.values[src]).sum();
+        }
+    }
+}
+
+/// Scratch space of [`ClosedMomentSystem::rhs`].
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    values: Vec<f64>,
+    kappa: Vec<f64>,
+}

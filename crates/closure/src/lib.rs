@@ -1,0 +1,36 @@
+//! # pararoll-closure
+//!
+//! Moment equations of polynomial Itô SDEs (p2 eqs 13–24), closed by neglecting cumulants
+//! above a chosen order, and solved transient and steady.
+//!
+//! ## Contents
+//! - [`Polynomial`]: sparse multivariate polynomials (add, multiply, differentiate,
+//!   evaluate, display).
+//! - [`PolynomialSde`]: dX = a(X) dt + B dW with polynomial drift and constant B; its
+//!   generator L x^c gives d/dt E[X^c] = E[L x^c] (p2 eq 16).
+//! - [`ClosedMomentSystem`]: every moment with 1 ≤ |c| ≤ K, higher moments from cumulants of
+//!   order ≤ K by a compiled recursion (K = 2 is Gaussian closure). For p2's 8-state system the
+//!   counts are 8, 36, 120, 330 per order: 44, 164, 494 equations for K = 2, 3, 4.
+//! - Moment ↔ cumulant conversion of any order: [`moments_from_cumulants`],
+//!   [`cumulants_from_moments`]; multi-indices [`of_order`], [`up_to_order`].
+//! - [`RollFilterCoefficients`]: p2 eq 20 (roll + filter) as a polynomial SDE.
+//! - Solving: [`ClosedMomentSystem::transient`] (RK4), [`Transient::average_from`],
+//!   [`ClosedMomentSystem::steady_newton`], [`ClosedMomentSystem::diagnose`].
+#![deny(missing_docs)]
+#![doc(test(attr(deny(warnings))))]
+
+mod closed_system;
+mod error;
+mod multi_index;
+mod polynomial;
+mod roll_filter;
+mod sde;
+mod solve;
+
+pub use closed_system::{ClosedMomentSystem, Workspace};
+pub use error::ClosureError;
+pub use multi_index::{cumulants_from_moments, moments_from_cumulants, of_order, up_to_order};
+pub use polynomial::{Exponents, Polynomial, order};
+pub use roll_filter::RollFilterCoefficients;
+pub use sde::PolynomialSde;
+pub use solve::{Diagnostics, Transient};

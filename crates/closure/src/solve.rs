@@ -1,0 +1,236 @@
+//! Transient and steady-state solutions of closed moment equations, with diagnostics.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::{ClosedMomentSystem, ClosureError};
+
+/// A transient solution: samples of the state moments.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transient {
+    /// Sample times, s.
+    pub times_s: Vec<f64>,
+    /// State moments at each sample.
+    pub states: Vec<Vec<f64>>,
+}
+
+/// Problems seen in a solution that are not fatal but make it suspect.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Diagnostics {
+    /// States i whose variance E[Xi²] − E[Xi]² is negative, with its value.
+    pub negative_variances: Vec<(usize, f64)>,
+    /// True when the covariance matrix is not positive semi-definite (Cholesky fails after a
+    /// 1e-12 relative shift).
+    pub covariance_not_psd: bool,
+}
+
+impl ClosedMomentSystem {
+    /// RK4 from `initial` over [0, `t_end_s`] with step `dt_s`, keeping every `record_every`-th
+    /// state (p2: dt = 0.01 s, every initial moment 0.01).
+    ///
+    /// # Errors
+    /// [`ClosureError::OutOfRange`] for a bad step or length; [`ClosureError::BlowUp`] with the
+    /// time when a moment becomes non-finite or exceeds 1e12.
+    pub fn transient(
+        &self,
+        initial: &[f64],
+        dt_s: f64,
+        t_end_s: f64,
+        record_every: usize,
+    ) -> Result<Transient, ClosureError> {
+        if initial.len() != self.len() {
+            return Err(ClosureError::Inconsistent(format!(
+                "{} initial moments for {} equations",
+                initial.len(),
+                self.len()
+            )));
+        }
+        if !(dt_s.is_finite() && dt_s > 0.0 && t_end_s.is_finite() && t_end_s >= dt_s) {
+            return Err(ClosureError::OutOfRange {
+                name: "dt_s",
+                value: dt_s,
+                allowed: "finite, > 0 and at most t_end_s",
+            });
+        }
+        let n = self.len();
+        let steps = (t_end_s / dt_s).round() as usize;
+        let every = record_every.max(1);
+        let mut ws = self.workspace();
+        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+        );
+        let mut x = initial.to_vec();
+        let mut out = Transient {
+            times_s: vec![0.0],
+            states: vec![x.clone()],
+        };
+        for step in 1..=steps {
+            self.rhs(&x, &mut k1, &mut ws);
+            for i in 0..n {
+                tmp[i] = x[i] + 0.5 * dt_s * k1[i];
+            }
+            self.rhs(&tmp, &mut k2, &mut ws);
+            for i in 0..n {
+                tmp[i] = x[i] + 0.5 * dt_s * k2[i];
+            }
+            self.rhs(&tmp, &mut k3, &mut ws);
+            for i in 0..n {
+                tmp[i] = x[i] + dt_s * k3[i];
+            }
+            self.rhs(&tmp, &mut k4, &mut ws);
+            for i in 0..n {
+                x[i] += dt_s / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            let t = step as f64 * dt_s;
+            if x.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
+                return Err(ClosureError::BlowUp { t_s: t });
+            }
+            if step % every == 0 {
+                out.times_s.push(t);
+                out.states.push(x.clone());
+            }
+        }
+        Ok(out)
+    }
+
+    /// Newton–Raphson on rhs(m) = 0 from `start`, with a forward-difference Jacobian and LU,
+    /// to a residual of 1e-12 (scaled by 1 + |m|) in at most 50 iterations.
+    ///
+    /// # Errors
+    /// [`ClosureError::NotConverged`] with the residual reached.
+    pub fn steady_newton(&self, start: &[f64]) -> Result<(Vec<f64>, usize), ClosureError> {
+        let n = self.len();
+        let mut ws = self.workspace();
+        let mut x = start.to_vec();
+        let mut f = vec![0.0; n];
+        let mut fp = vec![0.0; n];
+        let norm = |v: &[f64], x: &[f64]| {
+            v.iter()
+                .zip(x)
+                .map(|(a, b)| (a / (1e-6 + b.abs())).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        self.rhs(&x, &mut f, &mut ws);
+        let mut residual = norm(&f, &x);
+        for iteration in 1..=50 {
+            let mut jac = DMatrix::<f64>::zeros(n, n);
+            for j in 0..n {
+                let h = 1e-7 * (1e-3 + x[j].abs());
+                let keep = x[j];
+                x[j] = keep + h;
+                self.rhs(&x, &mut fp, &mut ws);
+                x[j] = keep;
+                for i in 0..n {
+                    jac[(i, j)] = (fp[i] - f[i]) / h;
+                }
+            }
+            let Some(step) = jac
+                .lu()
+                .solve(&DVector::from_iterator(n, f.iter().map(|v| -v)))
+            else {
+                return Err(ClosureError::NotConverged {
+                    residual,
+                    iterations: iteration,
+                });
+            };
+            let mut lambda = 1.0;
+            loop {
+                let trial: Vec<f64> = x
+                    .iter()
+                    .zip(step.iter())
+                    .map(|(a, s)| a + lambda * s)
+                    .collect();
+                self.rhs(&trial, &mut fp, &mut ws);
+                let r = norm(&fp, &trial);
+                if r < residual || lambda < 1e-3 {
+                    x = trial;
+                    f.copy_from_slice(&fp);
+                    residual = r;
+                    break;
+                }
+                lambda *= 0.5;
+            }
+            let abs: f64 = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if abs < 1e-13 * (1.0 + x.iter().map(|v| v.abs()).fold(0.0, f64::max)) {
+                return Ok((x, iteration));
+            }
+        }
+        Err(ClosureError::NotConverged {
+            residual,
+            iterations: 50,
+        })
+    }
+
+    /// Checks variances and the covariance of the first-and-second-order moments in `m`.
+    pub fn diagnose(&self, m: &[f64]) -> Diagnostics {
+        let n = self.indices().first().map_or(0, |c| c.len());
+        let mean: Vec<f64> = (0..n).map(|i| self.unit(i).map_or(0.0, |p| m[p])).collect();
+        let mut cov = DMatrix::<f64>::zeros(n, n);
+        let mut d = Diagnostics::default();
+        if self.order() < 2 {
+            return d;
+        }
+        for i in 0..n {
+            for j in 0..n {
+                let mut e = vec![0u8; n];
+                e[i] += 1;
+                e[j] += 1;
+                if let Some(p) = self.position(&e) {
+                    cov[(i, j)] = m[p] - mean[i] * mean[j];
+                }
+            }
+            if cov[(i, i)] < 0.0 {
+                d.negative_variances.push((i, cov[(i, i)]));
+            }
+        }
+        let scale = (0..n)
+            .map(|i| cov[(i, i)].abs())
+            .fold(0.0, f64::max)
+            .max(1e-300);
+        let shifted = &cov + DMatrix::<f64>::identity(n, n) * (1e-12 * scale);
+        d.covariance_not_psd = shifted.cholesky().is_none();
+        d
+    }
+
+    fn unit(&self, i: usize) -> Option<usize> {
+        let n = self.indices().first()?.len();
+        let mut e = vec![0u8; n];
+        e[i] = 1;
+        self.position(&e)
+    }
+}
+
+impl Transient {
+    /// The time average of every moment over the samples with t ≥ `from_s`, and the largest
+    /// relative peak-to-peak oscillation left in that window (p2's way for its oscillating
+    /// 2nd-order solution).
+    pub fn average_from(&self, from_s: f64) -> (Vec<f64>, f64) {
+        let rows: Vec<&Vec<f64>> = self
+            .times_s
+            .iter()
+            .zip(&self.states)
+            .filter(|(t, _)| **t >= from_s)
+            .map(|(_, s)| s)
+            .collect();
+        let n = rows.first().map_or(0, |r| r.len());
+        let count = rows.len().max(1) as f64;
+        let mean: Vec<f64> = (0..n)
+            .map(|i| rows.iter().map(|r| r[i]).sum::<f64>() / count)
+            .collect();
+        let oscillation = (0..n)
+            .map(|i| {
+                let (lo, hi) = rows
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+                        (a.min(r[i]), b.max(r[i]))
+                    });
+                (hi - lo) / (1e-12 + mean[i].abs())
+            })
+            .fold(0.0, f64::max);
+        (mean, oscillation)
+    }
+}
