@@ -1,6 +1,7 @@
 //! Transient and steady-state solutions of closed moment equations, with diagnostics.
 
 use nalgebra::{DMatrix, DVector};
+use pararoll_integrate::{Rk4Scratch, rk4_step_dyn};
 
 use crate::{ClosedMomentSystem, ClosureError};
 
@@ -24,7 +25,7 @@ pub struct Diagnostics {
 }
 
 impl ClosedMomentSystem {
-    /// RK4 from `initial` over [0, `t_end_s`] with step `dt_s`, keeping every `record_every`-th
+    /// RK4 (the integrate crate's run-time-sized stepper) from `initial` over [0, `t_end_s`] with step `dt_s`, keeping every `record_every`-th
     /// state (p2: dt = 0.01 s, every initial moment 0.01).
     ///
     /// # Errors
@@ -55,35 +56,20 @@ impl ClosedMomentSystem {
         let steps = (t_end_s / dt_s).round() as usize;
         let every = record_every.max(1);
         let mut ws = self.workspace();
-        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-            vec![0.0; n],
-        );
+        let mut scratch = Rk4Scratch::new(n);
         let mut x = initial.to_vec();
         let mut out = Transient {
             times_s: vec![0.0],
             states: vec![x.clone()],
         };
         for step in 1..=steps {
-            self.rhs(&x, &mut k1, &mut ws);
-            for i in 0..n {
-                tmp[i] = x[i] + 0.5 * dt_s * k1[i];
-            }
-            self.rhs(&tmp, &mut k2, &mut ws);
-            for i in 0..n {
-                tmp[i] = x[i] + 0.5 * dt_s * k2[i];
-            }
-            self.rhs(&tmp, &mut k3, &mut ws);
-            for i in 0..n {
-                tmp[i] = x[i] + dt_s * k3[i];
-            }
-            self.rhs(&tmp, &mut k4, &mut ws);
-            for i in 0..n {
-                x[i] += dt_s / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
+            rk4_step_dyn(
+                |_, m, dm| self.rhs(m, dm, &mut ws),
+                (step - 1) as f64 * dt_s,
+                &mut x,
+                dt_s,
+                &mut scratch,
+            );
             let t = step as f64 * dt_s;
             if x.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
                 return Err(ClosureError::BlowUp { t_s: t });

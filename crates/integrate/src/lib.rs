@@ -4,7 +4,8 @@
 //! allocation per step), and ensembles of independent realisations.
 //!
 //! ## Contents
-//! - ODEs ([`OdeSystem`]): [`rk4_step`] / [`rk4_integrate`] with a fixed step (order 4);
+//! - ODEs ([`OdeSystem`]): [`rk4_step`] / [`rk4_integrate`] with a fixed step (order 4), and
+//!   [`rk4_step_dyn`] for run-time-sized states;
 //!   [`DormandPrince`] 5(4) with adaptive steps, cubic Hermite dense output and event
 //!   location (e.g. the first time |roll| reaches 20°).
 //! - Itô SDEs ([`SdeSystem`]): [`SdeStepper`] / [`sde_step`] with [`SdeScheme::EulerMaruyama`] (strong ½,
@@ -31,6 +32,6 @@ pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
 pub use ode::OdeSystem;
-pub use rk4::{rk4_integrate, rk4_step};
+pub use rk4::{Rk4Scratch, rk4_integrate, rk4_step, rk4_step_dyn};
 pub use sde::{SdeScheme, SdeStepper, SdeSystem, sde_step};
 pub use statistics::{Extremes, RunningMoments, StreamingHistogram};

@@ -53,3 +53,51 @@ where
     }
     Ok((t, x))
 }
+
+/// Scratch vectors of [`rk4_step_dyn`], sized once for a system of `n` states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rk4Scratch {
+    k: [Vec<f64>; 4],
+    tmp: Vec<f64>,
+}
+
+impl Rk4Scratch {
+    /// Buffers for `n` states.
+    pub fn new(n: usize) -> Self {
+        Self {
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+        }
+    }
+}
+
+/// One RK4 step of size `h` for a state whose size is known only at run time (e.g. the moment
+/// equations of a closure), in place: `rhs(t, x, out)` writes f(t, x) into `out`. No
+/// allocation per step.
+pub fn rk4_step_dyn(
+    mut rhs: impl FnMut(f64, &[f64], &mut [f64]),
+    t: f64,
+    x: &mut [f64],
+    h: f64,
+    scratch: &mut Rk4Scratch,
+) {
+    let n = x.len();
+    let [k1, k2, k3, k4] = &mut scratch.k;
+    let tmp = &mut scratch.tmp;
+    rhs(t, x, k1);
+    for i in 0..n {
+        tmp[i] = x[i] + 0.5 * h * k1[i];
+    }
+    rhs(t + 0.5 * h, tmp, k2);
+    for i in 0..n {
+        tmp[i] = x[i] + 0.5 * h * k2[i];
+    }
+    rhs(t + 0.5 * h, tmp, k3);
+    for i in 0..n {
+        tmp[i] = x[i] + h * k3[i];
+    }
+    rhs(t + h, tmp, k4);
+    for i in 0..n {
+        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+}
