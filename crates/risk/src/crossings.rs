@@ -1,0 +1,38 @@
+//! Level crossings: Rice's formula from spectral moments, and counting from a series.
+
+use crate::RiskError;
+use crate::error::check;
+
+/// Rice's up-crossing rate of level `level` by a zero-mean stationary Gaussian process with
+/// spectral moments m0 (variance) and m2: ν⁺(a) = (1/2π)√(m2/m0) e^{−a²/(2 m0)}, crossings per
+/// unit time (1/s for m_n in rad/s units).
+///
+/// # Errors
+/// [`RiskError::OutOfRange`] unless m0, m2 > 0 and the level is finite.
+pub fn rice_upcrossing_rate(m0: f64, m2: f64, level: f64) -> Result<f64, RiskError> {
+    check("m0", m0, m0 > 0.0, "(0, inf)")?;
+    check("m2", m2, m2 > 0.0, "(0, inf)")?;
+    check("level", level, true, "finite")?;
+    Ok((m2 / m0).sqrt() / std::f64::consts::TAU * (-level * level / (2.0 * m0)).exp())
+}
+
+/// Up-crossings of `level` counted in `samples` taken every `dt_s`, per unit time.
+///
+/// # Errors
+/// [`RiskError::TooFewData`] for fewer than 2 samples; [`RiskError::OutOfRange`] for a step
+/// not > 0.
+pub fn counted_upcrossing_rate(samples: &[f64], dt_s: f64, level: f64) -> Result<f64, RiskError> {
+    if samples.len() < 2 {
+        return Err(RiskError::TooFewData {
+            what: "series",
+            needed: 2,
+            got: samples.len(),
+        });
+    }
+    check("dt_s", dt_s, dt_s > 0.0, "(0, inf)")?;
+    let count = samples
+        .windows(2)
+        .filter(|w| w[0] < level && w[1] >= level)
+        .count();
+    Ok(count as f64 / ((samples.len() - 1) as f64 * dt_s))
+}

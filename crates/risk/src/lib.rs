@@ -1,0 +1,35 @@
+//! # pararoll-risk
+//!
+//! What a ship operator asks of the roll statistics: how likely is a roll beyond a threshold
+//! over an exposure, and with what confidence. Times in hours where named `_h`.
+//!
+//! ## Contents
+//! - Poisson risk pr(loss) = 1 − e^{−λT} (p1 eq 1.31): [`probability_of_exceedance`],
+//!   [`mean_waiting_time_h`].
+//! - Rates from waiting times with censoring: [`RateEstimate::censored_mle`] (exact Garwood
+//!   interval), and p1's own correction [`paper_corrected_rate`], [`paper_corrected_risk`].
+//! - Level crossings: [`rice_upcrossing_rate`] from spectral moments, [`counted_upcrossing_rate`].
+//! - Extreme values: [`ExtremeFit`] (GEV, Gumbel, GPD by maximum likelihood), return levels with
+//!   delta-method intervals, [`mean_residual_life`].
+//! - Non-Gaussian densities of p2 eqs 25–26 fitted to moments (eqs 27–28): [`FittedPdf`].
+//! - Operational risk: [`scatter_rate_per_h`], [`markov_modulated_risk`].
+#![deny(missing_docs)]
+#![doc(test(attr(deny(warnings))))]
+
+mod crossings;
+mod error;
+mod extremes;
+mod numeric;
+mod operational;
+mod pdf_family;
+mod poisson;
+
+pub use crossings::{counted_upcrossing_rate, rice_upcrossing_rate};
+pub use error::RiskError;
+pub use extremes::{ExtremeFit, ExtremeModel, mean_residual_life};
+pub use operational::{markov_modulated_risk, scatter_rate_per_h};
+pub use pdf_family::{FittedPdf, PdfFamily};
+pub use poisson::{
+    RateEstimate, WaitingTime, mean_waiting_time_h, paper_corrected_rate, paper_corrected_risk,
+    probability_of_exceedance,
+};

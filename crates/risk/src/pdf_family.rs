@@ -1,0 +1,278 @@
+//! Non-Gaussian PDF families of p2 eqs 25–26 fitted to moments by the objective of eqs 27–28.
+
+use pararoll_spectra::integrate_with_tolerance;
+
+use crate::RiskError;
+use crate::numeric::minimise;
+
+/// Which family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PdfFamily {
+    /// p2 eq 25: C exp(−(d1 x + d2 x² + d3 x³ + d4 x⁴)).
+    Type1,
+    /// p2 eq 26: C exp(−(d1|x| + d2 x² + d3 |x|³ + d4 x⁴)), symmetric.
+    Type2,
+}
+
+/// A fitted density p(x) = C exp(−Q(x)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FittedPdf {
+    /// The family.
+    pub family: PdfFamily,
+    /// d1…d4 in the units of x (d_k multiplies x^k or |x|^k).
+    pub d: [f64; 4],
+    /// Normalising constant C.
+    pub c: f64,
+    /// The objective Σ w_n |J_n| at the optimum, with J_n = ∫ xⁿ p dx − E[Xⁿ] taken in the
+    /// standardised variable x/√E[X²].
+    pub objective: f64,
+}
+
+/// Half-width of the fitting range, in standard deviations.
+const SPAN: f64 = 12.0;
+/// Intervals of the composite Simpson rule on [−SPAN, SPAN] (a node at 0, where type 2 has its
+/// kink); the standardised density varies on the scale 1, far above h = 0.01.
+const SIMPSON_INTERVALS: usize = 2400;
+
+fn q(family: PdfFamily, d: &[f64; 4], x: f64) -> f64 {
+    let a = match family {
+        PdfFamily::Type1 => x,
+        PdfFamily::Type2 => x.abs(),
+    };
+    let x2 = x * x;
+    d[0] * a + d[1] * x2 + d[2] * a * x2 + d[3] * x2 * x2
+}
+
+/// ∫ xⁿ e^{−Q} dx for n = 0…6 over [−SPAN, SPAN] in standardised units, in one Simpson pass.
+fn standard_moments(family: PdfFamily, d: &[f64; 4]) -> [f64; 7] {
+    let h = 2.0 * SPAN / SIMPSON_INTERVALS as f64;
+    let mut acc = [0.0; 7];
+    for i in 0..=SIMPSON_INTERVALS {
+        let x = -SPAN + i as f64 * h;
+        let w = if i == 0 || i == SIMPSON_INTERVALS {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let mut v = w * (-q(family, d, x)).exp();
+        for a in acc.iter_mut() {
+            *a += v;
+            v *= x;
+        }
+    }
+    acc.map(|a| a * h / 3.0)
+}
+
+impl FittedPdf {
+    /// Fits `family` to the raw moments `moments[n−1] = E[Xⁿ]` (n = 1…N, 2 ≤ N ≤ 6) with
+    /// weights `weights` (same length; p2 uses N = 6 and all weights 1), minimising
+    /// Σ w_n |∫ xⁿ p dx − E[Xⁿ]| (p2 eqs 27–28) with argmin's Nelder–Mead. The fit runs in the
+    /// standardised variable u = x/s, s = √E[X²], with d4 = e^θ > 0 so every iterate is
+    /// integrable; the returned coefficients are for x.
+    ///
+    /// # Errors
+    /// [`RiskError::TooFewData`] for fewer than two moments; [`RiskError::OutOfRange`] for
+    /// more than six, mismatched weights, non-finite values, or moments no density can have
+    /// (E[X²] ≤ E[X]², or E[X⁴] < E[X²]²); [`RiskError::Fit`] if the optimiser fails.
+    pub fn fit(family: PdfFamily, moments: &[f64], weights: &[f64]) -> Result<Self, RiskError> {
+        if moments.len() < 2 {
+            return Err(RiskError::TooFewData {
+                what: "moments",
+                needed: 2,
+                got: moments.len(),
+            });
+        }
+        if moments.len() > 6
+            || weights.len() != moments.len()
+            || moments.iter().chain(weights).any(|v| !v.is_finite())
+        {
+            return Err(RiskError::OutOfRange {
+                name: "moments/weights",
+                value: moments.len() as f64,
+                allowed: "2 to 6 finite moments with one finite weight each",
+            });
+        }
+        let m2 = moments[1];
+        if !(m2 > moments[0] * moments[0]) {
+            return Err(RiskError::OutOfRange {
+                name: "E[X^2]",
+                value: m2,
+                allowed: "> E[X]^2 (a positive variance)",
+            });
+        }
+        if moments.len() >= 4 && moments[3] < m2 * m2 {
+            return Err(RiskError::OutOfRange {
+                name: "E[X^4]",
+                value: moments[3],
+                allowed: ">= E[X^2]^2",
+            });
+        }
+        let s = m2.sqrt();
+        let target: Vec<f64> = moments
+            .iter()
+            .enumerate()
+            .map(|(i, m)| m / s.powi(i as i32 + 1))
+            .collect();
+        let objective = |theta: &[f64]| -> f64 {
+            let d = [theta[0], theta[1], theta[2], theta[3].exp()];
+            let m = standard_moments(family, &d);
+            if !(m[0] > 0.0 && m[0].is_finite()) {
+                return f64::INFINITY;
+            }
+            target
+                .iter()
+                .zip(weights)
+                .enumerate()
+                .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t).abs())
+                .sum()
+        };
+        // Start from the standard Gaussian: d2 = ½ and a small quartic term.
+        // Nelder–Mead restarted from its own best point until it stops improving: the
+        // |J| objective is not smooth and one simplex often stalls.
+        let mut theta = vec![0.0, 0.5, 0.0, (1e-3f64).ln()];
+        let mut value = objective(&theta);
+        for _ in 0..8 {
+            let next = minimise(&objective, &theta, &[0.1, 0.1, 0.05, 0.5], 3000)?;
+            let v = objective(&next);
+            let improved = v < value * (1.0 - 1e-6);
+            if v < value {
+                theta = next;
+                value = v;
+            }
+            if !improved {
+                break;
+            }
+        }
+        // Polish: Levenberg–Marquardt on the residuals J_n (smooth, unlike |J_n|); kept only if
+        // it scores better on p2's objective.
+        let residuals = |th: &[f64]| -> Option<Vec<f64>> {
+            let d = [th[0], th[1], th[2], th[3].exp()];
+            let m = standard_moments(family, &d);
+            (m[0] > 0.0 && m[0].is_finite()).then(|| {
+                target
+                    .iter()
+                    .zip(weights)
+                    .enumerate()
+                    .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t))
+                    .collect()
+            })
+        };
+        let polished = levenberg_marquardt(&residuals, theta.clone());
+        if objective(&polished) < objective(&theta) {
+            theta = polished;
+        }
+        let best = objective(&theta);
+        if !best.is_finite() {
+            return Err(RiskError::Fit("no integrable density found".into()));
+        }
+        let du = [theta[0], theta[1], theta[2], theta[3].exp()];
+        let z = standard_moments(family, &du)[0];
+        // Back to x: Q(x) = Σ d_k^u (x/s)^k and C = 1/(s z).
+        let d = [
+            du[0] / s,
+            du[1] / (s * s),
+            du[2] / s.powi(3),
+            du[3] / s.powi(4),
+        ];
+        Ok(Self {
+            family,
+            d,
+            c: 1.0 / (s * z),
+            objective: best,
+        })
+    }
+
+    /// The density at x.
+    pub fn density(&self, x: f64) -> f64 {
+        self.c * (-q(self.family, &self.d, x)).exp()
+    }
+
+    /// P(|X| > `level`), by quadrature of the density on [−level, level].
+    ///
+    /// # Errors
+    /// [`RiskError::OutOfRange`] for a negative level; quadrature errors.
+    pub fn exceedance(&self, level: f64) -> Result<f64, RiskError> {
+        crate::error::check("level", level, level >= 0.0, "[0, inf)")?;
+        if level == 0.0 {
+            return Ok(1.0);
+        }
+        let inside =
+            integrate_with_tolerance(|x| self.density(x), -level, level, &[0.0], 1e-10, 1e-14)?
+                .value;
+        Ok((1.0 - inside).max(0.0))
+    }
+
+    /// The raw moment E[Xⁿ] of the fitted density over [−`span`, `span`].
+    ///
+    /// # Errors
+    /// Quadrature errors.
+    pub fn moment(&self, n: i32, span: f64) -> Result<f64, RiskError> {
+        let scale = (span / SPAN).max(1e-300);
+        Ok(integrate_with_tolerance(
+            |x| x.powi(n) * self.density(x),
+            -span,
+            span,
+            &[0.0],
+            1e-10,
+            1e-13 * scale.powi(n),
+        )?
+        .value)
+    }
+}
+
+/// Levenberg–Marquardt on `r(θ)` with a central-difference Jacobian (at most 200 iterations).
+fn levenberg_marquardt(r: &dyn Fn(&[f64]) -> Option<Vec<f64>>, mut theta: Vec<f64>) -> Vec<f64> {
+    use nalgebra::{DMatrix, DVector};
+    let Some(mut res) = r(&theta) else {
+        return theta;
+    };
+    let mut cost: f64 = res.iter().map(|v| v * v).sum();
+    let mut lambda = 1e-3;
+    for _ in 0..200 {
+        let n = theta.len();
+        let mut jac = DMatrix::<f64>::zeros(res.len(), n);
+        for j in 0..n {
+            let h = 1e-6 * (1.0 + theta[j].abs());
+            let (mut a, mut b) = (theta.clone(), theta.clone());
+            a[j] += h;
+            b[j] -= h;
+            let (Some(ra), Some(rb)) = (r(&a), r(&b)) else {
+                return theta;
+            };
+            for i in 0..res.len() {
+                jac[(i, j)] = (ra[i] - rb[i]) / (2.0 * h);
+            }
+        }
+        let rv = DVector::from_column_slice(&res);
+        let jtj = jac.transpose() * &jac;
+        let jtr = jac.transpose() * rv;
+        let mut improved = false;
+        while lambda < 1e10 {
+            let mut lhs = jtj.clone();
+            for i in 0..n {
+                lhs[(i, i)] += lambda * (jtj[(i, i)] + 1e-12);
+            }
+            if let Some(step) = lhs.lu().solve(&(-&jtr)) {
+                let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, s)| t + s).collect();
+                if let Some(rt) = r(&trial) {
+                    let c: f64 = rt.iter().map(|v| v * v).sum();
+                    if c < cost {
+                        improved = cost - c > 1e-16 * cost;
+                        theta = trial;
+                        res = rt;
+                        cost = c;
+                        lambda = (lambda / 3.0).max(1e-12);
+                        break;
+                    }
+                }
+            }
+            lambda *= 4.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    theta
+}

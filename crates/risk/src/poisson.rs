@@ -1,0 +1,168 @@
+//! Exceedance risk of a Poisson process (p1 eq 1.31) and rates from censored waiting times.
+
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+
+use crate::RiskError;
+use crate::error::check;
+
+/// pr(loss) = pr(N ≥ 1) = 1 − e^{−λT} for a rate `rate_per_h` (1/h, ≥ 0) over `exposure_h`
+/// hours (≥ 0) (p1 eq 1.31).
+///
+/// # Errors
+/// [`RiskError::OutOfRange`] for a negative or non-finite rate or exposure.
+pub fn probability_of_exceedance(rate_per_h: f64, exposure_h: f64) -> Result<f64, RiskError> {
+    let l = check(
+        "rate_per_h",
+        rate_per_h,
+        rate_per_h >= 0.0,
+        "[0, inf), finite",
+    )?;
+    let t = check(
+        "exposure_h",
+        exposure_h,
+        exposure_h >= 0.0,
+        "[0, inf), finite",
+    )?;
+    Ok(-(-l * t).exp_m1())
+}
+
+/// One simulation (or voyage) of a waiting-time experiment: how long it ran and whether it
+/// ended with the event (otherwise it was censored at that duration).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaitingTime {
+    /// Time observed, h.
+    pub duration_h: f64,
+    /// True if the event (e.g. roll > 20°) ended it.
+    pub event: bool,
+}
+
+/// A Poisson rate estimated from censored waiting times.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RateEstimate {
+    /// Point estimate, 1/h.
+    pub rate_per_h: f64,
+    /// Lower confidence bound, 1/h.
+    pub lower_per_h: f64,
+    /// Upper confidence bound, 1/h.
+    pub upper_per_h: f64,
+    /// Confidence level of the interval.
+    pub confidence: f64,
+    /// Events observed.
+    pub events: usize,
+    /// Total exposure, h.
+    pub exposure_h: f64,
+}
+
+impl RateEstimate {
+    /// The censored-exponential maximum-likelihood estimate λ̂ = d/T (events over total
+    /// exposure, censored runs counting their full duration), with the exact (Garwood)
+    /// interval [χ²_{α/2}(2d)/(2T), χ²_{1−α/2}(2d + 2)/(2T)] at `confidence` = 1 − α.
+    ///
+    /// This is preferred to p1's correction ([`paper_corrected_rate`]) because it uses every
+    /// censored run as information and has a known coverage.
+    ///
+    /// # Errors
+    /// [`RiskError::TooFewData`] for no observations; [`RiskError::OutOfRange`] for a
+    /// negative or non-finite duration, zero total exposure or a confidence outside (0, 1).
+    pub fn censored_mle(observations: &[WaitingTime], confidence: f64) -> Result<Self, RiskError> {
+        if observations.is_empty() {
+            return Err(RiskError::TooFewData {
+                what: "waiting times",
+                needed: 1,
+                got: 0,
+            });
+        }
+        check(
+            "confidence",
+            confidence,
+            confidence > 0.0 && confidence < 1.0,
+            "(0, 1)",
+        )?;
+        let mut exposure = 0.0;
+        let mut events = 0;
+        for o in observations {
+            exposure += check(
+                "duration_h",
+                o.duration_h,
+                o.duration_h >= 0.0,
+                "[0, inf), finite",
+            )?;
+            events += usize::from(o.event);
+        }
+        check("total exposure_h", exposure, exposure > 0.0, "> 0")?;
+        let alpha = 1.0 - confidence;
+        let d = events as f64;
+        let lower = if events == 0 {
+            0.0
+        } else {
+            ChiSquared::new(2.0 * d)
+                .map_err(|e| RiskError::Fit(e.to_string()))?
+                .inverse_cdf(0.5 * alpha)
+                / (2.0 * exposure)
+        };
+        let upper = ChiSquared::new(2.0 * d + 2.0)
+            .map_err(|e| RiskError::Fit(e.to_string()))?
+            .inverse_cdf(1.0 - 0.5 * alpha)
+            / (2.0 * exposure);
+        Ok(Self {
+            rate_per_h: d / exposure,
+            lower_per_h: lower,
+            upper_per_h: upper,
+            confidence,
+            events,
+            exposure_h: exposure,
+        })
+    }
+}
+
+/// p1 §1.5.6's correction, for the reproduction of p1 Fig 1.10: the mean rate λ̄ = 1/τ̄ from the
+/// mean of all waiting times (censored ones at their duration) minus the smallest possible
+/// rate 1/`max_duration_h` (one event per maximum duration), floored at 0. p1 then adds the
+/// smallest observed fraction of events to the risk of eq 1.31 ([`paper_corrected_risk`]).
+///
+/// # Errors
+/// As [`RateEstimate::censored_mle`], and a `max_duration_h` not > 0.
+pub fn paper_corrected_rate(
+    observations: &[WaitingTime],
+    max_duration_h: f64,
+) -> Result<f64, RiskError> {
+    if observations.is_empty() {
+        return Err(RiskError::TooFewData {
+            what: "waiting times",
+            needed: 1,
+            got: 0,
+        });
+    }
+    let tmax = check(
+        "max_duration_h",
+        max_duration_h,
+        max_duration_h > 0.0,
+        "(0, inf), finite",
+    )?;
+    let mean = observations.iter().map(|o| o.duration_h).sum::<f64>() / observations.len() as f64;
+    check("mean waiting time", mean, mean > 0.0, "> 0")?;
+    Ok((1.0 / mean - 1.0 / tmax).max(0.0))
+}
+
+/// p1's risk: 1 − e^{−λ_corr T} plus the smallest observed event fraction `added_fraction`.
+///
+/// # Errors
+/// As [`probability_of_exceedance`]; `added_fraction` must lie in [0, 1].
+pub fn paper_corrected_risk(
+    corrected_rate_per_h: f64,
+    exposure_h: f64,
+    added_fraction: f64,
+) -> Result<f64, RiskError> {
+    let f = check(
+        "added_fraction",
+        added_fraction,
+        (0.0..=1.0).contains(&added_fraction),
+        "[0, 1]",
+    )?;
+    Ok((probability_of_exceedance(corrected_rate_per_h, exposure_h)? + f).min(1.0))
+}
+
+/// Mean waiting time τ = 1/λ, h (infinite for λ = 0).
+pub fn mean_waiting_time_h(rate_per_h: f64) -> f64 {
+    1.0 / rate_per_h
+}
