@@ -10,6 +10,7 @@ mod linear_range;
 mod mathieu_command;
 mod moments_command;
 mod omega_grid;
+mod risk_command;
 mod series_csv;
 mod simulate_command;
 mod simulate_config;
@@ -48,6 +49,8 @@ enum Command {
     Hull(hull_command::HullCommand),
     /// Moment equations of a polynomial Itô SDE with cumulant-neglect closure: JSON.
     Moments(moments_command::MomentsCommand),
+    /// Risk statistics: Poisson risk, waiting times, extremes, PDF fits.
+    Risk(risk_command::RiskCommand),
 }
 
 fn main() {
@@ -62,6 +65,7 @@ fn main() {
         Command::Simulate(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Hull(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Moments(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Risk(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         // A closed pipe (e.g. `| head`) is the reader's choice, not an error.

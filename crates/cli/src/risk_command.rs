@@ -1,0 +1,215 @@
+//! `pararoll risk …`: Poisson risk, waiting times, extremes, PDF fits.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, bail};
+use clap::{Args, Subcommand, ValueEnum};
+use pararoll_risk::{
+    ExtremeFit, ExtremeModel, FittedPdf, PdfFamily, RateEstimate, WaitingTime, mean_residual_life,
+    paper_corrected_rate, probability_of_exceedance,
+};
+use serde_json::json;
+
+/// `pararoll risk <verb>`.
+#[derive(Debug, Args)]
+pub struct RiskCommand {
+    #[command(subcommand)]
+    verb: RiskVerb,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Method {
+    Gev,
+    Gumbel,
+    Gpd,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Family {
+    #[value(name = "1")]
+    One,
+    #[value(name = "2")]
+    Two,
+}
+
+#[derive(Debug, Subcommand)]
+enum RiskVerb {
+    /// pr(loss) = 1 − exp(−λT) (p1 eq 1.31): JSON.
+    Poisson {
+        /// Event rate λ, 1/h.
+        #[arg(long)]
+        rate: f64,
+        /// Exposure T, h.
+        #[arg(long)]
+        exposure_h: f64,
+    },
+    /// Rate from waiting times with censoring (CSV `duration_h,event`): JSON.
+    WaitingTimes {
+        /// CSV with header and rows `duration_h,event` (event 1 or 0 for censored).
+        file: PathBuf,
+        /// Maximum simulated duration, h (for p1's correction).
+        #[arg(long)]
+        max_duration_h: f64,
+        /// Confidence of the interval.
+        #[arg(long, default_value_t = 0.95)]
+        confidence: f64,
+        /// Exposure for the risk, h [default: the maximum duration].
+        #[arg(long)]
+        exposure_h: Option<f64>,
+    },
+    /// Extreme-value fit of a one-column CSV of maxima (or of all values for GPD): JSON.
+    Extremes {
+        /// CSV with a header and one value per row.
+        file: PathBuf,
+        /// Model.
+        #[arg(long, value_enum)]
+        method: Method,
+        /// GPD threshold.
+        #[arg(long)]
+        threshold: Option<f64>,
+        /// Return period, blocks (GEV, Gumbel) or observations (GPD).
+        #[arg(long, default_value_t = 100.0)]
+        return_period: f64,
+    },
+    /// Fit p2's PDF family 1 or 2 to moments (JSON `{"moments": [E[X], …, E[X^6]]}`, rad): JSON.
+    PdfFit {
+        /// Moments JSON.
+        #[arg(long, value_name = "FILE")]
+        moments: PathBuf,
+        /// Family: 1 (p2 eq 25) or 2 (eq 26, symmetric).
+        #[arg(long, value_enum)]
+        family: Family,
+        /// Levels for P(|X| > level), degrees.
+        #[arg(long, value_delimiter = ',', default_value = "10,20,30")]
+        levels_deg: Vec<f64>,
+    },
+}
+
+fn read_column(path: &Path, columns: usize) -> anyhow::Result<Vec<Vec<f64>>> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut rows = Vec::new();
+    for (i, line) in text.lines().enumerate().skip(1) {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != columns {
+            bail!(
+                "{}:{}: expected {columns} column(s), got {}",
+                path.display(),
+                i + 1,
+                fields.len()
+            );
+        }
+        let row = fields
+            .iter()
+            .map(|f| {
+                f.parse::<f64>()
+                    .with_context(|| format!("{}:{}: `{f}` is not a number", path.display(), i + 1))
+            })
+            .collect::<anyhow::Result<Vec<f64>>>()?;
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+impl RiskCommand {
+    /// Runs the verb, writing JSON to `out`.
+    pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let value = match self.verb {
+            RiskVerb::Poisson { rate, exposure_h } => json!({
+                "rate_per_h": rate, "exposure_h": exposure_h,
+                "probability": probability_of_exceedance(rate, exposure_h)?,
+                "mean_waiting_time_h": 1.0 / rate,
+            }),
+            RiskVerb::WaitingTimes {
+                file,
+                max_duration_h,
+                confidence,
+                exposure_h,
+            } => {
+                let rows = read_column(&file, 2)?;
+                let obs: Vec<WaitingTime> = rows
+                    .iter()
+                    .map(|r| WaitingTime {
+                        duration_h: r[0],
+                        event: r[1] != 0.0,
+                    })
+                    .collect();
+                let est = RateEstimate::censored_mle(&obs, confidence)?;
+                let t = exposure_h.unwrap_or(max_duration_h);
+                json!({
+                    "rate_per_h": est.rate_per_h, "lower_per_h": est.lower_per_h, "upper_per_h": est.upper_per_h,
+                    "confidence": confidence, "events": est.events, "exposure_h": est.exposure_h,
+                    "risk": probability_of_exceedance(est.rate_per_h, t)?,
+                    "risk_lower": probability_of_exceedance(est.lower_per_h, t)?,
+                    "risk_upper": probability_of_exceedance(est.upper_per_h, t)?,
+                    "risk_exposure_h": t,
+                    "paper_corrected_rate_per_h": paper_corrected_rate(&obs, max_duration_h)?,
+                })
+            }
+            RiskVerb::Extremes {
+                file,
+                method,
+                threshold,
+                return_period,
+            } => {
+                let data: Vec<f64> = read_column(&file, 1)?.into_iter().map(|r| r[0]).collect();
+                let model = match method {
+                    Method::Gev => ExtremeModel::Gev,
+                    Method::Gumbel => ExtremeModel::Gumbel,
+                    Method::Gpd => ExtremeModel::Gpd,
+                };
+                let fit = ExtremeFit::fit(model, &data, threshold)?;
+                let (z, lo, hi) = fit.return_level(return_period)?;
+                let mrl = threshold.map(|u| mean_residual_life(&data, &[u]));
+                json!({
+                    "method": format!("{method:?}").to_lowercase(),
+                    "location": fit.location, "scale": fit.scale, "shape": fit.shape,
+                    "standard_errors": fit.standard_errors, "log_likelihood": fit.log_likelihood, "n": fit.n,
+                    "return_period": return_period, "return_level": z, "return_level_95": [lo, hi],
+                    "mean_residual_life_at_threshold": mrl,
+                })
+            }
+            RiskVerb::PdfFit {
+                moments,
+                family,
+                levels_deg,
+            } => {
+                let text = std::fs::read_to_string(&moments)
+                    .with_context(|| format!("reading {}", moments.display()))?;
+                let v: serde_json::Value = serde_json::from_str(&text)
+                    .with_context(|| format!("{}: not JSON", moments.display()))?;
+                let m: Vec<f64> = v["moments"]
+                    .as_array()
+                    .with_context(|| {
+                        format!(
+                            "{}: expected {{\"moments\": [E[X], E[X^2], …]}}",
+                            moments.display()
+                        )
+                    })?
+                    .iter()
+                    .map(|x| x.as_f64().context("moments must be numbers"))
+                    .collect::<anyhow::Result<_>>()?;
+                let fam = if family == Family::One {
+                    PdfFamily::Type1
+                } else {
+                    PdfFamily::Type2
+                };
+                let fit = FittedPdf::fit(fam, &m, &vec![1.0; m.len()])?;
+                let exceed: Vec<serde_json::Value> = levels_deg
+                    .iter()
+                    .map(|&d| {
+                        Ok(json!({"level_deg": d, "probability": fit.exceedance(d.to_radians())?}))
+                    })
+                    .collect::<anyhow::Result<_>>()?;
+                json!({ "family": if fam == PdfFamily::Type1 { 1 } else { 2 }, "d": fit.d, "c": fit.c, "objective": fit.objective, "exceedance": exceed })
+            }
+        };
+        serde_json::to_writer_pretty(&mut *out, &value)?;
+        writeln!(out)?;
+        Ok(())
+    }
+}
