@@ -1,5 +1,6 @@
 //! One module per figure (or group of panels) of the papers, in the papers' order.
 
+mod p1_fig1_10;
 mod p1_fig1_7;
 mod p1_fig1_8;
 mod p1_models;
@@ -31,6 +32,7 @@ pub const ALL: &[(&str, Build)] = &[
     ("p1-fig1.8", p1_fig1_8::wave_record),
     ("p1-fig1.8-hs", p1_printed_hs::printed_hs),
     ("p1-fig1.8-1.9-ship", p1_vessel::random_seas),
+    ("p1-fig1.10", p1_fig1_10::risk_against_wind),
     ("p2-table1", p2_table1::coefficients),
     ("p2-fig1", p2_fig1::effective_wave),
     ("p2-fig2", p2_fig2::effective_wave_records_figure),

@@ -27,16 +27,16 @@ const GYRATION_OVER_BEAM: f64 = 0.4;
 const HEAVE_DAMPING_RATIO: f64 = 0.2;
 
 /// The stand-in and the facts it was built from.
-struct StandIn {
-    model: SpringPendulum,
+pub(crate) struct StandIn {
+    pub(crate) model: SpringPendulum,
     length_m: f64,
     draught_m: f64,
     waterplane_m2: f64,
-    heave_mass_kg: f64,
-    description: String,
+    pub(crate) heave_mass_kg: f64,
+    pub(crate) description: String,
 }
 
-fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
+pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
     let r = &ctx.reference;
     let (l, b, d, cb) = (
         r.p2("/ship_C11_table3/Lpp_m")?,
@@ -89,7 +89,7 @@ fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
 
 impl StandIn {
     /// Heave force per unit wave amplitude at wave frequency ω, N/m.
-    fn transfer(&self, omega: f64) -> f64 {
+    pub(crate) fn transfer(&self, omega: f64) -> f64 {
         let k = omega * omega / 9.81;
         let x = 0.5 * k * self.length_m;
         let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
