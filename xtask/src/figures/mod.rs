@@ -11,6 +11,7 @@ mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
 mod p2_hull;
+mod p2_monte_carlo;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;
@@ -42,6 +43,7 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig5", p2_hull::gm_variation),
     ("p2-table3", p2_hull::particulars),
     ("p2-fig9", p2_hull::gz_curve),
+    ("p2-table4", p2_monte_carlo::tables),
     ("p2-table5", p2_closure::tables_5_6),
     ("p2-fig10", p2_closure::figures),
     ("p2-fig17", p2_fig17::orders),

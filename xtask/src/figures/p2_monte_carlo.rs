@@ -1,0 +1,204 @@
+//! p2 Tables 4–6, Monte Carlo columns: the roll + filter model simulated by superposition
+//! (RK4, dt = 0.02 s) and as the 8-state SDE (Euler–Maruyama, dt = 0.001 s), 100 one-hour
+//! realisations each (quick: 10), roll starting at 5°, with the stand-in hull.
+
+use std::f64::consts::PI;
+
+use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, rk4_step};
+use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
+use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
+use rand_distr::{Distribution, StandardNormal};
+
+use crate::context::Context;
+use crate::figures::p2_closure::TABLE_MOMENTS;
+use crate::figures::p2_shared::{p2_filter, p2_restoring};
+use crate::report::Report;
+
+const DURATION_S: f64 = 3600.0;
+
+/// Per realisation: time averages of X1, X1², X2, X2², X3, X3² over the hour.
+fn averages(m: &[RunningMoments; 3]) -> [f64; 6] {
+    [
+        m[0].mean(),
+        m[0].second_moment(),
+        m[1].mean(),
+        m[1].second_moment(),
+        m[2].mean(),
+        m[2].second_moment(),
+    ]
+}
+
+/// Mean over realisations and the half-width of its 95 % interval.
+fn ensemble(per: &[[f64; 6]]) -> [(f64, f64); 6] {
+    let r = per.len() as f64;
+    std::array::from_fn(|i| {
+        let mean = per.iter().map(|p| p[i]).sum::<f64>() / r;
+        let var = per.iter().map(|p| (p[i] - mean).powi(2)).sum::<f64>() / (r - 1.0).max(1.0);
+        (mean, 1.96 * (var / r).sqrt())
+    })
+}
+
+fn model(ctx: &Context, beta1: f64) -> anyhow::Result<RollModel> {
+    let restoring = p2_restoring(ctx)?;
+    let gamma: [f64; 5] = std::array::from_fn(|i| restoring.gz_fit.coefficients[i]);
+    Ok(RollModel::new(
+        beta1,
+        4.25,
+        2.0 * PI / 25.1,
+        restoring.ship.particulars().gm_m,
+        Restoring::OddPolynomial(gamma),
+        GmVariation::Polynomial(restoring.dgm_fit.coefficients.clone()),
+    )?)
+}
+
+fn superposition_runs<S: pararoll_spectra::Spectrum>(
+    model: &RollModel,
+    effective: &S,
+    realisations: usize,
+    seed: u64,
+) -> anyhow::Result<Vec<[f64; 6]>> {
+    let dt = 0.02;
+    let grid_dt = 0.5 * dt;
+    let grid = FftGrid::for_record(DURATION_S, grid_dt)?;
+    let n = (DURATION_S / grid_dt) as usize + 2;
+    let bins = Discretisation::equal_energy(effective, 1000)?;
+    let results = Ensemble { realisations, seed }.run(
+        |_, rng| -> anyhow::Result<[f64; 6]> {
+            let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
+            let y = wave.sample_fft(0.0, &grid, n.min(grid.samples()))?;
+            let sys = DrivenRoll {
+                model,
+                excitation: |t: f64| y[((t / grid_dt).round() as usize).min(y.len() - 1)],
+            };
+            let mut x = [5f64.to_radians(), 0.0];
+            let mut m = [
+                RunningMoments::new(),
+                RunningMoments::new(),
+                RunningMoments::new(),
+            ];
+            let steps = (DURATION_S / dt) as usize;
+            for i in 0..steps {
+                x = rk4_step(&sys, i as f64 * dt, &x, dt);
+                m[0].push(x[0]);
+                m[1].push(x[1]);
+                m[2].push(y[2 * (i + 1)]);
+            }
+            Ok(averages(&m))
+        },
+        None,
+    );
+    results.into_iter().collect()
+}
+
+fn sde_runs(
+    model: &RollModel,
+    filter: &LinearFilter,
+    realisations: usize,
+    seed: u64,
+) -> anyhow::Result<Vec<[f64; 6]>> {
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
+    let p = filter.stationary_covariance()?;
+    let chol = p
+        .cholesky()
+        .ok_or_else(|| anyhow::anyhow!("filter covariance not positive definite"))?
+        .l();
+    let steps = (DURATION_S / 0.001) as usize;
+    let results = Ensemble { realisations, seed }.run(
+        |_, rng| {
+            // The filter starts from its stationary distribution, the roll at 5° (p2 §4.2).
+            let z: Vec<f64> = (0..6).map(|_| StandardNormal.sample(rng)).collect();
+            let y0 = &chol * nalgebra::DVector::from_vec(z);
+            let mut x = [
+                5f64.to_radians(),
+                0.0,
+                y0[0],
+                y0[1],
+                y0[2],
+                y0[3],
+                y0[4],
+                y0[5],
+            ];
+            let mut m = [
+                RunningMoments::new(),
+                RunningMoments::new(),
+                RunningMoments::new(),
+            ];
+            for i in 0..steps {
+                x = stepper.step(&sde, i as f64 * 0.001, &x, rng);
+                if i % 20 == 19 {
+                    m[0].push(x[0]);
+                    m[1].push(x[1]);
+                    m[2].push(x[2]);
+                }
+            }
+            averages(&m)
+        },
+        None,
+    );
+    Ok(results)
+}
+
+/// Tables 4 (Fn = 0) and 6 (Fn = 0.04), superposition and SDE columns.
+pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let r = &ctx.reference;
+    let p2 = p2_filter(ctx)?;
+    let realisations = ctx.realisations(100, 10);
+    let speed = 0.04 * (9.81f64 * 262.0).sqrt();
+    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
+    let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, 262.0, PI)?, speed, PI)?;
+    let fit_004 = fit_filter(&encounter, FitOptions::new(6))?;
+    report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (stand-in hull)").text(&format!(
+        "The E[X1] entries of p2 Table 4 are garbled in the source text (Table 5 gives 1.10e-5 for the SDE); treat them as unreliable. The roll model of p2 eq 18 with the stand-in hull's γ and ρ and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. With the stand-in the roll does not resonate; what remains of E[X1²] is the decay of the initial 5°."
+    ));
+    for (id, fn_key, table, beta_key, filter, spectrum_encounter) in [
+        (
+            "table4",
+            "fn0",
+            "table4_Fn0.00",
+            "/damping/Fn_0.00/beta1",
+            &p2.fit.filter,
+            false,
+        ),
+        (
+            "table6",
+            "fn004",
+            "table6_Fn0.04",
+            "/damping/Fn_0.04/beta1",
+            &fit_004.filter,
+            true,
+        ),
+    ] {
+        let m = model(ctx, r.p2(beta_key)?)?;
+        let sup = if spectrum_encounter {
+            superposition_runs(&m, &encounter, realisations, 41)?
+        } else {
+            superposition_runs(&m, &p2.effective, realisations, 40)?
+        };
+        let sde = sde_runs(&m, filter, realisations, 42)?;
+        for (kind, per) in [("superposition", &sup), ("sde", &sde)] {
+            for (i, (mean, half)) in ensemble(per).iter().enumerate() {
+                let name = TABLE_MOMENTS[i].0;
+                let key = format!("p2.{id}.{kind}.{name}");
+                let paper = r.p2(&format!("/{table}/{kind}/{name}")).ok();
+                report.quote(
+                    &key,
+                    &format!("{name}, {kind}, {fn_key}"),
+                    "rad, rad/s, m",
+                    paper,
+                    *mean,
+                )?;
+                report.quote(
+                    &format!("{key}.ci95"),
+                    &format!("half-width of the 95 % interval of {name}"),
+                    "",
+                    None,
+                    *half,
+                )?;
+            }
+        }
+    }
+    Ok(())
+}
