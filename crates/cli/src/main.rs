@@ -8,6 +8,7 @@ mod filter_command;
 mod hull_command;
 mod linear_range;
 mod mathieu_command;
+mod merge_command;
 mod moments_command;
 mod omega_grid;
 mod risk_command;
@@ -51,6 +52,8 @@ enum Command {
     Moments(moments_command::MomentsCommand),
     /// Risk statistics: Poisson risk, waiting times, extremes, PDF fits.
     Risk(risk_command::RiskCommand),
+    /// Merge the partial results of `pararoll simulate --shard I/N` into one summary.
+    Merge(merge_command::MergeCommand),
 }
 
 fn main() {
@@ -66,6 +69,7 @@ fn main() {
         Command::Hull(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Moments(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Risk(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Merge(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         // A closed pipe (e.g. `| head`) is the reader's choice, not an error.

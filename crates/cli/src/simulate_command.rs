@@ -21,11 +21,39 @@ pub struct SimulateCommand {
     /// The simulation TOML (see docs/simulate.md and examples/).
     #[arg(long, value_name = "FILE")]
     config: PathBuf,
+    /// Run only realisations I, I+N, I+2N, … and print a partial result for `pararoll merge`
+    /// (summary output with a filter excitation only).
+    #[arg(long, value_name = "I/N")]
+    shard: Option<String>,
+}
+
+/// FNV-1a 64 of the configuration text: partial results of different runs cannot be merged.
+pub fn config_fingerprint(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+fn parse_shard(text: &str) -> anyhow::Result<(usize, usize)> {
+    let (i, n) = text
+        .split_once('/')
+        .with_context(|| format!("--shard expects I/N, got `{text}`"))?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().context("--shard I")?,
+        n.trim().parse().context("--shard N")?,
+    );
+    if n == 0 || i >= n {
+        bail!("--shard {i}/{n}: need 0 <= I < N");
+    }
+    Ok((i, n))
 }
 
 /// One realisation: recorded rows, roll statistics and outcome.
-#[derive(Debug, Serialize)]
-struct Realisation {
+#[derive(Debug, Serialize, serde::Deserialize)]
+pub struct Realisation {
     realisation: usize,
     #[serde(skip)]
     rows: Vec<(f64, Vec<f64>)>,
@@ -102,6 +130,7 @@ impl SimulateCommand {
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         let text = std::fs::read_to_string(&self.config)
             .with_context(|| format!("reading {}", self.config.display()))?;
+        let shard = self.shard.as_deref().map(parse_shard).transpose()?;
         let cfg: SimulateConfig = toml::from_str(&text)
             .with_context(|| format!("{}: invalid simulation file", self.config.display()))?;
         if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
@@ -269,21 +298,26 @@ impl SimulateCommand {
                             realisations: cfg.realisations,
                             seed: cfg.seed,
                         };
-                        let results = ensemble.run(
-                            |index, rng| {
-                                let mut tr = tracker();
-                                let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-                                tr.observe(0, 0.0, &x, 0);
-                                for i in 1..=steps {
-                                    x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
-                                    if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
-                                        break;
-                                    }
+                        let run = |index: usize, rng: &mut rand_xoshiro::Xoshiro256PlusPlus| {
+                            let mut tr = tracker();
+                            let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+                            tr.observe(0, 0.0, &x, 0);
+                            for i in 1..=steps {
+                                x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
+                                if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
+                                    break;
                                 }
-                                tr.finish(index)
-                            },
-                            None,
-                        );
+                            }
+                            tr.finish(index)
+                        };
+                        let results = match shard {
+                            Some((i, n)) => ensemble
+                                .run_shard(i, n, run, None)
+                                .into_iter()
+                                .map(|(_, r)| r)
+                                .collect(),
+                            None => ensemble.run(run, None),
+                        };
                         (
                             vec![
                                 "phi_rad",
@@ -301,6 +335,20 @@ impl SimulateCommand {
                 }
             }
         };
+        if shard.is_some()
+            && (cfg.output != OutputKind::Summary
+                || !matches!(
+                    cfg.model,
+                    ModelConfig::Roll {
+                        excitation: ExcitationConfig::Filter { .. },
+                        ..
+                    }
+                ))
+        {
+            bail!(
+                "--shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)"
+            );
+        }
         match cfg.output {
             OutputKind::Csv => {
                 writeln!(out, "realisation,t_s,{}", names.join(","))?;
@@ -310,6 +358,22 @@ impl SimulateCommand {
                         writeln!(out, "{},{},{}", r.realisation, t, values.join(","))?;
                     }
                 }
+            }
+            OutputKind::Summary if shard.is_some() => {
+                let (i, n) = shard.unwrap_or((0, 1));
+                serde_json::to_writer_pretty(
+                    &mut *out,
+                    &serde_json::json!({
+                        "pararoll_partial": 1,
+                        "config_fingerprint": config_fingerprint(&text),
+                        "realisations_total": cfg.realisations,
+                        "shard": i,
+                        "shards": n,
+                        "threshold_deg": cfg.threshold_deg,
+                        "realisations": results,
+                    }),
+                )?;
+                writeln!(out)?;
             }
             OutputKind::Summary => {
                 serde_json::to_writer_pretty(
