@@ -31,7 +31,7 @@ impl MergeCommand {
                 .with_context(|| format!("reading {}", path.display()))?;
             let v: Value = serde_json::from_str(&text)
                 .with_context(|| format!("{}: not JSON", path.display()))?;
-            if v["pararoll_partial"] != Value::from(1) {
+            if v["pararoll_partial"] != 1 {
                 bail!(
                     "{}: not a partial result of `pararoll simulate --shard`",
                     path.display()
