@@ -2,7 +2,9 @@
 //!
 //! - `cargo xtask reproduce-figures [--quick] [--only ID] [--out DIR]` regenerates every
 //!   figure and table of both reference papers with a report (see docs/reproduction.md).
+//! - `cargo xtask bench [--peers]` prints the headline performance figures.
 
+mod bench;
 mod catalogue;
 mod context;
 mod csv_table;
@@ -28,6 +30,8 @@ struct Cli {
 enum Command {
     /// Regenerate every figure and table of both papers, with REPORT.md and summary.json.
     ReproduceFigures(reproduce_figures::Options),
+    /// Print the headline performance figures (and, with --peers, Python/numpy peers).
+    Bench(bench::Options),
 }
 
 /// The workspace root (the parent of `xtask/`).
@@ -39,5 +43,6 @@ pub fn project_root() -> PathBuf {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().command {
         Command::ReproduceFigures(options) => reproduce_figures::run(&options).map(|_| ()),
+        Command::Bench(options) => bench::run(&options),
     }
 }

@@ -1,0 +1,197 @@
+//! `cargo xtask bench [--peers]`: the headline performance figures in one table, and the same
+//! work in plain Python/numpy beside them.
+
+use std::process::Command;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
+use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_integrate::{SdeScheme, SdeStepper};
+use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc, PiersonMoskowitz};
+use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+/// Options of `bench`.
+#[derive(Debug, clap::Args)]
+pub struct Options {
+    /// Also run the Python/numpy peers under benches/peers/ and print the ratios.
+    #[arg(long)]
+    pub peers: bool,
+}
+
+fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
+    (0..n)
+        .map(|_| {
+            let t = Instant::now();
+            std::hint::black_box(f());
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn sde_path_steps_per_s() -> anyhow::Result<f64> {
+    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
+    let model = RollModel::new(
+        3.64e-3,
+        4.25,
+        std::f64::consts::TAU / 25.1,
+        1.965,
+        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
+        GmVariation::Polynomial(vec![
+            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
+        ]),
+    )?;
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter)?;
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
+    let steps = 2_000_000;
+    let t = best_of(3, || {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+        let mut x = [5f64.to_radians(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        for i in 0..steps {
+            x = stepper.step(&sde, i as f64 * 0.001, &x, &mut rng);
+        }
+        x[0]
+    });
+    Ok(steps as f64 / t)
+}
+
+fn synthesis_seconds() -> anyhow::Result<f64> {
+    let sea = PiersonMoskowitz::from_wind(21.0)?;
+    let bins = Discretisation::equal_energy(&sea, 1000)?;
+    let grid = FftGrid::for_record(3.0 * 3600.0, 0.05)?;
+    let wave = Superposition::new(
+        &bins,
+        AmplitudeRule::Fixed,
+        &mut Xoshiro256PlusPlus::seed_from_u64(1),
+    )
+    .snapped_to(&grid);
+    let mut err = None;
+    let t = best_of(5, || {
+        if let Err(e) = wave.sample_fft(0.0, &grid, 216_000) {
+            err = Some(e);
+        }
+    });
+    match err {
+        Some(e) => Err(e.into()),
+        None => Ok(t),
+    }
+}
+
+fn closure_seconds(k: usize) -> anyhow::Result<f64> {
+    let c = RollFilterCoefficients {
+        beta1: 3.64e-3,
+        beta3: 4.25,
+        omega0: std::f64::consts::TAU / 25.1,
+        gm_m: 1.965,
+        gamma: [1.016, 2.652, -5.440, 3.102, -0.601],
+        rho: vec![
+            0.02385, 0.03819, 0.002684, -0.002935, 0.0001551, 0.0002012, -1.2e-05, -7.668e-06,
+            3.125e-07, 1.521e-07, -2.91e-09, -1.211e-09,
+        ],
+        alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
+        k: 0.0459,
+    };
+    let sde = c.sde()?;
+    let mut out = Ok(());
+    let t = best_of(3, || {
+        let sys = ClosedMomentSystem::new(&sde, k).expect("valid closure order");
+        let start = vec![0.0; sys.len()];
+        if let Err(e) = sys.steady_newton(&start) {
+            out = Err(e);
+        }
+    });
+    out?;
+    Ok(t)
+}
+
+fn peer(script: &str) -> Result<f64, String> {
+    let path = crate::project_root().join("benches/peers").join(script);
+    let output = Command::new("python3")
+        .arg(&path)
+        .output()
+        .map_err(|_| "python3 is missing".to_owned())?;
+    if !output.status.success() {
+        let err = String::from_utf8_lossy(&output.stderr);
+        return Err(if err.contains("No module named 'numpy'") {
+            "numpy is not installed (pip install numpy)".to_owned()
+        } else {
+            format!("{script} failed: {}", err.lines().last().unwrap_or(""))
+        });
+    }
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("RESULT ")
+                .and_then(|v| v.trim().parse().ok())
+        })
+        .ok_or_else(|| format!("{script} printed no RESULT line"))
+}
+
+/// Runs the headline benchmarks and prints them.
+pub fn run(options: &Options) -> anyhow::Result<()> {
+    let sde = sde_path_steps_per_s().context("8-state SDE")?;
+    let synth = synthesis_seconds().context("synthesis")?;
+    let fit = best_of(3, || {
+        let target = GrimEffectiveWave::new(
+            Ittc::new(5.0, 9.99).expect("valid"),
+            262.0,
+            std::f64::consts::PI,
+        )
+        .expect("valid");
+        fit_filter(&target, FitOptions::new(6)).map(|f| f.objective)
+    });
+    let closures: Vec<(usize, f64)> = (2..=4)
+        .map(|k| Ok((k, closure_seconds(k)?)))
+        .collect::<anyhow::Result<_>>()?;
+    println!("| headline (one core unless stated) | pararoll |");
+    println!("|---|---|");
+    println!(
+        "| 8-state roll + filter SDE, Euler–Maruyama | {:.1} M path-steps/s ({:.1} ns/step) |",
+        sde / 1e6,
+        1e9 / sde
+    );
+    println!(
+        "| 3 h at 20 Hz from 1000 components (FFT) | {:.2} ms |",
+        1e3 * synth
+    );
+    println!(
+        "| 6th-order filter fit to p2's effective wave | {:.1} ms |",
+        1e3 * fit
+    );
+    for (k, t) in &closures {
+        println!(
+            "| closure order {k}: generate + Newton steady state | {:.1} ms |",
+            1e3 * t
+        );
+    }
+    if options.peers {
+        println!();
+        println!("| peer (benches/peers, Python) | peer | pararoll | ratio |");
+        println!("|---|---|---|---|");
+        match peer("sde_ensemble.py") {
+            Ok(p) => println!(
+                "| 8-state SDE, numpy over 1000 paths | {:.1} M path-steps/s | {:.1} M path-steps/s | pararoll {:.1}× |",
+                p / 1e6,
+                sde / 1e6,
+                sde / p
+            ),
+            Err(e) => println!(
+                "| 8-state SDE | {e} | {:.1} M path-steps/s | — |",
+                sde / 1e6
+            ),
+        }
+        match peer("synthesis.py") {
+            Ok(p) => println!(
+                "| 3 h at 20 Hz, numpy irfft | {:.2} ms | {:.2} ms | pararoll {:.1}× |",
+                1e3 * p,
+                1e3 * synth,
+                p / synth
+            ),
+            Err(e) => println!("| 3 h at 20 Hz | {e} | {:.2} ms | — |", 1e3 * synth),
+        }
+    }
+    Ok(())
+}
