@@ -1,30 +1,18 @@
 //! Moment equations of p2 eq 20 (8 states, 12th-order ΔGM): generate, close and solve to the
 //! steady state by Newton, at closure orders 2, 3 and 4.
 
-use std::collections::HashMap;
-
 use criterion::{Criterion, criterion_group, criterion_main};
-use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients, moments_from_cumulants};
+use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
 use pararoll_filter::LinearFilter;
 
 /// Gaussian moments with the filter at its stationary covariance and a (5°)² roll variance.
 fn gaussian_start(sys: &ClosedMomentSystem) -> Vec<f64> {
     let f = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
-    let p = f.stationary_covariance().unwrap();
-    let mut kappa: HashMap<Vec<u8>, f64> = HashMap::new();
-    let mut e = vec![0u8; 8];
-    e[0] = 2;
-    kappa.insert(e, 5f64.to_radians().powi(2));
-    for i in 0..6 {
-        for j in i..6 {
-            let mut e = vec![0u8; 8];
-            e[2 + i] += 1;
-            e[2 + j] += 1;
-            kappa.insert(e, p[(i, j)]);
-        }
-    }
-    let m = moments_from_cumulants(sys.indices(), &kappa);
-    sys.indices().iter().map(|c| m[c]).collect()
+    let mut cov = nalgebra::DMatrix::<f64>::zeros(8, 8);
+    cov[(0, 0)] = 5f64.to_radians().powi(2);
+    cov.view_mut((2, 2), (6, 6))
+        .copy_from(&f.stationary_covariance().unwrap());
+    sys.gaussian_moments(&[0.0; 8], &cov).unwrap()
 }
 
 fn coefficients() -> RollFilterCoefficients {

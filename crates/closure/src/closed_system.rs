@@ -217,6 +217,39 @@ impl ClosedMomentSystem {
         self.indices.iter().position(|e| e.as_slice() == c)
     }
 
+    /// The state vector of a Gaussian distribution with the given means and covariance
+    /// (cumulants above order 2 zero): a consistent starting point for the transient or for
+    /// Newton.
+    ///
+    /// # Errors
+    /// [`ClosureError::Inconsistent`] when the sizes differ from the number of states.
+    pub fn gaussian_moments(
+        &self,
+        means: &[f64],
+        covariance: &nalgebra::DMatrix<f64>,
+    ) -> Result<Vec<f64>, ClosureError> {
+        let n = self.indices.first().map_or(0, Vec::len);
+        if means.len() != n || covariance.nrows() != n || covariance.ncols() != n {
+            return Err(ClosureError::Inconsistent(format!(
+                "{n} states need {n} means and an {n}×{n} covariance"
+            )));
+        }
+        let mut kappa: HashMap<Exponents, f64> = HashMap::new();
+        for i in 0..n {
+            let mut e = vec![0u8; n];
+            e[i] = 1;
+            kappa.insert(e, means[i]);
+            for j in i..n {
+                let mut e = vec![0u8; n];
+                e[i] += 1;
+                e[j] += 1;
+                kappa.insert(e, covariance[(i, j)]);
+            }
+        }
+        let m = crate::moments_from_cumulants(&self.indices, &kappa);
+        Ok(self.indices.iter().map(|c| m[c]).collect())
+    }
+
     /// A scratch buffer sized for [`ClosedMomentSystem::rhs`].
     pub fn workspace(&self) -> Workspace {
         Workspace {

@@ -85,26 +85,15 @@ fn lift(from: &Case, to: &ClosedMomentSystem) -> Vec<f64> {
 /// none, the subspace E[X1 X_j] = 0 is invariant and the roll variance can only decay),
 /// every cumulant above 2 zero.
 fn initial_moments(sys: &ClosedMomentSystem, filter: &LinearFilter) -> anyhow::Result<Vec<f64>> {
-    let p = filter.stationary_covariance()?;
-    let mut kappa: HashMap<Vec<u8>, f64> = HashMap::new();
-    let mut e = vec![0u8; 8];
-    e[0] = 2;
     let roll_variance = 5f64.to_radians().powi(2);
-    kappa.insert(e, roll_variance);
-    let mut e = vec![0u8; 8];
-    e[0] = 1;
-    e[2] = 1;
-    kappa.insert(e, 0.1 * (roll_variance * p[(0, 0)]).sqrt());
-    for i in 0..6 {
-        for j in i..6 {
-            let mut e = vec![0u8; 8];
-            e[2 + i] += 1;
-            e[2 + j] += 1;
-            kappa.insert(e, p[(i, j)]);
-        }
-    }
-    let m = moments_from_cumulants(sys.indices(), &kappa);
-    Ok(sys.indices().iter().map(|c| m[c]).collect())
+    let p = filter.stationary_covariance()?;
+    let mut cov = nalgebra::DMatrix::<f64>::zeros(8, 8);
+    cov[(0, 0)] = roll_variance;
+    cov.view_mut((2, 2), (6, 6)).copy_from(&p);
+    let seed = 0.1 * (roll_variance * p[(0, 0)]).sqrt();
+    cov[(0, 2)] = seed;
+    cov[(2, 0)] = seed;
+    Ok(sys.gaussian_moments(&[0.0; 8], &cov)?)
 }
 
 fn solve(
