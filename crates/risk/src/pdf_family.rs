@@ -75,7 +75,9 @@ impl FittedPdf {
     /// # Errors
     /// [`RiskError::TooFewData`] for fewer than two moments; [`RiskError::OutOfRange`] for
     /// more than six, mismatched weights, non-finite values, or moments no density can have
-    /// (E[X²] ≤ E[X]², or E[X⁴] < E[X²]²); [`RiskError::Fit`] if the optimiser fails.
+    /// (E[X²] ≤ E[X]², or E[X⁴] < E[X²]²); [`RiskError::Fit`] if the optimiser finds no
+    /// integrable density. A family that cannot match the moments (type 2 for skewed ones)
+    /// returns its best fit with the objective reported.
     pub fn fit(family: PdfFamily, moments: &[f64], weights: &[f64]) -> Result<Self, RiskError> {
         if moments.len() < 2 {
             return Err(RiskError::TooFewData {
@@ -165,7 +167,9 @@ impl FittedPdf {
         }
         let best = objective(&theta);
         if !best.is_finite() {
-            return Err(RiskError::Fit("no integrable density found".into()));
+            return Err(RiskError::Fit(format!(
+                "no density of this family matches these moments (objective {best:e} in standardised units)"
+            )));
         }
         let du = [theta[0], theta[1], theta[2], theta[3].exp()];
         let z = standard_moments(family, &du)[0];

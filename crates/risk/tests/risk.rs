@@ -130,13 +130,21 @@ proptest! {
     #[test]
     fn fitted_pdfs_reproduce_their_moments(d2 in 0.2f64..2.0, d4 in 0.05f64..1.0, d1 in -0.3f64..0.3, scale in 0.05f64..2.0) {
         let src = |x: f64| (-(d1 * x + d2 * x * x + d4 * x.powi(4))).exp();
-        let z = pararoll_spectra::integrate(src, -12.0, 12.0, 1e-12).unwrap().value;
-        let moments: Vec<f64> = (1..=6)
-            .map(|n| pararoll_spectra::integrate(|x| (scale * x).powi(n) * src(x), -12.0, 12.0, 1e-12).unwrap().value / z)
-            .collect();
+        // The source moments by a fine composite Simpson rule (odd moments may vanish, which a
+        // relative tolerance cannot meet).
+        let simpson = |f: &dyn Fn(f64) -> f64| {
+            let (n, h) = (9600usize, 24.0 / 9600.0);
+            (0..=n).map(|i| {
+                let w = if i == 0 || i == n { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+                w * f(-12.0 + i as f64 * h)
+            }).sum::<f64>() * h / 3.0
+        };
+        let z = simpson(&src);
+        let moments: Vec<f64> = (1..=6).map(|n| simpson(&|x| (scale * x).powi(n) * src(x)) / z).collect();
         let fit = FittedPdf::fit(PdfFamily::Type1, &moments, &[1.0; 6]).unwrap();
         let span = 12.0 * scale;
-        prop_assert!((fit.moment(0, span).unwrap() - 1.0).abs() < 1e-6);
+        let norm = fit.moment(0, span).unwrap();
+        prop_assert!((norm - 1.0).abs() < 1e-6, "normalisation {norm}, fit {fit:?}");
         for n in 1..=4 {
             let m = fit.moment(n, span).unwrap();
             prop_assert!((m - moments[n as usize - 1]).abs() < 2e-2 * scale.powi(n) , "n = {n}: {m} vs {}", moments[n as usize - 1]);
