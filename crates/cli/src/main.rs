@@ -4,6 +4,7 @@
 //! process exits with status 1.
 
 mod analysis_command;
+mod assess_command;
 mod filter_command;
 mod hull_command;
 mod linear_range;
@@ -54,6 +55,9 @@ enum Command {
     Risk(risk_command::RiskCommand),
     /// Merge the partial results of `pararoll simulate --shard I/N` into one summary.
     Merge(merge_command::MergeCommand),
+    /// The whole chain for one ship over its sea states: filter, restoring, closure, Monte
+    /// Carlo, PDF and risk (JSON; --out writes result.json and report.md).
+    Assess(assess_command::AssessCommand),
 }
 
 fn main() {
@@ -70,6 +74,7 @@ fn main() {
         Command::Moments(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Risk(cmd) => cmd.run(&mut std::io::stdout().lock()),
         Command::Merge(cmd) => cmd.run(&mut std::io::stdout().lock()),
+        Command::Assess(cmd) => cmd.run(&mut std::io::stdout().lock()),
     };
     if let Err(error) = result {
         // A closed pipe (e.g. `| head`) is the reader's choice, not an error.

@@ -1,0 +1,366 @@
+//! `pararoll assess --config FILE.toml`: the whole chain for one ship and its sea states.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+use clap::Args;
+use nalgebra::DMatrix;
+use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
+use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_hull::{HullOffsets, LoadedHull, fit_odd_polynomial, fit_polynomial_without_constant};
+use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
+use pararoll_risk::{
+    FittedPdf, PdfFamily, RateEstimate, WaitingTime, probability_of_exceedance, scatter_rate_per_h,
+};
+use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+use rand_distr::{Distribution, StandardNormal};
+use serde::Deserialize;
+use serde_json::json;
+
+use crate::spectrum_args::{SpectrumArgs, SpectrumKind};
+
+/// `pararoll assess --config FILE.toml [--out DIR]`.
+#[derive(Debug, Args)]
+pub struct AssessCommand {
+    /// The assessment TOML (docs/assess.md, examples/assess_c11_standin.toml).
+    #[arg(long, value_name = "FILE")]
+    config: PathBuf,
+    /// Also write result.json and report.md into this directory.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AssessConfig {
+    ship: ShipConfig,
+    sea_states: Vec<SeaStateConfig>,
+    #[serde(default)]
+    analysis: AnalysisConfig,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShipConfig {
+    offsets: PathBuf,
+    draught_m: f64,
+    gm_m: f64,
+    roll_period_s: f64,
+    beta1: f64,
+    beta3: f64,
+    #[serde(default)]
+    speed_m_s: f64,
+    #[serde(default = "head_seas")]
+    heading_deg: f64,
+}
+
+fn head_seas() -> f64 {
+    180.0
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SeaStateConfig {
+    kind: String,
+    hs: Option<f64>,
+    tp: Option<f64>,
+    t01: Option<f64>,
+    gamma: Option<f64>,
+    #[serde(default = "one")]
+    probability: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AnalysisConfig {
+    #[serde(default = "two")]
+    closure: usize,
+    #[serde(default = "twenty")]
+    realisations: usize,
+    #[serde(default = "half_hour")]
+    duration_s: f64,
+    #[serde(default = "default_thresholds")]
+    thresholds_deg: Vec<f64>,
+    #[serde(default = "hundred")]
+    exposure_h: f64,
+    #[serde(default)]
+    seed: u64,
+}
+
+impl Default for AnalysisConfig {
+    fn default() -> Self {
+        Self {
+            closure: 2,
+            realisations: 20,
+            duration_s: 1800.0,
+            thresholds_deg: default_thresholds(),
+            exposure_h: 100.0,
+            seed: 0,
+        }
+    }
+}
+
+fn two() -> usize {
+    2
+}
+fn twenty() -> usize {
+    20
+}
+fn half_hour() -> f64 {
+    1800.0
+}
+fn hundred() -> f64 {
+    100.0
+}
+fn default_thresholds() -> Vec<f64> {
+    vec![10.0, 20.0, 30.0]
+}
+
+/// Monte Carlo summary of one realisation: raw moment sums of roll and entries into |φ| > c.
+struct Mc {
+    sums: [f64; 7],
+    entries: Vec<usize>,
+}
+
+impl AssessCommand {
+    /// Runs the chain and prints the JSON result.
+    pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let text = std::fs::read_to_string(&self.config)
+            .with_context(|| format!("reading {}", self.config.display()))?;
+        let cfg: AssessConfig = toml::from_str(&text)
+            .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
+        let a = &cfg.analysis;
+        if cfg.sea_states.is_empty() {
+            bail!("sea_states: give at least one [[sea_states]]");
+        }
+        if a.realisations == 0 || !(a.duration_s.is_finite() && a.duration_s > 0.0) {
+            bail!("analysis: realisations >= 1 and duration_s > 0 are needed");
+        }
+        let base = self.config.parent().unwrap_or(Path::new("."));
+        let offsets_path = base.join(&cfg.ship.offsets);
+        let offsets = std::fs::read_to_string(&offsets_path)
+            .with_context(|| format!("ship.offsets: reading {}", offsets_path.display()))?;
+        let hull = HullOffsets::from_csv(&offsets).context("ship.offsets")?;
+        let ship =
+            LoadedHull::with_gm(hull, cfg.ship.draught_m, cfg.ship.gm_m, 1025.0).context("ship")?;
+        let length = ship.hull().length_m();
+        let started = Instant::now();
+        // Restoring curves: GZ (odd 9th order) and ΔGM against effective elevation (12th order).
+        let heels: Vec<f64> = (0..=40)
+            .map(|i| (2.0 * f64::from(i)).to_radians())
+            .collect();
+        let gz = ship.gz_curve(&heels, None).context("ship: GZ curve")?;
+        let gm = ship.particulars().gm_m;
+        let gz_fit = fit_odd_polynomial(&heels, &gz.iter().map(|g| g / gm).collect::<Vec<_>>(), 5)?;
+        let elevations: Vec<f64> = (0..=40).map(|i| -6.0 + 0.3 * f64::from(i)).collect();
+        let dgm = ship
+            .delta_gm_curve(&elevations, length)
+            .context("ship: ΔGM curve")?;
+        let rho_fit = fit_polynomial_without_constant(
+            &elevations,
+            &dgm.iter().map(|d| d.1).collect::<Vec<_>>(),
+            12,
+        )?;
+        let gamma: [f64; 5] = std::array::from_fn(|i| gz_fit.coefficients[i]);
+        let omega0 = std::f64::consts::TAU / cfg.ship.roll_period_s;
+        let model = RollModel::new(
+            cfg.ship.beta1,
+            cfg.ship.beta3,
+            omega0,
+            gm,
+            Restoring::OddPolynomial(gamma),
+            GmVariation::Polynomial(rho_fit.coefficients.clone()),
+        )
+        .context("ship: roll model")?;
+        let mut per_state = Vec::new();
+        let mut rates: Vec<Vec<f64>> = vec![Vec::new(); a.thresholds_deg.len()];
+        let mut probabilities = Vec::new();
+        for (s, state) in cfg.sea_states.iter().enumerate() {
+            let at = |e: anyhow::Error| e.context(format!("sea_states[{s}]"));
+            let kind = match state.kind.as_str() {
+                "pm" => SpectrumKind::Pm,
+                "jonswap" => SpectrumKind::Jonswap,
+                "ittc" => SpectrumKind::Ittc,
+                other => bail!(
+                    "sea_states[{s}].kind = \"{other}\": expected \"pm\", \"jonswap\" or \"ittc\""
+                ),
+            };
+            let args = SpectrumArgs {
+                kind: Some(kind),
+                hs: state.hs,
+                tp: state.tp,
+                t01: state.t01,
+                gamma: state.gamma,
+                exact_hs: false,
+                u10: None,
+                fetch: None,
+                effective_wave_length: Some(length),
+                speed: Some(cfg.ship.speed_m_s),
+                heading: cfg.ship.heading_deg,
+            };
+            let spectrum = args.build().map_err(at)?;
+            let fit = fit_filter(&spectrum, FitOptions::new(6)).map_err(|e| at(e.into()))?;
+            let filter = &fit.filter;
+            // Closure moments from a seeded Gaussian start.
+            let coefficients = RollFilterCoefficients {
+                beta1: cfg.ship.beta1,
+                beta3: cfg.ship.beta3,
+                omega0,
+                gm_m: gm,
+                gamma,
+                rho: rho_fit.coefficients.clone(),
+                alpha: filter.alpha().to_vec(),
+                k: filter.k(),
+            };
+            let sys = ClosedMomentSystem::new(&coefficients.sde()?, a.closure)?;
+            let p = filter.stationary_covariance()?;
+            let mut cov = DMatrix::<f64>::zeros(8, 8);
+            let v0 = 5f64.to_radians().powi(2);
+            cov[(0, 0)] = v0;
+            cov.view_mut((2, 2), (6, 6)).copy_from(&p);
+            cov[(0, 2)] = 0.1 * (v0 * p[(0, 0)]).sqrt();
+            cov[(2, 0)] = cov[(0, 2)];
+            let start = sys.gaussian_moments(&[0.0; 8], &cov)?;
+            let closure = sys.steady_newton(&start).ok();
+            let e11 = closure
+                .as_ref()
+                .and_then(|(m, _)| sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]).map(|i| m[i]));
+            // Monte Carlo check: the 8-state SDE.
+            let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, filter)?;
+            let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
+            let chol = p.clone().cholesky().context("filter covariance")?.l();
+            let thresholds: Vec<f64> = a.thresholds_deg.iter().map(|d| d.to_radians()).collect();
+            let steps = (a.duration_s / 0.001) as usize;
+            let mc: Vec<Mc> = Ensemble {
+                realisations: a.realisations,
+                seed: a.seed.wrapping_add(s as u64),
+            }
+            .run(
+                |_, rng| {
+                    let z: Vec<f64> = (0..6).map(|_| StandardNormal.sample(rng)).collect();
+                    let y0 = &chol * nalgebra::DVector::from_vec(z);
+                    let mut x = [
+                        5f64.to_radians(),
+                        0.0,
+                        y0[0],
+                        y0[1],
+                        y0[2],
+                        y0[3],
+                        y0[4],
+                        y0[5],
+                    ];
+                    let mut mc = Mc {
+                        sums: [0.0; 7],
+                        entries: vec![0; thresholds.len()],
+                    };
+                    let mut outside = vec![false; thresholds.len()];
+                    for i in 0..steps {
+                        x = stepper.step(&sde, i as f64 * 0.001, &x, rng);
+                        if i % 20 == 0 {
+                            let mut v = 1.0;
+                            for k in 0..7 {
+                                mc.sums[k] += v;
+                                v *= x[0];
+                            }
+                            for (j, c) in thresholds.iter().enumerate() {
+                                let o = x[0].abs() > *c;
+                                if o && !outside[j] {
+                                    mc.entries[j] += 1;
+                                }
+                                outside[j] = o;
+                            }
+                        }
+                    }
+                    mc
+                },
+                None,
+            );
+            let count: f64 = mc.iter().map(|m| m.sums[0]).sum();
+            let raw: Vec<f64> = (1..7)
+                .map(|k| mc.iter().map(|m| m.sums[k]).sum::<f64>() / count)
+                .collect();
+            let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
+            let hours = a.realisations as f64 * a.duration_s / 3600.0;
+            let mut thresholds_json = Vec::new();
+            for (j, deg) in a.thresholds_deg.iter().enumerate() {
+                let events: usize = mc.iter().map(|m| m.entries[j]).sum();
+                // Entries into |φ| > c as Poisson events over the simulated hours.
+                let obs: Vec<WaitingTime> = std::iter::once(WaitingTime {
+                    duration_h: hours,
+                    event: false,
+                })
+                .chain((0..events).map(|_| WaitingTime {
+                    duration_h: 0.0,
+                    event: true,
+                }))
+                .collect();
+                let est = RateEstimate::censored_mle(&obs, 0.95)?;
+                rates[j].push(est.rate_per_h);
+                thresholds_json.push(json!({
+                    "threshold_deg": deg,
+                    "mc_entries": events,
+                    "rate_per_h": est.rate_per_h, "rate_95": [est.lower_per_h, est.upper_per_h],
+                    "risk_over_exposure": probability_of_exceedance(est.rate_per_h, a.exposure_h)?,
+                    "risk_95": [probability_of_exceedance(est.lower_per_h, a.exposure_h)?, probability_of_exceedance(est.upper_per_h, a.exposure_h)?],
+                    "pdf_exceedance": pdf.as_ref().and_then(|f| f.exceedance(deg.to_radians()).ok()),
+                }));
+            }
+            probabilities.push(state.probability);
+            per_state.push(json!({
+                "sea_state": s, "kind": state.kind, "hs": state.hs, "tp": state.tp, "t01": state.t01, "probability": state.probability,
+                "filter": { "alpha": filter.alpha(), "k": filter.k(), "relative_l2_error": fit.relative_l2_error },
+                "closure": { "order": a.closure, "equations": sys.len(), "converged": closure.is_some(), "e_x1_sq_rad2": e11 },
+                "monte_carlo": { "realisations": a.realisations, "duration_s": a.duration_s, "e_x1_sq_rad2": raw[1], "kurtosis": raw[3] / (raw[1] * raw[1]) },
+                "pdf_type2": pdf.as_ref().map(|f| json!({ "d": f.d, "objective": f.objective })),
+                "thresholds": thresholds_json,
+            }));
+        }
+        let combined: Vec<serde_json::Value> = a
+            .thresholds_deg
+            .iter()
+            .enumerate()
+            .map(|(j, deg)| {
+                let rate = scatter_rate_per_h(&probabilities, &rates[j])?;
+                Ok(json!({ "threshold_deg": deg, "rate_per_h": rate, "risk_over_exposure": probability_of_exceedance(rate, a.exposure_h)? }))
+            })
+            .collect::<anyhow::Result<_>>()?;
+        let result = json!({
+            "ship": { "length_m": length, "gm_m": gm, "kg_m": ship.kg_m(), "gamma": gamma, "rho": rho_fit.coefficients, "omega0_rad_s": omega0 },
+            "exposure_h": a.exposure_h,
+            "sea_states": per_state,
+            "operational": combined,
+            "elapsed_s": started.elapsed().as_secs_f64(),
+        });
+        if let Some(dir) = &self.out {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+            std::fs::write(
+                dir.join("result.json"),
+                serde_json::to_string_pretty(&result)?,
+            )?;
+            let mut md = String::from("# pararoll assessment\n\n");
+            md.push_str(&format!("Ship: L = {length:.1} m, GM = {gm:.3} m, KG = {:.2} m, roll period {} s. Exposure {} h.\n\n", ship.kg_m(), cfg.ship.roll_period_s, a.exposure_h));
+            md.push_str(
+                "| threshold | long-run rate (1/h) | risk over the exposure |\n|---|---|---|\n",
+            );
+            for c in &combined {
+                md.push_str(&format!(
+                    "| {}° | {:.3e} | {:.3e} |\n",
+                    c["threshold_deg"],
+                    c["rate_per_h"].as_f64().unwrap_or(f64::NAN),
+                    c["risk_over_exposure"].as_f64().unwrap_or(f64::NAN)
+                ));
+            }
+            md.push_str("\nPer sea state, see result.json (filter fit, closure and Monte Carlo moments, type-2 PDF, rates with 95 % intervals).\n");
+            std::fs::write(dir.join("report.md"), md)?;
+        }
+        serde_json::to_writer_pretty(&mut *out, &result)?;
+        writeln!(out)?;
+        Ok(())
+    }
+}
