@@ -161,9 +161,17 @@ impl FittedPdf {
                     .collect()
             })
         };
-        let polished = levenberg_marquardt(&residuals, theta.clone());
-        if objective(&polished) < objective(&theta) {
-            theta = polished;
+        // From the Nelder–Mead point and from Gaussian starts shifted towards the skewness.
+        let skew = target.get(2).copied().unwrap_or(0.0);
+        for start in [
+            theta.clone(),
+            vec![0.0, 0.5, 0.0, (1e-3f64).ln()],
+            vec![-0.5 * skew, 0.5, 0.1 * skew, (0.05f64).ln()],
+        ] {
+            let polished = levenberg_marquardt(&residuals, start);
+            if objective(&polished) < objective(&theta) {
+                theta = polished;
+            }
         }
         let best = objective(&theta);
         if !best.is_finite() {
@@ -234,7 +242,7 @@ fn levenberg_marquardt(r: &dyn Fn(&[f64]) -> Option<Vec<f64>>, mut theta: Vec<f6
     };
     let mut cost: f64 = res.iter().map(|v| v * v).sum();
     let mut lambda = 1e-3;
-    for _ in 0..200 {
+    for _ in 0..500 {
         let n = theta.len();
         let mut jac = DMatrix::<f64>::zeros(res.len(), n);
         for j in 0..n {
