@@ -9,7 +9,6 @@ mod catalogue;
 mod context;
 mod csv_table;
 mod figures;
-mod plot;
 mod record_moments;
 mod reference;
 mod report;

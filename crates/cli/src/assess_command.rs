@@ -1,6 +1,6 @@
 //! `pararoll assess --config FILE.toml`: the whole chain for one ship and its sea states.
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -16,10 +16,12 @@ use pararoll_risk::{
 };
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
 use rand_distr::{Distribution, StandardNormal};
-use serde::Deserialize;
 use serde_json::json;
 
+use crate::assess_config::AssessConfig;
+use crate::assess_figure::{RollHistogram, render_roll_pdf};
 use crate::spectrum_args::{SpectrumArgs, SpectrumKind};
+use indicatif::{ProgressBar, ProgressStyle};
 
 /// `pararoll assess --config FILE.toml [--out DIR]`.
 #[derive(Debug, Args)]
@@ -27,105 +29,18 @@ pub struct AssessCommand {
     /// The assessment TOML (docs/assess.md, examples/assess_c11_standin.toml).
     #[arg(long, value_name = "FILE")]
     config: PathBuf,
-    /// Also write result.json and report.md into this directory.
+    /// Also write result.json, report.md and one roll-PDF figure per sea state (SVG and PNG)
+    /// into this directory.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct AssessConfig {
-    ship: ShipConfig,
-    sea_states: Vec<SeaStateConfig>,
-    #[serde(default)]
-    analysis: AnalysisConfig,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ShipConfig {
-    offsets: PathBuf,
-    draught_m: f64,
-    gm_m: f64,
-    roll_period_s: f64,
-    beta1: f64,
-    beta3: f64,
-    #[serde(default)]
-    speed_m_s: f64,
-    #[serde(default = "head_seas")]
-    heading_deg: f64,
-}
-
-fn head_seas() -> f64 {
-    180.0
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct SeaStateConfig {
-    kind: String,
-    hs: Option<f64>,
-    tp: Option<f64>,
-    t01: Option<f64>,
-    gamma: Option<f64>,
-    #[serde(default = "one")]
-    probability: f64,
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct AnalysisConfig {
-    #[serde(default = "two")]
-    closure: usize,
-    #[serde(default = "twenty")]
-    realisations: usize,
-    #[serde(default = "half_hour")]
-    duration_s: f64,
-    #[serde(default = "default_thresholds")]
-    thresholds_deg: Vec<f64>,
-    #[serde(default = "hundred")]
-    exposure_h: f64,
-    #[serde(default)]
-    seed: u64,
-}
-
-impl Default for AnalysisConfig {
-    fn default() -> Self {
-        Self {
-            closure: 2,
-            realisations: 20,
-            duration_s: 1800.0,
-            thresholds_deg: default_thresholds(),
-            exposure_h: 100.0,
-            seed: 0,
-        }
-    }
-}
-
-fn two() -> usize {
-    2
-}
-fn twenty() -> usize {
-    20
-}
-fn half_hour() -> f64 {
-    1800.0
-}
-fn hundred() -> f64 {
-    100.0
-}
-fn default_thresholds() -> Vec<f64> {
-    vec![10.0, 20.0, 30.0]
-}
-
-/// Monte Carlo summary of one realisation: raw moment sums of roll and entries into |φ| > c.
+/// Monte Carlo summary of one realisation: raw moment sums of roll, entries into |φ| > c and
+/// the histogram of roll.
 struct Mc {
     sums: [f64; 7],
     entries: Vec<usize>,
+    histogram: RollHistogram,
 }
 
 impl AssessCommand {
@@ -135,13 +50,9 @@ impl AssessCommand {
             .with_context(|| format!("reading {}", self.config.display()))?;
         let cfg: AssessConfig = toml::from_str(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
+        cfg.validate()
+            .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let a = &cfg.analysis;
-        if cfg.sea_states.is_empty() {
-            bail!("sea_states: give at least one [[sea_states]]");
-        }
-        if a.realisations == 0 || !(a.duration_s.is_finite() && a.duration_s > 0.0) {
-            bail!("analysis: realisations >= 1 and duration_s > 0 are needed");
-        }
         let base = self.config.parent().unwrap_or(Path::new("."));
         let offsets_path = base.join(&cfg.ship.offsets);
         let offsets = std::fs::read_to_string(&offsets_path)
@@ -151,6 +62,20 @@ impl AssessCommand {
             LoadedHull::with_gm(hull, cfg.ship.draught_m, cfg.ship.gm_m, 1025.0).context("ship")?;
         let length = ship.hull().length_m();
         let started = Instant::now();
+        if let Some(dir) = &self.out {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        // Progress over all realisations of all sea states, on a terminal only.
+        let total_runs = (a.realisations * cfg.sea_states.len()) as u64;
+        let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
+            ProgressBar::new(total_runs)
+        } else {
+            ProgressBar::hidden()
+        };
+        progress.set_style(
+            ProgressStyle::with_template("{bar:30} {pos}/{len} realisations {msg} ({eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
         // Restoring curves: GZ (odd 9th order) and ΔGM against effective elevation (12th order).
         let heels: Vec<f64> = (0..=40)
             .map(|i| (2.0 * f64::from(i)).to_radians())
@@ -237,6 +162,8 @@ impl AssessCommand {
             let chol = p.clone().cholesky().context("filter covariance")?.l();
             let thresholds: Vec<f64> = a.thresholds_deg.iter().map(|d| d.to_radians()).collect();
             let steps = (a.duration_s / 0.001) as usize;
+            let done_before = (s * a.realisations) as u64;
+            progress.set_message(format!("sea state {}/{}", s + 1, cfg.sea_states.len()));
             let mc: Vec<Mc> = Ensemble {
                 realisations: a.realisations,
                 seed: a.seed.wrapping_add(s as u64),
@@ -258,11 +185,13 @@ impl AssessCommand {
                     let mut mc = Mc {
                         sums: [0.0; 7],
                         entries: vec![0; thresholds.len()],
+                        histogram: RollHistogram::default(),
                     };
                     let mut outside = vec![false; thresholds.len()];
                     for i in 0..steps {
                         x = stepper.step(&sde, i as f64 * 0.001, &x, rng);
                         if i % 20 == 0 {
+                            mc.histogram.add(x[0]);
                             let mut v = 1.0;
                             for k in 0..7 {
                                 mc.sums[k] += v;
@@ -279,13 +208,30 @@ impl AssessCommand {
                     }
                     mc
                 },
-                None,
+                Some(&|done, _| progress.set_position(done_before + done as u64)),
             );
+            let mut histogram = RollHistogram::default();
+            for m in &mc {
+                histogram.merge(&m.histogram);
+            }
             let count: f64 = mc.iter().map(|m| m.sums[0]).sum();
             let raw: Vec<f64> = (1..7)
                 .map(|k| mc.iter().map(|m| m.sums[k]).sum::<f64>() / count)
                 .collect();
             let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
+            let figure = if let Some(dir) = &self.out {
+                let name = format!("sea_state_{s}_roll_pdf");
+                let title = format!(
+                    "sea state {s}: {} Hs {:?} m, roll PDF",
+                    state.kind,
+                    state.hs.unwrap_or(f64::NAN)
+                );
+                render_roll_pdf(&dir.join(&name), &title, &histogram, raw[1], pdf.as_ref())
+                    .map_err(at)?;
+                Some(format!("{name}.svg"))
+            } else {
+                None
+            };
             let hours = a.realisations as f64 * a.duration_s / 3600.0;
             let mut thresholds_json = Vec::new();
             for (j, deg) in a.thresholds_deg.iter().enumerate() {
@@ -318,9 +264,11 @@ impl AssessCommand {
                 "closure": { "order": a.closure, "equations": sys.len(), "converged": closure.is_some(), "e_x1_sq_rad2": e11 },
                 "monte_carlo": { "realisations": a.realisations, "duration_s": a.duration_s, "e_x1_sq_rad2": raw[1], "kurtosis": raw[3] / (raw[1] * raw[1]) },
                 "pdf_type2": pdf.as_ref().map(|f| json!({ "d": f.d, "objective": f.objective })),
+                "figure": figure,
                 "thresholds": thresholds_json,
             }));
         }
+        progress.finish_and_clear();
         let combined: Vec<serde_json::Value> = a
             .thresholds_deg
             .iter()
@@ -338,7 +286,6 @@ impl AssessCommand {
             "elapsed_s": started.elapsed().as_secs_f64(),
         });
         if let Some(dir) = &self.out {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
             std::fs::write(
                 dir.join("result.json"),
                 serde_json::to_string_pretty(&result)?,
@@ -356,7 +303,21 @@ impl AssessCommand {
                     c["risk_over_exposure"].as_f64().unwrap_or(f64::NAN)
                 ));
             }
-            md.push_str("\nPer sea state, see result.json (filter fit, closure and Monte Carlo moments, type-2 PDF, rates with 95 % intervals).\n");
+            md.push_str("\n## Sea states\n\nRoll PDF of each sea state: the Monte Carlo histogram, the Gaussian of the same variance and the type-2 PDF fitted to the Monte Carlo moments (p2 eq 26). Filter fits, closure moments and rates with 95 % intervals are in result.json.\n\n");
+            for st in &per_state {
+                let i = &st["sea_state"];
+                md.push_str(&format!(
+                    "### Sea state {i}: {} Hs {} m\n\nMonte Carlo E[φ²] = {:.3e} rad², kurtosis {:.2}; closure E[φ²] = {}.\n\n",
+                    st["kind"].as_str().unwrap_or("?"),
+                    st["hs"],
+                    st["monte_carlo"]["e_x1_sq_rad2"].as_f64().unwrap_or(f64::NAN),
+                    st["monte_carlo"]["kurtosis"].as_f64().unwrap_or(f64::NAN),
+                    st["closure"]["e_x1_sq_rad2"].as_f64().map_or("not converged".into(), |v| format!("{v:.3e} rad²")),
+                ));
+                if let Some(f) = st["figure"].as_str() {
+                    md.push_str(&format!("![roll PDF, sea state {i}]({f})\n\n"));
+                }
+            }
             std::fs::write(dir.join("report.md"), md)?;
         }
         serde_json::to_writer_pretty(&mut *out, &result)?;

@@ -5,6 +5,8 @@
 
 mod analysis_command;
 mod assess_command;
+mod assess_config;
+mod assess_figure;
 mod filter_command;
 mod hull_command;
 mod linear_range;

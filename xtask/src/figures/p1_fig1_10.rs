@@ -15,8 +15,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p1_vessel::stand_in;
-use crate::plot::{LineChart, Series};
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 const WIND_SPEEDS_M_S: [f64; 5] = [16.0, 18.0, 20.0, 22.0, 24.0];
 const MAX_DURATION_H: f64 = 10.0;

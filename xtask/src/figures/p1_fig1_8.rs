@@ -8,9 +8,9 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::plot::{LineChart, Series};
 use crate::record_moments;
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 const U10_M_S: f64 = 21.0;
 const COMPONENTS: usize = 500;

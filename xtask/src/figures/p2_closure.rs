@@ -16,8 +16,8 @@ use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
-use crate::plot::{LineChart, Series};
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 /// The moments the tables print: E[X1], E[X1²], E[X2], E[X2²], E[X3], E[X3²].
 pub const TABLE_MOMENTS: [(&str, [u8; 3]); 6] = [

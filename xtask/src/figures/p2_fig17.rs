@@ -6,8 +6,8 @@ use pararoll_spectra::Spectrum;
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::p2_filter;
-use crate::plot::{LineChart, Series};
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 /// S_eff beside S_2, S_4, S_6.
 pub fn orders(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {

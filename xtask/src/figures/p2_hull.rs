@@ -6,8 +6,8 @@ use pararoll_synth::{HistogramDensity, NonMemoryTransform, SampleMoments, WelchO
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{effective_wave_records, p2_restoring};
-use crate::plot::{LineChart, Series};
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 const STAND_IN: &str = "The hull is a stand-in generated from the C11's published particulars (p2 \
     Table 3: length, beam, depth, draught, Cb, GM) with a wide flat transom stern and a fine, \

@@ -5,8 +5,8 @@ use pararoll_synth::{HistogramDensity, SampleMoments};
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{effective_wave_records, p2_filter};
-use crate::plot::{LineChart, Series};
 use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
 
 /// Mean over records of each statistic, with the standard error of that mean.
 fn ensemble(records: &[Vec<f64>]) -> anyhow::Result<[(f64, f64); 4]> {
