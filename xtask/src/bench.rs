@@ -117,6 +117,8 @@ fn peer(script: &str) -> Result<f64, String> {
         let err = String::from_utf8_lossy(&output.stderr);
         return Err(if err.contains("No module named 'numpy'") {
             "numpy is not installed (pip install numpy)".to_owned()
+        } else if err.contains("No module named 'numba'") {
+            "numba is not installed (pip install numba)".to_owned()
         } else {
             format!("{script} failed: {}", err.lines().last().unwrap_or(""))
         });
@@ -180,6 +182,18 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
             ),
             Err(e) => println!(
                 "| 8-state SDE | {e} | {:.1} M path-steps/s | — |",
+                sde / 1e6
+            ),
+        }
+        match peer("sde_ensemble_numba.py") {
+            Ok(p) => println!(
+                "| 8-state SDE, numba loop over 1000 paths | {:.1} M path-steps/s | {:.1} M path-steps/s | pararoll {:.1}× |",
+                p / 1e6,
+                sde / 1e6,
+                sde / p
+            ),
+            Err(e) => println!(
+                "| 8-state SDE, numba | {e} | {:.1} M path-steps/s | — |",
                 sde / 1e6
             ),
         }

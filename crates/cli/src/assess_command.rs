@@ -9,7 +9,6 @@ use clap::Args;
 use nalgebra::DMatrix;
 use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
 use pararoll_filter::{FitOptions, fit_filter};
-use pararoll_hull::{HullOffsets, LoadedHull, fit_odd_polynomial, fit_polynomial_without_constant};
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
 use pararoll_risk::{
     FittedPdf, PdfFamily, RateEstimate, WaitingTime, probability_of_exceedance, scatter_rate_per_h,
@@ -20,6 +19,7 @@ use serde_json::json;
 
 use crate::assess_config::AssessConfig;
 use crate::assess_figure::{RollHistogram, render_roll_pdf};
+use crate::assess_ship::assessed_ship;
 use crate::spectrum_args::{SpectrumArgs, SpectrumKind};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -54,19 +54,15 @@ impl AssessCommand {
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let a = &cfg.analysis;
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let offsets_path = base.join(&cfg.ship.offsets);
-        let offsets = std::fs::read_to_string(&offsets_path)
-            .with_context(|| format!("ship.offsets: reading {}", offsets_path.display()))?;
-        let hull = HullOffsets::from_csv(&offsets).context("ship.offsets")?;
-        let ship =
-            LoadedHull::with_gm(hull, cfg.ship.draught_m, cfg.ship.gm_m, 1025.0).context("ship")?;
-        let length = ship.hull().length_m();
+        let ship = assessed_ship(&cfg.ship, base)?;
+        let sea_states = cfg.all_sea_states()?;
+        let (length, gm, gamma) = (ship.length_m, ship.gm_m, ship.gamma);
         let started = Instant::now();
         if let Some(dir) = &self.out {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         }
         // Progress over all realisations of all sea states, on a terminal only.
-        let total_runs = (a.realisations * cfg.sea_states.len()) as u64;
+        let total_runs = (a.realisations * sea_states.len()) as u64;
         let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
             ProgressBar::new(total_runs)
         } else {
@@ -76,23 +72,6 @@ impl AssessCommand {
             ProgressStyle::with_template("{bar:30} {pos}/{len} realisations {msg} ({eta})")
                 .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );
-        // Restoring curves: GZ (odd 9th order) and ΔGM against effective elevation (12th order).
-        let heels: Vec<f64> = (0..=40)
-            .map(|i| (2.0 * f64::from(i)).to_radians())
-            .collect();
-        let gz = ship.gz_curve(&heels, None).context("ship: GZ curve")?;
-        let gm = ship.particulars().gm_m;
-        let gz_fit = fit_odd_polynomial(&heels, &gz.iter().map(|g| g / gm).collect::<Vec<_>>(), 5)?;
-        let elevations: Vec<f64> = (0..=40).map(|i| -6.0 + 0.3 * f64::from(i)).collect();
-        let dgm = ship
-            .delta_gm_curve(&elevations, length)
-            .context("ship: ΔGM curve")?;
-        let rho_fit = fit_polynomial_without_constant(
-            &elevations,
-            &dgm.iter().map(|d| d.1).collect::<Vec<_>>(),
-            12,
-        )?;
-        let gamma: [f64; 5] = std::array::from_fn(|i| gz_fit.coefficients[i]);
         let omega0 = std::f64::consts::TAU / cfg.ship.roll_period_s;
         let model = RollModel::new(
             cfg.ship.beta1,
@@ -100,13 +79,13 @@ impl AssessCommand {
             omega0,
             gm,
             Restoring::OddPolynomial(gamma),
-            GmVariation::Polynomial(rho_fit.coefficients.clone()),
+            GmVariation::Polynomial(ship.rho.clone()),
         )
         .context("ship: roll model")?;
         let mut per_state = Vec::new();
         let mut rates: Vec<Vec<f64>> = vec![Vec::new(); a.thresholds_deg.len()];
         let mut probabilities = Vec::new();
-        for (s, state) in cfg.sea_states.iter().enumerate() {
+        for (s, state) in sea_states.iter().enumerate() {
             let at = |e: anyhow::Error| e.context(format!("sea_states[{s}]"));
             let kind = match state.kind.as_str() {
                 "pm" => SpectrumKind::Pm,
@@ -139,7 +118,7 @@ impl AssessCommand {
                 omega0,
                 gm_m: gm,
                 gamma,
-                rho: rho_fit.coefficients.clone(),
+                rho: ship.rho.clone(),
                 alpha: filter.alpha().to_vec(),
                 k: filter.k(),
             };
@@ -163,7 +142,7 @@ impl AssessCommand {
             let thresholds: Vec<f64> = a.thresholds_deg.iter().map(|d| d.to_radians()).collect();
             let steps = (a.duration_s / 0.001) as usize;
             let done_before = (s * a.realisations) as u64;
-            progress.set_message(format!("sea state {}/{}", s + 1, cfg.sea_states.len()));
+            progress.set_message(format!("sea state {}/{}", s + 1, sea_states.len()));
             let mc: Vec<Mc> = Ensemble {
                 realisations: a.realisations,
                 seed: a.seed.wrapping_add(s as u64),
@@ -279,7 +258,7 @@ impl AssessCommand {
             })
             .collect::<anyhow::Result<_>>()?;
         let result = json!({
-            "ship": { "length_m": length, "gm_m": gm, "kg_m": ship.kg_m(), "gamma": gamma, "rho": rho_fit.coefficients, "omega0_rad_s": omega0 },
+            "ship": { "restoring_from": ship.source, "length_m": length, "gm_m": gm, "kg_m": ship.kg_m, "gamma": gamma, "rho": ship.rho, "omega0_rad_s": omega0 },
             "exposure_h": a.exposure_h,
             "sea_states": per_state,
             "operational": combined,
@@ -291,7 +270,7 @@ impl AssessCommand {
                 serde_json::to_string_pretty(&result)?,
             )?;
             let mut md = String::from("# pararoll assessment\n\n");
-            md.push_str(&format!("Ship: L = {length:.1} m, GM = {gm:.3} m, KG = {:.2} m, roll period {} s. Exposure {} h.\n\n", ship.kg_m(), cfg.ship.roll_period_s, a.exposure_h));
+            md.push_str(&format!("Ship: L = {length:.1} m, GM = {gm:.3} m, KG = {}, roll period {} s, restoring from {}. Exposure {} h.\n\n", ship.kg_m.map_or("not given".into(), |kg| format!("{kg:.2} m")), cfg.ship.roll_period_s, ship.source, a.exposure_h));
             md.push_str(
                 "| threshold | long-run rate (1/h) | risk over the exposure |\n|---|---|---|\n",
             );

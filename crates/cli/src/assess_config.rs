@@ -11,18 +11,27 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 pub struct AssessConfig {
     pub ship: ShipConfig,
+    #[serde(default)]
     pub sea_states: Vec<SeaStateConfig>,
+    pub scatter: Option<ScatterConfig>,
     #[serde(default)]
     pub analysis: AnalysisConfig,
 }
 
-/// `[ship]`: hull offsets, loading, roll period and damping (units in the field names).
+/// `[ship]`: the restoring (from offsets, from GZ/ΔGM tables or as polynomials), loading,
+/// roll period and damping (units in the field names).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShipConfig {
-    pub offsets: PathBuf,
-    pub draught_m: f64,
-    pub gm_m: f64,
+    pub offsets: Option<PathBuf>,
+    pub length_m: Option<f64>,
+    pub draught_m: Option<f64>,
+    pub gm_m: Option<f64>,
+    pub kg_m: Option<f64>,
+    pub gz_table: Option<Vec<[f64; 2]>>,
+    pub dgm_table: Option<Vec<[f64; 2]>>,
+    pub gamma: Option<Vec<f64>>,
+    pub rho: Option<Vec<f64>>,
     pub roll_period_s: f64,
     pub beta1: f64,
     pub beta3: f64,
@@ -37,7 +46,7 @@ fn head_seas() -> f64 {
 }
 
 /// One `[[sea_states]]` entry: spectrum kind and parameters, and its probability.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SeaStateConfig {
     pub kind: String,
@@ -51,6 +60,68 @@ pub struct SeaStateConfig {
 
 fn one() -> f64 {
     1.0
+}
+
+/// `[scatter]`: a scatter diagram, probabilities of (Hs, period) cells for one spectrum kind.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScatterConfig {
+    pub kind: String,
+    pub hs_m: Vec<f64>,
+    pub period_s: Vec<f64>,
+    /// `"t01"` or `"tp"`; defaults to t01 for ITTC and tp otherwise.
+    pub period: Option<String>,
+    pub gamma: Option<f64>,
+    /// One row per Hs, one column per period.
+    pub probability: Vec<Vec<f64>>,
+}
+
+impl ScatterConfig {
+    /// The cells with a positive probability as sea states, row by row.
+    fn sea_states(&self) -> anyhow::Result<Vec<SeaStateConfig>> {
+        if self.probability.len() != self.hs_m.len() {
+            bail!(
+                "scatter.probability has {} rows: allowed one per scatter.hs_m ({})",
+                self.probability.len(),
+                self.hs_m.len()
+            );
+        }
+        let use_tp = match self.period.as_deref() {
+            None => self.kind != "ittc",
+            Some("tp") => true,
+            Some("t01") => false,
+            Some(other) => bail!("scatter.period = \"{other}\": allowed \"t01\" or \"tp\""),
+        };
+        let mut states = Vec::new();
+        for (i, (hs, row)) in self.hs_m.iter().zip(&self.probability).enumerate() {
+            if row.len() != self.period_s.len() {
+                bail!(
+                    "scatter.probability[{i}] has {} columns: allowed one per scatter.period_s ({})",
+                    row.len(),
+                    self.period_s.len()
+                );
+            }
+            for (j, (t, p)) in self.period_s.iter().zip(row).enumerate() {
+                check(
+                    &format!("scatter.probability[{i}][{j}]"),
+                    *p,
+                    *p >= 0.0,
+                    "[0, inf)",
+                )?;
+                if *p > 0.0 {
+                    states.push(SeaStateConfig {
+                        kind: self.kind.clone(),
+                        hs: Some(*hs),
+                        tp: use_tp.then_some(*t),
+                        t01: (!use_tp).then_some(*t),
+                        gamma: self.gamma,
+                        probability: *p,
+                    });
+                }
+            }
+        }
+        Ok(states)
+    }
 }
 
 /// `[analysis]`: closure order, Monte Carlo size, thresholds, exposure and seed.
@@ -109,17 +180,30 @@ fn check(path: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> 
 }
 
 impl AssessConfig {
+    /// The `[[sea_states]]` in order, then the positive cells of `[scatter]`. Errors in a
+    /// scatter cell name `scatter`; later errors name the expanded index `sea_states[i]`.
+    pub fn all_sea_states(&self) -> anyhow::Result<Vec<SeaStateConfig>> {
+        let mut states = self.sea_states.clone();
+        if let Some(scatter) = &self.scatter {
+            states.extend(scatter.sea_states()?);
+        }
+        Ok(states)
+    }
+
     /// Checks the ranges of every numeric field before any work starts. Physical checks that
     /// need the hull (draught below the deck) are made by the layer crates.
     pub fn validate(&self) -> anyhow::Result<()> {
         let s = &self.ship;
-        check(
-            "ship.draught_m",
-            s.draught_m,
-            s.draught_m > 0.0,
-            "(0, inf) m",
-        )?;
-        check("ship.gm_m", s.gm_m, s.gm_m > 0.0, "(0, inf) m")?;
+        for (name, value) in [
+            ("ship.length_m", s.length_m),
+            ("ship.draught_m", s.draught_m),
+            ("ship.gm_m", s.gm_m),
+            ("ship.kg_m", s.kg_m),
+        ] {
+            if let Some(v) = value {
+                check(name, v, v > 0.0, "(0, inf) m")?;
+            }
+        }
         check(
             "ship.roll_period_s",
             s.roll_period_s,
@@ -140,10 +224,13 @@ impl AssessConfig {
             (0.0..=360.0).contains(&s.heading_deg),
             "[0, 360] deg",
         )?;
-        if self.sea_states.is_empty() {
-            bail!("sea_states: give at least one [[sea_states]]");
+        let states = self.all_sea_states()?;
+        if states.is_empty() {
+            bail!(
+                "sea_states: give at least one [[sea_states]] or a [scatter] with a positive cell"
+            );
         }
-        for (i, st) in self.sea_states.iter().enumerate() {
+        for (i, st) in states.iter().enumerate() {
             if !matches!(st.kind.as_str(), "pm" | "jonswap" | "ittc") {
                 bail!(
                     "sea_states[{i}].kind = \"{}\": allowed \"pm\", \"jonswap\" or \"ittc\"",

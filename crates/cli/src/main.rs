@@ -7,6 +7,7 @@ mod analysis_command;
 mod assess_command;
 mod assess_config;
 mod assess_figure;
+mod assess_ship;
 mod filter_command;
 mod hull_command;
 mod linear_range;

@@ -66,3 +66,116 @@ fn assess_runs_the_chain() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Runs `pararoll assess --config <dir>/<name>` with `text` and returns the JSON result or
+/// the error message.
+fn assess(dir: &std::path::Path, name: &str, text: &str) -> Result<serde_json::Value, String> {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["assess", "--config"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    if out.status.success() {
+        Ok(serde_json::from_slice(&out.stdout).unwrap())
+    } else {
+        Err(String::from_utf8_lossy(&out.stderr).into_owned())
+    }
+}
+
+fn list(v: &serde_json::Value) -> String {
+    let items: Vec<String> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| format!("{:?}", c.as_f64().unwrap()))
+        .collect();
+    format!("[{}]", items.join(", "))
+}
+
+#[test]
+fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = std::env::temp_dir().join(format!("pararoll-assess-routes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(
+        root.join("examples/c11_standin_offsets.csv"),
+        dir.join("c11_standin_offsets.csv"),
+    )
+    .unwrap();
+    let damping = "roll_period_s = 25.1\nbeta1 = 3.64e-3\nbeta3 = 4.25\n";
+    let rest = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n\n[analysis]\nrealisations = 2\nduration_s = 120.0\nseed = 3\n";
+    let by_offsets = assess(
+        &dir,
+        "offsets.toml",
+        &format!(
+            "[ship]\noffsets = \"c11_standin_offsets.csv\"\ndraught_m = 11.5\nkg_m = 14.96\n{damping}\n{rest}"
+        ),
+    )
+    .unwrap();
+    let ship = &by_offsets["ship"];
+    assert_eq!(ship["restoring_from"], "offsets");
+    assert!(
+        (ship["gm_m"].as_f64().unwrap() - 1.965).abs() < 0.01,
+        "{ship}"
+    );
+    // The same ship as polynomials: the same roll model, so the same seeded results.
+    let by_polynomials = assess(
+        &dir,
+        "polynomials.toml",
+        &format!(
+            "[ship]\nlength_m = {:?}\ngm_m = {:?}\ngamma = {}\nrho = {}\n{damping}\n{rest}",
+            ship["length_m"].as_f64().unwrap(),
+            ship["gm_m"].as_f64().unwrap(),
+            list(&ship["gamma"]),
+            list(&ship["rho"]),
+        ),
+    )
+    .unwrap();
+    assert_eq!(by_polynomials["ship"]["restoring_from"], "polynomials");
+    assert_eq!(
+        by_polynomials["sea_states"][0]["monte_carlo"],
+        by_offsets["sea_states"][0]["monte_carlo"]
+    );
+    assert_eq!(
+        by_polynomials["sea_states"][0]["closure"],
+        by_offsets["sea_states"][0]["closure"]
+    );
+    // A scatter diagram: zero cells are skipped, probabilities carried over.
+    let scatter = "[scatter]\nkind = \"ittc\"\nhs_m = [3.0, 5.0]\nperiod_s = [8.0, 10.0]\nprobability = [[0.5, 0.0], [0.2, 0.3]]\n[analysis]\nrealisations = 1\nduration_s = 60.0\nthresholds_deg = [10.0]\n";
+    let polynomials = format!(
+        "[ship]\nlength_m = 262.0\ngm_m = 1.965\ngamma = {}\nrho = {}\n{damping}\n",
+        list(&ship["gamma"]),
+        list(&ship["rho"])
+    );
+    let v = assess(&dir, "scatter.toml", &format!("{polynomials}{scatter}")).unwrap();
+    let states = v["sea_states"].as_array().unwrap();
+    let cells: Vec<(f64, f64, f64)> = states
+        .iter()
+        .map(|s| {
+            (
+                s["hs"].as_f64().unwrap(),
+                s["t01"].as_f64().unwrap(),
+                s["probability"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(cells, [(3.0, 8.0, 0.5), (5.0, 8.0, 0.2), (5.0, 10.0, 0.3)]);
+    // Conflicting and missing sources are named.
+    let bad_rows = scatter.replace("[[0.5, 0.0], [0.2, 0.3]]", "[[0.5, 0.0]]");
+    let err = assess(&dir, "bad_rows.toml", &format!("{polynomials}{bad_rows}")).unwrap_err();
+    assert!(err.contains("scatter.probability"), "{err}");
+    let both = format!(
+        "[ship]\noffsets = \"c11_standin_offsets.csv\"\ndraught_m = 11.5\ngm_m = 1.965\ngamma = [1.0, 0.0, 0.0, 0.0, 0.0]\n{damping}\n{scatter}"
+    );
+    let err = assess(&dir, "both.toml", &both).unwrap_err();
+    assert!(err.contains("ship.gamma"), "{err}");
+    let short = polynomials.replace("gamma = [", "gamma = [0.5, ");
+    let err = assess(&dir, "short.toml", &format!("{short}{scatter}")).unwrap_err();
+    assert!(err.contains("ship.gamma has 6 coefficients"), "{err}");
+    let no_gm = polynomials.replace("gm_m = 1.965\n", "");
+    let err = assess(&dir, "no_gm.toml", &format!("{no_gm}{scatter}")).unwrap_err();
+    assert!(err.contains("ship.gm_m"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
