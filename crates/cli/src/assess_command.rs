@@ -18,10 +18,11 @@ use rand_distr::{Distribution, StandardNormal};
 use serde_json::json;
 
 use crate::assess_config::AssessConfig;
-use crate::assess_figure::{RollHistogram, render_roll_pdf};
+use crate::assess_figure::render_roll_pdf;
 use crate::assess_ship::assessed_ship;
 use crate::spectrum_args::{SpectrumArgs, SpectrumKind};
 use indicatif::{ProgressBar, ProgressStyle};
+use pararoll_cli::roll_histogram::RollHistogram;
 
 /// `pararoll assess --config FILE.toml [--out DIR]`.
 #[derive(Debug, Args)]

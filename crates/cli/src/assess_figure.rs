@@ -4,78 +4,8 @@
 use std::path::Path;
 
 use pararoll_cli::chart::{LineChart, Series};
+use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_risk::FittedPdf;
-
-/// Width of one histogram bin, degrees.
-const BIN_DEG: f64 = 0.1;
-/// The histogram covers roll in [−SPAN_DEG, SPAN_DEG]; samples beyond are counted apart.
-const SPAN_DEG: f64 = 60.0;
-
-/// Counts of sampled roll angles in fixed 0.1° bins over ±60°, plus those outside.
-#[derive(Debug, Clone)]
-pub struct RollHistogram {
-    counts: Vec<u64>,
-    outside: u64,
-}
-
-impl Default for RollHistogram {
-    fn default() -> Self {
-        Self {
-            counts: vec![0; (2.0 * SPAN_DEG / BIN_DEG).round() as usize],
-            outside: 0,
-        }
-    }
-}
-
-impl RollHistogram {
-    /// Counts one roll angle in radians.
-    pub fn add(&mut self, roll_rad: f64) {
-        let bin = (roll_rad.to_degrees() + SPAN_DEG) / BIN_DEG;
-        if bin >= 0.0 && (bin as usize) < self.counts.len() {
-            self.counts[bin as usize] += 1;
-        } else {
-            self.outside += 1;
-        }
-    }
-
-    /// Adds another histogram's counts (realisations are merged in index order).
-    pub fn merge(&mut self, other: &Self) {
-        for (a, b) in self.counts.iter_mut().zip(&other.counts) {
-            *a += b;
-        }
-        self.outside += other.outside;
-    }
-
-    /// Total number of samples, inside and outside the span.
-    pub fn total(&self) -> u64 {
-        self.counts.iter().sum::<u64>() + self.outside
-    }
-
-    /// Density in 1/deg over ±`half_width_deg`, regrouped into about `bars` bars: (centre in
-    /// degrees, density) pairs.
-    pub fn density_per_deg(&self, half_width_deg: f64, bars: usize) -> Vec<(f64, f64)> {
-        let total = self.total() as f64;
-        if total == 0.0 {
-            return Vec::new();
-        }
-        let half = half_width_deg.clamp(BIN_DEG, SPAN_DEG);
-        let group = ((2.0 * half / BIN_DEG) / bars.max(1) as f64)
-            .round()
-            .max(1.0) as usize;
-        let first = ((SPAN_DEG - half) / BIN_DEG).floor() as usize;
-        let last = (((SPAN_DEG + half) / BIN_DEG).ceil() as usize).min(self.counts.len());
-        (first..last)
-            .step_by(group)
-            .map(|start| {
-                let end = (start + group).min(last);
-                let count: u64 = self.counts[start..end].iter().sum();
-                let width = (end - start) as f64 * BIN_DEG;
-                let centre = -SPAN_DEG + (start + end) as f64 * 0.5 * BIN_DEG;
-                (centre, count as f64 / (total * width))
-            })
-            .collect()
-    }
-}
 
 /// Writes `<stem>.svg` and `<stem>.png`: histogram, fitted PDF and Gaussian, all in 1/deg,
 /// over ±4 standard deviations of the sampled roll (`variance_rad2`, rad²).
@@ -125,38 +55,4 @@ pub fn render_roll_pdf(
         series,
     }
     .render(stem)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn histogram_density_integrates_to_the_fraction_inside() {
-        let mut h = RollHistogram::default();
-        for i in 0..10_000 {
-            h.add((f64::from(i) / 10_000.0 * 20.0 - 10.0).to_radians());
-        }
-        h.add(90f64.to_radians());
-        assert_eq!(h.total(), 10_001);
-        let bars = h.density_per_deg(12.0, 48);
-        let width = bars[1].0 - bars[0].0;
-        let mass: f64 = bars.iter().map(|b| b.1 * width).sum();
-        assert!((mass - 10_000.0 / 10_001.0).abs() < 1e-9, "mass {mass}");
-        // Uniform on [−10°, 10°]: 0.05 per degree inside.
-        let mid = bars[bars.len() / 2].1;
-        assert!((mid - 0.05).abs() < 1e-3, "density {mid}");
-    }
-
-    #[test]
-    fn merge_adds_counts() {
-        let mut a = RollHistogram::default();
-        let mut b = RollHistogram::default();
-        a.add(0.01);
-        b.add(-0.01);
-        b.add(3.0);
-        a.merge(&b);
-        assert_eq!(a.total(), 3);
-        assert_eq!(a.outside, 1);
-    }
 }

@@ -11,12 +11,26 @@ use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Itt
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand_distr::{Distribution, StandardNormal};
 
+use pararoll_cli::chart::{LineChart, Series};
+use pararoll_cli::roll_histogram::RollHistogram;
+
 use crate::context::Context;
+use crate::csv_table::CsvTable;
 use crate::figures::p2_closure::TABLE_MOMENTS;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
 use crate::report::Report;
 
 const DURATION_S: f64 = 3600.0;
+/// Spacing of the roll trace kept from realisation 0 of the SDE for Fig 12, s.
+const TRACE_DT_S: f64 = 1.0;
+
+/// One realisation: the six time averages, the histogram of X1 and, for realisation 0 of the
+/// SDE, the roll trace every [`TRACE_DT_S`] in rad.
+struct Run {
+    averages: [f64; 6],
+    histogram: RollHistogram,
+    trace: Vec<f64>,
+}
 
 /// Per realisation: time averages of X1, X1², X2, X2², X3, X3² over the hour.
 fn averages(m: &[RunningMoments; 3]) -> [f64; 6] {
@@ -31,11 +45,15 @@ fn averages(m: &[RunningMoments; 3]) -> [f64; 6] {
 }
 
 /// Mean over realisations and the half-width of its 95 % interval.
-fn ensemble(per: &[[f64; 6]]) -> [(f64, f64); 6] {
+fn ensemble(per: &[Run]) -> [(f64, f64); 6] {
     let r = per.len() as f64;
     std::array::from_fn(|i| {
-        let mean = per.iter().map(|p| p[i]).sum::<f64>() / r;
-        let var = per.iter().map(|p| (p[i] - mean).powi(2)).sum::<f64>() / (r - 1.0).max(1.0);
+        let mean = per.iter().map(|p| p.averages[i]).sum::<f64>() / r;
+        let var = per
+            .iter()
+            .map(|p| (p.averages[i] - mean).powi(2))
+            .sum::<f64>()
+            / (r - 1.0).max(1.0);
         (mean, 1.96 * (var / r).sqrt())
     })
 }
@@ -58,14 +76,14 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
     effective: &S,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Vec<[f64; 6]>> {
+) -> anyhow::Result<Vec<Run>> {
     let dt = 0.02;
     let grid_dt = 0.5 * dt;
     let grid = FftGrid::for_record(DURATION_S, grid_dt)?;
     let n = (DURATION_S / grid_dt) as usize + 2;
     let bins = Discretisation::equal_energy(effective, 1000)?;
     let results = Ensemble { realisations, seed }.run(
-        |_, rng| -> anyhow::Result<[f64; 6]> {
+        |_, rng| -> anyhow::Result<Run> {
             let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
             let y = wave.sample_fft(0.0, &grid, n.min(grid.samples()))?;
             let sys = DrivenRoll {
@@ -78,14 +96,20 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 RunningMoments::new(),
                 RunningMoments::new(),
             ];
+            let mut histogram = RollHistogram::default();
             let steps = (DURATION_S / dt) as usize;
             for i in 0..steps {
                 x = rk4_step(&sys, i as f64 * dt, &x, dt);
                 m[0].push(x[0]);
                 m[1].push(x[1]);
                 m[2].push(y[2 * (i + 1)]);
+                histogram.add(x[0]);
             }
-            Ok(averages(&m))
+            Ok(Run {
+                averages: averages(&m),
+                histogram,
+                trace: Vec::new(),
+            })
         },
         None,
     );
@@ -97,7 +121,7 @@ fn sde_runs(
     filter: &LinearFilter,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Vec<[f64; 6]>> {
+) -> anyhow::Result<Vec<Run>> {
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
     let p = filter.stationary_covariance()?;
@@ -107,7 +131,7 @@ fn sde_runs(
         .l();
     let steps = (DURATION_S / 0.001) as usize;
     let results = Ensemble { realisations, seed }.run(
-        |_, rng| {
+        |index, rng| {
             // The filter starts from its stationary distribution, the roll at 5° (p2 §4.2).
             let z: Vec<f64> = (0..6).map(|_| StandardNormal.sample(rng)).collect();
             let y0 = &chol * nalgebra::DVector::from_vec(z);
@@ -126,15 +150,26 @@ fn sde_runs(
                 RunningMoments::new(),
                 RunningMoments::new(),
             ];
+            let mut histogram = RollHistogram::default();
+            let mut trace = Vec::new();
+            let trace_every = (TRACE_DT_S / 0.001).round() as usize;
             for i in 0..steps {
                 x = stepper.step(&sde, i as f64 * 0.001, &x, rng);
                 if i % 20 == 19 {
                     m[0].push(x[0]);
                     m[1].push(x[1]);
                     m[2].push(x[2]);
+                    histogram.add(x[0]);
+                }
+                if index == 0 && i % trace_every == trace_every - 1 {
+                    trace.push(x[0]);
                 }
             }
-            averages(&m)
+            Run {
+                averages: averages(&m),
+                histogram,
+                trace,
+            }
         },
         None,
     );
@@ -153,6 +188,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (stand-in hull)").text(&format!(
         "The E[X1] entries of p2 Table 4 are garbled in the source text (Table 5 gives 1.10e-5 for the SDE); treat them as unreliable. The roll model of p2 eq 18 with the stand-in hull's γ and ρ and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. With the stand-in the roll does not resonate; what remains of E[X1²] is the decay of the initial 5°."
     ));
+    let mut fn0 = None;
     for (id, fn_key, table, beta_key, filter, spectrum_encounter) in [
         (
             "table4",
@@ -178,6 +214,10 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
+        if id == "table4" {
+            let variance = ensemble(&sde)[1].0 - ensemble(&sde)[0].0.powi(2);
+            fn0 = Some((merged(&sup), merged(&sde), sde[0].trace.clone(), variance));
+        }
         for (kind, per) in [("superposition", &sup), ("sde", &sde)] {
             for (i, (mean, half)) in ensemble(per).iter().enumerate() {
                 let name = TABLE_MOMENTS[i].0;
@@ -200,5 +240,123 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             }
         }
     }
+    if let Some((sup, sde, trace, variance)) = fn0 {
+        roll_trace_figure(ctx, report, &trace)?;
+        roll_pdf_figure(ctx, report, &sup, &sde, variance)?;
+    }
+    Ok(())
+}
+
+/// The histograms of all realisations added together.
+fn merged(runs: &[Run]) -> RollHistogram {
+    let mut h = RollHistogram::default();
+    for r in runs {
+        h.merge(&r.histogram);
+    }
+    h
+}
+
+/// p2 Fig 12: roll of realisation 0 of the SDE at Fn = 0 over the hour.
+fn roll_trace_figure(ctx: &Context, report: &mut Report, trace: &[f64]) -> anyhow::Result<()> {
+    let id = "p2-fig12";
+    let t: Vec<f64> = (1..=trace.len()).map(|i| i as f64 * TRACE_DT_S).collect();
+    let deg: Vec<f64> = trace.iter().map(|x| x.to_degrees()).collect();
+    CsvTable::new()
+        .column("t_s", t.clone())
+        .column("roll_deg", deg.clone())
+        .write(&ctx.data_path(id))?;
+    LineChart {
+        title: "p2 Fig 12: roll from the 8-state SDE, Fn = 0 (stand-in hull)".to_owned(),
+        x_label: "t [s]".to_owned(),
+        y_label: "roll angle [deg]".to_owned(),
+        series: vec![Series::line(
+            "SDE, realisation 0",
+            t.into_iter().zip(deg.iter().copied()).collect(),
+        )],
+    }
+    .render(&ctx.figure_stem(id))?;
+    let last_half = &deg[deg.len() / 2..];
+    let max_late = last_half.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    report
+        .section(id, "p2 Figure 12 — roll time series from the SDE")
+        .text(&format!(
+            "Realisation 0 of the Fn = 0 SDE ensemble of the Table 4 section (Euler–Maruyama at 0.001 s), kept every {TRACE_DT_S} s. p2 shows parametric roll building up; the stand-in hull's GM variation is below the threshold of parametric roll (see p1 Figs 1.8–1.9 and Tables 5–7), so here the initial 5° decays and only the small roll forced through the GM variation remains."
+        ))
+        .figure(id);
+    report.quote(
+        "p2.fig12.max_abs_roll_deg_second_half",
+        "largest absolute roll over the second half hour of realisation 0",
+        "deg",
+        None,
+        max_late,
+    )?;
+    Ok(())
+}
+
+/// p2 Fig 13: PDF of X1 from the SDE and from superposition, with the Gaussian of the SDE's
+/// variance.
+fn roll_pdf_figure(
+    ctx: &Context,
+    report: &mut Report,
+    sup: &RollHistogram,
+    sde: &RollHistogram,
+    variance_rad2: f64,
+) -> anyhow::Result<()> {
+    let id = "p2-fig13";
+    let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
+    let half = (4.0 * sd_deg).max(0.5);
+    let a = sde.density_per_deg(half, 80);
+    let b = sup.density_per_deg(half, 80);
+    let width = if a.len() > 1 {
+        a[1].0 - a[0].0
+    } else {
+        2.0 * half
+    };
+    let l1: f64 = a
+        .iter()
+        .zip(&b)
+        .map(|(p, q)| (p.1 - q.1).abs() * width)
+        .sum();
+    let gaussian: Vec<f64> = a
+        .iter()
+        .map(|(x, _)| {
+            let z = x / sd_deg.max(1e-12);
+            (-0.5 * z * z).exp() / (sd_deg.max(1e-12) * std::f64::consts::TAU.sqrt())
+        })
+        .collect();
+    let x: Vec<f64> = a.iter().map(|p| p.0).collect();
+    CsvTable::new()
+        .column("roll_deg", x.clone())
+        .column("pdf_sde_per_deg", a.iter().map(|p| p.1).collect())
+        .column("pdf_superposition_per_deg", b.iter().map(|p| p.1).collect())
+        .column("pdf_gaussian_per_deg", gaussian.clone())
+        .write(&ctx.data_path(id))?;
+    LineChart {
+        title: "p2 Fig 13: PDF of roll, SDE and superposition, Fn = 0 (stand-in hull)".to_owned(),
+        x_label: "roll angle [deg]".to_owned(),
+        y_label: "probability density [1/deg]".to_owned(),
+        series: vec![
+            Series::line("SDE", a.clone()),
+            Series::line("superposition", b.clone()),
+            Series::line(
+                "Gaussian, SDE variance",
+                x.into_iter().zip(gaussian).collect(),
+            ),
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
+    report
+        .section(id, "p2 Figure 13 — PDF of roll, SDE against superposition")
+        .text(&format!(
+            "Histograms of X1 sampled every 0.02 s over every hour of the Table 4 (Fn = 0) ensembles, in 80 bars over ±4 standard deviations, with the Gaussian of the SDE's variance. p2 compares the PDFs of a parametrically rolling ship (non-Gaussian, heavy-tailed); with the stand-in the roll is the decay of the initial 5° plus a small forced part, so the comparison checks that the two routes (filter SDE and superposition) give the same roll distribution, not the paper's shape. The L1 distance between the two histograms is {l1:.3} (0 = identical, 2 = disjoint)."
+        ))
+        .figure(id);
+    report.quote(
+        "p2.fig13.l1_sde_vs_superposition",
+        "L1 distance between the SDE and superposition roll histograms",
+        "",
+        None,
+        l1,
+    )?;
     Ok(())
 }
