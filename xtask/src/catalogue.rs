@@ -2,10 +2,6 @@
 
 use crate::report::{Report, Status};
 
-fn pending(what: &str) -> Status {
-    Status::Pending(what.to_owned())
-}
-
 fn drawing(what: &str) -> Status {
     Status::NotReproducible(format!("{what}; a drawing, it carries no data"))
 }
@@ -76,9 +72,9 @@ pub fn list_all(report: &mut Report) {
         ("p2-fig10", "p2 Figures 10, 11, 18", Status::StandIn("moment transients with the stand-in hull's restoring terms".to_owned())),
         ("p2-fig12", "p2 Figure 12", Status::StandIn("SDE roll with the stand-in hull, which does not roll parametrically: decay of the initial 5°".to_owned())),
         ("p2-fig13", "p2 Figure 13", Status::StandIn("SDE and superposition roll PDFs with the stand-in hull: the two routes compared, not the paper's heavy-tailed shape".to_owned())),
-        ("p2-fig14", "p2 Figure 14", pending("the stand-in hull does not roll parametrically in p2's sea state (Tables 5–7), so its roll PDF is degenerate; the PDF fitting itself is in the risk crate")),
-        ("p2-fig15", "p2 Figure 15", pending("the stand-in hull does not roll parametrically in p2's sea state (Tables 5–7), so its roll PDF is degenerate; the PDF fitting itself is in the risk crate")),
-        ("p2-fig16", "p2 Figure 16", pending("the stand-in hull does not roll parametrically in p2's sea state (Tables 5–7), so its roll PDF is degenerate; the PDF fitting itself is in the risk crate")),
+        ("p2-fig14", "p2 Figure 14", Status::NotReproducible("PDFs fitted to closure moments: with the stand-in hull the closure steady state has E[X1²] ≈ 0 (Tables 5–7), so the fitted PDF is degenerate; Figs 15–16 fit the SDE moments instead".to_owned())),
+        ("p2-fig15", "p2 Figure 15", Status::StandIn("type 1 and type 2 PDFs fitted to the SDE moments of the stand-in hull's roll (decay of 5°, not parametric roll)".to_owned())),
+        ("p2-fig16", "p2 Figure 16", Status::StandIn("type 2 PDF fitted to the SDE moments at Fn = 0.04 with the stand-in hull; the closure-moment curve is degenerate and left out".to_owned())),
         ("p2-fig17", "p2 Figure 17", Status::Reproduced),
         ("p2-table7", "p2 Table 7 (+ our 4th order)", Status::StandIn("3rd- and 4th-order closure with the stand-in hull's restoring terms".to_owned())),
     ];

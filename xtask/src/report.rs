@@ -17,8 +17,6 @@ pub enum Status {
     Partial(String),
     /// Cannot be reproduced, and why.
     NotReproducible(String),
-    /// Not yet built: which part of the project will bring it.
-    Pending(String),
 }
 
 impl Status {
@@ -28,7 +26,6 @@ impl Status {
             Status::StandIn(why) => format!("reproduced with a stand-in: {why}"),
             Status::Partial(what) => format!("partly reproduced: {what}"),
             Status::NotReproducible(why) => format!("not reproducible: {why}"),
-            Status::Pending(what) => format!("not yet reproduced: {what}"),
         }
     }
 }

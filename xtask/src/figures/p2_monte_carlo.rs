@@ -14,6 +14,8 @@ use rand_distr::{Distribution, StandardNormal};
 use pararoll_cli::chart::{LineChart, Series};
 use pararoll_cli::roll_histogram::RollHistogram;
 
+use pararoll_risk::{FittedPdf, PdfFamily};
+
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_closure::TABLE_MOMENTS;
@@ -30,6 +32,24 @@ struct Run {
     averages: [f64; 6],
     histogram: RollHistogram,
     trace: Vec<f64>,
+    /// Σ X1ᵏ over the samples, k = 0…6 (k = 0 counts them).
+    powers: [f64; 7],
+}
+
+fn add_powers(powers: &mut [f64; 7], x: f64) {
+    let mut v = 1.0;
+    for p in powers.iter_mut() {
+        *p += v;
+        v *= x;
+    }
+}
+
+/// E[X1ᵏ], k = 1…6, over all samples of all realisations.
+fn raw_moments(runs: &[Run]) -> Vec<f64> {
+    let count: f64 = runs.iter().map(|r| r.powers[0]).sum();
+    (1..7)
+        .map(|k| runs.iter().map(|r| r.powers[k]).sum::<f64>() / count)
+        .collect()
 }
 
 /// Per realisation: time averages of X1, X1², X2, X2², X3, X3² over the hour.
@@ -97,6 +117,7 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 RunningMoments::new(),
             ];
             let mut histogram = RollHistogram::default();
+            let mut powers = [0.0; 7];
             let steps = (DURATION_S / dt) as usize;
             for i in 0..steps {
                 x = rk4_step(&sys, i as f64 * dt, &x, dt);
@@ -104,11 +125,13 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 m[1].push(x[1]);
                 m[2].push(y[2 * (i + 1)]);
                 histogram.add(x[0]);
+                add_powers(&mut powers, x[0]);
             }
             Ok(Run {
                 averages: averages(&m),
                 histogram,
                 trace: Vec::new(),
+                powers,
             })
         },
         None,
@@ -151,6 +174,7 @@ fn sde_runs(
                 RunningMoments::new(),
             ];
             let mut histogram = RollHistogram::default();
+            let mut powers = [0.0; 7];
             let mut trace = Vec::new();
             let trace_every = (TRACE_DT_S / 0.001).round() as usize;
             for i in 0..steps {
@@ -160,6 +184,7 @@ fn sde_runs(
                     m[1].push(x[1]);
                     m[2].push(x[2]);
                     histogram.add(x[0]);
+                    add_powers(&mut powers, x[0]);
                 }
                 if index == 0 && i % trace_every == trace_every - 1 {
                     trace.push(x[0]);
@@ -169,6 +194,7 @@ fn sde_runs(
                 averages: averages(&m),
                 histogram,
                 trace,
+                powers,
             }
         },
         None,
@@ -189,6 +215,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "The E[X1] entries of p2 Table 4 are garbled in the source text (Table 5 gives 1.10e-5 for the SDE); treat them as unreliable. The roll model of p2 eq 18 with the stand-in hull's γ and ρ and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. With the stand-in the roll does not resonate; what remains of E[X1²] is the decay of the initial 5°."
     ));
     let mut fn0 = None;
+    let (mut fn0_sde, mut fn004_sde) = (None, None);
     for (id, fn_key, table, beta_key, filter, spectrum_encounter) in [
         (
             "table4",
@@ -214,9 +241,12 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
+        let variance = ensemble(&sde)[1].0 - ensemble(&sde)[0].0.powi(2);
         if id == "table4" {
-            let variance = ensemble(&sde)[1].0 - ensemble(&sde)[0].0.powi(2);
             fn0 = Some((merged(&sup), merged(&sde), sde[0].trace.clone(), variance));
+            fn0_sde = Some((merged(&sde), raw_moments(&sde), variance));
+        } else {
+            fn004_sde = Some((merged(&sde), raw_moments(&sde), variance));
         }
         for (kind, per) in [("superposition", &sup), ("sde", &sde)] {
             for (i, (mean, half)) in ensemble(per).iter().enumerate() {
@@ -244,6 +274,110 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         roll_trace_figure(ctx, report, &trace)?;
         roll_pdf_figure(ctx, report, &sup, &sde, variance)?;
     }
+    if let Some((histogram, raw, variance)) = fn0_sde {
+        fitted_pdf_figure(
+            ctx,
+            report,
+            "p2-fig15",
+            "0",
+            &histogram,
+            &raw,
+            variance,
+            &[PdfFamily::Type1, PdfFamily::Type2],
+        )?;
+    }
+    if let Some((histogram, raw, variance)) = fn004_sde {
+        fitted_pdf_figure(
+            ctx,
+            report,
+            "p2-fig16",
+            "0.04",
+            &histogram,
+            &raw,
+            variance,
+            &[PdfFamily::Type2],
+        )?;
+    }
+    Ok(())
+}
+
+/// p2 Figs 15–16: PDFs of type 1 (eq 25) and type 2 (eq 26) fitted to the SDE's raw moments
+/// of X1 (orders 1–6), beside the SDE histogram.
+#[allow(clippy::too_many_arguments)]
+fn fitted_pdf_figure(
+    ctx: &Context,
+    report: &mut Report,
+    id: &str,
+    froude: &str,
+    histogram: &RollHistogram,
+    raw: &[f64],
+    variance_rad2: f64,
+    families: &[PdfFamily],
+) -> anyhow::Result<()> {
+    let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
+    let half = (4.0 * sd_deg).max(0.5);
+    let bars = histogram.density_per_deg(half, 80);
+    let x: Vec<f64> = bars.iter().map(|p| p.0).collect();
+    let mut table = CsvTable::new()
+        .column("roll_deg", x.clone())
+        .column("pdf_sde_per_deg", bars.iter().map(|p| p.1).collect());
+    let mut series = vec![Series::line("SDE histogram", bars.clone())];
+    let width = if bars.len() > 1 {
+        bars[1].0 - bars[0].0
+    } else {
+        2.0 * half
+    };
+    let mut notes = Vec::new();
+    for family in families {
+        let name = match family {
+            PdfFamily::Type1 => "type1",
+            PdfFamily::Type2 => "type2",
+        };
+        let fit = FittedPdf::fit(*family, raw, &[1.0; 6])?;
+        let per_deg: Vec<f64> = x
+            .iter()
+            .map(|d| fit.density(d.to_radians()) * std::f64::consts::PI / 180.0)
+            .collect();
+        let l1: f64 = per_deg
+            .iter()
+            .zip(&bars)
+            .map(|(f, b)| (f - b.1).abs() * width)
+            .sum();
+        report.quote(
+            &format!("{}.{name}.l1_vs_sde", id.replace('-', ".")),
+            &format!("L1 distance between the {name} PDF and the SDE histogram"),
+            "",
+            None,
+            l1,
+        )?;
+        notes.push(format!(
+            "{name}: L1 distance to the histogram {l1:.3}, fit objective {:.2e}",
+            fit.objective
+        ));
+        table = table.column(format!("pdf_{name}_per_deg"), per_deg.clone());
+        series.push(Series::line(
+            format!("{name} fitted to SDE moments"),
+            x.iter().copied().zip(per_deg).collect(),
+        ));
+    }
+    table.write(&ctx.data_path(id))?;
+    LineChart {
+        title: format!(
+            "p2 Fig {}: PDFs fitted to SDE moments, Fn = {froude} (stand-in hull)",
+            &id[6..]
+        ),
+        x_label: "roll angle [deg]".to_owned(),
+        y_label: "probability density [1/deg]".to_owned(),
+        series,
+    }
+    .render(&ctx.figure_stem(id))?;
+    report
+        .section(id, &format!("p2 Figure {} — PDFs fitted to the SDE moments, Fn = {froude}", &id[6..]))
+        .text(&format!(
+            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate) to E[X1ᵏ], k = 1…6, of all samples of the Fn = {froude} SDE ensemble of the Table 4 section, drawn over the histogram of the same samples. p2 also fits to closure moments; with the stand-in the closure's steady state has E[X1²] ≈ 0 (Tables 5–7), so that curve is degenerate and not drawn. The stand-in's roll is the decay of the initial 5°, sharply peaked at 0, not parametric roll. {}.",
+            notes.join("; ")
+        ))
+        .figure(id);
     Ok(())
 }
 
