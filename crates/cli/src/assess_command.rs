@@ -6,7 +6,9 @@ use std::time::Instant;
 
 use anyhow::{Context, bail};
 use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::DMatrix;
+use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
 use pararoll_filter::{FitOptions, fit_filter};
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
@@ -21,8 +23,6 @@ use crate::assess_config::AssessConfig;
 use crate::assess_figure::render_roll_pdf;
 use crate::assess_ship::assessed_ship;
 use crate::spectrum_args::{SpectrumArgs, SpectrumKind};
-use indicatif::{ProgressBar, ProgressStyle};
-use pararoll_cli::roll_histogram::RollHistogram;
 
 /// `pararoll assess --config FILE.toml [--out DIR]`.
 #[derive(Debug, Args)]

@@ -1,20 +1,19 @@
 //! p2 Tables 4–6, Monte Carlo columns: the roll + filter model simulated by superposition
 //! (RK4, dt = 0.02 s) and as the 8-state SDE (Euler–Maruyama, dt = 0.001 s), 100 one-hour
-//! realisations each (quick: 10), roll starting at 5°, with the stand-in hull.
+//! realisations each (quick: 10), roll starting at 5°, with the stand-in hull; and p2 Figs 12,
+//! 13, 15 and 16, drawn from the same ensembles.
 
 use std::f64::consts::PI;
 
+use pararoll_cli::chart::{LineChart, Series};
+use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, rk4_step};
+use pararoll_risk::{FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand_distr::{Distribution, StandardNormal};
-
-use pararoll_cli::chart::{LineChart, Series};
-use pararoll_cli::roll_histogram::RollHistogram;
-
-use pararoll_risk::{FittedPdf, PdfFamily};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
