@@ -10,13 +10,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::DMatrix;
 use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
-use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_filter::{FitOptions, StationarySampler, fit_filter};
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
 use pararoll_risk::{
     FittedPdf, PdfFamily, RateEstimate, WaitingTime, probability_of_exceedance, scatter_rate_per_h,
 };
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
-use rand_distr::{Distribution, StandardNormal};
 use serde_json::json;
 
 use crate::assess_config::AssessConfig;
@@ -139,7 +138,7 @@ impl AssessCommand {
             // Monte Carlo check: the 8-state SDE.
             let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, filter)?;
             let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
-            let chol = p.clone().cholesky().context("filter covariance")?.l();
+            let stationary = StationarySampler::new(filter)?;
             let thresholds: Vec<f64> = a.thresholds_deg.iter().map(|d| d.to_radians()).collect();
             let steps = (a.duration_s / 0.001) as usize;
             let done_before = (s * a.realisations) as u64;
@@ -150,8 +149,7 @@ impl AssessCommand {
             }
             .run(
                 |_, rng| {
-                    let z: Vec<f64> = (0..6).map(|_| StandardNormal.sample(rng)).collect();
-                    let y0 = &chol * nalgebra::DVector::from_vec(z);
+                    let y0 = stationary.sample(rng);
                     let mut x = [
                         5f64.to_radians(),
                         0.0,

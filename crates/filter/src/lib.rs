@@ -26,6 +26,7 @@ mod lyapunov;
 mod poles;
 mod quadratic_factors;
 mod simulation;
+mod stationary_sampler;
 mod yule_walker;
 
 pub use error::FilterError;
@@ -34,4 +35,5 @@ pub use linear_filter::LinearFilter;
 pub use lyapunov::solve_lyapunov;
 pub use poles::{Pole, polynomial_roots};
 pub use simulation::{ExactDiscretisation, Recording, Start};
+pub use stationary_sampler::StationarySampler;
 pub use yule_walker::{YuleWalkerFit, yule_walker};

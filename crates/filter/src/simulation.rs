@@ -4,7 +4,7 @@ use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::{FilterError, LinearFilter};
+use crate::{FilterError, LinearFilter, StationarySampler};
 
 /// Where a simulation starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,17 +56,7 @@ fn initial_state<R: Rng + ?Sized>(
     let n = filter.order();
     match start {
         Start::Zero => Ok(DVector::zeros(n)),
-        Start::Stationary => {
-            let p = filter.stationary_covariance()?;
-            let l = p
-                .cholesky()
-                .ok_or(FilterError::LinearAlgebra(
-                    "stationary covariance not positive definite",
-                ))?
-                .l();
-            let z = DVector::from_iterator(n, (0..n).map(|_| StandardNormal.sample(rng)));
-            Ok(l * z)
-        }
+        Start::Stationary => Ok(StationarySampler::new(filter)?.sample(rng)),
     }
 }
 

@@ -7,13 +7,12 @@ use std::f64::consts::PI;
 
 use pararoll_cli::chart::{LineChart, Series};
 use pararoll_cli::roll_histogram::RollHistogram;
-use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_filter::{FitOptions, LinearFilter, StationarySampler, fit_filter};
 use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, rk4_step};
 use pararoll_risk::{FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
-use rand_distr::{Distribution, StandardNormal};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
@@ -146,17 +145,12 @@ fn sde_runs(
 ) -> anyhow::Result<Vec<Run>> {
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
-    let p = filter.stationary_covariance()?;
-    let chol = p
-        .cholesky()
-        .ok_or_else(|| anyhow::anyhow!("filter covariance not positive definite"))?
-        .l();
+    let stationary = StationarySampler::new(filter)?;
     let steps = (DURATION_S / 0.001) as usize;
     let results = Ensemble { realisations, seed }.run(
         |index, rng| {
             // The filter starts from its stationary distribution, the roll at 5° (p2 §4.2).
-            let z: Vec<f64> = (0..6).map(|_| StandardNormal.sample(rng)).collect();
-            let y0 = &chol * nalgebra::DVector::from_vec(z);
+            let y0 = stationary.sample(rng);
             let mut x = [
                 5f64.to_radians(),
                 0.0,
