@@ -150,16 +150,7 @@ impl AssessCommand {
             .run(
                 |_, rng| {
                     let y0 = stationary.sample(rng);
-                    let mut x = [
-                        5f64.to_radians(),
-                        0.0,
-                        y0[0],
-                        y0[1],
-                        y0[2],
-                        y0[3],
-                        y0[4],
-                        y0[5],
-                    ];
+                    let mut x = RollFilterSde::<8>::state(5f64.to_radians(), 0.0, y0.as_slice());
                     let mut mc = Mc {
                         sums: [0.0; 7],
                         entries: vec![0; thresholds.len()],

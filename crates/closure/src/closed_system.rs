@@ -80,6 +80,37 @@ impl ClosedMomentSystem {
                 1 + s_len + high_indices.len() - 1
             }
         }
+        /// Terms of m(c) = Σ_d B(c′, d) κ(d + e_i) m(c′ − d) with c′ = c − e_i, i the first
+        /// non-zero exponent of c, over the d ≤ c′ that `keep(d, c′)` accepts.
+        #[allow(clippy::too_many_arguments)]
+        fn recursion_terms(
+            c: &Exponents,
+            keep: &dyn Fn(&Exponents, &Exponents) -> bool,
+            k: usize,
+            state: &HashMap<Exponents, usize>,
+            s_len: usize,
+            high: &mut HashMap<Exponents, usize>,
+            high_indices: &mut Vec<Exponents>,
+        ) -> Vec<Product> {
+            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
+            let mut cp = c.clone();
+            cp[i] -= 1;
+            let mut terms = Vec::new();
+            for d in sub_indices(&cp) {
+                if !keep(&d, &cp) {
+                    continue;
+                }
+                let mut de = d.clone();
+                de[i] += 1;
+                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
+                terms.push(Product {
+                    coef: multi_binomial(&cp, &d),
+                    kappa: state[&de],
+                    source: source_of(&rest, k, state, s_len, high, high_indices),
+                });
+            }
+            terms
+        }
         let mut equations = Vec::with_capacity(s_len);
         for c in &indices {
             let lc = sde.generator(c);
@@ -97,23 +128,15 @@ impl ClosedMomentSystem {
         // Cumulant plan.
         let mut cumulant_plan = Vec::with_capacity(s_len);
         for c in &indices {
-            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
-            let mut cp = c.clone();
-            cp[i] -= 1;
-            let mut terms = Vec::new();
-            for d in sub_indices(&cp) {
-                if d == cp {
-                    continue;
-                }
-                let mut de = d.clone();
-                de[i] += 1;
-                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
-                terms.push(Product {
-                    coef: multi_binomial(&cp, &d),
-                    kappa: state[&de],
-                    source: source_of(&rest, k, &state, s_len, &mut high, &mut high_indices),
-                });
-            }
+            let terms = recursion_terms(
+                c,
+                &|d, cp| d != cp,
+                k,
+                &state,
+                s_len,
+                &mut high,
+                &mut high_indices,
+            );
             cumulant_plan.push(terms);
         }
         // Higher moments: the recursion m(c' + e_i) = Σ_{d ≤ c', |d| < K} B κ(d + e_i) m(c' − d),
@@ -122,23 +145,15 @@ impl ClosedMomentSystem {
         let mut next = 0;
         while next < high_indices.len() {
             let c = high_indices[next].clone();
-            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
-            let mut cp = c.clone();
-            cp[i] -= 1;
-            let mut terms = Vec::new();
-            for d in sub_indices(&cp) {
-                if order(&d) >= k {
-                    continue;
-                }
-                let mut de = d.clone();
-                de[i] += 1;
-                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
-                terms.push(Product {
-                    coef: multi_binomial(&cp, &d),
-                    kappa: state[&de],
-                    source: source_of(&rest, k, &state, s_len, &mut high, &mut high_indices),
-                });
-            }
+            let terms = recursion_terms(
+                &c,
+                &|d, _| order(d) < k,
+                k,
+                &state,
+                s_len,
+                &mut high,
+                &mut high_indices,
+            );
             high_plan.push(terms);
             next += 1;
         }

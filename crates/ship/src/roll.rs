@@ -288,6 +288,19 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
             noise: filter.k() * std::f64::consts::PI.sqrt(),
         })
     }
+
+    /// The state [φ (rad), φ̇ (rad/s), y_1 … y_{N−2}] from the roll and the filter state
+    /// (e.g. a stationary draw of the filter); filter entries beyond N − 2 are ignored and
+    /// missing ones are 0.
+    pub fn state(roll_rad: f64, roll_rate_rad_s: f64, filter_state: &[f64]) -> [f64; N] {
+        let mut x = [0.0; N];
+        x[0] = roll_rad;
+        x[1] = roll_rate_rad_s;
+        for (xi, yi) in x[2..].iter_mut().zip(filter_state) {
+            *xi = *yi;
+        }
+        x
+    }
 }
 
 impl<const N: usize> SdeSystem<N, 1> for RollFilterSde<'_, N> {

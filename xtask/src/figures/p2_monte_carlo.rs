@@ -151,16 +151,7 @@ fn sde_runs(
         |index, rng| {
             // The filter starts from its stationary distribution, the roll at 5° (p2 §4.2).
             let y0 = stationary.sample(rng);
-            let mut x = [
-                5f64.to_radians(),
-                0.0,
-                y0[0],
-                y0[1],
-                y0[2],
-                y0[3],
-                y0[4],
-                y0[5],
-            ];
+            let mut x = RollFilterSde::<8>::state(5f64.to_radians(), 0.0, y0.as_slice());
             let mut m = [
                 RunningMoments::new(),
                 RunningMoments::new(),
