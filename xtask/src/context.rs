@@ -19,7 +19,9 @@ pub struct Context {
     pub p2_filter: OnceLock<P2Filter>,
     /// p2's effective-wave records (superposition and SDE), computed once.
     pub p2_records: OnceLock<EffectiveWaveRecords>,
-    /// The C11 stand-in hull and its fitted restoring terms, computed once.
+    /// The full-scale DTC mesh, read once.
+    pub dtc_mesh: OnceLock<pararoll_hull::HullMesh>,
+    /// The real-lines C11-class hull and its fitted restoring terms, computed once.
     pub p2_restoring: OnceLock<P2Restoring>,
     /// The moment-closure solutions of p2 Tables 5–7, computed once.
     pub p2_closure: OnceLock<ClosureResults>,
@@ -34,6 +36,7 @@ impl Context {
             reference,
             p2_filter: OnceLock::new(),
             p2_records: OnceLock::new(),
+            dtc_mesh: OnceLock::new(),
             p2_restoring: OnceLock::new(),
             p2_closure: OnceLock::new(),
         }

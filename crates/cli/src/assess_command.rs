@@ -248,7 +248,7 @@ impl AssessCommand {
             })
             .collect::<anyhow::Result<_>>()?;
         let result = json!({
-            "ship": { "restoring_from": ship.source, "length_m": length, "gm_m": gm, "kg_m": ship.kg_m, "gamma": gamma, "rho": ship.rho, "omega0_rad_s": omega0 },
+            "ship": { "restoring_from": ship.source, "lpp_m": length, "gm_m": gm, "kg_m": ship.kg_m, "gamma": gamma, "rho": ship.rho, "omega0_rad_s": omega0 },
             "exposure_h": a.exposure_h,
             "sea_states": per_state,
             "operational": combined,
@@ -260,7 +260,7 @@ impl AssessCommand {
                 serde_json::to_string_pretty(&result)?,
             )?;
             let mut md = String::from("# pararoll assessment\n\n");
-            md.push_str(&format!("Ship: L = {length:.1} m, GM = {gm:.3} m, KG = {}, roll period {} s, restoring from {}. Exposure {} h.\n\n", ship.kg_m.map_or("not given".into(), |kg| format!("{kg:.2} m")), cfg.ship.roll_period_s, ship.source, a.exposure_h));
+            md.push_str(&format!("Ship: Lpp = {length:.1} m, GM = {gm:.3} m, KG = {}, roll period {} s, restoring from {}. Exposure {} h.\n\n", ship.kg_m.map_or("not given".into(), |kg| format!("{kg:.2} m")), cfg.ship.roll_period_s, ship.source, a.exposure_h));
             md.push_str(
                 "| threshold | long-run rate (1/h) | risk over the exposure |\n|---|---|---|\n",
             );

@@ -24,7 +24,12 @@ pub struct AssessConfig {
 #[serde(deny_unknown_fields)]
 pub struct ShipConfig {
     pub offsets: Option<PathBuf>,
-    pub length_m: Option<f64>,
+    pub mesh: Option<PathBuf>,
+    pub mesh_axes: Option<String>,
+    pub mesh_scale: Option<MeshScale>,
+    pub mesh_origin_m: Option<[f64; 3]>,
+    pub lpp_m: Option<f64>,
+    pub aft_perpendicular_x_m: Option<f64>,
     pub draught_m: Option<f64>,
     pub gm_m: Option<f64>,
     pub kg_m: Option<f64>,
@@ -39,6 +44,16 @@ pub struct ShipConfig {
     pub speed_m_s: f64,
     #[serde(default = "head_seas")]
     pub heading_deg: f64,
+}
+
+/// `ship.mesh_scale`: one factor for all axes, or `[x, y, z]` (an affine stretch).
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(untagged)]
+pub enum MeshScale {
+    /// The same factor on every axis.
+    Uniform(f64),
+    /// One factor per hull axis.
+    PerAxis([f64; 3]),
 }
 
 fn head_seas() -> f64 {
@@ -195,7 +210,7 @@ impl AssessConfig {
     pub fn validate(&self) -> anyhow::Result<()> {
         let s = &self.ship;
         for (name, value) in [
-            ("ship.length_m", s.length_m),
+            ("ship.lpp_m", s.lpp_m),
             ("ship.draught_m", s.draught_m),
             ("ship.gm_m", s.gm_m),
             ("ship.kg_m", s.kg_m),
@@ -203,6 +218,14 @@ impl AssessConfig {
             if let Some(v) = value {
                 check(name, v, v > 0.0, "(0, inf) m")?;
             }
+        }
+        if let Some(v) = s.aft_perpendicular_x_m {
+            check(
+                "ship.aft_perpendicular_x_m",
+                v,
+                v.is_finite(),
+                "any finite m",
+            )?;
         }
         check(
             "ship.roll_period_s",

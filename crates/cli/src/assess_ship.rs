@@ -1,24 +1,17 @@
-//! The restoring of the assessed ship, from one of three sources: hull offsets (hydrostatics
-//! by pararoll-hull), GZ and ΔGM tables, or the polynomials γ and ρ of p2 eq 18–19 directly.
+//! The restoring of the assessed ship, from one of three sources: a hull, as offsets or a mesh
+//! (hydrostatics and fits by pararoll-hull), GZ and ΔGM tables, or the polynomials γ and ρ of
+//! p2 eq 18–19 directly.
 
 use std::path::Path;
 
 use anyhow::{Context, bail};
-use pararoll_hull::{HullOffsets, LoadedHull, fit_odd_polynomial, fit_polynomial_without_constant};
+use pararoll_hull::{
+    LoadedHull, Perpendiculars, RestoringSampling, fit_odd_polynomial,
+    fit_polynomial_without_constant,
+};
 
-use crate::assess_config::ShipConfig;
-
-/// Heels of the GZ curve computed from offsets, rad (0° to 80° by 2°).
-fn heels_rad() -> Vec<f64> {
-    (0..=40)
-        .map(|i| (2.0 * f64::from(i)).to_radians())
-        .collect()
-}
-
-/// Effective-wave elevations of the ΔGM curve computed from offsets, m (−6 m to 6 m).
-fn elevations_m() -> Vec<f64> {
-    (0..=40).map(|i| -6.0 + 0.3 * f64::from(i)).collect()
-}
+use crate::assess_config::{MeshScale, ShipConfig};
+use crate::hull_input;
 
 /// Highest power of the ΔGM polynomial ρ (p2 eq 19).
 const RHO_ORDER: usize = 12;
@@ -26,7 +19,7 @@ const RHO_ORDER: usize = 12;
 /// What the roll model needs of the ship.
 #[derive(Debug, Clone)]
 pub struct AssessedShip {
-    /// Length for Grim's effective wave, m.
+    /// Length between perpendiculars, m: Grim's effective-wave length and the Froude number.
     pub length_m: f64,
     /// Calm-water metacentric height, m.
     pub gm_m: f64,
@@ -36,64 +29,76 @@ pub struct AssessedShip {
     pub gamma: [f64; 5],
     /// ΔGM = ρ1 ζ + … + ρN ζᴺ (p2 eq 19), ζ effective elevation in m, ΔGM in m.
     pub rho: Vec<f64>,
-    /// Where the restoring came from: "offsets", "tables" or "polynomials" (mixed as "a + b").
+    /// Where the restoring came from: "sections", "mesh", "tables" or "polynomials" (mixed as
+    /// "a + b").
     pub source: String,
 }
 
-fn not_with_offsets(ship: &ShipConfig) -> anyhow::Result<()> {
+fn not_with_hull(ship: &ShipConfig) -> anyhow::Result<()> {
     for (name, given) in [
-        ("length_m", ship.length_m.is_some()),
         ("gz_table", ship.gz_table.is_some()),
         ("dgm_table", ship.dgm_table.is_some()),
         ("gamma", ship.gamma.is_some()),
         ("rho", ship.rho.is_some()),
     ] {
         if given {
-            bail!("ship.{name}: not allowed with ship.offsets (the hull gives it)");
+            bail!("ship.{name}: not allowed with ship.offsets or ship.mesh (the hull gives it)");
         }
     }
     Ok(())
 }
 
-fn from_offsets(ship: &ShipConfig, offsets: &Path, base: &Path) -> anyhow::Result<AssessedShip> {
-    not_with_offsets(ship)?;
-    let path = base.join(offsets);
-    let text = std::fs::read_to_string(&path)
-        .with_context(|| format!("ship.offsets: reading {}", path.display()))?;
-    let hull = HullOffsets::from_csv(&text).context("ship.offsets")?;
-    let Some(draught) = ship.draught_m else {
-        bail!("ship.draught_m: required with ship.offsets");
+fn from_hull(ship: &ShipConfig, base: &Path) -> anyhow::Result<AssessedShip> {
+    not_with_hull(ship)?;
+    let scale = match ship.mesh_scale {
+        None => [1.0; 3],
+        Some(MeshScale::Uniform(s)) => [s; 3],
+        Some(MeshScale::PerAxis(s)) => s,
     };
+    let options = hull_input::mesh_options(
+        ship.mesh_axes.as_deref().unwrap_or("x,y,z"),
+        scale,
+        ship.mesh_origin_m.unwrap_or([0.0; 3]),
+        "ship.mesh_axes",
+    )?;
+    let hull = hull_input::read_geometry(
+        ship.offsets.as_ref().map(|p| base.join(p)).as_deref(),
+        ship.mesh.as_ref().map(|p| base.join(p)).as_deref(),
+        &options,
+        "ship.offsets, ship.mesh",
+    )?;
+    let Some(draught) = ship.draught_m else {
+        bail!("ship.draught_m: required with ship.offsets or ship.mesh");
+    };
+    let Some(lpp) = ship.lpp_m else {
+        bail!("ship.lpp_m: required (length between perpendiculars, m)");
+    };
+    let perp = Perpendiculars::new(ship.aft_perpendicular_x_m.unwrap_or(0.0), lpp)
+        .context("ship.lpp_m, ship.aft_perpendicular_x_m")?;
     let loaded = match (ship.gm_m, ship.kg_m) {
-        (Some(gm), None) => LoadedHull::with_gm(hull, draught, gm, 1025.0),
-        (None, Some(kg)) => LoadedHull::new(hull, draught, kg, 1025.0),
-        _ => bail!("ship.gm_m, ship.kg_m: give exactly one with ship.offsets"),
+        (Some(gm), None) => LoadedHull::with_gm(hull, perp, draught, gm, 1025.0),
+        (None, Some(kg)) => LoadedHull::new(hull, perp, draught, kg, 1025.0),
+        _ => bail!("ship.gm_m, ship.kg_m: give exactly one with a hull"),
     }
     .context("ship")?;
     let gm = loaded.particulars().gm_m;
     if !(gm > 0.0) {
         bail!("ship: GM = {gm:.3} m from ship.kg_m: allowed a positive GM (an upright ship)");
     }
-    let length = loaded.hull().length_m();
-    let heels = heels_rad();
-    let gz = loaded.gz_curve(&heels, None).context("ship: GZ curve")?;
-    let gz_fit = fit_odd_polynomial(&heels, &gz.iter().map(|g| g / gm).collect::<Vec<_>>(), 5)?;
-    let elevations = elevations_m();
-    let dgm = loaded
-        .delta_gm_curve(&elevations, length)
-        .context("ship: ΔGM curve")?;
-    let rho = fit_polynomial_without_constant(
-        &elevations,
-        &dgm.iter().map(|d| d.1).collect::<Vec<_>>(),
-        RHO_ORDER,
-    )?;
+    let sampling = RestoringSampling {
+        rho_order: RHO_ORDER,
+        ..RestoringSampling::p2(lpp)
+    };
+    let fit = loaded
+        .restoring_fit(&sampling)
+        .context("ship: restoring curves")?;
     Ok(AssessedShip {
-        length_m: length,
+        length_m: lpp,
         gm_m: gm,
         kg_m: Some(loaded.kg_m()),
-        gamma: std::array::from_fn(|i| gz_fit.coefficients[i]),
-        rho: rho.coefficients,
-        source: "offsets".into(),
+        gamma: fit.gamma(),
+        rho: fit.rho_fit.coefficients,
+        source: loaded.hull().kind().into(),
     })
 }
 
@@ -143,25 +148,34 @@ fn rho_from(ship: &ShipConfig) -> anyhow::Result<(Vec<f64>, &'static str)> {
 }
 
 /// The ship's restoring from whichever source the file gives; `base` is the folder of the
-/// file, against which `ship.offsets` is resolved.
+/// file, against which `ship.offsets` and `ship.mesh` are resolved.
 ///
 /// # Errors
 /// A missing or conflicting field, named by its path (`ship.gm_m`, `ship.gz_table`, …);
 /// hull and fit errors.
 pub fn assessed_ship(ship: &ShipConfig, base: &Path) -> anyhow::Result<AssessedShip> {
-    if let Some(offsets) = &ship.offsets {
-        return from_offsets(ship, offsets, base);
+    if ship.offsets.is_some() || ship.mesh.is_some() {
+        return from_hull(ship, base);
     }
     for (name, given) in [
         ("draught_m", ship.draught_m.is_some()),
         ("kg_m", ship.kg_m.is_some()),
+        (
+            "aft_perpendicular_x_m",
+            ship.aft_perpendicular_x_m.is_some(),
+        ),
+        ("mesh_axes", ship.mesh_axes.is_some()),
+        ("mesh_scale", ship.mesh_scale.is_some()),
+        ("mesh_origin_m", ship.mesh_origin_m.is_some()),
     ] {
         if given {
-            bail!("ship.{name}: only with ship.offsets (without a hull give ship.gm_m)");
+            bail!(
+                "ship.{name}: only with ship.offsets or ship.mesh (without a hull give ship.gm_m)"
+            );
         }
     }
-    let (Some(length), Some(gm)) = (ship.length_m, ship.gm_m) else {
-        bail!("ship.length_m, ship.gm_m: both required without ship.offsets");
+    let (Some(length), Some(gm)) = (ship.lpp_m, ship.gm_m) else {
+        bail!("ship.lpp_m, ship.gm_m: both required without a hull");
     };
     let (gamma, gz_source) = gamma_from(ship, gm)?;
     let (rho, dgm_source) = rho_from(ship)?;

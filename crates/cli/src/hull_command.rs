@@ -6,9 +6,11 @@ use std::path::PathBuf;
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use pararoll_hull::{
-    C11Particulars, HullOffsets, LoadedHull, RegularWave, c11_standin, fit_odd_polynomial,
-    fit_polynomial_without_constant,
+    C11Particulars, HullGeometry, LoadedHull, Perpendiculars, RegularWave, c11_standin,
+    fit_odd_polynomial, fit_polynomial_without_constant,
 };
+
+use crate::hull_input;
 use serde_json::json;
 
 /// `pararoll hull <verb>`.
@@ -18,30 +20,97 @@ pub struct HullCommand {
     verb: HullVerb,
 }
 
+/// The mesh options, flattened into the verbs that read a mesh.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct MeshArgs {
+    /// Which file axis is the hull's x (forward), y and z (up), e.g. `x,-y,z` or `-x,y,z`.
+    #[arg(long, default_value = "x,y,z", value_name = "AXES")]
+    mesh_axes: String,
+    /// Scale from file units to metres: one factor for all axes (e.g. 59.407 for the DTC
+    /// mesh) or `sx,sy,sz` to stretch the hull affinely.
+    #[arg(long, value_delimiter = ',', num_args = 1..=3, default_values_t = [1.0], value_name = "S[,SY,SZ]")]
+    mesh_scale: Vec<f64>,
+    /// Point (m, after scaling) that becomes the origin: `x,y,z`.
+    #[arg(long, value_delimiter = ',', num_args = 3, default_values_t = [0.0, 0.0, 0.0], value_name = "X,Y,Z")]
+    mesh_origin_m: Vec<f64>,
+}
+
+impl MeshArgs {
+    fn options(&self) -> anyhow::Result<pararoll_hull::MeshOptions> {
+        let scale = match self.mesh_scale[..] {
+            [s] => [s; 3],
+            [x, y, z] => [x, y, z],
+            _ => bail!("--mesh-scale: allowed one factor or three (sx,sy,sz)"),
+        };
+        hull_input::mesh_options(
+            &self.mesh_axes,
+            scale,
+            [
+                self.mesh_origin_m[0],
+                self.mesh_origin_m[1],
+                self.mesh_origin_m[2],
+            ],
+            "--mesh-axes",
+        )
+    }
+}
+
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 struct Loading {
     /// Offsets CSV (`x_m,z_m,half_breadth_m`; see docs/hull.md).
+    #[arg(
+        long,
+        value_name = "FILE",
+        required_unless_present = "mesh",
+        conflicts_with = "mesh"
+    )]
+    offsets: Option<PathBuf>,
+    /// Closed hull surface as STL, ASCII or binary, optionally gzip-compressed (`.stl.gz`).
     #[arg(long, value_name = "FILE")]
-    offsets: PathBuf,
+    mesh: Option<PathBuf>,
+    #[command(flatten)]
+    mesh_args: MeshArgs,
+    /// Length between perpendiculars Lpp, m (Cb, amidships and the default wave length use it).
+    #[arg(long, value_name = "M")]
+    lpp_m: f64,
+    /// x of the aft perpendicular on the hull's axis, m.
+    #[arg(long, default_value_t = 0.0, value_name = "M")]
+    ap_x_m: f64,
     /// Level draught, m.
-    #[arg(long)]
+    #[arg(long, value_name = "M")]
     draught: f64,
-    /// KG above the baseline, m.
-    #[arg(long)]
-    kg: f64,
+    /// KG above the baseline, m (or give --gm).
+    #[arg(
+        long,
+        value_name = "M",
+        required_unless_present = "gm",
+        conflicts_with = "gm"
+    )]
+    kg: Option<f64>,
+    /// Calm-water GM, m (KG is set to KM − GM).
+    #[arg(long, value_name = "M")]
+    gm: Option<f64>,
     /// Water density, kg/m³.
     #[arg(long, default_value_t = 1025.0)]
     rho: f64,
 }
 
 impl Loading {
-    fn load(&self) -> anyhow::Result<LoadedHull> {
-        let text = std::fs::read_to_string(&self.offsets)
-            .with_context(|| format!("reading {}", self.offsets.display()))?;
-        let hull =
-            HullOffsets::from_csv(&text).with_context(|| format!("{}", self.offsets.display()))?;
-        Ok(LoadedHull::new(hull, self.draught, self.kg, self.rho)?)
+    fn load(&self) -> anyhow::Result<LoadedHull<HullGeometry>> {
+        let hull = hull_input::read_geometry(
+            self.offsets.as_deref(),
+            self.mesh.as_deref(),
+            &self.mesh_args.options()?,
+            "--offsets, --mesh",
+        )?;
+        let perp = Perpendiculars::new(self.ap_x_m, self.lpp_m).context("--lpp-m, --ap-x-m")?;
+        Ok(match (self.kg, self.gm) {
+            (Some(kg), None) => LoadedHull::new(hull, perp, self.draught, kg, self.rho)?,
+            (None, Some(gm)) => LoadedHull::with_gm(hull, perp, self.draught, gm, self.rho)?,
+            _ => bail!("--kg, --gm: give exactly one"),
+        })
     }
 }
 
@@ -78,7 +147,25 @@ enum HullVerb {
         #[arg(long, default_value_t = 12)]
         order: usize,
     },
-    /// Write the offsets of the C11-class stand-in hull (p2 Table 3 particulars) as CSV.
+    /// Cut transverse sections from a mesh and write them as an offsets CSV.
+    Slice {
+        /// Closed hull surface as STL, ASCII or binary, optionally gzip-compressed.
+        #[arg(long, value_name = "FILE")]
+        mesh: PathBuf,
+        #[command(flatten)]
+        mesh_args: MeshArgs,
+        /// Number of stations, evenly spaced over the mesh's length.
+        #[arg(long, default_value_t = 121)]
+        stations: usize,
+        /// Points per station, evenly spaced from the section's keel to its top.
+        #[arg(long, default_value_t = 60)]
+        points: usize,
+        /// Output offsets CSV.
+        #[arg(long, value_name = "FILE")]
+        write: PathBuf,
+    },
+    /// Write the offsets of the synthetic C11 stand-in (p2 Table 3 particulars) as CSV.
+    /// Unrepresentative: its GM rises on a crest, so it cannot roll parametrically.
     C11Standin {
         /// Output file.
         #[arg(long, value_name = "FILE")]
@@ -100,12 +187,13 @@ impl HullCommand {
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         match self.verb {
             HullVerb::Particulars(l) => {
-                let p = l.load()?.particulars();
+                let ship = l.load()?;
+                let p = ship.particulars();
                 serde_json::to_writer_pretty(
                     &mut *out,
                     &json!({
                         "draught_m": p.draught_m, "volume_m3": p.volume_m3, "displacement_kg": p.displacement_kg,
-                        "lcb_m": p.lcb_m, "kb_m": p.kb_m, "waterplane_area_m2": p.waterplane_area_m2,
+                        "lcb_m": p.lcb_m, "lcb_from_ap_m": p.lcb_from_ap_m, "lpp_m": p.lpp_m, "geometry": ship.hull().kind(), "kb_m": p.kb_m, "waterplane_area_m2": p.waterplane_area_m2,
                         "waterplane_inertia_m4": p.waterplane_inertia_m4, "bm_m": p.bm_m, "km_m": p.km_m,
                         "gm_m": p.gm_m, "cb": p.cb, "beam_m": p.beam_m,
                     }),
@@ -151,9 +239,8 @@ impl HullCommand {
                 if !(height.is_finite() && height > 0.0) {
                     bail!("--height {height} m must be finite and > 0");
                 }
-                let lambda = lambda.unwrap_or_else(|| ship.hull().length_m());
-                let st = ship.hull().stations();
-                let x0 = st[0].x_m;
+                let lambda = lambda.unwrap_or_else(|| ship.perpendiculars().lpp_m());
+                let x0 = ship.perpendiculars().aft_x_m();
                 let crest: Vec<f64> = (0..=40)
                     .map(|i| x0 + lambda * f64::from(i) / 40.0)
                     .collect();
@@ -185,17 +272,45 @@ impl HullCommand {
                 )?;
                 writeln!(out)?;
             }
+            HullVerb::Slice {
+                mesh,
+                mesh_args,
+                stations,
+                points,
+                write,
+            } => {
+                let geometry =
+                    hull_input::read_geometry(None, Some(&mesh), &mesh_args.options()?, "--mesh")?;
+                let HullGeometry::Mesh(m) = geometry else {
+                    bail!("--mesh: expected a mesh");
+                };
+                let offsets = m.to_offsets(stations, points)?;
+                let source = format!(
+                    "sliced by `pararoll hull slice` from {} ({} facets), {stations} stations x {points} points",
+                    mesh.display(),
+                    m.facet_count()
+                );
+                write_atomically(&write, &offsets.to_csv_with_comments(&[&source]))?;
+                serde_json::to_writer_pretty(
+                    &mut *out,
+                    &json!({
+                        "written": write.display().to_string(), "stations": offsets.stations().len(),
+                        "points_per_station": points, "facets": m.facet_count(),
+                        "enclosed_volume_m3": m.enclosed_volume_m3(),
+                    }),
+                )?;
+                writeln!(out)?;
+            }
             HullVerb::C11Standin { write } => {
                 let ship = c11_standin(&C11Particulars::TABLE3)?;
-                std::fs::write(&write, ship.hull().to_csv())
-                    .with_context(|| format!("writing {}", write.display()))?;
+                write_atomically(&write, &ship.hull().to_csv())?;
                 let p = ship.particulars();
                 serde_json::to_writer_pretty(
                     &mut *out,
                     &json!({
                         "written": write.display().to_string(), "draught_m": p.draught_m, "kg_m": ship.kg_m(),
                         "gm_m": p.gm_m, "cb": p.cb, "displacement_kg": p.displacement_kg,
-                        "note": "a stand-in built from the C11's published particulars (p2 Table 3), not the C11 hull",
+                        "note": "a synthetic stand-in built from the C11's published particulars (p2 Table 3), not the C11 hull; unrepresentative: GM rises on a crest",
                     }),
                 )?;
                 writeln!(out)?;
@@ -203,4 +318,12 @@ impl HullCommand {
         }
         Ok(())
     }
+}
+
+/// Writes `text` to a sibling temporary file and renames it over `path`, so a failure never
+/// leaves a half-written file.
+fn write_atomically(path: &std::path::Path, text: &str) -> anyhow::Result<()> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("writing {}", path.display()))
 }

@@ -10,6 +10,7 @@ mod assess_figure;
 mod assess_ship;
 mod filter_command;
 mod hull_command;
+mod hull_input;
 mod linear_range;
 mod mathieu_command;
 mod merge_command;

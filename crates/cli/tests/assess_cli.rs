@@ -1,4 +1,4 @@
-//! `pararoll assess` on the shipped C11 stand-in example, and a bad field.
+//! `pararoll assess` on the shipped C11-class example (real lines, mesh route), and bad fields.
 
 use std::process::Command;
 
@@ -8,7 +8,7 @@ fn assess_runs_the_chain() {
     let dir = std::env::temp_dir().join(format!("pararoll-assess-{}", std::process::id()));
     let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
         .args(["assess", "--config"])
-        .arg(root.join("examples/assess_c11_standin.toml"))
+        .arg(root.join("examples/assess_c11_class.toml"))
         .arg("--out")
         .arg(&dir)
         .output()
@@ -41,7 +41,7 @@ fn assess_runs_the_chain() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("bogus"));
     // Out-of-range values are named by their path in the file, before any work starts.
-    let example = std::fs::read_to_string(root.join("examples/assess_c11_standin.toml")).unwrap();
+    let example = std::fs::read_to_string(root.join("examples/assess_c11_class.toml")).unwrap();
     for (from, to, path) in [
         ("hs = 8.0", "hs = -8.0", "sea_states[1].hs"),
         ("closure = 2", "closure = 0", "analysis.closure"),
@@ -100,8 +100,8 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
     let dir = std::env::temp_dir().join(format!("pararoll-assess-routes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::copy(
-        root.join("examples/c11_standin_offsets.csv"),
-        dir.join("c11_standin_offsets.csv"),
+        root.join("examples/c11_class_offsets.csv"),
+        dir.join("c11_class_offsets.csv"),
     )
     .unwrap();
     let damping = "roll_period_s = 25.1\nbeta1 = 3.64e-3\nbeta3 = 4.25\n";
@@ -110,12 +110,12 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
         &dir,
         "offsets.toml",
         &format!(
-            "[ship]\noffsets = \"c11_standin_offsets.csv\"\ndraught_m = 11.5\nkg_m = 14.96\n{damping}\n{rest}"
+            "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 17.545\n{damping}\n{rest}"
         ),
     )
     .unwrap();
     let ship = &by_offsets["ship"];
-    assert_eq!(ship["restoring_from"], "offsets");
+    assert_eq!(ship["restoring_from"], "sections");
     assert!(
         (ship["gm_m"].as_f64().unwrap() - 1.965).abs() < 0.01,
         "{ship}"
@@ -125,8 +125,8 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
         &dir,
         "polynomials.toml",
         &format!(
-            "[ship]\nlength_m = {:?}\ngm_m = {:?}\ngamma = {}\nrho = {}\n{damping}\n{rest}",
-            ship["length_m"].as_f64().unwrap(),
+            "[ship]\nlpp_m = {:?}\ngm_m = {:?}\ngamma = {}\nrho = {}\n{damping}\n{rest}",
+            ship["lpp_m"].as_f64().unwrap(),
             ship["gm_m"].as_f64().unwrap(),
             list(&ship["gamma"]),
             list(&ship["rho"]),
@@ -145,7 +145,7 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
     // A scatter diagram: zero cells are skipped, probabilities carried over.
     let scatter = "[scatter]\nkind = \"ittc\"\nhs_m = [3.0, 5.0]\nperiod_s = [8.0, 10.0]\nprobability = [[0.5, 0.0], [0.2, 0.3]]\n[analysis]\nrealisations = 1\nduration_s = 60.0\nthresholds_deg = [10.0]\n";
     let polynomials = format!(
-        "[ship]\nlength_m = 262.0\ngm_m = 1.965\ngamma = {}\nrho = {}\n{damping}\n",
+        "[ship]\nlpp_m = 262.0\ngm_m = 1.965\ngamma = {}\nrho = {}\n{damping}\n",
         list(&ship["gamma"]),
         list(&ship["rho"])
     );
@@ -167,7 +167,7 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
     let err = assess(&dir, "bad_rows.toml", &format!("{polynomials}{bad_rows}")).unwrap_err();
     assert!(err.contains("scatter.probability"), "{err}");
     let both = format!(
-        "[ship]\noffsets = \"c11_standin_offsets.csv\"\ndraught_m = 11.5\ngm_m = 1.965\ngamma = [1.0, 0.0, 0.0, 0.0, 0.0]\n{damping}\n{scatter}"
+        "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\ngm_m = 1.965\ngamma = [1.0, 0.0, 0.0, 0.0, 0.0]\n{damping}\n{scatter}"
     );
     let err = assess(&dir, "both.toml", &both).unwrap_err();
     assert!(err.contains("ship.gamma"), "{err}");

@@ -1,9 +1,10 @@
-//! `pararoll hull` end to end on the shipped stand-in offsets.
+//! `pararoll hull` end to end on the shipped C11-class offsets (sliced from the DTC mesh), the
+//! mesh itself, and slicing.
 
 use std::process::Command;
 
 fn offsets() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/c11_standin_offsets.csv")
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/c11_class_offsets.csv")
 }
 
 #[test]
@@ -14,8 +15,10 @@ fn particulars_gz_and_gm_wave() {
             "particulars",
             "--draught",
             "11.5",
-            "--kg",
-            "14.9576",
+            "--lpp-m",
+            "262",
+            "--gm",
+            "1.965",
             "--offsets",
         ])
         .arg(offsets())
@@ -23,7 +26,8 @@ fn particulars_gz_and_gm_wave() {
         .unwrap();
     assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
     let v: serde_json::Value = serde_json::from_slice(&p.stdout).unwrap();
-    assert!((v["cb"].as_f64().unwrap() - 0.562).abs() < 1e-3);
+    // Cb with Lpp = 262 m, not the 272 m span of the sections: the DTC's 0.661.
+    assert!((v["cb"].as_f64().unwrap() - 0.661).abs() < 5e-3, "{v}");
     assert!((v["gm_m"].as_f64().unwrap() - 1.965).abs() < 1e-3);
     let gz = Command::new(env!("CARGO_BIN_EXE_pararoll"))
         .args([
@@ -31,8 +35,10 @@ fn particulars_gz_and_gm_wave() {
             "gz",
             "--draught",
             "11.5",
-            "--kg",
-            "14.9576",
+            "--lpp-m",
+            "262",
+            "--gm",
+            "1.965",
             "--to-deg",
             "20",
             "--step-deg",
@@ -57,6 +63,8 @@ fn particulars_gz_and_gm_wave() {
             "particulars",
             "--draught",
             "-1",
+            "--lpp-m",
+            "262",
             "--kg",
             "14",
             "--offsets",
@@ -66,4 +74,104 @@ fn particulars_gz_and_gm_wave() {
         .unwrap();
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("draught_m"));
+}
+
+#[test]
+fn mesh_route_slicing_and_gm_on_a_crest() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mesh = root.join("data/dtc/DTC-scaled.stl.gz");
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let m = mesh.to_str().unwrap();
+    // The DTC at full scale: published ∇ 173 467 m³ and Cb 0.661 with Lpp 355 m.
+    let p = run(&[
+        "hull",
+        "particulars",
+        "--mesh",
+        m,
+        "--mesh-scale",
+        "59.407",
+        "--lpp-m",
+        "355",
+        "--draught",
+        "14.5",
+        "--gm",
+        "2",
+    ]);
+    assert_eq!(p["geometry"], "mesh");
+    assert!(
+        (p["volume_m3"].as_f64().unwrap() / 173_467.0 - 1.0).abs() < 5e-3,
+        "{p}"
+    );
+    assert!((p["cb"].as_f64().unwrap() - 0.661).abs() < 5e-3, "{p}");
+    // GM falls with a crest amidships (crest at x = Lpp/2 is point 20 of 41 over one λ).
+    let w = run(&[
+        "hull",
+        "gm-wave",
+        "--mesh",
+        m,
+        "--mesh-scale",
+        "59.407",
+        "--lpp-m",
+        "355",
+        "--draught",
+        "14.5",
+        "--gm",
+        "2",
+        "--height",
+        "4",
+        "--order",
+        "4",
+    ]);
+    let calm = w["gm_calm_m"].as_f64().unwrap();
+    let on_crest = w["gm_m"][20].as_f64().unwrap();
+    assert!(on_crest < calm - 0.5, "{calm} -> {on_crest}");
+    // Slicing writes offsets that read back, with the provenance comment before the header.
+    let dir = std::env::temp_dir().join(format!("pararoll-slice-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("dtc.csv");
+    let s = run(&[
+        "hull",
+        "slice",
+        "--mesh",
+        m,
+        "--mesh-scale",
+        "59.407",
+        "--stations",
+        "41",
+        "--points",
+        "30",
+        "--write",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(s["stations"], 41);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("# sliced by"), "{}", &text[..80]);
+    let q = run(&[
+        "hull",
+        "particulars",
+        "--offsets",
+        csv.to_str().unwrap(),
+        "--lpp-m",
+        "355",
+        "--draught",
+        "14.5",
+        "--gm",
+        "2",
+    ]);
+    assert!(
+        (q["volume_m3"].as_f64().unwrap() / 173_467.0 - 1.0).abs() < 0.01,
+        "{q}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -1,8 +1,10 @@
 //! A parametric post-Panamax container-ship hull meeting the published C11 particulars.
+//! **Unrepresentative: GM rises on a crest**, where real container ships lose it; kept for
+//! tests of the section hydrostatics only. Real lines: [`crate::DtcParticulars::scaled_to`].
 
 use crate::hydrostatics::particulars;
 use crate::offsets::{HullOffsets, Station};
-use crate::{HullError, LoadedHull};
+use crate::{HullError, LoadedHull, Perpendiculars};
 
 /// Published particulars of the C11 class (p2 Table 3).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,7 +104,9 @@ fn hull_for(p: &C11Particulars, fineness: f64) -> Result<HullOffsets, HullError>
 /// A stand-in for the C11 hull built only from its published particulars: length, beam,
 /// depth and draught as given, a wide flat transom stern and a fine bow with strong flare,
 /// and an end-taper fineness solved by bisection so that Cb matches; KG is then set so that
-/// GM matches. **It is not the C11 hull** (whose offsets are not public) and it is never tuned
+/// GM matches. **Unrepresentative: GM rises on a crest** (+0.05 m for a 3 m crest
+/// amidships, where container ships lose GM), so it cannot roll parametrically; it is kept as a
+/// test case of the section hydrostatics. **It is not the C11 hull** (whose offsets are not public) and it is never tuned
 /// to any roll result. Returns the loaded hull (ρ = 1025 kg/m³).
 ///
 /// # Errors
@@ -110,7 +114,7 @@ fn hull_for(p: &C11Particulars, fineness: f64) -> Result<HullOffsets, HullError>
 /// [`LoadedHull::with_gm`].
 pub fn c11_standin(p: &C11Particulars) -> Result<LoadedHull, HullError> {
     let cb_at = |f: f64| -> Result<f64, HullError> {
-        Ok(particulars(&hull_for(p, f)?, p.draught_m, 0.0, 1025.0).cb)
+        Ok(particulars(&hull_for(p, f)?, p.draught_m, 0.0, 1025.0, 0.0, p.lpp_m).cb)
     };
     let (mut lo, mut hi) = (0.0, 1.0);
     let (c_lo, c_hi) = (cb_at(lo)?, cb_at(hi)?);
@@ -127,5 +131,11 @@ pub fn c11_standin(p: &C11Particulars) -> Result<LoadedHull, HullError> {
             hi = mid;
         }
     }
-    LoadedHull::with_gm(hull_for(p, 0.5 * (lo + hi))?, p.draught_m, p.gm_m, 1025.0)
+    LoadedHull::with_gm(
+        hull_for(p, 0.5 * (lo + hi))?,
+        Perpendiculars::new(0.0, p.lpp_m)?,
+        p.draught_m,
+        p.gm_m,
+        1025.0,
+    )
 }

@@ -38,6 +38,9 @@ pub enum HullError {
     /// A least-squares fit that cannot be made.
     #[error("fit: {0}")]
     Fit(&'static str),
+    /// A triangle mesh that is not a closed, consistently oriented hull surface.
+    #[error("mesh: {0}")]
+    Mesh(#[from] MeshError),
     /// Reading an offsets file failed.
     #[error("offsets file, line {line}: {reason}")]
     Parse {
@@ -68,6 +71,121 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, HullError> {
             name,
             value,
             allowed: "any finite number",
+        })
+    }
+}
+
+/// What is wrong with a triangle mesh, naming the facet (zero-based, in file order).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MeshError {
+    /// The file holds no facets.
+    #[error("the mesh has no facets (empty file?)")]
+    Empty,
+    /// The file could not be read as STL (truncated, not STL, bad gzip).
+    #[error("reading STL after {facets_read} facets: {reason}")]
+    Read {
+        /// Facets read before the failure.
+        facets_read: usize,
+        /// The reader's message.
+        reason: String,
+    },
+    /// A vertex coordinate is NaN or infinite.
+    #[error("facet {facet}: a vertex coordinate is not finite")]
+    NonFiniteVertex {
+        /// The facet.
+        facet: usize,
+    },
+    /// A facet with (near) zero area or two equal vertices.
+    #[error("facet {facet}: degenerate (area {area_m2:e} m²)")]
+    DegenerateFacet {
+        /// The facet.
+        facet: usize,
+        /// Its area after scaling, m².
+        area_m2: f64,
+    },
+    /// An edge used by only one facet (or by more than two): the surface is not closed.
+    #[error(
+        "facet {facet}: edge ({a:?})–({b:?}) is shared by {count} facet(s), not 2: the surface is not closed"
+    )]
+    OpenSurface {
+        /// A facet on the offending edge.
+        facet: usize,
+        /// One end of the edge, m.
+        a: [f64; 3],
+        /// The other end, m.
+        b: [f64; 3],
+        /// How many facets use the edge.
+        count: usize,
+    },
+    /// Two neighbouring facets run their shared edge in the same direction.
+    #[error("facet {facet}: its orientation is inconsistent with facet {neighbour}")]
+    InconsistentOrientation {
+        /// The facet.
+        facet: usize,
+        /// The neighbour sharing the edge in the same direction.
+        neighbour: usize,
+    },
+    /// The facets are wound consistently but inward (the enclosed volume is negative).
+    #[error("the facets are wound inward (enclosed volume {volume_m3:e} m³); reverse them")]
+    InwardOrientation {
+        /// The signed enclosed volume, m³.
+        volume_m3: f64,
+    },
+    /// The axis order is not a permutation of x, y, z.
+    #[error("axes {0:?}: each of x, y, z must appear exactly once")]
+    AxisOrder([Axis; 3]),
+}
+
+/// A file axis, possibly reversed, as used by [`crate::MeshOptions::axes`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The file's x.
+    X,
+    /// The file's y.
+    Y,
+    /// The file's z.
+    Z,
+    /// The file's −x.
+    NegX,
+    /// The file's −y.
+    NegY,
+    /// The file's −z.
+    NegZ,
+}
+
+impl Axis {
+    /// (index into the file's xyz, sign).
+    pub(crate) fn index_sign(self) -> (usize, f64) {
+        match self {
+            Axis::X => (0, 1.0),
+            Axis::Y => (1, 1.0),
+            Axis::Z => (2, 1.0),
+            Axis::NegX => (0, -1.0),
+            Axis::NegY => (1, -1.0),
+            Axis::NegZ => (2, -1.0),
+        }
+    }
+}
+
+impl std::str::FromStr for Axis {
+    type Err = HullError;
+
+    /// `x`, `y`, `z`, `-x`, `-y` or `-z` (case-insensitive).
+    fn from_str(s: &str) -> Result<Self, HullError> {
+        Ok(match s.trim().to_ascii_lowercase().as_str() {
+            "x" | "+x" => Axis::X,
+            "y" | "+y" => Axis::Y,
+            "z" | "+z" => Axis::Z,
+            "-x" => Axis::NegX,
+            "-y" => Axis::NegY,
+            "-z" => Axis::NegZ,
+            _ => {
+                return Err(HullError::Parse {
+                    line: 0,
+                    reason: format!("axis `{s}`: allowed x, y, z, -x, -y, -z"),
+                });
+            }
         })
     }
 }

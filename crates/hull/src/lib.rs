@@ -1,31 +1,63 @@
 //! # pararoll-hull
 //!
-//! Hydrostatics from hull offsets for parametric-roll models: calm-water particulars and GZ
-//! with free sinkage and trim, GM in regular waves under the Froude–Krylov (hydrostatic
-//! pressure under the wave profile) assumption, ΔGM against the effective-wave elevation
-//! amidships (p2 Fig 4), and the polynomial fits the roll model takes (γ_n of p2 eq 18, ρ_n of
-//! eq 19). SI units; heel in radians, positive to starboard; x along the station axis.
+//! Hydrostatics of a hull for parametric-roll models, from offsets (sections) or a closed
+//! triangle mesh (STL): calm-water particulars and GZ with free sinkage and trim, GM in regular
+//! waves under the Froude–Krylov assumption (hydrostatic pressure under the wave profile), ΔGM
+//! against the effective-wave elevation amidships (p2 Fig 4), and the polynomial fits the roll
+//! model takes (γ_n of p2 eq 18, ρ_n of eq 19). SI units; heel in radians, positive to
+//! starboard; x forward along the hull's axis, z up from the baseline.
 //!
 //! ## Contents
-//! - [`HullOffsets`] ([`Station`]s of (z, half-breadth), CSV in and out).
-//! - [`LoadedHull`]: [`Particulars`], [`LoadedHull::gz_m`], [`LoadedHull::gz_curve`],
-//!   [`LoadedHull::gm_m`] in a [`RegularWave`], [`LoadedHull::delta_gm_curve`].
-//! - Fits: [`fit_odd_polynomial`], [`fit_polynomial_without_constant`].
-//! - [`c11_standin`]: a hull meeting the C11's published particulars (not the C11 hull).
+//! - Geometry: [`HullOffsets`] ([`Station`]s of (z, half-breadth), CSV in and out) and
+//!   [`HullMesh`] (STL in, [`MeshOptions`] for axes, scale and origin, validated; sliced to
+//!   offsets by [`HullMesh::to_offsets`]); [`HullGeometry`] holds either.
+//! - One interface, [`Hydrostatics`] ([`FreeSurface`] → [`Immersion`], [`Waterplane`]), and
+//!   on it [`LoadedHull`]: [`Particulars`], [`LoadedHull::gz_m`], [`LoadedHull::gz_curve`],
+//!   [`LoadedHull::gm_m`] in a [`RegularWave`], [`LoadedHull::delta_gm_curve`], with
+//!   [`Perpendiculars`] given explicitly.
+//! - Fits: [`fit_odd_polynomial`], [`fit_polynomial_without_constant`], and the roll model's
+//!   restoring from a loaded hull, [`LoadedHull::restoring_fit`] ([`RestoringSampling`] →
+//!   [`RestoringFit`]).
+//! - Real lines: [`DtcParticulars`] (the DTC container ship and sisters scaled from it).
+//! - [`c11_standin`]: a synthetic hull meeting the C11's published particulars;
+//!   unrepresentative (GM rises on a crest), kept as a test case.
+//!
+//! ```
+//! use pararoll_hull::{HullOffsets, LoadedHull, Perpendiculars, Station};
+//! // A 100 m × 20 m box barge at 4 m draught with KG 6 m: GM = T/2 + B²/(12 T) − KG.
+//! let stations = (0..=10)
+//!     .map(|i| Station { x_m: 10.0 * f64::from(i), points: vec![(0.0, 10.0), (10.0, 10.0)] })
+//!     .collect();
+//! let hull = HullOffsets::new(stations)?;
+//! let ship = LoadedHull::new(hull, Perpendiculars::new(0.0, 100.0)?, 4.0, 6.0, 1025.0)?;
+//! assert!((ship.particulars().gm_m - (2.0 + 400.0 / 48.0 - 6.0)).abs() < 1e-9);
+//! # Ok::<(), pararoll_hull::HullError>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
 mod c11_standin;
+mod dtc;
 mod error;
 mod fit;
+mod hull_geometry;
 mod hydrostatics;
 mod loaded_hull;
+mod mesh;
+mod mesh_hydrostatics;
 mod offsets;
 mod polygon;
+mod restoring_fit;
+mod section_hydrostatics;
+mod slicing;
 
 pub use c11_standin::{C11Particulars, c11_standin};
-pub use error::HullError;
+pub use dtc::DtcParticulars;
+pub use error::{Axis, HullError, MeshError};
 pub use fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant};
-pub use hydrostatics::Particulars;
-pub use loaded_hull::{GM_PROBE_HEEL_DEG, LoadedHull, RegularWave};
+pub use hull_geometry::HullGeometry;
+pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
+pub use loaded_hull::{GM_PROBE_HEEL_DEG, LoadedHull, Perpendiculars, RegularWave};
+pub use mesh::{HullMesh, MeshOptions};
 pub use offsets::{HullOffsets, Station};
+pub use restoring_fit::{RestoringFit, RestoringSampling};

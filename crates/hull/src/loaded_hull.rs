@@ -1,8 +1,9 @@
 //! A hull at a loading condition: equilibrium with free sinkage and trim, GZ, GM in waves.
+//! One implementation for every [`Hydrostatics`] (sections or mesh).
 
 use crate::HullError;
 use crate::error::{finite, positive};
-use crate::hydrostatics::{Immersion, Particulars, Waterline, immersion, particulars};
+use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, particulars};
 use crate::offsets::HullOffsets;
 
 /// A regular wave along the hull (head or following seas): η(x) = (H/2) cos(2π(x − x_c)/λ), m.
@@ -12,7 +13,7 @@ pub struct RegularWave {
     pub length_m: f64,
     /// Height H (crest to trough), m.
     pub height_m: f64,
-    /// Crest position x_c on the station axis, m.
+    /// Crest position x_c on the hull's x axis, m.
     pub crest_x_m: f64,
 }
 
@@ -23,11 +24,55 @@ impl RegularWave {
     }
 }
 
-/// The hull floating at a draught with a given KG, in water of a given density: displacement
-/// and LCG follow from the upright level draught (the ship floats level in calm water).
+/// Where the perpendiculars are: the aft perpendicular on the hull's x axis and the length
+/// between perpendiculars. Cb, amidships (the ΔGM curve's reference, p2 Fig 4), Grim's
+/// effective-wave length and the Froude number all use Lpp, never the span of the geometry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Perpendiculars {
+    aft_x_m: f64,
+    lpp_m: f64,
+}
+
+impl Perpendiculars {
+    /// The aft perpendicular at `aft_x_m` (m, hull x axis) and Lpp `lpp_m` (m).
+    ///
+    /// # Errors
+    /// [`HullError::OutOfRange`] for a non-finite `aft_x_m` or an `lpp_m` not > 0.
+    pub fn new(aft_x_m: f64, lpp_m: f64) -> Result<Self, HullError> {
+        Ok(Self {
+            aft_x_m: finite("aft_perpendicular_x_m", aft_x_m)?,
+            lpp_m: positive("lpp_m", lpp_m)?,
+        })
+    }
+
+    /// Aft perpendicular, m on the hull's x axis.
+    pub fn aft_x_m(&self) -> f64 {
+        self.aft_x_m
+    }
+
+    /// Forward perpendicular, m on the hull's x axis.
+    pub fn forward_x_m(&self) -> f64 {
+        self.aft_x_m + self.lpp_m
+    }
+
+    /// Amidships (halfway between the perpendiculars), m on the hull's x axis.
+    pub fn amidships_x_m(&self) -> f64 {
+        self.aft_x_m + 0.5 * self.lpp_m
+    }
+
+    /// Length between perpendiculars, m.
+    pub fn lpp_m(&self) -> f64 {
+        self.lpp_m
+    }
+}
+
+/// The hull floating at a level draught with a given KG, in water of a given density:
+/// displacement and LCG follow from the upright level draught (the ship floats level in calm
+/// water). `H` is the geometry: [`HullOffsets`] (the default) or [`crate::HullMesh`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct LoadedHull {
-    hull: HullOffsets,
+pub struct LoadedHull<H = HullOffsets> {
+    hull: H,
+    perpendiculars: Perpendiculars,
     kg_m: f64,
     rho_kg_m3: f64,
     calm: Particulars,
@@ -36,26 +81,22 @@ pub struct LoadedHull {
 /// Heel used for GM in waves: GM = GZ(φ)/sin φ at φ = 2°, as p2 §2 computes it.
 pub const GM_PROBE_HEEL_DEG: f64 = 2.0;
 
-impl LoadedHull {
+impl<H: Hydrostatics> LoadedHull<H> {
     /// `hull` at level draught `draught_m` (m) with KG `kg_m` (m above baseline) in water of
-    /// density `rho_kg_m3`.
+    /// density `rho_kg_m3` (kg/m³), with its perpendiculars.
     ///
     /// # Errors
-    /// [`HullError::OutOfRange`] for a draught not > 0 (or above the deepest station point),
+    /// [`HullError::OutOfRange`] for a draught not > 0 (or at or above the lowest deck point),
     /// a non-finite KG or a density not > 0.
     pub fn new(
-        hull: HullOffsets,
+        hull: H,
+        perpendiculars: Perpendiculars,
         draught_m: f64,
         kg_m: f64,
         rho_kg_m3: f64,
     ) -> Result<Self, HullError> {
         let t = positive("draught_m", draught_m)?;
-        let top = hull
-            .stations()
-            .iter()
-            .map(|s| s.points[s.points.len() - 1].0)
-            .fold(f64::INFINITY, f64::min);
-        if t >= top {
+        if t >= hull.lowest_top_m() {
             return Err(HullError::OutOfRange {
                 name: "draught_m",
                 value: t,
@@ -64,7 +105,14 @@ impl LoadedHull {
         }
         let kg = finite("kg_m", kg_m)?;
         let rho = positive("rho_kg_m3", rho_kg_m3)?;
-        let calm = particulars(&hull, t, kg, rho);
+        let calm = particulars(
+            &hull,
+            t,
+            kg,
+            rho,
+            perpendiculars.aft_x_m,
+            perpendiculars.lpp_m,
+        );
         if !(calm.volume_m3 > 0.0) {
             return Err(HullError::OutOfRange {
                 name: "draught_m",
@@ -74,34 +122,52 @@ impl LoadedHull {
         }
         Ok(Self {
             hull,
+            perpendiculars,
             kg_m: kg,
             rho_kg_m3: rho,
             calm,
         })
     }
 
-    /// A hull loaded so that its calm-water GM is `gm_m` (KG = KM − GM).
+    /// A hull loaded so that its calm-water GM is `gm_m` (m; KG = KM − GM).
     ///
     /// # Errors
     /// As [`LoadedHull::new`].
     pub fn with_gm(
-        hull: HullOffsets,
+        hull: H,
+        perpendiculars: Perpendiculars,
         draught_m: f64,
         gm_m: f64,
         rho_kg_m3: f64,
     ) -> Result<Self, HullError> {
+        let t = positive("draught_m", draught_m)?;
+        let gm = finite("gm_m", gm_m)?;
+        if t >= hull.lowest_top_m() {
+            return Err(HullError::OutOfRange {
+                name: "draught_m",
+                value: t,
+                allowed: "below the lowest deck point",
+            });
+        }
         let p = particulars(
             &hull,
-            positive("draught_m", draught_m)?,
+            t,
             0.0,
             positive("rho_kg_m3", rho_kg_m3)?,
+            perpendiculars.aft_x_m,
+            perpendiculars.lpp_m,
         );
-        Self::new(hull, draught_m, p.km_m - finite("gm_m", gm_m)?, rho_kg_m3)
+        Self::new(hull, perpendiculars, t, p.km_m - gm, rho_kg_m3)
     }
 
-    /// The offsets.
-    pub fn hull(&self) -> &HullOffsets {
+    /// The geometry.
+    pub fn hull(&self) -> &H {
         &self.hull
+    }
+
+    /// The perpendiculars.
+    pub fn perpendiculars(&self) -> Perpendiculars {
+        self.perpendiculars
     }
 
     /// Calm-water upright particulars.
@@ -119,27 +185,32 @@ impl LoadedHull {
         self.rho_kg_m3
     }
 
+    /// The floating position (sinkage and trim) at heel `heel_rad` in `wave`, with the same
+    /// displacement and LCB = LCG as upright in calm water, by damped Newton from `start`
+    /// (ζ0 at the LCG, θ).
     fn solve(
         &self,
         heel_rad: f64,
-        eta: &dyn Fn(f64) -> f64,
+        wave: Option<RegularWave>,
         start: (f64, f64),
-    ) -> Result<(Waterline, Immersion), HullError> {
+    ) -> Result<(FreeSurface, Immersion), HullError> {
         let target = self.calm.volume_m3;
         let lcg = self.calm.lcb_m;
-        let length = self.hull.length_m();
-        let residual = |z0: f64, th: f64| -> ([f64; 2], Immersion, Waterline) {
-            let w = Waterline {
+        let (x0, x1) = self.hull.x_extent_m();
+        let length = x1 - x0;
+        let residual = |z0: f64, th: f64| -> ([f64; 2], Immersion, FreeSurface) {
+            let w = FreeSurface {
                 heel_rad,
-                zeta0: z0,
-                trim: th,
-                x_ref: lcg,
+                zeta0_m: z0,
+                trim_rad: th,
+                x_ref_m: lcg,
+                wave,
             };
-            let im = immersion(&self.hull, &w, eta);
+            let im = self.hull.immersion(&w);
             (
                 [
-                    (im.volume - target) / target,
-                    (im.moment_x - lcg * im.volume) / (target * length),
+                    (im.volume_m3 - target) / target,
+                    (im.moment_x_m4 - lcg * im.volume_m3) / (target * length),
                 ],
                 im,
                 w,
@@ -152,13 +223,24 @@ impl LoadedHull {
             if norm < 1e-11 {
                 return Ok((w, im));
             }
-            let (dz, dt) = (1e-4, 1e-7);
-            let (rz, _, _) = residual(z0 + dz, th);
-            let (rt, _, _) = residual(z0, th + dt);
-            let j = [
-                [(rz[0] - r[0]) / dz, (rt[0] - r[0]) / dt],
-                [(rz[1] - r[1]) / dz, (rt[1] - r[1]) / dt],
-            ];
+            let j = match im.jacobian {
+                Some(d) => [
+                    [d[0][0] / target, d[0][1] / target],
+                    [
+                        (d[1][0] - lcg * d[0][0]) / (target * length),
+                        (d[1][1] - lcg * d[0][1]) / (target * length),
+                    ],
+                ],
+                None => {
+                    let (dz, dt) = (1e-4, 1e-7);
+                    let (rz, _, _) = residual(z0 + dz, th);
+                    let (rt, _, _) = residual(z0, th + dt);
+                    [
+                        [(rz[0] - r[0]) / dz, (rt[0] - r[0]) / dt],
+                        [(rz[1] - r[1]) / dz, (rt[1] - r[1]) / dt],
+                    ]
+                }
+            };
             let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
             if !(det.abs() > 0.0) || !det.is_finite() {
                 return Err(HullError::NoEquilibrium {
@@ -196,8 +278,8 @@ impl LoadedHull {
     /// GZ = y_B cos φ + z_B sin φ − KG sin φ, positive when righting.
     ///
     /// # Errors
-    /// [`HullError::NoEquilibrium`] when no floating position exists (e.g. the hull is
-    /// swamped).
+    /// [`HullError::OutOfRange`] for a non-finite heel; [`HullError::NoEquilibrium`] when no
+    /// floating position exists (e.g. the hull is swamped).
     pub fn gz_m(&self, heel_rad: f64, wave: Option<&RegularWave>) -> Result<f64, HullError> {
         self.gz_from(heel_rad, wave, None).map(|(gz, _)| gz)
     }
@@ -208,13 +290,13 @@ impl LoadedHull {
         wave: Option<&RegularWave>,
         start: Option<(f64, f64)>,
     ) -> Result<(f64, (f64, f64)), HullError> {
-        let eta = |x: f64| wave.map_or(0.0, |w| w.elevation_m(x));
+        let heel_rad = finite("heel_rad", heel_rad)?;
         let start = start.unwrap_or((self.calm.draught_m * heel_rad.cos(), 0.0));
-        let (w, im) = self.solve(heel_rad, &eta, start)?;
+        let (w, im) = self.solve(heel_rad, wave.copied(), start)?;
         let (s, c) = heel_rad.sin_cos();
         Ok((
-            im.ycb() * c + im.kb() * s - self.kg_m * s,
-            (w.zeta0, w.trim),
+            im.ycb_m() * c + im.kb_m() * s - self.kg_m * s,
+            (w.zeta0_m, w.trim_rad),
         ))
     }
 
@@ -247,12 +329,14 @@ impl LoadedHull {
         Ok(self.gz_m(heel, wave)? / heel.sin())
     }
 
-    /// ΔGM = GM(wave) − GM(calm) against the effective-wave elevation at amidships, the way
-    /// p2 Fig 4 defines it: for elevation a > 0 a wave of height 2a (length `length_m`) with a
-    /// trough amidships; for a < 0 a crest amidships. Returns (a, ΔGM) pairs, m.
+    /// ΔGM = GM(wave) − GM(calm) against the effective-wave elevation amidships (halfway
+    /// between the perpendiculars), the way p2 Fig 4 defines it: for elevation a > 0 a wave of
+    /// height 2a (length `length_m`) with a trough amidships; for a < 0 a crest amidships.
+    /// Returns (a, ΔGM) pairs, m.
     ///
     /// # Errors
-    /// As [`LoadedHull::gz_m`], and [`HullError::OutOfRange`] for a wave length not > 0.
+    /// As [`LoadedHull::gz_m`], and [`HullError::OutOfRange`] for a wave length not > 0 or a
+    /// non-finite elevation.
     pub fn delta_gm_curve(
         &self,
         elevations_m: &[f64],
@@ -260,11 +344,11 @@ impl LoadedHull {
     ) -> Result<Vec<(f64, f64)>, HullError> {
         let lambda = positive("length_m", length_m)?;
         let calm = self.gm_m(None)?;
-        let st = self.hull.stations();
-        let mid = 0.5 * (st[0].x_m + st[st.len() - 1].x_m);
+        let mid = self.perpendiculars.amidships_x_m();
         elevations_m
             .iter()
             .map(|&a| {
+                let a = finite("elevation_m", a)?;
                 if a == 0.0 {
                     return Ok((a, 0.0));
                 }

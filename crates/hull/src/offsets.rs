@@ -77,12 +77,20 @@ impl HullOffsets {
         &self.stations
     }
 
+    /// The offsets as CSV, with `# ` comment lines (e.g. provenance) before the header.
+    pub fn to_csv_with_comments(&self, comments: &[&str]) -> String {
+        let mut s: String = comments.iter().map(|c| format!("# {c}\n")).collect();
+        s.push_str(&self.to_csv());
+        s
+    }
+
     pub(crate) fn sections(&self) -> &[Polygon] {
         &self.sections
     }
 
-    /// Length between the first and last station, m.
-    pub fn length_m(&self) -> f64 {
+    /// The span from the first to the last station, m. This is not the length between
+    /// perpendiculars: [`crate::LoadedHull`] takes Lpp explicitly.
+    pub fn station_span_m(&self) -> f64 {
         self.stations[self.stations.len() - 1].x_m - self.stations[0].x_m
     }
 
@@ -98,19 +106,34 @@ impl HullOffsets {
         y0 + (y1 - y0) * (z_m - z0) / (z1 - z0)
     }
 
-    /// Reads offsets from CSV text with a header and rows `x_m,z_m,half_breadth_m`; rows of one
-    /// station share x (see docs and examples/c11_standin_offsets.csv).
+    /// Reads offsets from CSV text: optional `#` comment lines and blank lines, then the header
+    /// `x_m,z_m,half_breadth_m`, then rows; rows of one station share x and follow each other
+    /// (see docs/hull.md and examples/c11_standin_offsets.csv). `#` lines are ignored anywhere.
     ///
     /// # Errors
-    /// [`HullError::Parse`] naming the line, then the validation of [`HullOffsets::new`].
+    /// [`HullError::Parse`] naming the line (a missing or different header, a row without 3
+    /// columns, a field that is not a number), then the validation of [`HullOffsets::new`].
     pub fn from_csv(text: &str) -> Result<Self, HullError> {
         let mut stations: Vec<Station> = Vec::new();
-        for (i, line) in text.lines().enumerate().skip(1) {
+        let mut header_seen = false;
+        for (i, line) in text.lines().enumerate() {
             let line = line.trim();
             if line.is_empty() || line.starts_with('#') {
                 continue;
             }
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if !header_seen {
+                if fields != ["x_m", "z_m", "half_breadth_m"] {
+                    return Err(HullError::Parse {
+                        line: i + 1,
+                        reason: format!(
+                            "expected the header `x_m,z_m,half_breadth_m`, got `{line}`"
+                        ),
+                    });
+                }
+                header_seen = true;
+                continue;
+            }
             if fields.len() != 3 {
                 return Err(HullError::Parse {
                     line: i + 1,
@@ -134,6 +157,12 @@ impl HullOffsets {
                     points: vec![(v[1], v[2])],
                 }),
             }
+        }
+        if !header_seen {
+            return Err(HullError::Parse {
+                line: text.lines().count().max(1),
+                reason: "no header `x_m,z_m,half_breadth_m` and no rows".to_owned(),
+            });
         }
         Self::new(stations)
     }

@@ -1,8 +1,13 @@
 //! Closed forms (box barge, circular cylinder, box in a wave), symmetry, the stand-in hull.
 
 use pararoll_hull::{
-    C11Particulars, HullOffsets, LoadedHull, RegularWave, Station, c11_standin, fit_odd_polynomial,
+    C11Particulars, HullOffsets, LoadedHull, Perpendiculars, RegularWave, Station, c11_standin,
+    fit_odd_polynomial,
 };
+
+fn perp(lpp_m: f64) -> Perpendiculars {
+    Perpendiculars::new(0.0, lpp_m).unwrap()
+}
 use proptest::prelude::*;
 
 fn box_barge(l: f64, b: f64, d: f64) -> HullOffsets {
@@ -33,7 +38,7 @@ fn cylinder(l: f64, r: f64, n: usize) -> HullOffsets {
 #[test]
 fn box_barge_particulars_and_wall_sided_gz() {
     let (l, b, d, t, kg) = (100.0, 20.0, 10.0, 4.0, 6.0);
-    let ship = LoadedHull::new(box_barge(l, b, d), t, kg, 1025.0).unwrap();
+    let ship = LoadedHull::new(box_barge(l, b, d), perp(l), t, kg, 1025.0).unwrap();
     let p = ship.particulars();
     assert!((p.volume_m3 - l * b * t).abs() < 1e-8);
     assert!((p.kb_m - t / 2.0).abs() < 1e-12);
@@ -58,7 +63,7 @@ fn box_barge_particulars_and_wall_sided_gz() {
 #[test]
 fn floating_cylinder_has_gz_km_minus_kg_times_sin() {
     let r = 5.0;
-    let ship = LoadedHull::new(cylinder(50.0, r, 720), 4.0, 3.0, 1025.0).unwrap();
+    let ship = LoadedHull::new(cylinder(50.0, r, 720), perp(50.0), 4.0, 3.0, 1025.0).unwrap();
     let km = ship.particulars().km_m;
     assert!((km - r).abs() < 1e-3, "KM {km}");
     for deg in [10.0f64, 40.0, 80.0, 120.0] {
@@ -72,7 +77,7 @@ fn floating_cylinder_has_gz_km_minus_kg_times_sin() {
 fn box_in_a_wave_of_its_length() {
     // λ = L: the wave adds no volume; KB rises by H²/(16 T), the waterplane is unchanged.
     let (l, b, d, t) = (100.0, 20.0, 12.0, 5.0);
-    let ship = LoadedHull::new(box_barge(l, b, d), t, 6.0, 1025.0).unwrap();
+    let ship = LoadedHull::new(box_barge(l, b, d), perp(l), t, 6.0, 1025.0).unwrap();
     let calm = ship.gm_m(None).unwrap();
     let h = 3.0;
     let wave = RegularWave {
@@ -120,9 +125,9 @@ proptest! {
             x_m: 10.0 * i as f64,
             points: vec![(0.0, 0.3 * w), (3.0, 0.9 * w), (6.0, w), (9.0, w * (1.0 + (seed % 7) as f64 * 0.02))],
         }).collect();
-        let a = LoadedHull::new(HullOffsets::new(stations.clone()).unwrap(), 4.0, 3.0, 1025.0).unwrap();
+        let a = LoadedHull::new(HullOffsets::new(stations.clone()).unwrap(), perp(40.0), 4.0, 3.0, 1025.0).unwrap();
         if rev { stations.reverse(); } else { stations.rotate_left(2); }
-        let b = LoadedHull::new(HullOffsets::new(stations).unwrap(), 4.0, 3.0, 1025.0).unwrap();
+        let b = LoadedHull::new(HullOffsets::new(stations).unwrap(), perp(40.0), 4.0, 3.0, 1025.0).unwrap();
         let (pa, pb) = (a.particulars(), b.particulars());
         prop_assert!((pa.volume_m3 - pb.volume_m3).abs() < 1e-9 * pa.volume_m3);
         prop_assert!((pa.lcb_m - pb.lcb_m).abs() < 1e-9 * 40.0);
@@ -160,4 +165,18 @@ fn invalid_offsets_name_the_station() {
             .to_string()
             .contains("line 3")
     );
+}
+
+#[test]
+fn csv_comments_before_the_header_are_ignored_and_the_header_is_required() {
+    let body = "0,0,1\n0,2,1\n5,0,1\n5,2,1\n10,0,1\n10,2,1\n";
+    let with = format!("# sliced from a mesh\n\n# second comment\nx_m,z_m,half_breadth_m\n{body}");
+    let hull = HullOffsets::from_csv(&with).unwrap();
+    assert_eq!(hull.stations().len(), 3);
+    // Round trip through the commented writer.
+    let again = HullOffsets::from_csv(&hull.to_csv_with_comments(&["provenance"])).unwrap();
+    assert_eq!(again, hull);
+    // Without a header the first row would be lost: an error naming line 1.
+    let err = HullOffsets::from_csv(body).unwrap_err().to_string();
+    assert!(err.contains("line 1") && err.contains("header"), "{err}");
 }

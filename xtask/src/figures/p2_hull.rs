@@ -1,4 +1,4 @@
-//! p2 Table 3, Figs 4–7 and 9 with the C11-class stand-in hull: particulars, GM variation
+//! p2 Table 3, Figs 4–7 and 9 with the C11-class hull from real lines: particulars, GM variation
 //! against the effective wave and its time series, PDFs and spectra, and the GZ curve.
 
 use pararoll_synth::{HistogramDensity, NonMemoryTransform, SampleMoments, WelchOptions, WelchPsd};
@@ -9,12 +9,15 @@ use crate::figures::p2_shared::{effective_wave_records, p2_restoring};
 use crate::report::Report;
 use pararoll_cli::chart::{LineChart, Series};
 
-const STAND_IN: &str = "The hull is a stand-in generated from the C11's published particulars (p2 \
-    Table 3: length, beam, depth, draught, Cb, GM) with a wide flat transom stern and a fine, \
-    flared bow; the C11 offsets are not public. Its curves are computed, never tuned to any \
-    roll result, and every difference from p2 below may come from the hull.";
+const STAND_IN: &str = "The C11's offsets are not public. The hull here is real container-ship \
+    lines: the DTC post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, \
+    data/dtc) stretched affinely to the C11's Lpp 262 m, B 40 m and T 11.5 m and loaded to its GM \
+    1.965 m (roll period 25.1 s in the roll model). An affine stretch keeps the DTC's Cb of 0.661 \
+    against the C11's 0.562, so this hull is fuller than the C11; its curves are computed from \
+    the mesh (pressure integration over the wetted surface), never tuned to any roll result, and \
+    differences from p2 below may come from the hull.";
 
-/// Table 3: the stand-in's particulars beside the C11's.
+/// Table 3: the C11-class hull's particulars beside the C11's.
 pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let r = p2_restoring(ctx)?;
     let p = r.ship.particulars();
@@ -22,15 +25,15 @@ pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report
         .section(
             "p2-table3",
-            "p2 Table 3 — principal particulars (stand-in hull)",
+            "p2 Table 3 — principal particulars (C11-class hull from the DTC's lines)",
         )
         .text(STAND_IN);
     report.quote(
         "p2.table3.lpp_m",
-        "Lpp (station span)",
+        "Lpp",
         "m",
         Some(refp("Lpp_m")?),
-        r.ship.hull().length_m(),
+        r.ship.perpendiculars().lpp_m(),
     )?;
     report.quote("p2.table3.beam_m", "B", "m", Some(refp("B_m")?), p.beam_m)?;
     report.quote(
@@ -92,7 +95,8 @@ pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     );
     computed.markers = true;
     LineChart {
-        title: "p2 Fig 4 (stand-in hull): ΔGM against effective elevation amidships".to_owned(),
+        title: "p2 Fig 4 (C11-class hull, real lines): ΔGM against effective elevation amidships"
+            .to_owned(),
         x_label: "effective wave elevation amidships [m] (trough +)".to_owned(),
         y_label: "ΔGM [m]".to_owned(),
         series: vec![
@@ -109,9 +113,9 @@ pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     }
     .render(&ctx.figure_stem(id))?;
     report
-        .section(id, "p2 Figure 4 — ΔGM against the effective-wave elevation (stand-in hull)")
+        .section(id, "p2 Figure 4 — ΔGM against the effective-wave elevation (C11-class hull, real lines)")
         .text(&format!(
-            "{STAND_IN} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. The stand-in's curve is asymmetric: a trough amidships raises GM strongly (the flared bow and wide stern immerse), a crest amidships changes it much less."
+            "{STAND_IN} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. A crest amidships lowers GM and a trough raises it, as on every container ship (p1 §1.2): the fine, flared ends emerge or immerse while the wall-sided midbody changes little; the rise in a trough is the larger."
         ))
         .figure(id);
     for (i, c) in r.dgm_fit.coefficients.iter().enumerate() {
@@ -150,7 +154,7 @@ pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     }
     report.quote(
         "p2.fig4.curve_ms",
-        "wall time of the 41-point ΔGM curve",
+        "wall time of the 41-point GZ and ΔGM curves with their fits (mesh)",
         "ms",
         None,
         1e3 * r.seconds.1,
@@ -185,7 +189,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .write(&ctx.data_path(id5))?;
     let zip = |v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
     LineChart {
-        title: "p2 Fig 5 (stand-in): GM variation".to_owned(),
+        title: "p2 Fig 5 (C11-class, real lines): GM variation".to_owned(),
         x_label: "t [s]".to_owned(),
         y_label: "ΔGM [m]".to_owned(),
         series: vec![
@@ -195,7 +199,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     }
     .render(&ctx.figure_stem(id5))?;
     report
-        .section(id5, "p2 Figures 5–7 — GM variation from the effective wave (stand-in hull)")
+        .section(id5, "p2 Figures 5–7 — GM variation from the effective wave (C11-class hull, real lines)")
         .text(&format!("{STAND_IN} ΔGM(t) is the non-memory transform (p2 §2) of the effective-wave records of Table 2 by the Fig 4 fit, held at its value at |y| = 6 m beyond the fitted range. Fig 5: first 400 s of realisation 0 of each kind; Fig 6: pooled PDFs; Fig 7: averaged Welch spectra. The process is non-Gaussian: skewed by the asymmetric ΔGM curve."))
         .figure(id5);
 
@@ -219,7 +223,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .write(&ctx.data_path(id6))?;
     let zipx = |v: &[f64]| x.iter().copied().zip(v.iter().copied()).collect();
     LineChart {
-        title: "p2 Fig 6 (stand-in): PDF of the GM variation".to_owned(),
+        title: "p2 Fig 6 (C11-class, real lines): PDF of the GM variation".to_owned(),
         x_label: "ΔGM [m]".to_owned(),
         y_label: "PDF [1/m]".to_owned(),
         series: vec![
@@ -267,7 +271,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .write(&ctx.data_path(id7))?;
     let zipo = |v: &[f64]| om.iter().copied().zip(v.iter().copied()).collect();
     LineChart {
-        title: "p2 Fig 7 (stand-in): spectrum of the GM variation".to_owned(),
+        title: "p2 Fig 7 (C11-class, real lines): spectrum of the GM variation".to_owned(),
         x_label: "ω [rad/s]".to_owned(),
         y_label: "S_ΔGM [m²·s/rad]".to_owned(),
         series: vec![
@@ -311,7 +315,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Fig 9: the stand-in's calm-water GZ curve with its odd 9th-order fit.
+/// Fig 9: the C11-class hull's calm-water GZ curve with its odd 9th-order fit.
 pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p2-fig9";
     let r = p2_restoring(ctx)?;
@@ -341,7 +345,7 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let mut computed = Series::line("GZ (free sinkage and trim)", zip(&r.gz_m));
     computed.markers = true;
     LineChart {
-        title: "p2 Fig 9 (stand-in hull): GZ in still water".to_owned(),
+        title: "p2 Fig 9 (C11-class hull, real lines): GZ in still water".to_owned(),
         x_label: "heel [deg]".to_owned(),
         y_label: "GZ [m]".to_owned(),
         series: vec![
@@ -360,10 +364,9 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .find(|(h, g)| ((*g / (gm * **h)) - 1.0).abs() > 0.1)
         .map_or(f64::NAN, |(h, _)| h.to_degrees());
     report
-        .section(id, "p2 Figure 9 — GZ in still water (stand-in hull)")
+        .section(id, "p2 Figure 9 — GZ in still water (C11-class hull, real lines)")
         .text(&format!(
-            "{STAND_IN} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), deck edge and bilge handled by clipping each section at the inclined waterline ({:.0} ms for the curve). p2 states that the C11's GZ is linear up to about 40°; the stand-in's departs from GM·φ by 10 % at {departs:.0}°: its flare makes GZ rise above the linear line before the deck edge immerses.",
-            1e3 * r.seconds.0
+            "{STAND_IN} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), hydrostatic pressure integrated over the mesh's wetted surface clipped at the inclined waterline. p2 states that the C11's GZ is linear up to about 40°; this hull's departs from GM·φ by 10 % at {departs:.0}°."
         ))
         .figure(id);
     for (i, c) in r.gz_fit.coefficients.iter().enumerate() {
@@ -395,13 +398,6 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "m",
         None,
         r.gz_m.iter().copied().fold(f64::MIN, f64::max),
-    )?;
-    report.quote(
-        "p2.fig9.curve_ms",
-        "wall time of the GZ curve",
-        "ms",
-        None,
-        1e3 * r.seconds.0,
     )?;
     Ok(())
 }

@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use pararoll_filter::{FilterFit, FitOptions, LinearFilter, Recording, Start, fit_filter};
+use pararoll_hull::{C11Particulars, DtcParticulars, HullMesh, LoadedHull, RestoringSampling};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
@@ -41,11 +42,12 @@ pub struct EffectiveWaveRecords {
     pub sde: Vec<Vec<f64>>,
 }
 
-/// The C11 stand-in hull, its GZ and ΔGM curves and their fits (γ of p2 eq 18, ρ of eq 19).
+/// The C11-class hull from real lines (the DTC scaled affinely to the C11's Lpp, B and T and
+/// loaded to its GM), its GZ and ΔGM curves and their fits (γ of p2 eq 18, ρ of eq 19).
 #[derive(Debug)]
 pub struct P2Restoring {
-    /// The stand-in, loaded to p2's draught and GM.
-    pub ship: pararoll_hull::LoadedHull,
+    /// The hull, loaded to p2's draught and GM.
+    pub ship: LoadedHull<HullMesh>,
     /// Heel angles of the GZ curve, rad.
     pub heels_rad: Vec<f64>,
     /// GZ at those heels, m.
@@ -58,60 +60,76 @@ pub struct P2Restoring {
     pub delta_gm_m: Vec<f64>,
     /// 12th-order fit of ΔGM (ρ1…ρ12).
     pub dgm_fit: pararoll_hull::PolynomialFit,
-    /// Wall time of the GZ curve and of the ΔGM curve, s.
+    /// Wall time of reading the mesh and of the two curves with their fits, s.
     pub seconds: (f64, f64),
 }
 
-/// Largest |elevation| of the ΔGM curve, m.
-pub const DGM_ELEVATION_MAX_M: f64 = 6.0;
+/// The DTC mesh shipped in the repository (data/dtc, provenance in docs/hull.md).
+pub fn dtc_mesh_path() -> std::path::PathBuf {
+    crate::project_root().join("data/dtc/DTC-scaled.stl.gz")
+}
 
-/// The shared stand-in restoring terms, computed on first use and written to
-/// `data/c11-standin-restoring.json` for the crates downstream.
+/// The full-scale DTC mesh, read once per run.
+pub fn dtc_mesh(ctx: &Context) -> anyhow::Result<&HullMesh> {
+    if let Some(m) = ctx.dtc_mesh.get() {
+        return Ok(m);
+    }
+    let path = dtc_mesh_path();
+    let bytes = std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+    let mesh = HullMesh::from_stl_bytes(&bytes, &DtcParticulars::PUBLISHED.mesh_options())?;
+    let _ = ctx.dtc_mesh.set(mesh);
+    ctx.dtc_mesh.get().context("mesh cache")
+}
+
+/// The C11's published particulars (p2 Table 3) from the reference file.
+pub fn c11_particulars(ctx: &Context) -> anyhow::Result<C11Particulars> {
+    let r = |k: &str| ctx.reference.p2(&format!("/ship_C11_table3/{k}"));
+    Ok(C11Particulars {
+        lpp_m: r("Lpp_m")?,
+        beam_m: r("B_m")?,
+        depth_m: r("D_m")?,
+        draught_m: r("d_m")?,
+        cb: r("Cb")?,
+        gm_m: r("GM_m")?,
+    })
+}
+
+/// The shared restoring terms of the real-lines C11-class hull, computed on first use and
+/// written to `data/c11-class-restoring.json` for the crates downstream.
 pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
     if let Some(r) = ctx.p2_restoring.get() {
         return Ok(r);
     }
-    let ship = pararoll_hull::c11_standin(&pararoll_hull::C11Particulars::TABLE3)?;
-    let heels_rad: Vec<f64> = (0..=40)
-        .map(|i| (2.0 * f64::from(i)).to_radians())
-        .collect();
     let start = Instant::now();
-    let gz_m = ship.gz_curve(&heels_rad, None)?;
-    let t_gz = start.elapsed().as_secs_f64();
-    let gm = ship.particulars().gm_m;
-    let ratio: Vec<f64> = gz_m.iter().map(|g| g / gm).collect();
-    let gz_fit = pararoll_hull::fit_odd_polynomial(&heels_rad, &ratio, 5)?;
-    let elevations_m: Vec<f64> = (0..=40)
-        .map(|i| -DGM_ELEVATION_MAX_M + 0.3 * f64::from(i))
-        .collect();
+    let target = c11_particulars(ctx)?;
+    let ship = DtcParticulars::PUBLISHED.scaled_to(dtc_mesh(ctx)?, &target)?;
+    let t_mesh = start.elapsed().as_secs_f64();
     let start = Instant::now();
-    let curve = ship.delta_gm_curve(&elevations_m, ship.hull().length_m())?;
-    let t_dgm = start.elapsed().as_secs_f64();
-    let delta_gm_m: Vec<f64> = curve.iter().map(|c| c.1).collect();
-    let dgm_fit = pararoll_hull::fit_polynomial_without_constant(&elevations_m, &delta_gm_m, 12)?;
+    let fit = ship.restoring_fit(&RestoringSampling::p2(target.lpp_m))?;
+    let t_fit = start.elapsed().as_secs_f64();
     let restoring = serde_json::json!({
-        "note": "C11-class stand-in built from p2 Table 3 particulars; not the C11 hull",
-        "gm_m": gm,
+        "note": "C11-class hull from real lines: the DTC scaled affinely to the C11's Lpp, B and T (Cb stays the DTC's 0.661), loaded to GM 1.965 m",
+        "lpp_m": target.lpp_m,
+        "gm_m": fit.gm_m,
         "kg_m": ship.kg_m(),
-        "gamma": gz_fit.coefficients,
+        "gamma": fit.gamma_fit.coefficients,
         "gamma_of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, n = 1..5",
-        "rho": dgm_fit.coefficients,
+        "rho": fit.rho_fit.coefficients,
         "rho_of": "delta GM (m) = sum rho_n y^n, n = 1..12, y effective elevation amidships (m, trough positive)",
     });
     std::fs::write(
-        ctx.data_path("c11-standin-restoring")
-            .with_extension("json"),
+        ctx.data_path("c11-class-restoring").with_extension("json"),
         serde_json::to_string_pretty(&restoring)?,
     )?;
     let _ = ctx.p2_restoring.set(P2Restoring {
         ship,
-        heels_rad,
-        gz_m,
-        gz_fit,
-        elevations_m,
-        delta_gm_m,
-        dgm_fit,
-        seconds: (t_gz, t_dgm),
+        heels_rad: fit.sampling.heels_rad.clone(),
+        gz_m: fit.gz_m,
+        gz_fit: fit.gamma_fit,
+        elevations_m: fit.sampling.elevations_m,
+        delta_gm_m: fit.delta_gm_m,
+        dgm_fit: fit.rho_fit,
+        seconds: (t_mesh, t_fit),
     });
     ctx.p2_restoring.get().context("restoring cache")
 }

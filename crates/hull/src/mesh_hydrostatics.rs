@@ -1,0 +1,196 @@
+//! [`Hydrostatics`] of a triangle mesh by integrating hydrostatic pressure over the wetted
+//! surface, clipped at the heeled, trimmed, sunk (and possibly wavy) water surface.
+//!
+//! In the heeled frame (x, y_e, ζ) with ζ vertical, write f = ζ − h(x) for a point's height
+//! above the water surface h(x) = ζ0 + θ (x − x_ref) + η(x). The immersed region V lies
+//! below h, closed on top by the water surface, where f = 0. Because h does not depend on ζ,
+//! the fields (0, 0, f), (0, 0, x f), (0, 0, y_e f) and (0, 0, f (ζ + h)/2) have divergences
+//! 1, x, y_e and ζ, and all of them vanish on the water surface. By the divergence theorem
+//! ∇, ∫x dV, ∫y_e dV and ∫ζ dV are therefore integrals over the *wetted hull surface only*,
+//! of f n_ζ times 1, x, y_e and (ζ + h)/2: exactly the vertical Froude–Krylov pressure
+//! force ρ g ∫ (h − ζ)(−n_ζ) dS and its moments. The derivatives with respect to ζ0 and θ are
+//! −∫ n_ζ (1, x − x_ref) (1, x) dS, waterplane integrals, given to the equilibrium solver.
+//!
+//! On each facet f is taken linear (exact in calm water, where h is linear in x; in a wave
+//! the surface's curvature over one facet is neglected), so the clipping at f = 0 is exact
+//! and the integrands are quadratic: the three-edge-midpoint rule integrates them exactly.
+
+use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Waterplane};
+use crate::mesh::HullMesh;
+
+/// A vertex in the heeled frame with its height f above the water surface.
+#[derive(Debug, Clone, Copy)]
+struct P {
+    x: f64,
+    ye: f64,
+    ze: f64,
+    f: f64,
+}
+
+impl P {
+    fn lerp(a: P, b: P) -> P {
+        // The point on a–b where f = 0.
+        let t = a.f / (a.f - b.f);
+        P {
+            x: a.x + t * (b.x - a.x),
+            ye: a.ye + t * (b.ye - a.ye),
+            ze: a.ze + t * (b.ze - a.ze),
+            f: 0.0,
+        }
+    }
+    fn mid(a: P, b: P) -> P {
+        P {
+            x: 0.5 * (a.x + b.x),
+            ye: 0.5 * (a.ye + b.ye),
+            ze: 0.5 * (a.ze + b.ze),
+            f: 0.5 * (a.f + b.f),
+        }
+    }
+}
+
+/// Running sums over wetted sub-triangles.
+#[derive(Debug, Clone, Copy, Default)]
+struct Sums {
+    volume: f64,
+    mx: f64,
+    mye: f64,
+    mze: f64,
+    /// −∫ n_ζ dS, −∫ x n_ζ dS, −∫ x² n_ζ dS.
+    a0: f64,
+    a1: f64,
+    a2: f64,
+    /// −∫ y_e² n_ζ dS (the waterplane's transverse inertia, upright).
+    iyy: f64,
+    /// Largest |y_e| on the waterline.
+    breadth: f64,
+}
+
+impl Sums {
+    #[inline]
+    fn triangle(&mut self, a: P, b: P, c: P) {
+        // ζ-component of ½ (b − a) × (c − a): the signed horizontal projection.
+        let an = 0.5 * ((b.x - a.x) * (c.ye - a.ye) - (b.ye - a.ye) * (c.x - a.x));
+        let w = an / 3.0;
+        let (m1, m2, m3) = (P::mid(a, b), P::mid(b, c), P::mid(c, a));
+        let mut s = [0.0; 7];
+        for m in [m1, m2, m3] {
+            let h = m.ze - m.f;
+            s[0] += m.f;
+            s[1] += m.x * m.f;
+            s[2] += m.ye * m.f;
+            s[3] += 0.5 * m.f * (m.ze + h);
+            s[4] += m.x;
+            s[5] += m.x * m.x;
+            s[6] += m.ye * m.ye;
+        }
+        self.volume += w * s[0];
+        self.mx += w * s[1];
+        self.mye += w * s[2];
+        self.mze += w * s[3];
+        self.a0 -= an;
+        self.a1 -= w * s[4];
+        self.a2 -= w * s[5];
+        self.iyy -= w * s[6];
+    }
+
+    fn polygon(&mut self, poly: &[P]) {
+        for k in 1..poly.len() - 1 {
+            self.triangle(poly[0], poly[k], poly[k + 1]);
+        }
+    }
+}
+
+impl HullMesh {
+    /// Integrates over the part of the surface where f ≤ 0.
+    fn wetted_sums(&self, surface: &FreeSurface) -> Sums {
+        let (s, c) = surface.heel_rad.sin_cos();
+        let (x, y, z) = self.coordinates();
+        let pts: Vec<P> = (0..x.len())
+            .map(|i| {
+                let ze = z[i] * c - y[i] * s;
+                P {
+                    x: x[i],
+                    ye: y[i] * c + z[i] * s,
+                    ze,
+                    f: ze - surface.level_m(x[i]),
+                }
+            })
+            .collect();
+        let mut sums = Sums::default();
+        let mut poly = [pts[0]; 4];
+        for ids in self.facets() {
+            let v = ids.map(|i| pts[i as usize]);
+            let dry = (v[0].f > 0.0) as u8 + (v[1].f > 0.0) as u8 + (v[2].f > 0.0) as u8;
+            if dry == 3 {
+                continue;
+            }
+            if dry == 0 {
+                sums.triangle(v[0], v[1], v[2]);
+                continue;
+            }
+            // Sutherland–Hodgman against f ≤ 0: a triangle or a quadrilateral.
+            let mut n = 0;
+            for k in 0..3 {
+                let (a, b) = (v[k], v[(k + 1) % 3]);
+                if a.f <= 0.0 {
+                    poly[n] = a;
+                    n += 1;
+                }
+                if (a.f <= 0.0) != (b.f <= 0.0) {
+                    let p = P::lerp(a, b);
+                    sums.breadth = sums.breadth.max(p.ye.abs());
+                    poly[n] = p;
+                    n += 1;
+                }
+            }
+            if n >= 3 {
+                sums.polygon(&poly[..n]);
+            }
+        }
+        sums
+    }
+}
+
+impl Hydrostatics for HullMesh {
+    fn x_extent_m(&self) -> (f64, f64) {
+        let (lo, hi) = self.bounding_box_m();
+        (lo[0], hi[0])
+    }
+
+    /// For a mesh, the top of the bounding box: a guard against absurd draughts only.
+    fn lowest_top_m(&self) -> f64 {
+        self.bounding_box_m().1[2]
+    }
+
+    fn immersion(&self, surface: &FreeSurface) -> Immersion {
+        let sums = self.wetted_sums(surface);
+        let (s, c) = surface.heel_rad.sin_cos();
+        let xr = surface.x_ref_m;
+        Immersion {
+            volume_m3: sums.volume,
+            moment_x_m4: sums.mx,
+            // Back from the heeled frame: y = y_e cos φ − ζ sin φ, z = y_e sin φ + ζ cos φ.
+            moment_y_m4: c * sums.mye - s * sums.mze,
+            moment_z_m4: s * sums.mye + c * sums.mze,
+            jacobian: Some([
+                [sums.a0, sums.a1 - xr * sums.a0],
+                [sums.a1, sums.a2 - xr * sums.a1],
+            ]),
+        }
+    }
+
+    fn waterplane(&self, draught_m: f64) -> Waterplane {
+        let sums = self.wetted_sums(&FreeSurface {
+            heel_rad: 0.0,
+            zeta0_m: draught_m,
+            trim_rad: 0.0,
+            x_ref_m: 0.0,
+            wave: None,
+        });
+        Waterplane {
+            area_m2: sums.a0,
+            inertia_t_m4: sums.iyy,
+            breadth_m: 2.0 * sums.breadth,
+        }
+    }
+}
