@@ -17,6 +17,8 @@ pub enum Status {
     Partial(String),
     /// Cannot be reproduced, and why.
     NotReproducible(String),
+    /// Computed, but the paper's phenomenon is absent from our result, and why.
+    NotReproduced(String),
 }
 
 impl Status {
@@ -26,6 +28,7 @@ impl Status {
             Status::StandIn(why) => format!("reproduced with a stand-in: {why}"),
             Status::Partial(what) => format!("partly reproduced: {what}"),
             Status::NotReproducible(why) => format!("not reproducible: {why}"),
+            Status::NotReproduced(why) => format!("not reproduced: {why}"),
         }
     }
 }
@@ -89,6 +92,21 @@ impl Report {
     pub fn catalogue(&mut self, id: &str, label: &str, status: Status) {
         self.catalogue
             .push((id.to_owned(), label.to_owned(), status));
+    }
+
+    /// Replaces the catalogued status of `id` with one judged from the result (e.g. "not
+    /// reproduced" when the paper's phenomenon is absent).
+    ///
+    /// # Errors
+    /// When `id` is not in the catalogue.
+    pub fn set_status(&mut self, id: &str, status: Status) -> anyhow::Result<()> {
+        let entry = self
+            .catalogue
+            .iter_mut()
+            .find(|e| e.0 == id)
+            .with_context(|| format!("set_status: `{id}` is not catalogued"))?;
+        entry.2 = status;
+        Ok(())
     }
 
     /// Starts a section and returns it for writing.

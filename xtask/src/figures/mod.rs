@@ -1,5 +1,6 @@
 //! One module per figure (or group of panels) of the papers, in the papers' order.
 
+mod dtc_validation;
 mod p1_fig1_10;
 mod p1_fig1_7;
 mod p1_fig1_8;
@@ -39,9 +40,11 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig2", p2_fig2::effective_wave_records_figure),
     ("p2-table2", p2_table2::statistics),
     ("p2-fig3", p2_table2::densities),
+    ("hull-dtc", dtc_validation::dtc),
     ("p2-fig4", p2_hull::delta_gm),
     ("p2-fig5", p2_hull::gm_variation),
     ("p2-table3", p2_hull::particulars),
+    ("p2-fig8", p2_hull::body_plan),
     ("p2-fig9", p2_hull::gz_curve),
     ("p2-table4", p2_monte_carlo::tables),
     ("p2-table5", p2_closure::tables_5_6),

@@ -1,5 +1,6 @@
 //! p2 Tables 5–7 and Figs 10, 11, 18: moment equations of the roll + filter system (p2 eq 20)
-//! with cumulant-neglect closure of order 2, 3 (p2) and 4 (ours), for the stand-in hull.
+//! with cumulant-neglect closure of order 2, 3 (p2) and 4 (ours), for the C11-class hull from
+//! the DTC's real lines.
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -16,7 +17,7 @@ use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
-use crate::report::Report;
+use crate::report::{Report, Status};
 use pararoll_cli::chart::{LineChart, Series};
 
 /// The moments the tables print: E[X1], E[X1²], E[X2], E[X2²], E[X3], E[X3²].
@@ -202,7 +203,7 @@ pub fn closure_results(ctx: &Context) -> anyhow::Result<&ClosureResults> {
     ctx.p2_closure.get().context("closure cache")
 }
 
-const NOTE: &str = "The roll model is p2 eq 18 with the stand-in hull's γ (odd 9th-order GZ fit) and ρ \
+const NOTE: &str = "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ fit) and ρ \
     (12th-order ΔGM fit), ω0 = 2π/25.1 s, GM = 1.965 m and p2's damping (β1 = 3.64e-3 at Fn = 0, \
     2.14e-3 at Fn = 0.04; β3 = 4.25), coupled with the 6th-order filter into p2 eq 20. Moments \
     up to order K evolve by RK4 (dt = 0.01 s as p2) from Gaussian initial moments: roll \
@@ -212,8 +213,27 @@ const NOTE: &str = "The roll model is p2 eq 18 with the stand-in hull's γ (odd 
     covariance, and they blow up within 7 s. The steady \
     state is Newton's solution started from the time average of the last 30 % of the \
     transient (K = 4: from the K = 3 solution with 4th cumulants zero). Differences from p2 \
-    come first from the stand-in hull (its ΔGM is asymmetric and its GZ far from linear); \
-    the rows with p2's own Table 1 filter show the filter's share.";
+    may come from the hull (the DTC's lines scaled to the C11, fuller than the C11); the rows \
+    with p2's own Table 1 filter show the filter's share.";
+
+/// Below this roll variance (rad²; 0.06° r.m.s.) a closure state is the upright one.
+const UPRIGHT_RAD2: f64 = 1e-6;
+
+/// Marks `id` not reproduced when `case` sits at the upright state (or is suspect) although
+/// the Monte Carlo of the same model rolls.
+fn judge(report: &mut Report, id: &str, what: &str, case: &Case) -> anyhow::Result<()> {
+    let v = case.moments[1];
+    if !(v > UPRIGHT_RAD2) || case.suspect {
+        report.set_status(
+            id,
+            Status::NotReproduced(format!(
+                "{what} ends at the upright state (E[X1²] = {v:.1e} rad²{}) while the Monte Carlo of the same model rolls parametrically (Table 4 section)",
+                if case.suspect { ", with a negative variance or a covariance that is not PSD" } else { "" }
+            )),
+        )?;
+    }
+    Ok(())
+}
 
 fn quote_case(
     report: &mut Report,
@@ -272,7 +292,7 @@ fn quote_case(
 pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let res = closure_results(ctx)?;
     let r = &ctx.reference;
-    // Why the stand-in does not roll: its GM modulation against the 1-DOF threshold.
+    // The hull's GM modulation against the 1-DOF threshold: the Monte Carlo rolls, the closure?
     let restoring = p2_restoring(ctx)?;
     let records = crate::figures::p2_shared::effective_wave_records(ctx)?;
     let g = pararoll_synth::NonMemoryTransform::polynomial(
@@ -290,25 +310,30 @@ pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let modulation = dgm_sd / restoring.ship.particulars().gm_m;
     let threshold = 4.0 * 0.5 * r.p2("/damping/Fn_0.00/beta1")? / (2.0 * PI / 25.1);
     let why = format!(
-        "With the stand-in hull every closure order finds the upright, zero-variance state: its \
-         ΔGM is flat near zero elevation (ρ1 = {:.3} m/m), so the r.m.s. GM modulation is \
-         {:.1} % of GM, below the 1-DOF threshold 4μ/ω0 = {:.1} % for p2's damping. p2's \
-         C11 rolls with E[X1²] ≈ 0.035 rad². The difference comes from the hull's ΔGM curve, \
-         which the stand-in cannot reproduce; the closure machinery itself is validated on \
-         linear systems (exact) and on a Duffing oscillator in the crate's tests.",
+        "The C11-class hull's ΔGM curve (real lines, ρ1 = {:.3} m/m) gives an r.m.s. GM \
+         modulation of {:.1} % of GM in the SDE records, {} the 1-DOF threshold \
+         4μ/ω0 = {:.1} % for p2's damping, and the Monte Carlo ensembles roll parametrically \
+         (Table 4). The cumulant-neglect closure rows below are what the closure finds from \
+         the start described; where they sit at the upright state while the Monte Carlo rolls, \
+         the closure has missed the phenomenon, and those items are marked not reproduced.",
         restoring.dgm_fit.coefficients[0],
         100.0 * modulation,
+        if modulation > threshold {
+            "above"
+        } else {
+            "below"
+        },
         100.0 * threshold
     );
     report
         .section(
             "p2-closure-note",
-            "p2 §4 — why the stand-in does not roll parametrically",
+            "p2 §4 — GM modulation of the C11-class hull against the parametric threshold",
         )
         .text(&why);
     report.quote(
         "p2.closure.dgm_rms_over_gm",
-        "r.m.s. ΔGM/GM of the stand-in in the SDE records",
+        "r.m.s. ΔGM/GM of the C11-class hull in the SDE records",
         "—",
         None,
         modulation,
@@ -335,6 +360,9 @@ pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ),
     ] {
         let case = &res.cases[&(fn_label.to_owned(), "ours".to_owned(), 2)];
+        if fn_label == "fn0" {
+            judge(report, "p2-table5", "the 2nd-order closure", case)?;
+        }
         report.section(id, title).text(NOTE).text(&format!(
             "2nd-order closure (Gaussian): {} equations, {} higher moments per evaluation; remaining oscillation of the transient over its window {:.2e}. The SDE (Monte Carlo) columns come with the end-to-end issue.",
             case.equations, case.higher, case.oscillation
@@ -368,6 +396,9 @@ pub fn table_7(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .text(NOTE);
     for (fn_label, fn_key) in [("fn0", "Fn_0.00"), ("fn004", "Fn_0.04")] {
         let c3 = &res.cases[&(fn_label.to_owned(), "ours".to_owned(), 3)];
+        if fn_label == "fn0" {
+            judge(report, "p2-table7", "the 3rd-order closure", c3)?;
+        }
         quote_case(
             report,
             &format!("p2.table7.closure3.{fn_label}"),
@@ -424,10 +455,11 @@ pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let res = closure_results(ctx)?;
     let k2 = &res.cases[&("fn0".to_owned(), "ours".to_owned(), 2)];
     let k3 = &res.cases[&("fn0".to_owned(), "ours".to_owned(), 3)];
+    judge(report, "p2-fig10", "the 2nd-order closure transient", k2)?;
     report
         .section(
             "p2-fig10",
-            "p2 Figures 10, 11 and 18 — moment transients (stand-in hull, Fn = 0)",
+            "p2 Figures 10, 11 and 18 — moment transients (C11-class hull, real lines, Fn = 0)",
         )
         .text(NOTE);
     transient_figure(

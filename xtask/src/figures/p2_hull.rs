@@ -401,3 +401,51 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     )?;
     Ok(())
 }
+
+/// Fig 8: the body plan, here of the C11-class hull (sections cut from its mesh): aft stations
+/// drawn to port (left), forward stations to starboard (right), as a body plan is drawn.
+pub fn body_plan(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let id = "p2-fig8";
+    let r = p2_restoring(ctx)?;
+    let perp = r.ship.perpendiculars();
+    let sections = r.ship.hull().to_offsets(21, 40)?;
+    let (mut aft, mut fwd) = (Vec::new(), Vec::new());
+    let mut table = (Vec::new(), Vec::new(), Vec::new());
+    for st in sections.stations() {
+        let forward = st.x_m > perp.amidships_x_m();
+        let side = if forward { 1.0 } else { -1.0 };
+        let path = if forward { &mut fwd } else { &mut aft };
+        // Up the station, back down, and along the centreline to the next one.
+        path.push((0.0, st.points[0].0));
+        path.extend(st.points.iter().map(|&(z, y)| (side * y, z)));
+        path.extend(st.points.iter().rev().map(|&(z, y)| (side * y, z)));
+        path.push((0.0, st.points[0].0));
+        for &(z, y) in &st.points {
+            table.0.push(st.x_m);
+            table.1.push(z);
+            table.2.push(y);
+        }
+    }
+    CsvTable::new()
+        .column("x_m", table.0)
+        .column("z_m", table.1)
+        .column("half_breadth_m", table.2)
+        .write(&ctx.data_path(id))?;
+    LineChart {
+        title: "p2 Fig 8 (C11-class hull, real lines): body plan, 21 stations".to_owned(),
+        x_label: "y [m] (aft stations left, forward stations right)".to_owned(),
+        y_label: "z [m]".to_owned(),
+        series: vec![
+            Series::line("aft of amidships", aft),
+            Series::line("forward of amidships", fwd),
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
+    report
+        .section(id, "p2 Figure 8 — body plan (C11-class hull, real lines)")
+        .text(&format!(
+            "{STAND_IN} 21 stations cut from the mesh between its ends (transom overhang to bulb tip); the offsets format keeps the outer half-breadth at each height, so the hollow above the bulb is filled."
+        ))
+        .figure(id);
+    Ok(())
+}
