@@ -25,7 +25,7 @@ pub fn list_all(report: &mut Report) {
         (
             "p1-fig1.5",
             "p1 Figure 1.5",
-            Status::StandIn("MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11 particulars; only the shape is comparable".to_owned()),
+            Status::StandIn("MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11-class hull of real lines (mass, waterplane and Froude–Krylov heave force from the mesh); only the shape is comparable".to_owned()),
         ),
         ("p1-fig1.6", "p1 Figure 1.6", drawing("sketch of the spring–double pendulum")),
         (

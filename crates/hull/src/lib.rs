@@ -40,6 +40,7 @@ mod c11_standin;
 mod dtc;
 mod error;
 mod fit;
+mod froude_krylov;
 mod hull_geometry;
 mod hydrostatics;
 mod loaded_hull;

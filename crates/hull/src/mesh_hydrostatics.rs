@@ -20,11 +20,11 @@ use crate::mesh::HullMesh;
 
 /// A vertex in the heeled frame with its height f above the water surface.
 #[derive(Debug, Clone, Copy)]
-struct P {
-    x: f64,
-    ye: f64,
-    ze: f64,
-    f: f64,
+pub(crate) struct P {
+    pub(crate) x: f64,
+    pub(crate) ye: f64,
+    pub(crate) ze: f64,
+    pub(crate) f: f64,
 }
 
 impl P {
@@ -38,7 +38,7 @@ impl P {
             f: 0.0,
         }
     }
-    fn mid(a: P, b: P) -> P {
+    pub(crate) fn mid(a: P, b: P) -> P {
         P {
             x: 0.5 * (a.x + b.x),
             ye: 0.5 * (a.ye + b.ye),
@@ -92,17 +92,18 @@ impl Sums {
         self.a2 -= w * s[5];
         self.iyy -= w * s[6];
     }
-
-    fn polygon(&mut self, poly: &[P]) {
-        for k in 1..poly.len() - 1 {
-            self.triangle(poly[0], poly[k], poly[k + 1]);
-        }
-    }
 }
 
 impl HullMesh {
-    /// Integrates over the part of the surface where f ≤ 0.
-    fn wetted_sums(&self, surface: &FreeSurface) -> Sums {
+    /// Calls `each` with every wetted triangle (f ≤ 0) in the heeled frame, wound as the
+    /// facets are, and `waterline` with every point where a facet edge crosses f = 0.
+    #[inline]
+    pub(crate) fn for_each_wetted_triangle(
+        &self,
+        surface: &FreeSurface,
+        mut each: impl FnMut(P, P, P),
+        mut waterline: impl FnMut(P),
+    ) {
         let (s, c) = surface.heel_rad.sin_cos();
         let (x, y, z) = self.coordinates();
         let pts: Vec<P> = (0..x.len())
@@ -116,7 +117,6 @@ impl HullMesh {
                 }
             })
             .collect();
-        let mut sums = Sums::default();
         let mut poly = [pts[0]; 4];
         for ids in self.facets() {
             let v = ids.map(|i| pts[i as usize]);
@@ -125,10 +125,10 @@ impl HullMesh {
                 continue;
             }
             if dry == 0 {
-                sums.triangle(v[0], v[1], v[2]);
+                each(v[0], v[1], v[2]);
                 continue;
             }
-            // Sutherland–Hodgman against f ≤ 0: a triangle or a quadrilateral.
+            // Sutherland–Hodgman against f ≤ 0: a triangle or a quadrilateral, fanned.
             let mut n = 0;
             for k in 0..3 {
                 let (a, b) = (v[k], v[(k + 1) % 3]);
@@ -138,15 +138,27 @@ impl HullMesh {
                 }
                 if (a.f <= 0.0) != (b.f <= 0.0) {
                     let p = P::lerp(a, b);
-                    sums.breadth = sums.breadth.max(p.ye.abs());
+                    waterline(p);
                     poly[n] = p;
                     n += 1;
                 }
             }
-            if n >= 3 {
-                sums.polygon(&poly[..n]);
+            for k in 1..n.saturating_sub(1) {
+                each(poly[0], poly[k], poly[k + 1]);
             }
         }
+    }
+
+    /// Integrates over the part of the surface where f ≤ 0.
+    fn wetted_sums(&self, surface: &FreeSurface) -> Sums {
+        let mut sums = Sums::default();
+        let mut breadth: f64 = 0.0;
+        self.for_each_wetted_triangle(
+            surface,
+            |a, b, c| sums.triangle(a, b, c),
+            |p| breadth = breadth.max(p.ye.abs()),
+        );
+        sums.breadth = breadth;
         sums
     }
 }

@@ -367,3 +367,26 @@ proptest! {
         prop_assert!((wa - wb).abs() < 1e-7, "wave: {wa} vs {wb}");
     }
 }
+
+#[test]
+fn heave_froude_krylov_of_a_box_is_the_closed_form() {
+    let (l, b, d, t) = (100.0, 20.0, 10.0, 4.0);
+    let mesh =
+        HullMesh::from_triangles(&box_triangles(l, b, d, 200), &MeshOptions::default()).unwrap();
+    let ks = [0.0, 0.01, 0.05, std::f64::consts::TAU / l, 0.1];
+    let f = mesh.heave_froude_krylov_n_per_m(t, &ks, 1025.0).unwrap();
+    for (k, got) in ks.iter().zip(&f) {
+        let x = 0.5 * k * l;
+        let sinc = if x == 0.0 { 1.0 } else { x.sin() / x };
+        let want = 1025.0 * 9.81 * l * b * (-k * t).exp() * sinc.abs();
+        // Midpoint quadrature of e^{ikx} on 200 cells: relative error ~ (k h)²/24.
+        assert!(
+            (got - want).abs() <= 1e-4 * 1025.0 * 9.81 * l * b,
+            "k {k}: {got} vs {want}"
+        );
+    }
+    assert!(
+        mesh.heave_froude_krylov_n_per_m(t, &[-1.0], 1025.0)
+            .is_err()
+    );
+}

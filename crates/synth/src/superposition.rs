@@ -106,6 +106,41 @@ impl Superposition {
         Ok(Self::from_parts(omega_rad_s, amplitude_m, phase_rad))
     }
 
+    /// The response of a linear, memoryless-in-frequency system with real gain `gain(ω)` to
+    /// this process: each component's amplitude times |gain(ω_k)|, its phase shifted by π
+    /// where the gain is negative (e.g. the heave force per unit wave amplitude, or Grim's
+    /// effective-wave factor, whose sign changes). Units: those of `gain` times metres.
+    ///
+    /// # Errors
+    /// [`SynthError::OutOfRange`] (parameter `gain`) where the gain is not finite.
+    pub fn filtered(&self, gain: impl Fn(f64) -> f64) -> Result<Self, SynthError> {
+        let g: Vec<f64> = self.omega_rad_s.iter().map(|&w| gain(w)).collect();
+        if let Some(&bad) = g.iter().find(|v| !v.is_finite()) {
+            return Err(SynthError::OutOfRange {
+                name: "gain",
+                value: bad,
+                allowed: "a finite gain at every component frequency",
+            });
+        }
+        Ok(Self::from_parts(
+            self.omega_rad_s.clone(),
+            g.iter()
+                .zip(&self.amplitude_m)
+                .map(|(g, a)| g.abs() * a)
+                .collect(),
+            g.iter()
+                .zip(&self.phase_rad)
+                .map(|(g, p)| {
+                    if *g < 0.0 {
+                        p + std::f64::consts::PI
+                    } else {
+                        *p
+                    }
+                })
+                .collect(),
+        ))
+    }
+
     /// Unchecked assembly for values this crate has already validated.
     pub(crate) fn from_parts(
         omega_rad_s: Vec<f64>,

@@ -1,21 +1,22 @@
 //! p1 Figure 1.10: risk of roll beyond 20° against wind speed for PM seas, from simulations
-//! that stop at 20° or after 10 h, with the spring-pendulum stand-in vessel.
+//! that stop at 20° or after 10 h: p1's spring-pendulum and the 1-DOF roll with the hull's
+//! own GM variation, both for the C11-class hull from the DTC's real lines.
 
+use pararoll_integrate::Ensemble;
 use pararoll_integrate::rk4_step;
 use pararoll_risk::{
     RateEstimate, WaitingTime, paper_corrected_rate, paper_corrected_risk,
     probability_of_exceedance,
 };
-use pararoll_ship::ForcedSpringPendulum;
-use pararoll_spectra::{Discretisation, PiersonMoskowitz};
+use pararoll_ship::{DrivenRoll, ForcedSpringPendulum, GmVariation, Restoring, RollModel};
+use pararoll_spectra::{Discretisation, GrimEffectiveWave, PiersonMoskowitz};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
-use rand::SeedableRng;
-use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p1_vessel::stand_in;
-use crate::report::Report;
+use crate::figures::p2_shared::p2_restoring;
+use crate::report::{Report, Status};
 use pararoll_cli::chart::{LineChart, Series};
 
 const WIND_SPEEDS_M_S: [f64; 5] = [16.0, 18.0, 20.0, 22.0, 24.0];
@@ -24,144 +25,260 @@ const THRESHOLD_DEG: f64 = 20.0;
 /// Output grid of the wave force (the RK4 step is twice it, so half steps fall on the grid).
 const FORCE_DT_S: f64 = 0.1;
 
+/// Which model a row belongs to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Model {
+    /// p1's heave–roll spring-pendulum (eq 1.5), heave forced through the hull's FK force.
+    SpringPendulum,
+    /// 1-DOF roll (p2 eq 18) with the hull's own GM variation under Grim's effective wave.
+    Roll1Dof,
+}
+
+/// Waiting time to the first |roll| > threshold, from RK4 steps of `h` by `step` on (t, x).
+fn first_passage<const N: usize>(
+    mut x: [f64; N],
+    roll: usize,
+    h: f64,
+    step: impl Fn(f64, &[f64; N]) -> [f64; N],
+) -> WaitingTime {
+    let steps = (MAX_DURATION_H * 3600.0 / h) as usize - 1;
+    for i in 0..steps {
+        x = step(i as f64 * h, &x);
+        if !x[roll].is_finite() || x[roll].abs().to_degrees() > THRESHOLD_DEG {
+            return WaitingTime {
+                duration_h: (i + 1) as f64 * h / 3600.0,
+                event: true,
+            };
+        }
+    }
+    WaitingTime {
+        duration_h: MAX_DURATION_H,
+        event: false,
+    }
+}
+
+/// The C11-class hull's roll model for p1's seas: p2's damping at Fn = 0 and the hull's ΔGM
+/// curve over ±10 m of effective elevation as a table (held beyond it; p1's steepest seas reach
+/// past the ±6 m of p2's polynomial fit).
+pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
+    let restoring = p2_restoring(ctx)?;
+    let r = &ctx.reference;
+    let ship = &restoring.ship;
+    let y: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
+    let dgm: Vec<f64> = ship
+        .delta_gm_curve(&y, ship.perpendiculars().lpp_m())?
+        .into_iter()
+        .map(|p| p.1)
+        .collect();
+    Ok(RollModel::new(
+        r.p2("/damping/Fn_0.00/beta1")?,
+        r.p2("/damping/Fn_0.00/beta3")?,
+        std::f64::consts::TAU / r.p2("/ship_C11_table3/T_roll_s")?,
+        ship.particulars().gm_m,
+        Restoring::OddPolynomial(std::array::from_fn(|i| restoring.gz_fit.coefficients[i])),
+        GmVariation::Table {
+            y_m: y,
+            delta_gm_m: dgm,
+        },
+    )?)
+}
+
 /// Fig 1.10.
 pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.10";
     let v = stand_in(ctx)?;
+    let roll = roll_model_for_p1(ctx)?;
+    let lpp = p2_restoring(ctx)?.ship.perpendiculars().lpp_m();
     let sims = ctx.realisations(100, 10);
     let n = (MAX_DURATION_H * 3600.0 / FORCE_DT_S) as usize;
     let grid = FftGrid::for_record(MAX_DURATION_H * 3600.0, FORCE_DT_S)?;
+    let h = 2.0 * FORCE_DT_S;
     let mut rows = Vec::new();
     for (w, &u10) in WIND_SPEEDS_M_S.iter().enumerate() {
         let sea = PiersonMoskowitz::from_wind(u10)?;
-        let mut obs = Vec::with_capacity(sims);
-        for s in 0..sims {
-            // A different random spectrum per simulation (p1 §1.5.6): 500 random frequencies.
-            let mut rng = Xoshiro256PlusPlus::seed_from_u64(10_000 * w as u64 + s as u64);
-            let bins = Discretisation::random_frequencies(&sea, 500, &mut rng)?;
-            let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng).snapped_to(&grid);
-            let force = Superposition::from_components(
-                wave.omega_rad_s().to_vec(),
-                wave.omega_rad_s()
-                    .iter()
-                    .zip(wave.amplitude_m())
-                    .map(|(&om, &a)| v.transfer(om) * a / v.heave_mass_kg)
-                    .collect(),
-                wave.phase_rad().to_vec(),
-            )?;
-            let a = force.sample_fft(0.0, &grid, n)?;
-            let floor = |t: f64| a[((t / FORCE_DT_S).round() as usize).min(n - 1)];
-            let system = ForcedSpringPendulum {
-                model: &v.model,
-                floor_acceleration: floor,
-            };
-            let mut x = [0.01, 0.0, 1f64.to_radians(), 0.0];
-            let h = 2.0 * FORCE_DT_S;
-            let steps = (MAX_DURATION_H * 3600.0 / h) as usize - 1;
-            let mut hit = None;
-            for i in 0..steps {
-                x = rk4_step(&system, i as f64 * h, &x, h);
-                if !x[2].is_finite() || x[2].abs().to_degrees() > THRESHOLD_DEG {
-                    hit = Some((i + 1) as f64 * h / 3600.0);
-                    break;
-                }
-            }
-            obs.push(match hit {
-                Some(t) => WaitingTime {
-                    duration_h: t,
-                    event: true,
-                },
-                None => WaitingTime {
-                    duration_h: MAX_DURATION_H,
-                    event: false,
-                },
-            });
+        let grim = GrimEffectiveWave::new(sea, lpp, std::f64::consts::PI)?;
+        let runs = Ensemble {
+            realisations: sims,
+            seed: 10_000 * w as u64,
         }
-        let est = RateEstimate::censored_mle(&obs, 0.95)?;
-        let events = obs.iter().filter(|o| o.event).count();
-        rows.push((
-            u10,
-            est,
-            paper_corrected_rate(&obs, MAX_DURATION_H)?,
-            events,
+        .run(
+            |_, rng| -> anyhow::Result<[WaitingTime; 2]> {
+                // A different random spectrum per simulation (p1 §1.5.6): 500 random frequencies.
+                let bins = Discretisation::random_frequencies(&sea, 500, rng)?;
+                let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
+                let force = wave
+                    .filtered(|om| v.transfer(om) / v.heave_mass_kg)?
+                    .sample_fft(0.0, &grid, n)?;
+                let floor = |t: f64| force[((t / FORCE_DT_S).round() as usize).min(n - 1)];
+                let pendulum = ForcedSpringPendulum {
+                    model: &v.model,
+                    floor_acceleration: floor,
+                };
+                let a = first_passage([0.01, 0.0, 1f64.to_radians(), 0.0], 2, h, |t, x| {
+                    rk4_step(&pendulum, t, x, h)
+                });
+                let y = wave
+                    .filtered(|om| grim.transfer(om))?
+                    .sample_fft(0.0, &grid, n)?;
+                let driven = DrivenRoll {
+                    model: &roll,
+                    excitation: |t: f64| y[((t / FORCE_DT_S).round() as usize).min(n - 1)],
+                };
+                let b = first_passage([1f64.to_radians(), 0.0], 0, h, |t, x| {
+                    rk4_step(&driven, t, x, h)
+                });
+                Ok([a, b])
+            },
+            None,
+        )
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+        for (k, model) in [(0, Model::SpringPendulum), (1, Model::Roll1Dof)] {
+            let obs: Vec<WaitingTime> = runs.iter().map(|r| r[k]).collect();
+            let est = RateEstimate::censored_mle(&obs, 0.95)?;
+            let events = obs.iter().filter(|o| o.event).count();
+            rows.push((
+                model,
+                u10,
+                est,
+                paper_corrected_rate(&obs, MAX_DURATION_H)?,
+                events,
+            ));
+        }
+    }
+    let mut sections: Vec<(Model, &str, &str)> = vec![
+        (
+            Model::SpringPendulum,
+            "spring_pendulum",
+            "spring-pendulum (p1 eq 1.5)",
+        ),
+        (
+            Model::Roll1Dof,
+            "roll_1dof",
+            "1-DOF roll with the hull's GM variation (p2 eq 18)",
+        ),
+    ];
+    let mut table = CsvTable::new().column("u10_m_s", WIND_SPEEDS_M_S.to_vec());
+    let mut series = Vec::new();
+    let mut added_by_model = Vec::new();
+    for (model, key, label) in sections.drain(..) {
+        let these: Vec<_> = rows.iter().filter(|r| r.0 == model).collect();
+        // p1 adds the smallest observed fraction of events (over the wind speeds with any).
+        let min_fraction = these
+            .iter()
+            .filter(|r| r.4 > 0)
+            .map(|r| r.4 as f64 / sims as f64)
+            .fold(f64::INFINITY, f64::min);
+        let added = if min_fraction.is_finite() {
+            min_fraction
+        } else {
+            0.0
+        };
+        added_by_model.push((label, added));
+        let risk = |rate: f64| probability_of_exceedance(rate, MAX_DURATION_H);
+        let mle: Vec<f64> = these
+            .iter()
+            .map(|r| risk(r.2.rate_per_h))
+            .collect::<Result<_, _>>()?;
+        let lower: Vec<f64> = these
+            .iter()
+            .map(|r| risk(r.2.lower_per_h))
+            .collect::<Result<_, _>>()?;
+        let upper: Vec<f64> = these
+            .iter()
+            .map(|r| risk(r.2.upper_per_h))
+            .collect::<Result<_, _>>()?;
+        let corrected: Vec<f64> = these
+            .iter()
+            .map(|r| paper_corrected_risk(r.3, MAX_DURATION_H, added))
+            .collect::<Result<_, _>>()?;
+        let zip = |v: &[f64]| {
+            WIND_SPEEDS_M_S
+                .iter()
+                .copied()
+                .zip(v.iter().copied())
+                .collect()
+        };
+        series.push(Series::line(format!("{label}: censored MLE"), zip(&mle)));
+        series.push(Series::line(
+            format!("{label}: upper 95 % bound"),
+            zip(&upper),
         ));
+        series.push(Series::line(
+            format!("{label}: p1's correction"),
+            zip(&corrected),
+        ));
+        table = table
+            .column(format!("{key}_risk_mle"), mle)
+            .column(format!("{key}_risk_mle_lower95"), lower)
+            .column(format!("{key}_risk_mle_upper95"), upper)
+            .column(format!("{key}_risk_p1_correction"), corrected);
     }
-    // p1 adds the smallest observed fraction of events (over the wind speeds with any).
-    let min_fraction = rows
-        .iter()
-        .filter(|r| r.3 > 0)
-        .map(|r| r.3 as f64 / sims as f64)
-        .fold(f64::INFINITY, f64::min);
-    let added = if min_fraction.is_finite() {
-        min_fraction
-    } else {
-        0.0
-    };
-    let mut table = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for (u10, est, corrected, _) in &rows {
-        table.0.push(*u10);
-        table
-            .1
-            .push(probability_of_exceedance(est.rate_per_h, MAX_DURATION_H)?);
-        table
-            .2
-            .push(probability_of_exceedance(est.lower_per_h, MAX_DURATION_H)?);
-        table
-            .3
-            .push(probability_of_exceedance(est.upper_per_h, MAX_DURATION_H)?);
-        table
-            .4
-            .push(paper_corrected_risk(*corrected, MAX_DURATION_H, added)?);
-    }
-    CsvTable::new()
-        .column("u10_m_s", table.0.clone())
-        .column("risk_mle", table.1.clone())
-        .column("risk_mle_lower95", table.2.clone())
-        .column("risk_mle_upper95", table.3.clone())
-        .column("risk_p1_correction", table.4.clone())
-        .write(&ctx.data_path(id))?;
-    let zip = |v: &[f64]| table.0.iter().copied().zip(v.iter().copied()).collect();
+    table.write(&ctx.data_path(id))?;
     LineChart {
-        title: format!("p1 Fig 1.10 (stand-in): risk of roll > 20° within {MAX_DURATION_H} h"),
+        title: format!("p1 Fig 1.10: risk of roll > 20° within {MAX_DURATION_H} h, C11-class hull"),
         x_label: "U10 [m/s]".to_owned(),
         y_label: "risk".to_owned(),
-        series: vec![
-            Series::line("censored MLE", zip(&table.1)),
-            Series::line("upper 95 % bound", zip(&table.3)),
-            Series::line("p1's correction", zip(&table.4)),
-        ],
+        series,
     }
     .render(&ctx.figure_stem(id))?;
+    let added_text: Vec<String> = added_by_model
+        .iter()
+        .map(|(label, a)| format!("{a} for the {label}"))
+        .collect();
     report
-        .section(id, "p1 Figure 1.10 — risk of roll beyond 20° against wind speed (stand-in vessel)")
+        .section(id, "p1 Figure 1.10 — risk of roll beyond 20° against wind speed (two models of the C11-class hull)")
         .text(&format!(
-            "{} For each wind speed, {sims} simulations (p1: 100; `--quick` fewer), each with its own random PM spectrum (500 frequencies from S/σ², fixed amplitudes; the heave force on the 0.1 s FFT grid) from 0.01 m heave and 1° roll, stopped when the roll exceeds {THRESHOLD_DEG}° or after {MAX_DURATION_H} h (RK4, 0.2 s). Risk over {MAX_DURATION_H} h exposure by p1 eq 1.31 from the censored-exponential MLE with its exact 95 % interval, and by p1's own correction (rate minus one event per {MAX_DURATION_H} h, plus the smallest observed event fraction, here {added}).",
-            v.description
+            "{} Beside it, in the same seas (the same random components), the 1-DOF roll of p2 eq 18 with the same hull's own restoring: its calm GZ fit and its ΔGM curve over ±10 m of effective elevation (a table, held beyond), driven by Grim's effective wave for Lpp in head seas at zero speed, with p2's damping at Fn = 0, from 1° roll. For each wind speed, {sims} simulations (p1: 100; `--quick` fewer), each with its own random PM spectrum (500 frequencies from S/σ², fixed amplitudes; the forcing on the 0.1 s FFT grid) from 0.01 m heave and 1° roll, stopped when the roll exceeds {THRESHOLD_DEG}° or after {MAX_DURATION_H} h (RK4, 0.2 s). Risk over {MAX_DURATION_H} h exposure by p1 eq 1.31 from the censored-exponential MLE with its exact 95 % interval, and by p1's own correction (rate minus one event per {MAX_DURATION_H} h, plus the smallest observed event fraction: {}). Whatever comes out is reported; nothing is tuned.",
+            v.description,
+            added_text.join(", ")
         ))
         .figure(id);
-    for (u10, est, _, events) in &rows {
-        let key = format!("p1.fig1.10.u10_{u10}");
+    let mut any_events = false;
+    for (model, u10, est, _, events) in &rows {
+        let key = match model {
+            Model::SpringPendulum => format!("p1.fig1.10.u10_{u10}"),
+            Model::Roll1Dof => format!("p1.fig1.10.roll_1dof.u10_{u10}"),
+        };
+        let what = match model {
+            Model::SpringPendulum => "spring-pendulum",
+            Model::Roll1Dof => "1-DOF roll",
+        };
+        any_events |= *events > 0;
         report.quote(
             &format!("{key}.events"),
-            &format!("simulations reaching 20° at U10 = {u10} m/s"),
+            &format!("{what} simulations reaching 20° at U10 = {u10} m/s"),
             "—",
             None,
             *events as f64,
         )?;
         report.quote(
             &format!("{key}.rate_per_h"),
-            &format!("MLE rate at U10 = {u10} m/s"),
+            &format!("{what}: MLE rate at U10 = {u10} m/s"),
             "1/h",
             None,
             est.rate_per_h,
         )?;
         report.quote(
             &format!("{key}.rate_upper_per_h"),
-            &format!("upper 95 % bound of the rate at U10 = {u10} m/s"),
+            &format!("{what}: upper 95 % bound of the rate at U10 = {u10} m/s"),
             "1/h",
             None,
             est.upper_per_h,
         )?;
     }
+    let events_of = |m: Model| rows.iter().filter(|r| r.0 == m).map(|r| r.4).sum::<usize>();
+    let (spring, one_dof) = (events_of(Model::SpringPendulum), events_of(Model::Roll1Dof));
+    let total = sims * WIND_SPEEDS_M_S.len();
+    let status = if !any_events {
+        Status::NotReproduced(format!(
+            "no simulation of either model of the C11-class hull reaches {THRESHOLD_DEG}° within {MAX_DURATION_H} h at any wind speed, so the risk is 0 with only an upper bound, where p1's rises with wind speed"
+        ))
+    } else {
+        Status::Partial(format!(
+            "C11-class hull from real lines, two models in the same seas: {one_dof} of {total} runs of the 1-DOF roll with the hull's GM variation and {spring} of {total} runs of p1's spring-pendulum reach {THRESHOLD_DEG}° within {MAX_DURATION_H} h; p1's vessel data are not public, so only the trend with wind speed compares"
+        ))
+    };
+    report.set_status(id, status)?;
     Ok(())
 }

@@ -6,54 +6,64 @@ use std::ops::ControlFlow;
 
 use pararoll_integrate::rk4_integrate;
 use pararoll_ship::{
-    ForcedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m, threshold_wave_amplitude_m,
+    DrivenRoll, ForcedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
+    threshold_wave_amplitude_m,
 };
-use pararoll_spectra::{Discretisation, PiersonMoskowitz, encounter_frequency};
+use pararoll_spectra::{Discretisation, GrimEffectiveWave, PiersonMoskowitz, encounter_frequency};
 use pararoll_synth::{AmplitudeRule, Superposition};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
+use crate::figures::p1_fig1_10::roll_model_for_p1;
+use crate::figures::p2_shared::p2_restoring;
 use crate::report::Report;
+use crate::report::Status;
 use pararoll_cli::chart::{LineChart, Series};
 
 const RHO: f64 = 1025.0;
-/// Waterplane coefficient assumed for the stand-in (typical of a post-Panamax container ship).
-const WATERPLANE_COEFFICIENT: f64 = 0.75;
 /// Roll radius of gyration as a fraction of the beam (a common estimate).
 const GYRATION_OVER_BEAM: f64 = 0.4;
 /// Heave damping ratio assumed.
 const HEAVE_DAMPING_RATIO: f64 = 0.2;
+/// Wave frequencies of the tabulated heave force, rad/s (0 to 4 by 0.005).
+const TRANSFER_DOMEGA: f64 = 0.005;
+const TRANSFER_POINTS: usize = 801;
 
 /// The stand-in and the facts it was built from.
 pub(crate) struct StandIn {
     pub(crate) model: SpringPendulum,
-    length_m: f64,
-    draught_m: f64,
-    waterplane_m2: f64,
+    /// Heave force per unit wave amplitude on [`TRANSFER_DOMEGA`] steps from ω = 0, N/m.
+    transfer_n_per_m: Vec<f64>,
     pub(crate) heave_mass_kg: f64,
     pub(crate) description: String,
 }
 
 pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
     let r = &ctx.reference;
-    let (l, b, d, cb) = (
-        r.p2("/ship_C11_table3/Lpp_m")?,
-        r.p2("/ship_C11_table3/B_m")?,
-        r.p2("/ship_C11_table3/d_m")?,
-        r.p2("/ship_C11_table3/Cb")?,
-    );
+    let ship = &p2_restoring(ctx)?.ship;
+    let p = ship.particulars();
     let t_roll = r.p2("/ship_C11_table3/T_roll_s")?;
     let beta1 = r.p2("/damping/Fn_0.00/beta1")?;
-    let mass = RHO * cb * l * b * d;
+    let mass = p.displacement_kg;
     let pendulum_length = equivalent_pendulum_length_m(t_roll);
-    let inertia = mass * (GYRATION_OVER_BEAM * b).powi(2);
+    let inertia = mass * (GYRATION_OVER_BEAM * p.beam_m).powi(2);
     let pendulum_mass = inertia / (pendulum_length * pendulum_length);
-    let waterplane = WATERPLANE_COEFFICIENT * l * b;
+    let waterplane = p.waterplane_area_m2;
     let stiffness = RHO * 9.81 * waterplane;
     let total = mass + pendulum_mass;
     let heave_omega = (stiffness / total).sqrt();
+    let wavenumbers: Vec<f64> = (0..TRANSFER_POINTS)
+        .map(|i| (i as f64 * TRANSFER_DOMEGA).powi(2) / 9.81)
+        .collect();
+    let transfer_n_per_m =
+        ship.hull()
+            .heave_froude_krylov_n_per_m(p.draught_m, &wavenumbers, RHO)?;
+    let at_lpp = interpolate(
+        &transfer_n_per_m,
+        (9.81 * std::f64::consts::TAU / ship.perpendiculars().lpp_m()).sqrt(),
+    );
     let model = SpringPendulum {
         mass_m_kg: mass,
         pendulum_mass_kg: pendulum_mass,
@@ -66,35 +76,45 @@ pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
     }
     .validated()?;
     let description = format!(
-        "Stand-in vessel (not MARIN's X, Y, Z, whose data are not public), from the C11 \
-         particulars of p2 Table 3: M = ρ Cb L B d = {mass:.3e} kg; pendulum length \
-         l = gT²/4π² = {pendulum_length:.1} m from T_roll = {t_roll} s (p1 §1.3.1); pendulum mass \
-         from the roll inertia M({GYRATION_OVER_BEAM}B)², m = {pendulum_mass:.3e} kg; heave \
-         stiffness ρ g A_wp with A_wp = {WATERPLANE_COEFFICIENT} L B = {waterplane:.0} m² \
-         (k = {stiffness:.3e} N/m, heave frequency {heave_omega:.3} rad/s, added mass neglected); \
-         heave damping ratio {HEAVE_DAMPING_RATIO}; roll damping c = β1 I with p2's \
-         β1 = {beta1}. Heave force per unit wave amplitude: Froude–Krylov on a box, \
-         S(ω) = ρ g A_wp e^{{−kd}} |sinc(kL/2)|, k = ω²/g. None of these is tuned to p1's \
-         results."
+        "Stand-in vessel (not MARIN's X, Y, Z, whose data are not public), from the C11-class \
+         hull of real lines (the DTC's mesh scaled to the C11's Lpp, B and T; p2 Figure 4): \
+         M = ρ∇ = {mass:.3e} kg; pendulum length l = gT²/4π² = {pendulum_length:.1} m from \
+         T_roll = {t_roll} s (p1 §1.3.1); pendulum mass from the roll inertia \
+         M({GYRATION_OVER_BEAM}B)², m = {pendulum_mass:.3e} kg; heave stiffness ρ g A_wp with the \
+         hull's waterplane A_wp = {waterplane:.0} m² (k = {stiffness:.3e} N/m, heave frequency \
+         {heave_omega:.3} rad/s, added mass neglected); heave damping ratio \
+         {HEAVE_DAMPING_RATIO}; roll damping c = β1 I with p2's β1 = {beta1}. Heave force per \
+         unit wave amplitude S(ω): Froude–Krylov on the hull's wetted surface (the incident \
+         pressure integrated over the mesh), which, unlike a box's, does not vanish at λ = L \
+         (S at λ = Lpp: {at_lpp:.3e} N/m, {:.0} % of ρ g A_wp). None of these is tuned to \
+         p1's results.",
+        100.0 * at_lpp / stiffness
     );
     Ok(StandIn {
         model,
-        length_m: l,
-        draught_m: d,
-        waterplane_m2: waterplane,
+        transfer_n_per_m,
         heave_mass_kg: total,
         description,
     })
 }
 
 impl StandIn {
-    /// Heave force per unit wave amplitude at wave frequency ω, N/m.
+    /// Heave force per unit wave amplitude at wave frequency ω (rad/s), N/m: the hull's
+    /// Froude–Krylov force, linearly interpolated in ω (0 beyond the table).
     pub(crate) fn transfer(&self, omega: f64) -> f64 {
-        let k = omega * omega / 9.81;
-        let x = 0.5 * k * self.length_m;
-        let sinc = if x.abs() < 1e-8 { 1.0 } else { x.sin() / x };
-        RHO * 9.81 * self.waterplane_m2 * (-k * self.draught_m).exp() * sinc.abs()
+        interpolate(&self.transfer_n_per_m, omega)
     }
+}
+
+/// `table` (on [`TRANSFER_DOMEGA`] steps from 0) at ω, linearly; 0 beyond it.
+fn interpolate(table: &[f64], omega: f64) -> f64 {
+    let u = omega / TRANSFER_DOMEGA;
+    let i = u.floor();
+    if !(i >= 0.0) || i as usize + 1 >= table.len() {
+        return 0.0;
+    }
+    let (i, f) = (i as usize, u - i);
+    table[i] * (1.0 - f) + table[i + 1] * f
 }
 
 /// Fig 1.5: threshold wave amplitudes (p1 eqs 1.7–1.8) against wave frequency for three speeds.
@@ -188,6 +208,9 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 /// Figs 1.8–1.9: the stand-in under PM seas at U10 = 21 and 22 m/s.
 pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let v = stand_in(ctx)?;
+    let one_dof = roll_model_for_p1(ctx)?;
+    let lpp = p2_restoring(ctx)?.ship.perpendiculars().lpp_m();
+    let mut resonant = Vec::new();
     let duration = if ctx.quick { 1800.0 } else { 3600.0 };
     let dt = 0.1;
     report
@@ -200,29 +223,51 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
          amplitudes, seed 1008 (the record of Fig 1.8's top panels at 21 m/s). The floor \
          acceleration of p1 eq 1.5 is the wave heave force Σ S(ω_k) A_k cos(ω_k t + ε_k) over the \
          heaving mass. RK4 at dt = {dt} s for {duration} s from 0.01 m heave and 1° roll \
-         (p1 §1.5.6). We call a run resonant when the roll exceeds 10°.",
+         (p1 §1.5.6). Beside it, in the same sea, the 1-DOF roll of p2 eq 18 with the same \
+         hull's own GZ and ΔGM (as in Fig 1.10), driven by Grim's effective wave, from 1°. We \
+         call a run resonant when the roll exceeds 10°.",
             v.description
         ));
     for (u10, figure) in [(21.0, "p1-fig1.8-ship"), (22.0, "p1-fig1.9-ship")] {
         let sea = PiersonMoskowitz::from_wind(u10)?;
+        let grim = GrimEffectiveWave::new(sea, lpp, std::f64::consts::PI)?;
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(1_008);
         let bins = Discretisation::random_frequencies(&sea, 500, &mut rng)?;
         let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng);
-        let force = Superposition::from_components(
-            wave.omega_rad_s().to_vec(),
-            wave.omega_rad_s()
-                .iter()
-                .zip(wave.amplitude_m())
-                .map(|(&w, &a)| v.transfer(w) * a / v.heave_mass_kg)
-                .collect(),
-            wave.phase_rad().to_vec(),
-        )?;
+        let force = wave.filtered(|w| v.transfer(w) / v.heave_mass_kg)?;
+        let effective = wave.filtered(|w| grim.transfer(w))?;
         let system = ForcedSpringPendulum {
             model: &v.model,
             floor_acceleration: |t: f64| force.elevation_m(t),
         };
         let (mut t, mut heave, mut roll) = (vec![0.0], vec![0.01], vec![1.0]);
         let mut max_roll: f64 = 1.0;
+        let driven = DrivenRoll {
+            model: &one_dof,
+            excitation: |t: f64| effective.elevation_m(t),
+        };
+        let mut roll_1dof = vec![1.0];
+        let mut max_roll_1dof: f64 = 1.0;
+        rk4_integrate(
+            &driven,
+            0.0,
+            [1f64.to_radians(), 0.0],
+            dt,
+            (duration / dt) as usize,
+            |time, x| {
+                let r = x[0].to_degrees();
+                max_roll_1dof = max_roll_1dof.max(r.abs());
+                if ((time / dt).round() as usize).is_multiple_of(5) {
+                    roll_1dof.push(r);
+                }
+                // Past capsize the 1-DOF model has no meaning: stop at 60°.
+                if r.abs() > 60.0 {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            },
+        )?;
         rk4_integrate(
             &system,
             0.0,
@@ -244,6 +289,11 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             .column("t_s", t.clone())
             .column("heave_m", heave.clone())
             .column("roll_deg", roll.clone())
+            .column("roll_1dof_deg", {
+                let mut r = roll_1dof.clone();
+                r.resize(t.len(), f64::NAN);
+                r
+            })
             .write(&ctx.data_path(figure))?;
         LineChart {
             title: format!(
@@ -258,15 +308,25 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
                     t.iter().copied().zip(heave.iter().copied()).collect(),
                 ),
                 Series::line(
-                    "roll [deg]",
+                    "roll, spring-pendulum [deg]",
                     t.iter().copied().zip(roll.iter().copied()).collect(),
+                ),
+                Series::line(
+                    "roll, 1-DOF with the hull's ΔGM [deg]",
+                    t.iter().copied().zip(roll_1dof.iter().copied()).collect(),
                 ),
             ],
         }
         .render(&ctx.figure_stem(figure))?;
         report.text_on_last(&format!(
-            "U10 = {u10} m/s: largest roll {max_roll:.2}°, {}; p1 reports {}.",
+            "U10 = {u10} m/s: largest roll of the spring-pendulum {max_roll:.2}° ({}), of the 1-DOF roll with the hull's ΔGM {max_roll_1dof:.1}°{} ({}); p1 reports {}.",
             if max_roll > 10.0 {
+                "resonant"
+            } else {
+                "not resonant"
+            },
+            if max_roll_1dof > 60.0 { ", stopped past 60°" } else { "" },
+            if max_roll_1dof > 10.0 {
                 "resonant"
             } else {
                 "not resonant"
@@ -291,6 +351,14 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             max_roll,
         )?;
         report.quote(
+            &format!("{key}.max_roll_1dof_deg"),
+            &format!("largest roll of the 1-DOF model with the hull's ΔGM at U10 = {u10} m/s (stopped past 60°)"),
+            "deg",
+            None,
+            max_roll_1dof,
+        )?;
+        resonant.push((u10, max_roll > 10.0, max_roll_1dof > 10.0));
+        report.quote(
             &format!("{key}.max_heave_m"),
             &format!("largest heave at U10 = {u10} m/s"),
             "m",
@@ -298,5 +366,32 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             heave.iter().fold(0.0f64, |m, h| m.max(h.abs())),
         )?;
     }
+    // p1: no parametric roll at 21 m/s, stochastic resonance at 22 m/s.
+    let word = |r: bool| if r { "resonant" } else { "not resonant" };
+    let pattern = |pick: fn(&(f64, bool, bool)) -> bool| {
+        resonant.iter().map(|r| (r.0, pick(r))).collect::<Vec<_>>()
+    };
+    let spring = pattern(|r| r.1);
+    let one_dof = pattern(|r| r.2);
+    let matches = |p: &[(f64, bool)]| p.iter().all(|&(u, r)| r == (u > 21.5));
+    let describe = |p: &[(f64, bool)]| {
+        p.iter()
+            .map(|&(u, r)| format!("{} at {u} m/s", word(r)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let summary = format!(
+        "C11-class hull from real lines; spring-pendulum {}; 1-DOF roll with the hull's ΔGM {}; p1: not resonant at 21, resonant at 22 m/s",
+        describe(&spring),
+        describe(&one_dof)
+    );
+    report.set_status(
+        "p1-fig1.8-1.9-ship",
+        if matches(&spring) || matches(&one_dof) {
+            Status::StandIn(summary)
+        } else {
+            Status::NotReproduced(summary)
+        },
+    )?;
     Ok(())
 }
