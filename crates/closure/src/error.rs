@@ -17,12 +17,25 @@ pub enum ClosureError {
     /// Parts of a system that do not fit together.
     #[error("inconsistent system: {0}")]
     Inconsistent(String),
-    /// The moments grew without bound or became non-finite.
-    #[error("the moment equations blew up at t = {t_s} s")]
+    /// The moments grew without bound or became non-finite: when, which moments, and the
+    /// first moment inequality the solution broke on its way (the sign that cumulant neglect,
+    /// not the physics, diverged).
+    #[error(
+        "the moment equations blew up at t = {t_s} s (largest: {offending}){}",
+        violated.as_ref().map_or(String::new(), |(t, what)| format!("; first violated at t = {t} s: {what}"))
+    )]
     BlowUp {
         /// Time, s.
         t_s: f64,
+        /// The largest moments at the last finite state, named (e.g. `E[X1^4] = 3e12`).
+        offending: String,
+        /// The first violated inequality (time in s, what), e.g. `E[X1^4] < E[X1^2]^2`.
+        violated: Option<(f64, String)>,
     },
+    /// No stable steady state: every root found is unstable or invalid, and the transient
+    /// did not become stationary.
+    #[error("no stable steady state: {0}")]
+    NoStableState(String),
     /// Newton's method on the steady-state equations failed.
     #[error("Newton did not converge: residual {residual:e} after {iterations} iterations")]
     NotConverged {

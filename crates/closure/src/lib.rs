@@ -6,7 +6,8 @@
 //! ## Contents
 //! - [`Polynomial`]: sparse multivariate polynomials (add, multiply, differentiate,
 //!   evaluate, display).
-//! - [`PolynomialSde`]: dX = a(X) dt + B dW with polynomial drift and constant B; its
+//! - [`PolynomialSde`]: dX = a(X) dt + B(X) dW with polynomial drift and a constant or
+//!   polynomial B; its
 //!   generator L x^c gives d/dt E[X^c] = E[L x^c] (p2 eq 16).
 //! - [`ClosedMomentSystem`]: every moment with 1 ≤ |c| ≤ K, higher moments from cumulants of
 //!   order ≤ K by a compiled recursion (K = 2 is Gaussian closure). For p2's 8-state system the
@@ -15,7 +16,9 @@
 //!   [`cumulants_from_moments`]; multi-indices [`of_order`], [`up_to_order`].
 //! - [`RollFilterCoefficients`]: p2 eq 20 (roll + filter) as a polynomial SDE.
 //! - Solving: [`ClosedMomentSystem::transient`] (RK4), [`Transient::average_from`],
-//!   [`ClosedMomentSystem::steady_newton`], [`ClosedMomentSystem::diagnose`].
+//!   [`ClosedMomentSystem::steady_newton`], [`ClosedMomentSystem::diagnose`], and the steady
+//!   state with its stability, [`ClosedMomentSystem::steady_state`] ([`SteadyStateOptions`] →
+//!   [`SteadyState`] with every [`Root`] and its growth rate).
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
@@ -26,6 +29,7 @@ mod polynomial;
 mod roll_filter;
 mod sde;
 mod solve;
+mod steady_state;
 
 pub use closed_system::{ClosedMomentSystem, Workspace};
 pub use error::ClosureError;
@@ -33,4 +37,5 @@ pub use multi_index::{cumulants_from_moments, moments_from_cumulants, of_order, 
 pub use polynomial::{Exponents, Polynomial, order};
 pub use roll_filter::RollFilterCoefficients;
 pub use sde::PolynomialSde;
-pub use solve::{Diagnostics, Transient};
+pub use solve::{Diagnostics, Transient, moment_name};
+pub use steady_state::{Root, RootStart, SteadySource, SteadyState, SteadyStateOptions};

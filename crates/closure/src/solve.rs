@@ -62,7 +62,9 @@ impl ClosedMomentSystem {
             times_s: vec![0.0],
             states: vec![x.clone()],
         };
+        let mut violated: Option<(f64, String)> = None;
         for step in 1..=steps {
+            let last = x.clone();
             rk4_step_dyn(
                 |_, m, dm| self.rhs(m, dm, &mut ws),
                 (step - 1) as f64 * dt_s,
@@ -72,7 +74,10 @@ impl ClosedMomentSystem {
             );
             let t = step as f64 * dt_s;
             if x.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
-                return Err(ClosureError::BlowUp { t_s: t });
+                return Err(self.blow_up(t, &last, violated));
+            }
+            if violated.is_none() && step % every == 0 {
+                violated = self.violated_inequality(&x).map(|w| (t, w));
             }
             if step % every == 0 {
                 out.times_s.push(t);
@@ -151,6 +156,60 @@ impl ClosedMomentSystem {
         })
     }
 
+    /// The typed blow-up at `t_s` from the last finite state `last`.
+    pub(crate) fn blow_up(
+        &self,
+        t_s: f64,
+        last: &[f64],
+        violated: Option<(f64, String)>,
+    ) -> ClosureError {
+        let mut largest: Vec<(usize, f64)> = last.iter().copied().enumerate().collect();
+        largest.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+        let offending = largest
+            .iter()
+            .take(3)
+            .map(|(i, v)| format!("{} = {v:.3e}", moment_name(&self.indices()[*i])))
+            .collect::<Vec<_>>()
+            .join(", ");
+        ClosureError::BlowUp {
+            t_s,
+            offending,
+            violated: violated.or_else(|| self.violated_inequality(last).map(|w| (t_s, w))),
+        }
+    }
+
+    /// The first inequality that true moments satisfy and `m` breaks: a negative variance,
+    /// E[Xi⁴] < E[Xi²]² (when 4th moments are states), or a covariance that is not PSD.
+    pub fn violated_inequality(&self, m: &[f64]) -> Option<String> {
+        let d = self.diagnose(m);
+        if let Some((i, v)) = d.negative_variances.first() {
+            return Some(format!("Var[X{}] = {v:.3e} < 0", i + 1));
+        }
+        let n = self.indices().first().map_or(0, |c| c.len());
+        if self.order() >= 4 {
+            for i in 0..n {
+                let mut e2 = vec![0u8; n];
+                e2[i] = 2;
+                let mut e4 = vec![0u8; n];
+                e4[i] = 4;
+                if let (Some(p2), Some(p4)) = (self.position(&e2), self.position(&e4))
+                    && m[p4] < m[p2] * m[p2]
+                {
+                    return Some(format!(
+                        "E[X{0}^4] = {1:.3e} < E[X{0}^2]^2 = {2:.3e}",
+                        i + 1,
+                        m[p4],
+                        m[p2] * m[p2]
+                    ));
+                }
+            }
+        }
+        if d.covariance_not_psd {
+            return Some("the covariance matrix is not positive semi-definite".to_owned());
+        }
+        None
+    }
+
     /// Checks variances and the covariance of the first-and-second-order moments in `m`.
     pub fn diagnose(&self, m: &[f64]) -> Diagnostics {
         let n = self.indices().first().map_or(0, |c| c.len());
@@ -188,6 +247,23 @@ impl ClosedMomentSystem {
         e[i] = 1;
         self.position(&e)
     }
+}
+
+/// `E[X1^2 X3]` for exponents (2, 0, 1, …).
+pub fn moment_name(c: &[u8]) -> String {
+    let parts: Vec<String> = c
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| **e > 0)
+        .map(|(i, e)| {
+            if *e == 1 {
+                format!("X{}", i + 1)
+            } else {
+                format!("X{}^{e}", i + 1)
+            }
+        })
+        .collect();
+    format!("E[{}]", parts.join(" "))
 }
 
 impl Transient {

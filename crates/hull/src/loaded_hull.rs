@@ -309,12 +309,22 @@ impl<H: Hydrostatics> LoadedHull<H> {
         heels_rad: &[f64],
         wave: Option<&RegularWave>,
     ) -> Result<Vec<f64>, HullError> {
-        let mut start = None;
+        // Each solve starts from the previous heel's position, extrapolated linearly through
+        // the one before (a secant predictor).
+        let mut previous: Vec<(f64, (f64, f64))> = Vec::new();
         heels_rad
             .iter()
             .map(|&h| {
+                let start = match previous[..] {
+                    [.., (h0, s0), (h1, s1)] if (h1 - h0).abs() > 0.0 => {
+                        let r = (h - h1) / (h1 - h0);
+                        Some((s1.0 + r * (s1.0 - s0.0), s1.1 + r * (s1.1 - s0.1)))
+                    }
+                    [.., (_, s1)] => Some(s1),
+                    [] => None,
+                };
                 let (gz, s) = self.gz_from(h, wave, start)?;
-                start = Some(s);
+                previous.push((h, s));
                 Ok(gz)
             })
             .collect()

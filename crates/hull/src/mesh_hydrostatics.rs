@@ -95,18 +95,13 @@ impl Sums {
 }
 
 impl HullMesh {
-    /// Calls `each` with every wetted triangle (f ≤ 0) in the heeled frame, wound as the
-    /// facets are, and `waterline` with every point where a facet edge crosses f = 0.
-    #[inline]
-    pub(crate) fn for_each_wetted_triangle(
-        &self,
-        surface: &FreeSurface,
-        mut each: impl FnMut(P, P, P),
-        mut waterline: impl FnMut(P),
-    ) {
+    /// The vertices in the heeled frame with their height above `surface`.
+    fn heeled_points(&self, surface: &FreeSurface) -> Vec<P> {
+        use rayon::prelude::*;
         let (s, c) = surface.heel_rad.sin_cos();
         let (x, y, z) = self.coordinates();
-        let pts: Vec<P> = (0..x.len())
+        (0..x.len())
+            .into_par_iter()
             .map(|i| {
                 let ze = z[i] * c - y[i] * s;
                 P {
@@ -116,50 +111,101 @@ impl HullMesh {
                     f: ze - surface.level_m(x[i]),
                 }
             })
-            .collect();
-        let mut poly = [pts[0]; 4];
-        for ids in self.facets() {
-            let v = ids.map(|i| pts[i as usize]);
-            let dry = (v[0].f > 0.0) as u8 + (v[1].f > 0.0) as u8 + (v[2].f > 0.0) as u8;
-            if dry == 3 {
-                continue;
-            }
-            if dry == 0 {
-                each(v[0], v[1], v[2]);
-                continue;
-            }
-            // Sutherland–Hodgman against f ≤ 0: a triangle or a quadrilateral, fanned.
-            let mut n = 0;
-            for k in 0..3 {
-                let (a, b) = (v[k], v[(k + 1) % 3]);
-                if a.f <= 0.0 {
-                    poly[n] = a;
-                    n += 1;
-                }
-                if (a.f <= 0.0) != (b.f <= 0.0) {
-                    let p = P::lerp(a, b);
-                    waterline(p);
-                    poly[n] = p;
-                    n += 1;
-                }
-            }
-            for k in 1..n.saturating_sub(1) {
-                each(poly[0], poly[k], poly[k + 1]);
-            }
-        }
+            .collect()
     }
 
-    /// Integrates over the part of the surface where f ≤ 0.
+    /// Calls `each` with every wetted triangle (f ≤ 0) in the heeled frame, wound as the
+    /// facets are, and `waterline` with every point where a facet edge crosses f = 0.
+    #[inline]
+    pub(crate) fn for_each_wetted_triangle(
+        &self,
+        surface: &FreeSurface,
+        each: impl FnMut(P, P, P),
+        waterline: impl FnMut(P),
+    ) {
+        let pts = self.heeled_points(surface);
+        wetted_triangles(&pts, self.facets(), each, waterline);
+    }
+
+    /// Integrates over the part of the surface where f ≤ 0: in parallel over fixed chunks of
+    /// facets, summed in chunk order, so the result is the same for any thread count.
     fn wetted_sums(&self, surface: &FreeSurface) -> Sums {
-        let mut sums = Sums::default();
-        let mut breadth: f64 = 0.0;
-        self.for_each_wetted_triangle(
-            surface,
-            |a, b, c| sums.triangle(a, b, c),
-            |p| breadth = breadth.max(p.ye.abs()),
-        );
-        sums.breadth = breadth;
-        sums
+        use rayon::prelude::*;
+        let pts = self.heeled_points(surface);
+        let partial: Vec<(Sums, f64)> = self
+            .facets()
+            .par_chunks(FACETS_PER_CHUNK)
+            .map(|chunk| {
+                let mut sums = Sums::default();
+                let mut breadth: f64 = 0.0;
+                wetted_triangles(
+                    &pts,
+                    chunk,
+                    |a, b, c| sums.triangle(a, b, c),
+                    |p| breadth = breadth.max(p.ye.abs()),
+                );
+                (sums, breadth)
+            })
+            .collect();
+        let mut total = Sums::default();
+        for (p, breadth) in partial {
+            total.volume += p.volume;
+            total.mx += p.mx;
+            total.mye += p.mye;
+            total.mze += p.mze;
+            total.a0 += p.a0;
+            total.a1 += p.a1;
+            total.a2 += p.a2;
+            total.iyy += p.iyy;
+            total.breadth = total.breadth.max(breadth);
+        }
+        total
+    }
+}
+
+/// Facets per parallel chunk (fixed, so sums do not depend on the thread count).
+const FACETS_PER_CHUNK: usize = 8192;
+
+/// The wetted parts (f ≤ 0) of `facets` over the vertices `pts`, clipped by
+/// Sutherland–Hodgman into a triangle or a quadrilateral and fanned.
+#[inline]
+fn wetted_triangles(
+    pts: &[P],
+    facets: &[[u32; 3]],
+    mut each: impl FnMut(P, P, P),
+    mut waterline: impl FnMut(P),
+) {
+    let Some(&first) = pts.first() else {
+        return;
+    };
+    let mut poly = [first; 4];
+    for ids in facets {
+        let v = ids.map(|i| pts[i as usize]);
+        let dry = (v[0].f > 0.0) as u8 + (v[1].f > 0.0) as u8 + (v[2].f > 0.0) as u8;
+        if dry == 3 {
+            continue;
+        }
+        if dry == 0 {
+            each(v[0], v[1], v[2]);
+            continue;
+        }
+        let mut n = 0;
+        for k in 0..3 {
+            let (a, b) = (v[k], v[(k + 1) % 3]);
+            if a.f <= 0.0 {
+                poly[n] = a;
+                n += 1;
+            }
+            if (a.f <= 0.0) != (b.f <= 0.0) {
+                let p = P::lerp(a, b);
+                waterline(p);
+                poly[n] = p;
+                n += 1;
+            }
+        }
+        for k in 1..n.saturating_sub(1) {
+            each(poly[0], poly[k], poly[k + 1]);
+        }
     }
 }
 

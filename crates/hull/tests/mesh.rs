@@ -390,3 +390,33 @@ fn heave_froude_krylov_of_a_box_is_the_closed_form() {
             .is_err()
     );
 }
+
+#[test]
+fn mesh_sums_are_bit_identical_for_any_thread_count() {
+    // More facets than one parallel chunk, so the chunked sum is exercised.
+    let tris = box_triangles(100.0, 20.0, 10.0, 800);
+    let mesh = HullMesh::from_triangles(&tris, &MeshOptions::default()).unwrap();
+    assert!(mesh.facet_count() > 20_000);
+    let ship = LoadedHull::new(
+        mesh,
+        Perpendiculars::new(0.0, 100.0).unwrap(),
+        4.0,
+        6.0,
+        1025.0,
+    )
+    .unwrap();
+    let wave = RegularWave {
+        length_m: 100.0,
+        height_m: 3.0,
+        crest_x_m: 20.0,
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| ship.gz_m(0.3, Some(&wave)).unwrap())
+    };
+    assert_eq!(run(1).to_bits(), run(2).to_bits());
+    assert_eq!(run(1).to_bits(), run(3).to_bits());
+}

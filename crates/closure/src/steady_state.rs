@@ -1,0 +1,388 @@
+//! The steady state of closed moment equations with its stability: a transient run until a
+//! stated stationarity criterion holds over a moving window, Newton from where it ended (and
+//! from any further starts), and the eigenvalues of the Jacobian at every root found.
+
+use std::collections::VecDeque;
+
+use nalgebra::DMatrix;
+use pararoll_integrate::{Rk4Scratch, rk4_step_dyn};
+
+use crate::solve::Diagnostics;
+use crate::{ClosedMomentSystem, ClosureError};
+
+/// How the steady state is sought. The defaults suit p2's roll + filter system, whose roll
+/// damping time is several hundred seconds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyStateOptions {
+    /// RK4 step of the transient, s (the moment equations' fastest modes are a few rad/s, so
+    /// 0.05 s is well inside RK4's stability limit).
+    pub dt_s: f64,
+    /// Length of the moving window over which stationarity is judged, s.
+    pub window_s: f64,
+    /// Stationary when every moment's peak-to-peak over the window is at most `tolerance`
+    /// × (|its window mean| + 1e-6 × the largest |window mean|).
+    pub tolerance: f64,
+    /// Longest transient, s.
+    pub max_time_s: f64,
+    /// Further Newton starts (e.g. the upright state), whose roots are reported too.
+    pub extra_starts: Vec<Vec<f64>>,
+    /// Keep every this-many-th transient sample for plotting (0: keep none).
+    pub record_every: usize,
+}
+
+impl Default for SteadyStateOptions {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.05,
+            window_s: 300.0,
+            tolerance: 1e-3,
+            max_time_s: 6000.0,
+            extra_starts: Vec::new(),
+            record_every: 0,
+        }
+    }
+}
+
+/// Where a root's Newton iteration started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RootStart {
+    /// From the end of the transient.
+    Transient,
+    /// From `extra_starts[i]`.
+    Extra(usize),
+}
+
+/// A root of the closed moment equations and its linear stability.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Root {
+    /// The state moments at the root.
+    pub moments: Vec<f64>,
+    /// Where Newton started.
+    pub start: RootStart,
+    /// Newton iterations used.
+    pub newton_iterations: usize,
+    /// The largest real part of the Jacobian's eigenvalues, 1/s: the root is linearly stable
+    /// when it is negative.
+    pub largest_growth_rate_per_s: f64,
+    /// Stable (growth rate < 0) and admissible (no negative variance, PSD covariance).
+    pub stable: bool,
+    /// Variances and covariance at the root.
+    pub diagnostics: Diagnostics,
+}
+
+/// What [`ClosedMomentSystem::steady_state`] returns as "the" steady state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SteadySource {
+    /// `roots[i]`, stable and admissible.
+    Root(usize),
+    /// The window mean of a stationary transient, when Newton found no stable root there.
+    StationaryTransient,
+}
+
+/// The steady state, every root found with its stability, and how the transient ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyState {
+    /// The steady state moments (never an unstable root).
+    pub moments: Vec<f64>,
+    /// Where they come from.
+    pub source: SteadySource,
+    /// Every distinct root Newton reached.
+    pub roots: Vec<Root>,
+    /// Time at which the transient stopped, s.
+    pub transient_end_s: f64,
+    /// Whether the stationarity criterion held there.
+    pub stationary: bool,
+    /// The largest relative peak-to-peak over the last window (the criterion's left side).
+    pub window_peak_to_peak: f64,
+    /// The window means at the end of the transient.
+    pub window_mean: Vec<f64>,
+    /// Recorded transient samples (times in s, state moments), if asked for.
+    pub transient: Option<(Vec<f64>, Vec<Vec<f64>>)>,
+    /// What happened that a user should know (e.g. Newton falling back to the trivial root).
+    pub notes: Vec<String>,
+}
+
+impl ClosedMomentSystem {
+    /// The forward-difference Jacobian of the right-hand side at `m`.
+    pub fn jacobian(&self, m: &[f64]) -> DMatrix<f64> {
+        let n = self.len();
+        let mut ws = self.workspace();
+        let mut f = vec![0.0; n];
+        let mut fp = vec![0.0; n];
+        let mut x = m.to_vec();
+        self.rhs(&x, &mut f, &mut ws);
+        let mut jac = DMatrix::<f64>::zeros(n, n);
+        for j in 0..n {
+            let h = 1e-7 * (1e-3 + x[j].abs());
+            let keep = x[j];
+            x[j] = keep + h;
+            self.rhs(&x, &mut fp, &mut ws);
+            x[j] = keep;
+            for i in 0..n {
+                jac[(i, j)] = (fp[i] - f[i]) / h;
+            }
+        }
+        jac
+    }
+
+    /// The largest real part of the eigenvalues of the Jacobian at `m`, 1/s (the growth rate
+    /// of the slowest-decaying or fastest-growing perturbation of the moments).
+    ///
+    /// # Errors
+    /// [`ClosureError::NotConverged`] when the Schur decomposition does not converge.
+    pub fn largest_growth_rate_per_s(&self, m: &[f64]) -> Result<f64, ClosureError> {
+        let schur = nalgebra::linalg::Schur::try_new(self.jacobian(m), 1e-12, 10_000).ok_or(
+            ClosureError::NotConverged {
+                residual: f64::NAN,
+                iterations: 10_000,
+            },
+        )?;
+        Ok(schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max))
+    }
+
+    /// Seeks the steady state from `initial`: RK4 until every moment is stationary over a
+    /// moving window (see [`SteadyStateOptions`]) or `max_time_s`; Newton from the window mean
+    /// and from each extra start; the stability of each distinct root from the Jacobian's
+    /// eigenvalues. Returns the stable, admissible root nearest the transient's end; if there
+    /// is none but the transient is stationary, its window mean (with a note). An unstable
+    /// root is never returned as the steady state.
+    ///
+    /// # Errors
+    /// [`ClosureError::BlowUp`] (with the offending moments and the first violated moment
+    /// inequality) when the transient diverges; [`ClosureError::NoStableState`] when no root is
+    /// stable and the transient is not stationary; [`ClosureError::OutOfRange`] for bad
+    /// options; [`ClosureError::Inconsistent`] for a start of the wrong length.
+    pub fn steady_state(
+        &self,
+        initial: &[f64],
+        options: &SteadyStateOptions,
+    ) -> Result<SteadyState, ClosureError> {
+        let n = self.len();
+        for start in std::iter::once(initial).chain(options.extra_starts.iter().map(Vec::as_slice))
+        {
+            if start.len() != n {
+                return Err(ClosureError::Inconsistent(format!(
+                    "{} start moments for {n} equations",
+                    start.len()
+                )));
+            }
+        }
+        let o = options;
+        let ok = o.dt_s.is_finite()
+            && o.dt_s > 0.0
+            && o.window_s.is_finite()
+            && o.window_s >= 10.0 * o.dt_s
+            && o.max_time_s.is_finite()
+            && o.max_time_s >= o.window_s
+            && o.tolerance.is_finite()
+            && o.tolerance > 0.0;
+        if !ok {
+            return Err(ClosureError::OutOfRange {
+                name: "steady-state options",
+                value: o.dt_s,
+                allowed: "dt_s > 0, window_s >= 10 dt_s, max_time_s >= window_s, tolerance > 0",
+            });
+        }
+        // Samples for the window: about 200 per window.
+        let sample_every = ((o.window_s / o.dt_s) / 200.0).round().max(1.0) as usize;
+        let per_window = ((o.window_s / o.dt_s) as usize / sample_every).max(2);
+        let steps = (o.max_time_s / o.dt_s).round() as usize;
+        let mut ws = self.workspace();
+        let mut scratch = Rk4Scratch::new(n);
+        let mut x = initial.to_vec();
+        let mut window: VecDeque<Vec<f64>> = VecDeque::with_capacity(per_window + 1);
+        let mut recorded = (o.record_every > 0).then(|| (vec![0.0], vec![x.clone()]));
+        let mut violated: Option<(f64, String)> = None;
+        let (mut stationary, mut spread, mut t_end) = (false, f64::INFINITY, 0.0);
+        for step in 1..=steps {
+            let last = x.clone();
+            rk4_step_dyn(
+                |_, m, dm| self.rhs(m, dm, &mut ws),
+                (step - 1) as f64 * o.dt_s,
+                &mut x,
+                o.dt_s,
+                &mut scratch,
+            );
+            let t = step as f64 * o.dt_s;
+            t_end = t;
+            if x.iter().any(|v| !v.is_finite() || v.abs() > 1e12) {
+                return Err(self.blow_up(t, &last, violated));
+            }
+            if let Some((times, states)) = recorded.as_mut()
+                && step % o.record_every == 0
+            {
+                times.push(t);
+                states.push(x.clone());
+            }
+            if step % sample_every != 0 {
+                continue;
+            }
+            if violated.is_none() {
+                violated = self.violated_inequality(&x).map(|w| (t, w));
+            }
+            window.push_back(x.clone());
+            if window.len() > per_window {
+                window.pop_front();
+            }
+            if window.len() == per_window && (step / sample_every).is_multiple_of(10) {
+                spread = peak_to_peak(&window);
+                if spread <= o.tolerance {
+                    stationary = true;
+                    break;
+                }
+            }
+        }
+        if window.len() >= 2 {
+            spread = peak_to_peak(&window);
+            stationary |= spread <= o.tolerance;
+        }
+        let mean = window_mean(&window, &x);
+        let mut notes = Vec::new();
+        let mut roots: Vec<Root> = Vec::new();
+        let starts = std::iter::once((RootStart::Transient, mean.clone())).chain(
+            o.extra_starts
+                .iter()
+                .enumerate()
+                .map(|(i, s)| (RootStart::Extra(i), s.clone())),
+        );
+        for (start, from) in starts {
+            let Ok((m, iterations)) = self.steady_newton(&from) else {
+                notes.push(format!("Newton from {start:?} did not converge"));
+                continue;
+            };
+            if roots.iter().any(|r| distance(&r.moments, &m) < 1e-6) {
+                continue;
+            }
+            let growth = self.largest_growth_rate_per_s(&m)?;
+            let diagnostics = self.diagnose(&m);
+            let admissible =
+                diagnostics.negative_variances.is_empty() && !diagnostics.covariance_not_psd;
+            roots.push(Root {
+                moments: m,
+                start,
+                newton_iterations: iterations,
+                largest_growth_rate_per_s: growth,
+                stable: growth < 0.0 && admissible,
+                diagnostics,
+            });
+        }
+        // The stable root nearest where the transient ended.
+        let nearest = roots
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.stable)
+            .min_by(|a, b| distance(&a.1.moments, &mean).total_cmp(&distance(&b.1.moments, &mean)))
+            .map(|(i, _)| i);
+        let from_transient = roots.iter().position(|r| r.start == RootStart::Transient);
+        if let Some(i) = from_transient {
+            let r = &roots[i];
+            let far = distance(&r.moments, &mean) > 0.1;
+            if !r.stable && far {
+                notes.push(format!(
+                    "Newton from the transient's end fell to a root {} away from it, which is unstable (growth rate {:.3e} 1/s); it is not the steady state",
+                    fmt_distance(distance(&r.moments, &mean)),
+                    r.largest_growth_rate_per_s
+                ));
+            }
+        }
+        let (moments, source) = match nearest {
+            Some(i) => (roots[i].moments.clone(), SteadySource::Root(i)),
+            None if stationary => {
+                notes.push(
+                    "no stable root found; the stationary transient's window mean is returned"
+                        .to_owned(),
+                );
+                (mean.clone(), SteadySource::StationaryTransient)
+            }
+            None => {
+                let found: Vec<String> = roots
+                    .iter()
+                    .map(|r| {
+                        format!(
+                            "root from {:?}: growth rate {:.3e} 1/s{}",
+                            r.start,
+                            r.largest_growth_rate_per_s,
+                            if r.diagnostics.covariance_not_psd
+                                || !r.diagnostics.negative_variances.is_empty()
+                            {
+                                ", inadmissible moments"
+                            } else {
+                                ""
+                            }
+                        )
+                    })
+                    .collect();
+                return Err(ClosureError::NoStableState(format!(
+                    "the transient is not stationary after {t_end} s (peak-to-peak {spread:.2e} over the last window) and {}",
+                    if found.is_empty() {
+                        "Newton found no root".to_owned()
+                    } else {
+                        found.join("; ")
+                    }
+                )));
+            }
+        };
+        Ok(SteadyState {
+            moments,
+            source,
+            roots,
+            transient_end_s: t_end,
+            stationary,
+            window_peak_to_peak: spread,
+            window_mean: mean,
+            transient: recorded,
+            notes,
+        })
+    }
+}
+
+/// Relative distance |a − b| / (1 + |b|), Euclidean.
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    let d: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let s: f64 = b.iter().map(|y| y * y).sum::<f64>().sqrt();
+    d / (1e-12 + s)
+}
+
+fn fmt_distance(d: f64) -> String {
+    format!("{:.0} % (relative)", 100.0 * d)
+}
+
+fn window_mean(window: &VecDeque<Vec<f64>>, last: &[f64]) -> Vec<f64> {
+    if window.is_empty() {
+        return last.to_vec();
+    }
+    let n = last.len();
+    let count = window.len() as f64;
+    (0..n)
+        .map(|i| window.iter().map(|r| r[i]).sum::<f64>() / count)
+        .collect()
+}
+
+/// max_i (max − min)_i / (|mean_i| + 1e-6 max_j |mean_j|) over the window.
+fn peak_to_peak(window: &VecDeque<Vec<f64>>) -> f64 {
+    let n = window[0].len();
+    let count = window.len() as f64;
+    let means: Vec<f64> = (0..n)
+        .map(|i| window.iter().map(|r| r[i]).sum::<f64>() / count)
+        .collect();
+    let floor = 1e-6 * means.iter().fold(0.0f64, |m, v| m.max(v.abs())) + 1e-300;
+    (0..n)
+        .map(|i| {
+            let (lo, hi) = window
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+                    (a.min(r[i]), b.max(r[i]))
+                });
+            (hi - lo) / (means[i].abs() + floor)
+        })
+        .fold(0.0, f64::max)
+}
