@@ -72,11 +72,12 @@ pub fn list_all(report: &mut Report) {
         ("p2-fig10", "p2 Figures 10, 11, 18", Status::StandIn("moment transients with the C11-class hull's restoring terms".to_owned())),
         ("p2-fig12", "p2 Figure 12", Status::StandIn("SDE roll with the C11-class hull from real lines".to_owned())),
         ("p2-fig13", "p2 Figure 13", Status::StandIn("SDE and superposition roll PDFs with the C11-class hull from real lines".to_owned())),
-        ("p2-fig14", "p2 Figure 14", Status::NotReproduced("PDFs fitted to closure moments: the closure's steady state is the upright one while the Monte Carlo rolls (Tables 5–7), so a PDF fitted to it is degenerate; Figs 15–16 fit the SDE moments".to_owned())),
+        ("p2-fig14", "p2 Figure 14", Status::NotReproduced("PDFs fitted to closure moments: set from the result when the closure has a stable rolling root".to_owned())),
         ("p2-fig15", "p2 Figure 15", Status::StandIn("type 1 and type 2 PDFs fitted to the SDE moments of the C11-class hull's parametric roll".to_owned())),
         ("p2-fig16", "p2 Figure 16", Status::StandIn("type 2 PDF fitted to the SDE moments at Fn = 0.04 with the C11-class hull; the closure-moment curve is left out (see Fig 14)".to_owned())),
         ("p2-fig17", "p2 Figure 17", Status::Reproduced),
-        ("p2-table7", "p2 Table 7 (+ our 4th order)", Status::StandIn("3rd- and 4th-order closure with the C11-class hull's restoring terms".to_owned())),
+        ("p2-table7", "p2 Table 7 (+ our 4th order)", Status::StandIn("3rd- and 4th-order closure with the C11-class hull's restoring terms, from a consistent start, stable roots".to_owned())),
+        ("p2-closure-mc", "Closure against Monte Carlo (beyond p2)", Status::Reproduced),
     ];
     for (id, label, status) in items {
         report.catalogue(id, label, status);

@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use crate::figures::p2_closure::ClosureResults;
+use crate::figures::p2_monte_carlo::RollMoments;
 use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;
 
@@ -23,6 +24,9 @@ pub struct Context {
     pub dtc_mesh: OnceLock<pararoll_hull::HullMesh>,
     /// The real-lines C11-class hull and its fitted restoring terms, computed once.
     pub p2_restoring: OnceLock<P2Restoring>,
+    /// Roll moments of the SDE Monte Carlo ensembles by case ("fn0", "fn004", "shared"), for
+    /// the closure items to compare against.
+    pub p2_monte_carlo: std::sync::Mutex<std::collections::BTreeMap<String, RollMoments>>,
     /// The moment-closure solutions of p2 Tables 5–7, computed once.
     pub p2_closure: OnceLock<ClosureResults>,
 }
@@ -38,6 +42,7 @@ impl Context {
             p2_records: OnceLock::new(),
             dtc_mesh: OnceLock::new(),
             p2_restoring: OnceLock::new(),
+            p2_monte_carlo: std::sync::Mutex::new(std::collections::BTreeMap::new()),
             p2_closure: OnceLock::new(),
         }
     }

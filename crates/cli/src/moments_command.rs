@@ -7,17 +7,22 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use nalgebra::DMatrix;
-use pararoll_closure::{ClosedMomentSystem, Polynomial, PolynomialSde, RollFilterCoefficients};
+use pararoll_closure::{
+    ClosedMomentSystem, Polynomial, PolynomialSde, RollFilterCoefficients, RollFilterStart,
+    SteadySource, SteadyStateOptions, moment_name,
+};
+use pararoll_filter::LinearFilter;
 use serde::Deserialize;
 use serde_json::json;
 
 /// How the steady state is found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Steady {
-    /// Time average of the last 30 % of the RK4 transient.
+    /// The transient to stationarity, Newton from its end (and from the upright state for
+    /// [roll_filter]), every root's stability; never an unstable root.
+    Stable,
+    /// Only the transient's window mean (no Newton, no stability check).
     Average,
-    /// Newton–Raphson started from that average.
-    Newton,
 }
 
 /// `pararoll moments --config FILE.toml --closure K [--steady newton] [--json]`.
@@ -30,7 +35,7 @@ pub struct MomentsCommand {
     #[arg(long, default_value_t = 2)]
     closure: usize,
     /// Steady-state method.
-    #[arg(long, value_enum, default_value = "newton")]
+    #[arg(long, value_enum, default_value = "stable")]
     steady: Steady,
     /// Print JSON (the default output is JSON too; kept for symmetry with other commands).
     #[arg(long)]
@@ -40,24 +45,60 @@ pub struct MomentsCommand {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MomentsConfig {
+    /// Longest transient, s.
     #[serde(default = "default_duration")]
     duration_s: f64,
     #[serde(default = "default_dt")]
     dt_s: f64,
-    #[serde(default = "default_initial")]
-    initial_moment: f64,
+    /// Stationarity window, s.
+    #[serde(default = "default_window")]
+    window_s: f64,
+    /// Stationarity tolerance (relative peak-to-peak over the window).
+    #[serde(default = "default_tolerance")]
+    tolerance: f64,
+    /// The old all-moments field: no longer a start (see `[start]`); read to say so.
+    initial_moment: Option<f64>,
+    start: Option<StartConfig>,
     sde: Option<SdeConfig>,
     roll_filter: Option<RollFilterConfig>,
 }
 
 fn default_duration() -> f64 {
-    1000.0
+    6000.0
 }
 fn default_dt() -> f64 {
-    0.01
+    0.2
 }
-fn default_initial() -> f64 {
-    0.01
+fn default_window() -> f64 {
+    300.0
+}
+fn default_tolerance() -> f64 {
+    1e-3
+}
+
+/// `[start]`: the initial moments.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "snake_case")]
+enum StartConfig {
+    /// The moments of a Gaussian: `means` and `covariance` (default zeros).
+    Gaussian {
+        means: Option<Vec<f64>>,
+        covariance: Option<Vec<Vec<f64>>>,
+    },
+    /// [roll_filter] only: roll Gaussian with `roll_variance_rad2`, the filter at its
+    /// stationary covariance, independent; `even_perturbation` seeds E[X1² X3].
+    Consistent {
+        #[serde(default = "default_roll_variance")]
+        roll_variance_rad2: f64,
+        #[serde(default)]
+        even_perturbation: f64,
+    },
+    /// p2's start: every moment = `value`.
+    AllMoments { value: f64 },
+}
+
+fn default_roll_variance() -> f64 {
+    5f64.to_radians().powi(2)
 }
 
 #[derive(Debug, Deserialize)]
@@ -101,94 +142,221 @@ impl MomentsCommand {
             .with_context(|| format!("reading {}", self.config.display()))?;
         let cfg: MomentsConfig = toml::from_str(&text)
             .with_context(|| format!("{}: invalid moments file", self.config.display()))?;
-        let sde = match (&cfg.sde, &cfg.roll_filter) {
-            (Some(s), None) => {
-                if s.drift.len() != s.variables || s.diffusion.len() != s.variables {
-                    bail!(
-                        "sde: `drift` and `diffusion` need one row per variable ({})",
-                        s.variables
-                    );
-                }
-                let cols = s.diffusion.first().map_or(0, Vec::len);
-                if cols == 0 || s.diffusion.iter().any(|r| r.len() != cols) {
-                    bail!("sde.diffusion: every row needs the same, non-zero number of columns");
-                }
-                let mut drift = Vec::new();
-                for (i, row) in s.drift.iter().enumerate() {
-                    let mut p = Polynomial::zero(s.variables);
-                    for (j, t) in row.terms.iter().enumerate() {
-                        if t.powers.len() != s.variables {
-                            bail!(
-                                "sde.drift[{i}].terms[{j}].powers: need {} exponents",
-                                s.variables
-                            );
-                        }
-                        p.add_term(t.powers.clone(), t.coef);
-                    }
-                    drift.push(p);
-                }
-                let b = DMatrix::from_fn(s.variables, cols, |i, j| s.diffusion[i][j]);
-                PolynomialSde::new(drift, b)?
-            }
-            (None, Some(r)) => RollFilterCoefficients {
-                beta1: r.beta1,
-                beta3: r.beta3,
-                omega0: r.omega0,
-                gm_m: r.gm_m,
-                gamma: r.gamma,
-                rho: r.rho.clone(),
-                alpha: r.alpha.clone(),
-                k: r.k,
-            }
-            .sde()?,
+        let roll_filter = cfg.roll_filter.as_ref().map(|r| RollFilterCoefficients {
+            beta1: r.beta1,
+            beta3: r.beta3,
+            omega0: r.omega0,
+            gm_m: r.gm_m,
+            gamma: r.gamma,
+            rho: r.rho.clone(),
+            alpha: r.alpha.clone(),
+            k: r.k,
+        });
+        let sde = match (&cfg.sde, &roll_filter) {
+            (Some(s), None) => general_sde(s)?,
+            (None, Some(c)) => c.sde()?,
             _ => bail!("give exactly one of [sde] or [roll_filter]"),
         };
         let start = Instant::now();
         let sys = ClosedMomentSystem::new(&sde, self.closure)?;
-        let tr = sys.transient(
-            &vec![cfg.initial_moment; sys.len()],
-            cfg.dt_s,
-            cfg.duration_s,
-            100,
-        )?;
-        let (average, oscillation) = tr.average_from(0.7 * cfg.duration_s);
-        let (state, method, converged) = match self.steady {
-            Steady::Average => (average, "average", None),
-            Steady::Newton => match sys.steady_newton(&average) {
-                Ok((m, _)) => (m, "newton", Some(true)),
-                Err(_) => (average, "average (Newton did not converge)", Some(false)),
+        let n = sde.dimension();
+        let mut notes: Vec<String> = Vec::new();
+        if let Some(v) = cfg.initial_moment {
+            if cfg.start.is_some() {
+                bail!("initial_moment, [start]: give at most one");
+            }
+            let note = format!(
+                "initial_moment = {v}: setting every moment to one value (p2's start) is not the moments of any distribution and sends closures of order >= 3 astray; the consistent start is used instead. For p2's start write [start] kind = \"all_moments\", value = {v}"
+            );
+            eprintln!("warning: {note}");
+            notes.push(note);
+        }
+        let start_kind = match cfg.start {
+            Some(s) => s,
+            None if roll_filter.is_some() => StartConfig::Consistent {
+                roll_variance_rad2: default_roll_variance(),
+                even_perturbation: 0.0,
+            },
+            None => StartConfig::Gaussian {
+                means: None,
+                covariance: None,
             },
         };
-        let d = sys.diagnose(&state);
-        let n = sde.dimension();
-        let moment = |e: Vec<u8>| sys.position(&e).map(|p| state[p]);
-        let mut first = Vec::new();
-        let mut second = Vec::new();
-        for i in 0..n {
-            let mut e = vec![0u8; n];
-            e[i] = 1;
-            first.push(moment(e.clone()));
-            e[i] = 2;
-            second.push(moment(e));
-        }
+        let (initial, upright) = initial_moments(&sys, n, &start_kind, roll_filter.as_ref())?;
+        let options = SteadyStateOptions {
+            dt_s: cfg.dt_s,
+            window_s: cfg.window_s,
+            tolerance: cfg.tolerance,
+            max_time_s: cfg.duration_s,
+            extra_starts: upright.into_iter().collect(),
+            record_every: 0,
+        };
+        let moment_json = |state: &[f64]| {
+            let mut first = Vec::new();
+            let mut second = Vec::new();
+            for i in 0..n {
+                let mut e = vec![0u8; n];
+                e[i] = 1;
+                first.push(sys.position(&e).map(|p| state[p]));
+                e[i] = 2;
+                second.push(sys.position(&e).map(|p| state[p]));
+            }
+            (first, second)
+        };
         let _ = self.json;
-        serde_json::to_writer_pretty(
-            &mut *out,
-            &json!({
-                "closure_order": self.closure,
-                "equations": sys.len(),
-                "higher_moments": sys.higher_moments(),
-                "steady": method,
-                "newton_converged": converged,
-                "transient_oscillation": oscillation,
-                "mean": first,
-                "second_moment": second,
-                "negative_variances": d.negative_variances,
-                "covariance_not_psd": d.covariance_not_psd,
-                "solve_ms": 1e3 * start.elapsed().as_secs_f64(),
-            }),
-        )?;
+        let result = match self.steady {
+            Steady::Average => {
+                let tr = sys.transient(&initial, cfg.dt_s, cfg.duration_s, 1)?;
+                let (average, oscillation) =
+                    tr.average_from((cfg.duration_s - cfg.window_s).max(0.0));
+                let (first, second) = moment_json(&average);
+                let d = sys.diagnose(&average);
+                json!({
+                    "steady": "average", "window_peak_to_peak": oscillation,
+                    "mean": first, "second_moment": second,
+                    "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
+                })
+            }
+            Steady::Stable => {
+                let s = sys.steady_state(&initial, &options)?;
+                let (first, second) = moment_json(&s.moments);
+                let d = sys.diagnose(&s.moments);
+                let roots: Vec<serde_json::Value> = s
+                    .roots
+                    .iter()
+                    .map(|r| {
+                        let (m1, m2) = moment_json(&r.moments);
+                        json!({
+                            "from": format!("{:?}", r.start).to_lowercase(), "stable": r.stable,
+                            "largest_growth_rate_per_s": r.largest_growth_rate_per_s,
+                            "newton_iterations": r.newton_iterations, "mean": m1, "second_moment": m2,
+                        })
+                    })
+                    .collect();
+                json!({
+                    "steady": match s.source { SteadySource::Root(_) => "stable root", SteadySource::StationaryTransient => "stationary transient" },
+                    "transient_end_s": s.transient_end_s, "stationary": s.stationary,
+                    "window_peak_to_peak": s.window_peak_to_peak,
+                    "mean": first, "second_moment": second, "roots": roots, "notes": s.notes,
+                    "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
+                })
+            }
+        };
+        let mut result = result;
+        if !notes.is_empty() {
+            let mut all = notes;
+            if let Some(serde_json::Value::Array(more)) = result.get("notes") {
+                all.extend(more.iter().filter_map(|v| v.as_str().map(str::to_owned)));
+            }
+            result["notes"] = json!(all);
+        }
+        result["closure_order"] = json!(self.closure);
+        result["equations"] = json!(sys.len());
+        result["higher_moments"] = json!(sys.higher_moments());
+        result["state_names"] = json!(
+            (0..n)
+                .map(|i| {
+                    let mut e = vec![0u8; n];
+                    e[i] = 1;
+                    moment_name(&e)
+                })
+                .collect::<Vec<_>>()
+        );
+        result["solve_ms"] = json!(1e3 * start.elapsed().as_secs_f64());
+        serde_json::to_writer_pretty(&mut *out, &result)?;
         writeln!(out)?;
         Ok(())
     }
+}
+
+/// The `[sde]` table as a polynomial SDE.
+fn general_sde(s: &SdeConfig) -> anyhow::Result<PolynomialSde> {
+    if s.drift.len() != s.variables || s.diffusion.len() != s.variables {
+        bail!(
+            "sde: `drift` and `diffusion` need one row per variable ({})",
+            s.variables
+        );
+    }
+    let cols = s.diffusion.first().map_or(0, Vec::len);
+    if cols == 0 || s.diffusion.iter().any(|r| r.len() != cols) {
+        bail!("sde.diffusion: every row needs the same, non-zero number of columns");
+    }
+    let mut drift = Vec::new();
+    for (i, row) in s.drift.iter().enumerate() {
+        let mut p = Polynomial::zero(s.variables);
+        for (j, t) in row.terms.iter().enumerate() {
+            if t.powers.len() != s.variables {
+                bail!(
+                    "sde.drift[{i}].terms[{j}].powers: need {} exponents",
+                    s.variables
+                );
+            }
+            p.add_term(t.powers.clone(), t.coef);
+        }
+        drift.push(p);
+    }
+    let b = DMatrix::from_fn(s.variables, cols, |i, j| s.diffusion[i][j]);
+    Ok(PolynomialSde::new(drift, b)?)
+}
+
+/// The initial moments, and for [roll_filter] the upright state as a further Newton start.
+fn initial_moments(
+    sys: &ClosedMomentSystem,
+    n: usize,
+    start: &StartConfig,
+    roll_filter: Option<&RollFilterCoefficients>,
+) -> anyhow::Result<(Vec<f64>, Option<Vec<f64>>)> {
+    let filter_covariance = |c: &RollFilterCoefficients| -> anyhow::Result<DMatrix<f64>> {
+        LinearFilter::new(c.alpha.clone(), c.k)
+            .context("roll_filter.alpha, roll_filter.k")?
+            .stationary_covariance()
+            .context("roll_filter: the filter's stationary covariance")
+    };
+    let upright = match roll_filter {
+        Some(c) => Some(c.start(
+            sys,
+            &RollFilterStart::Consistent {
+                roll_variance_rad2: 0.0,
+                filter_covariance: filter_covariance(c)?,
+                even_perturbation: 0.0,
+            },
+        )?),
+        None => None,
+    };
+    let initial = match start {
+        StartConfig::AllMoments { value } => vec![*value; sys.len()],
+        StartConfig::Gaussian { means, covariance } => {
+            let means = means.clone().unwrap_or_else(|| vec![0.0; n]);
+            let cov = match covariance {
+                None => DMatrix::zeros(n, n),
+                Some(rows) => {
+                    if rows.len() != n || rows.iter().any(|r| r.len() != n) {
+                        bail!("start.covariance: need {n} rows of {n} values");
+                    }
+                    DMatrix::from_fn(n, n, |i, j| rows[i][j])
+                }
+            };
+            sys.gaussian_moments(&means, &cov).context("start")?
+        }
+        StartConfig::Consistent {
+            roll_variance_rad2,
+            even_perturbation,
+        } => {
+            let Some(c) = roll_filter else {
+                bail!(
+                    "start.kind = \"consistent\": only with [roll_filter] (use \"gaussian\" for [sde])"
+                );
+            };
+            c.start(
+                sys,
+                &RollFilterStart::Consistent {
+                    roll_variance_rad2: *roll_variance_rad2,
+                    filter_covariance: filter_covariance(c)?,
+                    even_perturbation: *even_perturbation,
+                },
+            )
+            .context("start")?
+        }
+    };
+    Ok((initial, upright))
 }

@@ -1,4 +1,4 @@
-//! `pararoll moments` on the shipped Duffing example.
+//! `pararoll moments` on the shipped Duffing example and on the parametric roll system.
 
 use std::process::Command;
 
@@ -18,7 +18,7 @@ fn duffing_closure_improves_with_order() {
             String::from_utf8_lossy(&out.stderr)
         );
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(v["newton_converged"], serde_json::Value::Bool(true));
+        assert_eq!(v["steady"], "stable root", "{v}");
         v["second_moment"][0].as_f64().unwrap()
     };
     // Exact stationary E[x²] = 0.53674 (quadrature of the known density).
@@ -34,4 +34,67 @@ fn duffing_closure_improves_with_order() {
         .unwrap();
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("closure order"));
+}
+
+/// p2 eq 20 with real-lines restoring: K = 3 finds a stable rolling root and reports the
+/// upright root as unstable; the legacy all-moments field is reported, not used; p2's start,
+/// asked for explicitly, gives a typed blow-up naming the violated inequality.
+#[test]
+fn parametric_roll_closure_reports_roots_and_stability() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let config = root.join("examples/moments_roll_dtc_c11dims.toml");
+    let text = std::fs::read_to_string(&config).unwrap();
+    let dir = std::env::temp_dir().join(format!("pararoll-moments-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // Coarser steps than the file's 0.01 s keep the test quick; the roots do not change.
+    let quick = dir.join("quick.toml");
+    std::fs::write(
+        &quick,
+        text.replace("dt_s = 0.01", "dt_s = 0.2")
+            .replace("duration_s = 3000.0", "duration_s = 6000.0"),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["moments", "--closure", "3", "--config"])
+        .arg(&quick)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("initial_moment"));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["steady"], "stable root", "{v}");
+    let roll = v["second_moment"][0].as_f64().unwrap();
+    assert!(roll > 0.01 && roll < 0.03, "E[X1²] = {roll}");
+    let roots = v["roots"].as_array().unwrap();
+    let upright = roots.iter().find(|r| r["from"] == "extra(0)").unwrap();
+    assert_eq!(upright["stable"], false);
+    assert!(upright["largest_growth_rate_per_s"].as_f64().unwrap() > 0.0);
+    // p2's start, explicitly.
+    let p2 = dir.join("p2.toml");
+    let without: String = text
+        .lines()
+        .filter(|l| !l.starts_with("initial_moment"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(
+        &p2,
+        format!("{without}\n[start]\nkind = \"all_moments\"\nvalue = 0.001\n"),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["moments", "--closure", "3", "--config"])
+        .arg(&p2)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("blew up at t =") && err.contains("first violated"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -35,7 +35,7 @@ pub use closed_system::{ClosedMomentSystem, Workspace};
 pub use error::ClosureError;
 pub use multi_index::{cumulants_from_moments, moments_from_cumulants, of_order, up_to_order};
 pub use polynomial::{Exponents, Polynomial, order};
-pub use roll_filter::RollFilterCoefficients;
+pub use roll_filter::{RollFilterCoefficients, RollFilterStart};
 pub use sde::PolynomialSde;
 pub use solve::{Diagnostics, Transient, moment_name};
 pub use steady_state::{Root, RootStart, SteadySource, SteadyState, SteadyStateOptions};

@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::{ClosureError, Polynomial, PolynomialSde};
+use crate::{ClosedMomentSystem, ClosureError, Polynomial, PolynomialSde};
 
 /// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,5 +68,99 @@ impl RollFilterCoefficients {
         let mut b = DMatrix::<f64>::zeros(n, 1);
         b[(2 + m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * self.k;
         PolynomialSde::new(drift, b)
+    }
+}
+
+/// Initial moments for p2 eq 20 (state X1 = φ, X2 = φ̇, X3… the filter).
+#[derive(Debug, Clone, PartialEq)]
+pub enum RollFilterStart {
+    /// The moments of a distribution: zero means; roll Gaussian with variance
+    /// `roll_variance_rad2` and roll-rate variance ω0² times it, independent of the filter;
+    /// the filter Gaussian with `filter_covariance` (its stationary covariance, from the
+    /// Lyapunov equation). `even_perturbation` ε seeds the third moment that carries
+    /// parametric pumping, E[X1² X3] = ε E[X1²] √E[X3²]: a perturbation that keeps the
+    /// symmetry φ → −φ of the true stationary law (it needs closure order ≥ 3 to exist).
+    Consistent {
+        /// Var[φ], rad².
+        roll_variance_rad2: f64,
+        /// The filter states' covariance (n × n, n the filter order).
+        filter_covariance: DMatrix<f64>,
+        /// ε (0 for none).
+        even_perturbation: f64,
+    },
+    /// p2's start: every state moment set to `value` (p2: 0.01). Not the moments of any
+    /// distribution in general; offered only to reproduce p2.
+    AllMoments(f64),
+}
+
+impl RollFilterCoefficients {
+    /// The state moments of `sys` (built from [`RollFilterCoefficients::sde`]) for `start`.
+    ///
+    /// # Errors
+    /// [`ClosureError::OutOfRange`] for a negative or non-finite variance or ε, or a
+    /// non-finite p2 value; [`ClosureError::Inconsistent`] for a covariance of the wrong size
+    /// or one that is not a covariance.
+    pub fn start(
+        &self,
+        sys: &ClosedMomentSystem,
+        start: &RollFilterStart,
+    ) -> Result<Vec<f64>, ClosureError> {
+        let n = 2 + self.alpha.len();
+        match start {
+            RollFilterStart::AllMoments(v) => {
+                if !v.is_finite() {
+                    return Err(ClosureError::OutOfRange {
+                        name: "all-moments start",
+                        value: *v,
+                        allowed: "finite",
+                    });
+                }
+                Ok(vec![*v; sys.len()])
+            }
+            RollFilterStart::Consistent {
+                roll_variance_rad2,
+                filter_covariance,
+                even_perturbation,
+            } => {
+                if !(roll_variance_rad2.is_finite() && *roll_variance_rad2 >= 0.0) {
+                    return Err(ClosureError::OutOfRange {
+                        name: "roll_variance_rad2",
+                        value: *roll_variance_rad2,
+                        allowed: "[0, inf), finite",
+                    });
+                }
+                if !even_perturbation.is_finite() {
+                    return Err(ClosureError::OutOfRange {
+                        name: "even_perturbation",
+                        value: *even_perturbation,
+                        allowed: "finite",
+                    });
+                }
+                let m = self.alpha.len();
+                if filter_covariance.nrows() != m || filter_covariance.ncols() != m {
+                    return Err(ClosureError::Inconsistent(format!(
+                        "filter covariance is {}×{}, the filter has order {m}",
+                        filter_covariance.nrows(),
+                        filter_covariance.ncols()
+                    )));
+                }
+                let mut cov = DMatrix::<f64>::zeros(n, n);
+                cov[(0, 0)] = *roll_variance_rad2;
+                cov[(1, 1)] = self.omega0 * self.omega0 * roll_variance_rad2;
+                cov.view_mut((2, 2), (m, m)).copy_from(filter_covariance);
+                let mut moments = sys.gaussian_moments(&vec![0.0; n], &cov)?;
+                if *even_perturbation != 0.0 {
+                    let mut e = vec![0u8; n];
+                    e[0] = 2;
+                    e[2] = 1;
+                    if let Some(p) = sys.position(&e) {
+                        moments[p] = even_perturbation
+                            * roll_variance_rad2
+                            * filter_covariance[(0, 0)].sqrt();
+                    }
+                }
+                Ok(moments)
+            }
+        }
     }
 }

@@ -14,8 +14,10 @@ use crate::{ClosedMomentSystem, ClosureError};
 /// damping time is several hundred seconds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteadyStateOptions {
-    /// RK4 step of the transient, s (the moment equations' fastest modes are a few rad/s, so
-    /// 0.05 s is well inside RK4's stability limit).
+    /// RK4 step of the transient, s. The transient only has to bring Newton near the root,
+    /// which Newton then polishes; p2's system's fastest moment modes are a few rad/s, so
+    /// 0.2 s keeps |λ dt| well inside RK4's stability limit of 2.8 (on p2 eq 20 the roots at
+    /// 0.2 s and 0.05 s agree to Newton's tolerance).
     pub dt_s: f64,
     /// Length of the moving window over which stationarity is judged, s.
     pub window_s: f64,
@@ -33,7 +35,7 @@ pub struct SteadyStateOptions {
 impl Default for SteadyStateOptions {
     fn default() -> Self {
         Self {
-            dt_s: 0.05,
+            dt_s: 0.2,
             window_s: 300.0,
             tolerance: 1e-3,
             max_time_s: 6000.0,
@@ -172,20 +174,28 @@ impl ClosedMomentSystem {
             }
         }
         let o = options;
-        let ok = o.dt_s.is_finite()
-            && o.dt_s > 0.0
-            && o.window_s.is_finite()
-            && o.window_s >= 10.0 * o.dt_s
-            && o.max_time_s.is_finite()
-            && o.max_time_s >= o.window_s
-            && o.tolerance.is_finite()
-            && o.tolerance > 0.0;
-        if !ok {
-            return Err(ClosureError::OutOfRange {
-                name: "steady-state options",
-                value: o.dt_s,
-                allowed: "dt_s > 0, window_s >= 10 dt_s, max_time_s >= window_s, tolerance > 0",
-            });
+        let bad = |name: &'static str, value: f64, allowed: &'static str| {
+            Err(ClosureError::OutOfRange {
+                name,
+                value,
+                allowed,
+            })
+        };
+        if !(o.dt_s.is_finite() && o.dt_s > 0.0) {
+            return bad("dt_s", o.dt_s, "(0, inf) s");
+        }
+        if !(o.window_s.is_finite() && o.window_s >= 10.0 * o.dt_s) {
+            return bad("window_s", o.window_s, "at least 10 dt_s, finite");
+        }
+        if !(o.max_time_s.is_finite() && o.max_time_s >= o.window_s) {
+            return bad(
+                "duration_s (longest transient)",
+                o.max_time_s,
+                "at least window_s, finite",
+            );
+        }
+        if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
+            return bad("tolerance", o.tolerance, "(0, inf)");
         }
         // Samples for the window: about 200 per window.
         let sample_every = ((o.window_s / o.dt_s) / 200.0).round().max(1.0) as usize;

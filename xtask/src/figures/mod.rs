@@ -12,7 +12,7 @@ mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
 mod p2_hull;
-mod p2_monte_carlo;
+pub mod p2_monte_carlo;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;
@@ -51,4 +51,5 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig10", p2_closure::figures),
     ("p2-fig17", p2_fig17::orders),
     ("p2-table7", p2_closure::table_7),
+    ("p2-closure-mc", p2_closure::against_monte_carlo),
 ];

@@ -1,26 +1,32 @@
-//! p2 Tables 5–7 and Figs 10, 11, 18: moment equations of the roll + filter system (p2 eq 20)
-//! with cumulant-neglect closure of order 2, 3 (p2) and 4 (ours), for the C11-class hull from
-//! the DTC's real lines.
+//! p2 Tables 5–7, Figs 10, 11, 14 and 18: the moment equations of p2 eq 20 closed by
+//! cumulant neglect of order 2, 3 (p2) and 4 (ours), for the C11-class hull from the DTC's
+//! real lines and for the shared roll system (examples/moments_roll_dtc_c11dims.toml); p2's
+//! own start (every moment 0.01) beside a consistent start; every order against the Monte
+//! Carlo of the same model.
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::time::Instant;
 
 use anyhow::Context as _;
+use nalgebra::DMatrix;
 use pararoll_closure::{
-    ClosedMomentSystem, RollFilterCoefficients, Transient, cumulants_from_moments,
-    moments_from_cumulants,
+    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
+    cumulants_from_moments, moments_from_cumulants,
 };
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_risk::PdfFamily;
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
+use serde::Deserialize;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
+use crate::figures::p2_monte_carlo::{RollMoments, fitted_pdf_figure};
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
 use crate::report::{Report, Status};
 use pararoll_cli::chart::{LineChart, Series};
 
-/// The moments the tables print: E[X1], E[X1²], E[X2], E[X2²], E[X3], E[X3²].
+/// The moments p2's tables list: (name, exponents of X1, X2, X3).
 pub const TABLE_MOMENTS: [(&str, [u8; 3]); 6] = [
     ("E[X1]", [1, 0, 0]),
     ("E[X1^2]", [2, 0, 0]),
@@ -30,34 +36,45 @@ pub const TABLE_MOMENTS: [(&str, [u8; 3]); 6] = [
     ("E[X3^2]", [0, 0, 2]),
 ];
 
-/// One closure solve.
+/// p2's start value for every moment, and its transient (p2 §4.2: RK4, dt = 0.01 s).
+const P2_START: f64 = 0.01;
+const P2_DT_S: f64 = 0.01;
+const P2_TRANSIENT_S: f64 = 3000.0;
+/// Our consistent start: roll variance (5°)², the filter stationary, independent.
+const START_ROLL_DEG: f64 = 5.0;
+
+/// One closure solution.
 #[derive(Debug, Clone)]
 pub struct Case {
-    /// Equations.
+    /// Equations and higher moments per evaluation.
     pub equations: usize,
     /// Higher moments computed per evaluation.
     pub higher: usize,
-    /// The six table moments.
+    /// The moments of [`TABLE_MOMENTS`].
     pub moments: [f64; 6],
-    /// Whether Newton converged (otherwise the moments are the time average).
-    pub newton: bool,
-    /// Remaining relative oscillation of the transient over its averaging window (0 without a transient).
+    /// E[X1ᵏ], k = 1…6, from the closure's cumulants (those above K zero).
+    pub roll_raw: [f64; 6],
+    /// How the state was obtained, in words.
+    pub method: String,
+    /// A stable root (not a time average or a stationary transient).
+    pub stable_root: bool,
+    /// Largest growth rate at the returned root and at the upright root, 1/s.
+    pub growth_root_per_s: Option<f64>,
+    /// Largest growth rate at the upright root, 1/s.
+    pub growth_upright_per_s: Option<f64>,
+    /// Relative peak-to-peak of E[X1²] over the last window of the transient.
     pub oscillation: f64,
-    /// Wall time to generate and solve, s.
+    /// Wall time, s.
     pub seconds: f64,
-    /// Negative variances or a non-PSD covariance found.
-    pub suspect: bool,
-    /// Sampled transient (times, selected moment series) when one was run.
+    /// E[X1²] over time for the figures: (t_s, the six table moments).
     pub transient: Option<(Vec<f64>, Vec<[f64; 6]>)>,
-    /// The full solution, for lifting to the next order.
-    state: Vec<f64>,
-    indices: Vec<Vec<u8>>,
 }
 
-/// All closure cases, keyed by (Froude label, filter label, K).
+/// Every case: key (system, start, K) with system `fn0`, `fn0_paper`, `fn004`, `shared` and
+/// start `consistent` or `p2`.
 #[derive(Debug, Default)]
 pub struct ClosureResults {
-    /// The cases.
+    /// The solutions.
     pub cases: HashMap<(String, String, usize), Case>,
 }
 
@@ -69,171 +86,313 @@ fn select(sys: &ClosedMomentSystem, m: &[f64]) -> [f64; 6] {
     })
 }
 
-fn lift(from: &Case, to: &ClosedMomentSystem) -> Vec<f64> {
-    let low: HashMap<Vec<u8>, f64> = from
-        .indices
+/// E[X1ᵏ], k = 1…6, implied by the state moments with cumulants above K set to zero.
+fn roll_raw(sys: &ClosedMomentSystem, m: &[f64]) -> [f64; 6] {
+    let low: HashMap<Vec<u8>, f64> = sys
+        .indices()
         .iter()
         .cloned()
-        .zip(from.state.iter().copied())
+        .zip(m.iter().copied())
         .collect();
-    let kappa = cumulants_from_moments(&from.indices, &low);
-    let m = moments_from_cumulants(to.indices(), &kappa);
-    to.indices().iter().map(|c| m[c]).collect()
+    let kappa = cumulants_from_moments(sys.indices(), &low);
+    let want: Vec<Vec<u8>> = (1..=6u8)
+        .map(|k| {
+            let mut e = vec![0u8; 8];
+            e[0] = k;
+            e
+        })
+        .collect();
+    let raw = moments_from_cumulants(&want, &kappa);
+    std::array::from_fn(|i| raw[&want[i]])
 }
 
-/// Gaussian initial moments: zero means, roll variance (5°)², the filter block at its exact
-/// stationary covariance, a 0.1 correlation between roll and the effective wave (a seed: with
-/// none, the subspace E[X1 X_j] = 0 is invariant and the roll variance can only decay),
-/// every cumulant above 2 zero.
-fn initial_moments(sys: &ClosedMomentSystem, filter: &LinearFilter) -> anyhow::Result<Vec<f64>> {
-    let roll_variance = 5f64.to_radians().powi(2);
-    let p = filter.stationary_covariance()?;
-    let mut cov = nalgebra::DMatrix::<f64>::zeros(8, 8);
-    cov[(0, 0)] = roll_variance;
-    cov.view_mut((2, 2), (6, 6)).copy_from(&p);
-    let seed = 0.1 * (roll_variance * p[(0, 0)]).sqrt();
-    cov[(0, 2)] = seed;
-    cov[(2, 0)] = seed;
-    Ok(sys.gaussian_moments(&[0.0; 8], &cov)?)
+fn e_x1sq_spread(states: &[[f64; 6]]) -> f64 {
+    let v: Vec<f64> = states.iter().map(|s| s[1]).collect();
+    let mean = v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let (lo, hi) = v
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(*x), b.max(*x))
+        });
+    (hi - lo) / mean.abs().max(1e-300)
 }
 
-fn solve(
-    coefficients: &RollFilterCoefficients,
-    filter: &LinearFilter,
-    k: usize,
-    start: Option<&Case>,
-    transient_s: Option<f64>,
-) -> anyhow::Result<Case> {
+/// p2's way: RK4 from every moment = 0.01 for 3000 s, the average of the last 30 %.
+fn p2_start_case(c: &RollFilterCoefficients, k: usize) -> anyhow::Result<Case> {
     let t0 = Instant::now();
-    let sys = ClosedMomentSystem::new(&coefficients.sde()?, k)?;
-    let initial = initial_moments(&sys, filter)?;
-    let mut guess = match start {
-        Some(c) => lift(c, &sys),
-        None => initial.clone(),
-    };
-    let mut oscillation = 0.0;
-    let mut transient = None;
-    if let Some(t_end) = transient_s {
-        let tr: Transient = sys.transient(&initial, 0.01, t_end, 100)?;
-        let (avg, osc) = tr.average_from(0.7 * t_end);
-        oscillation = osc;
-        guess = avg;
-        transient = Some((
-            tr.times_s.clone(),
-            tr.states.iter().map(|s| select(&sys, s)).collect(),
-        ));
-    }
-    let (state, newton) = match sys.steady_newton(&guess) {
-        Ok((m, _)) if !sys.diagnose(&m).covariance_not_psd => (m, true),
-        _ => (guess, false),
-    };
-    let d = sys.diagnose(&state);
+    let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
+    let initial = c.start(&sys, &RollFilterStart::AllMoments(P2_START))?;
+    let (moments, raw, oscillation, transient, method) =
+        match sys.transient(&initial, P2_DT_S, P2_TRANSIENT_S, 100) {
+            Ok(tr) => {
+                let (avg, _) = tr.average_from(0.7 * P2_TRANSIENT_S);
+                let states: Vec<[f64; 6]> = tr.states.iter().map(|s| select(&sys, s)).collect();
+                let window: Vec<[f64; 6]> = tr
+                    .times_s
+                    .iter()
+                    .zip(&states)
+                    .filter(|(t, _)| **t >= 0.7 * P2_TRANSIENT_S)
+                    .map(|(_, s)| *s)
+                    .collect();
+                (
+                    select(&sys, &avg),
+                    roll_raw(&sys, &avg),
+                    e_x1sq_spread(&window),
+                    Some((tr.times_s.clone(), states)),
+                    "time average of the last 30 % of p2's transient".to_owned(),
+                )
+            }
+            Err(e) => (
+                [f64::NAN; 6],
+                [f64::NAN; 6],
+                f64::NAN,
+                None,
+                format!("p2's start: {e}"),
+            ),
+        };
     Ok(Case {
         equations: sys.len(),
         higher: sys.higher_moments(),
-        moments: select(&sys, &state),
-        newton,
+        moments,
+        roll_raw: raw,
+        method,
+        stable_root: false,
+        growth_root_per_s: None,
+        growth_upright_per_s: None,
         oscillation,
         seconds: t0.elapsed().as_secs_f64(),
-        suspect: !d.negative_variances.is_empty() || d.covariance_not_psd,
         transient,
-        state,
-        indices: sys.indices().to_vec(),
     })
 }
 
-/// Computes every case once.
+/// Ours: the consistent start, the library's steady state with stability (the upright state
+/// as a further Newton start).
+fn consistent_case(
+    c: &RollFilterCoefficients,
+    filter_covariance: &DMatrix<f64>,
+    k: usize,
+    record: bool,
+) -> anyhow::Result<Case> {
+    let t0 = Instant::now();
+    let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
+    let start = |v: f64| {
+        c.start(
+            &sys,
+            &RollFilterStart::Consistent {
+                roll_variance_rad2: v,
+                filter_covariance: filter_covariance.clone(),
+                even_perturbation: 0.0,
+            },
+        )
+    };
+    let options = SteadyStateOptions {
+        extra_starts: vec![start(0.0)?],
+        record_every: if record { 25 } else { 0 },
+        ..SteadyStateOptions::default()
+    };
+    let case = match sys.steady_state(&start(START_ROLL_DEG.to_radians().powi(2))?, &options) {
+        Ok(s) => {
+            let upright = s
+                .roots
+                .iter()
+                .find(|r| {
+                    r.moments
+                        .iter()
+                        .zip(&options.extra_starts[0])
+                        .all(|(a, b)| (a - b).abs() < 1e-6 * (1.0 + b.abs()))
+                })
+                .map(|r| r.largest_growth_rate_per_s);
+            let (method, stable_root, growth) = match s.source {
+                SteadySource::Root(i) => (
+                    "stable root of the closed equations (Newton from the stationary transient)"
+                        .to_owned(),
+                    true,
+                    Some(s.roots[i].largest_growth_rate_per_s),
+                ),
+                SteadySource::StationaryTransient => (
+                    format!(
+                        "stationary transient at {:.0} s; no stable root ({})",
+                        s.transient_end_s,
+                        s.notes.join("; ")
+                    ),
+                    false,
+                    None,
+                ),
+            };
+            let transient = s.transient.as_ref().map(|(t, states)| {
+                (
+                    t.clone(),
+                    states.iter().map(|m| select(&sys, m)).collect::<Vec<_>>(),
+                )
+            });
+            Case {
+                equations: sys.len(),
+                higher: sys.higher_moments(),
+                moments: select(&sys, &s.moments),
+                roll_raw: roll_raw(&sys, &s.moments),
+                method,
+                stable_root,
+                growth_root_per_s: growth,
+                growth_upright_per_s: upright,
+                oscillation: s.window_peak_to_peak,
+                seconds: t0.elapsed().as_secs_f64(),
+                transient,
+            }
+        }
+        Err(e) => Case {
+            equations: sys.len(),
+            higher: sys.higher_moments(),
+            moments: [f64::NAN; 6],
+            roll_raw: [f64::NAN; 6],
+            method: e.to_string(),
+            stable_root: false,
+            growth_root_per_s: None,
+            growth_upright_per_s: None,
+            oscillation: f64::NAN,
+            seconds: t0.elapsed().as_secs_f64(),
+            transient: None,
+        },
+    };
+    Ok(case)
+}
+
+/// The `[roll_filter]` table of examples/moments_roll_dtc_c11dims.toml.
+#[derive(Debug, Deserialize)]
+struct SharedFile {
+    roll_filter: SharedRollFilter,
+}
+
+#[derive(Debug, Deserialize)]
+struct SharedRollFilter {
+    beta1: f64,
+    beta3: f64,
+    omega0: f64,
+    gm_m: f64,
+    gamma: [f64; 5],
+    rho: Vec<f64>,
+    alpha: Vec<f64>,
+    k: f64,
+}
+
+/// The shared roll system's coefficients (copied into examples/, provenance in docs/moments.md).
+pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
+    let path = crate::project_root().join("examples/moments_roll_dtc_c11dims.toml");
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let f: SharedFile = toml::from_str(&text).with_context(|| path.display().to_string())?;
+    let r = f.roll_filter;
+    Ok(RollFilterCoefficients {
+        beta1: r.beta1,
+        beta3: r.beta3,
+        omega0: r.omega0,
+        gm_m: r.gm_m,
+        gamma: r.gamma,
+        rho: r.rho,
+        alpha: r.alpha,
+        k: r.k,
+    })
+}
+
+/// The systems: label, coefficients, filter.
+fn systems(
+    ctx: &Context,
+) -> anyhow::Result<Vec<(&'static str, RollFilterCoefficients, LinearFilter)>> {
+    let p2 = p2_filter(ctx)?;
+    let restoring = p2_restoring(ctx)?;
+    let r = &ctx.reference;
+    let lpp = restoring.ship.perpendiculars().lpp_m();
+    let t_roll = r.p2("/ship_C11_table3/T_roll_s")?;
+    let coefficients = |beta1: f64, f: &LinearFilter| -> anyhow::Result<RollFilterCoefficients> {
+        Ok(RollFilterCoefficients {
+            beta1,
+            beta3: r.p2("/damping/Fn_0.00/beta3")?,
+            omega0: 2.0 * PI / t_roll,
+            gm_m: restoring.ship.particulars().gm_m,
+            gamma: std::array::from_fn(|i| restoring.gz_fit.coefficients[i]),
+            rho: restoring.dgm_fit.coefficients.clone(),
+            alpha: f.alpha().to_vec(),
+            k: f.k(),
+        })
+    };
+    let speed = 0.04 * (9.81f64 * lpp).sqrt();
+    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
+    let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, lpp, PI)?, speed, PI)?;
+    let fit_004 = fit_filter(&encounter, FitOptions::new(6))?.filter;
+    let shared = shared_coefficients()?;
+    let shared_filter = LinearFilter::new(shared.alpha.clone(), shared.k)?;
+    Ok(vec![
+        (
+            "fn0",
+            coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.fit.filter)?,
+            p2.fit.filter.clone(),
+        ),
+        (
+            "fn0_paper",
+            coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.paper)?,
+            p2.paper.clone(),
+        ),
+        (
+            "fn004",
+            coefficients(r.p2("/damping/Fn_0.04/beta1")?, &fit_004)?,
+            fit_004,
+        ),
+        ("shared", shared, shared_filter),
+    ])
+}
+
+/// Every closure solution, computed once.
 pub fn closure_results(ctx: &Context) -> anyhow::Result<&ClosureResults> {
     if let Some(r) = ctx.p2_closure.get() {
         return Ok(r);
     }
-    let p2 = p2_filter(ctx)?;
-    let restoring = p2_restoring(ctx)?;
-    let r = &ctx.reference;
-    let gamma: [f64; 5] = std::array::from_fn(|i| restoring.gz_fit.coefficients[i]);
-    let coefficients = |beta1: f64, f: &LinearFilter| RollFilterCoefficients {
-        beta1,
-        beta3: 4.25,
-        omega0: 2.0 * PI / 25.1,
-        gm_m: restoring.ship.particulars().gm_m,
-        gamma,
-        rho: restoring.dgm_fit.coefficients.clone(),
-        alpha: f.alpha().to_vec(),
-        k: f.k(),
-    };
-    // Fn = 0.04 in head seas: U = Fn √(gL), the effective wave in encounter frequency.
-    let speed = 0.04 * (9.81f64 * 262.0).sqrt();
-    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
-    let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, 262.0, PI)?, speed, PI)?;
-    let fit_004 = fit_filter(&encounter, FitOptions::new(6))?;
-    let transient_s = if ctx.quick { 600.0 } else { 3000.0 };
     let mut out = ClosureResults::default();
-    let runs: [(&str, &str, f64, &LinearFilter); 3] = [
-        (
-            "fn0",
-            "ours",
-            r.p2("/damping/Fn_0.00/beta1")?,
-            &p2.fit.filter,
-        ),
-        ("fn0", "paper", r.p2("/damping/Fn_0.00/beta1")?, &p2.paper),
-        (
-            "fn004",
-            "ours",
-            r.p2("/damping/Fn_0.04/beta1")?,
-            &fit_004.filter,
-        ),
-    ];
-    for (fn_label, filter_label, beta1, filter) in runs {
-        let c = coefficients(beta1, filter);
-        let k2 = solve(&c, filter, 2, None, Some(transient_s))?;
-        let k3 = solve(
-            &c,
-            filter,
-            3,
-            Some(&k2),
-            Some(if ctx.quick { 200.0 } else { transient_s }),
-        )?;
-        let k4 = solve(&c, filter, 4, Some(&k3), None)?;
-        for (k, case) in [(2, k2), (3, k3), (4, k4)] {
-            out.cases
-                .insert((fn_label.to_owned(), filter_label.to_owned(), k), case);
+    for (label, c, filter) in systems(ctx)? {
+        let p = filter.stationary_covariance()?;
+        let record = label == "fn0";
+        out.cases.insert(
+            (label.to_owned(), "p2".to_owned(), 2),
+            p2_start_case(&c, 2)?,
+        );
+        for k in [2, 3, 4] {
+            out.cases.insert(
+                (label.to_owned(), "consistent".to_owned(), k),
+                consistent_case(&c, &p, k, record && k <= 3)?,
+            );
         }
     }
     let _ = ctx.p2_closure.set(out);
     ctx.p2_closure.get().context("closure cache")
 }
 
-const NOTE: &str = "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ fit) and ρ \
-    (12th-order ΔGM fit), ω0 = 2π/25.1 s, GM = 1.965 m and p2's damping (β1 = 3.64e-3 at Fn = 0, \
-    2.14e-3 at Fn = 0.04; β3 = 4.25), coupled with the 6th-order filter into p2 eq 20. Moments \
-    up to order K evolve by RK4 (dt = 0.01 s as p2) from Gaussian initial moments: roll \
-    variance (5°)², the filter at its stationary covariance, zero means, and a 0.1 correlation \
-    between roll and the effective wave as a seed (without one, the roll moments can only \
-    decay). p2 starts every moment at 0.01; for our system those numbers are not a \
-    covariance, and they blow up within 7 s. The steady \
-    state is Newton's solution started from the time average of the last 30 % of the \
-    transient (K = 4: from the K = 3 solution with 4th cumulants zero). Differences from p2 \
-    may come from the hull (the DTC's lines scaled to the C11, fuller than the C11); the rows \
-    with p2's own Table 1 filter show the filter's share.";
-
-/// Below this roll variance (rad²; 0.06° r.m.s.) a closure state is the upright one.
-const UPRIGHT_RAD2: f64 = 1e-6;
-
-/// Marks `id` not reproduced when `case` sits at the upright state (or is suspect) although
-/// the Monte Carlo of the same model rolls.
-fn judge(report: &mut Report, id: &str, what: &str, case: &Case) -> anyhow::Result<()> {
-    let v = case.moments[1];
-    if !(v > UPRIGHT_RAD2) || case.suspect {
-        report.set_status(
-            id,
-            Status::NotReproduced(format!(
-                "{what} ends at the upright state (E[X1²] = {v:.1e} rad²{}) while the Monte Carlo of the same model rolls parametrically (Table 4 section)",
-                if case.suspect { ", with a negative variance or a covariance that is not PSD" } else { "" }
-            )),
-        )?;
-    }
-    Ok(())
+fn case<'a>(
+    res: &'a ClosureResults,
+    system: &str,
+    start: &str,
+    k: usize,
+) -> anyhow::Result<&'a Case> {
+    res.cases
+        .get(&(system.to_owned(), start.to_owned(), k))
+        .with_context(|| format!("no closure case {system}/{start}/K={k}"))
 }
+
+const NOTE: &str = "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ \
+    fit) and ρ (12th-order ΔGM fit), ω0 = 2π/25.1 s, GM = 1.965 m and p2's damping, coupled \
+    with the 6th-order filter into p2 eq 20. Two starts. **p2's**: every moment 0.01, RK4 at \
+    0.01 s for 3000 s, the average of the last 30 % (p2 §4.2). Those numbers are not the \
+    moments of any distribution, and they break the symmetry φ → −φ of the true stationary \
+    law. **Ours (consistent)**: the moments of a Gaussian with zero means, roll variance \
+    (5°)², the filter at its stationary covariance, roll independent of the filter; then the \
+    closure crate's steady state: RK4 until every moment is stationary over a 300 s window \
+    (relative peak-to-peak ≤ 1e-3), Newton from there and from the upright state, and the \
+    Jacobian's eigenvalues at each root; an unstable root is never taken. **Why Gaussian \
+    closure cannot see parametric roll from a consistent start**: with zero means, Isserlis' \
+    theorem makes E[y φ²] and E[y φ φ̇] vanish, so ρ1, the term that pumps roll at twice its \
+    frequency, drops out of every second-moment equation; the subspace where roll is \
+    uncorrelated with the filter is invariant, and on it roll decays (proved in \
+    crates/closure/tests/parametric.rs). The upright root is unstable off that subspace, which \
+    p2's asymmetric start enters; its 2nd-order numbers are a time average of that \
+    symmetry-broken, oscillating solution. From order 3 the third moments (E[φ² y]) are states \
+    and the closure finds a stable rolling root.";
 
 fn quote_case(
     report: &mut Report,
@@ -241,17 +400,13 @@ fn quote_case(
     case: &Case,
     paper: &dyn Fn(&str) -> Option<f64>,
 ) -> anyhow::Result<()> {
+    if case.moments[1].is_nan() {
+        return report.text_on_last(&format!("`{prefix}`: {}", case.method));
+    }
     for (i, (name, _)) in TABLE_MOMENTS.iter().enumerate() {
         report.quote(
             &format!("{prefix}.{name}"),
-            &format!(
-                "{name} ({})",
-                if case.newton {
-                    "Newton"
-                } else {
-                    "time average"
-                }
-            ),
+            &format!("{name} ({})", case.method),
             "rad, rad/s, m",
             paper(name),
             case.moments[i],
@@ -272,80 +427,56 @@ fn quote_case(
         1e3 * case.seconds,
     )?;
     report.quote(
-        &format!("{prefix}.newton_converged"),
-        "1 if Newton converged",
+        &format!("{prefix}.stable_root"),
+        "1 if the state is a stable root",
         "—",
         None,
-        f64::from(u8::from(case.newton)),
+        f64::from(u8::from(case.stable_root)),
     )?;
-    report.quote(
-        &format!("{prefix}.suspect"),
-        "1 if a variance is negative or the covariance is not PSD",
-        "—",
-        None,
-        f64::from(u8::from(case.suspect)),
-    )?;
+    if let Some(g) = case.growth_root_per_s {
+        report.quote(
+            &format!("{prefix}.growth_rate_per_s"),
+            "largest real eigenvalue of the Jacobian at the root",
+            "1/s",
+            None,
+            g,
+        )?;
+    }
+    if let Some(g) = case.growth_upright_per_s {
+        report.quote(
+            &format!("{prefix}.upright_growth_rate_per_s"),
+            "largest real eigenvalue at the upright root",
+            "1/s",
+            None,
+            g,
+        )?;
+    }
     Ok(())
 }
 
-/// Table 5 (Fn = 0) and Table 6 (Fn = 0.04), 2nd-order closure column.
+/// What p2's start gave, in words for a status line.
+fn p2_start_words(p2s: &Case) -> String {
+    if p2s.moments[1].is_nan() {
+        format!(
+            "from p2's own start (every moment 0.01) {}",
+            p2s.method.trim_start_matches("p2's start: ")
+        )
+    } else {
+        format!(
+            "from p2's own start the 2nd-order closure oscillates (relative peak-to-peak of E[X1²] {:.2} over the last 30 %) and its time average has E[X1²] = {:.3} rad² (p2: 0.035)",
+            p2s.oscillation, p2s.moments[1]
+        )
+    }
+}
+
+/// Below this roll variance (rad²; 0.06° r.m.s.) a closure state is the upright one.
+const UPRIGHT_RAD2: f64 = 1e-6;
+
+/// Table 5 (Fn = 0) and Table 6 (Fn = 0.04), 2nd-order closure, both starts.
 pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let res = closure_results(ctx)?;
     let r = &ctx.reference;
-    // The hull's GM modulation against the 1-DOF threshold: the Monte Carlo rolls, the closure?
-    let restoring = p2_restoring(ctx)?;
-    let records = crate::figures::p2_shared::effective_wave_records(ctx)?;
-    let g = pararoll_synth::NonMemoryTransform::polynomial(
-        std::iter::once(0.0)
-            .chain(restoring.dgm_fit.coefficients.iter().copied())
-            .collect(),
-    )?;
-    let dgm: Vec<f64> = records
-        .sde
-        .iter()
-        .flatten()
-        .map(|y| g.apply(y.clamp(-6.0, 6.0)))
-        .collect();
-    let dgm_sd = pararoll_synth::SampleMoments::of(&dgm)?.variance.sqrt();
-    let modulation = dgm_sd / restoring.ship.particulars().gm_m;
-    let threshold = 4.0 * 0.5 * r.p2("/damping/Fn_0.00/beta1")? / (2.0 * PI / 25.1);
-    let why = format!(
-        "The C11-class hull's ΔGM curve (real lines, ρ1 = {:.3} m/m) gives an r.m.s. GM \
-         modulation of {:.1} % of GM in the SDE records, {} the 1-DOF threshold \
-         4μ/ω0 = {:.1} % for p2's damping, and the Monte Carlo ensembles roll parametrically \
-         (Table 4). The cumulant-neglect closure rows below are what the closure finds from \
-         the start described; where they sit at the upright state while the Monte Carlo rolls, \
-         the closure has missed the phenomenon, and those items are marked not reproduced.",
-        restoring.dgm_fit.coefficients[0],
-        100.0 * modulation,
-        if modulation > threshold {
-            "above"
-        } else {
-            "below"
-        },
-        100.0 * threshold
-    );
-    report
-        .section(
-            "p2-closure-note",
-            "p2 §4 — GM modulation of the C11-class hull against the parametric threshold",
-        )
-        .text(&why);
-    report.quote(
-        "p2.closure.dgm_rms_over_gm",
-        "r.m.s. ΔGM/GM of the C11-class hull in the SDE records",
-        "—",
-        None,
-        modulation,
-    )?;
-    report.quote(
-        "p2.closure.one_dof_threshold",
-        "1-DOF threshold 4μ/ω0 at Fn = 0",
-        "—",
-        None,
-        threshold,
-    )?;
-    for (id, fn_label, table, title) in [
+    for (id, system, table, title) in [
         (
             "p2-table5",
             "fn0",
@@ -359,32 +490,41 @@ pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "p2 Table 6 — 2nd-order closure, Fn = 0.04",
         ),
     ] {
-        let case = &res.cases[&(fn_label.to_owned(), "ours".to_owned(), 2)];
-        if fn_label == "fn0" {
-            judge(report, "p2-table5", "the 2nd-order closure", case)?;
-        }
+        let p2s = case(res, system, "p2", 2)?;
+        let ours = case(res, system, "consistent", 2)?;
         report.section(id, title).text(NOTE).text(&format!(
-            "2nd-order closure (Gaussian): {} equations, {} higher moments per evaluation; remaining oscillation of the transient over its window {:.2e}. The SDE (Monte Carlo) columns come with the end-to-end issue.",
-            case.equations, case.higher, case.oscillation
+            "{} equations, {} higher moments per evaluation. p2's start: {}; the relative peak-to-peak of E[X1²] over the averaging window is {:.2} (p2 too averages an oscillating solution). Consistent start: {}.",
+            p2s.equations, p2s.higher, p2s.method, p2s.oscillation, ours.method
         ));
         let key = id.replace('-', ".");
-        quote_case(report, &format!("{key}.closure2"), case, &|name| {
-            r.p2(&format!("/{table}/closure2/{name}")).ok()
-        })?;
-        if fn_label == "fn0" {
-            let paper_case = &res.cases[&(fn_label.to_owned(), "paper".to_owned(), 2)];
+        let paper = |name: &str| r.p2(&format!("/{table}/closure2/{name}")).ok();
+        quote_case(report, &format!("{key}.closure2"), p2s, &paper)?;
+        quote_case(report, &format!("{key}.closure2_consistent"), ours, &paper)?;
+        if system == "fn0" {
             quote_case(
                 report,
                 &format!("{key}.closure2_paper_filter"),
-                paper_case,
-                &|name| r.p2(&format!("/{table}/closure2/{name}")).ok(),
+                case(res, "fn0_paper", "p2", 2)?,
+                &paper,
             )?;
+            let status = if ours.moments[1] > UPRIGHT_RAD2 {
+                Status::StandIn(
+                    "2nd-order closure with the C11-class hull from real lines".to_owned(),
+                )
+            } else {
+                Status::Partial(format!(
+                    "{}; from a consistent start the 2nd-order closure ends at the upright state (E[X1²] = {:.1e}), which is unstable: Gaussian closure cannot see parametric roll (symmetry, see the section)",
+                    p2_start_words(p2s),
+                    ours.moments[1]
+                ))
+            };
+            report.set_status(id, status)?;
         }
     }
     Ok(())
 }
 
-/// Table 7 (3rd order) and our 4th order.
+/// Table 7 (3rd order) and our 4th order, consistent start.
 pub fn table_7(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let res = closure_results(ctx)?;
     let r = &ctx.reference;
@@ -394,29 +534,214 @@ pub fn table_7(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "p2 Table 7 — 3rd-order closure, and our 4th order",
         )
         .text(NOTE);
-    for (fn_label, fn_key) in [("fn0", "Fn_0.00"), ("fn004", "Fn_0.04")] {
-        let c3 = &res.cases[&(fn_label.to_owned(), "ours".to_owned(), 3)];
-        if fn_label == "fn0" {
-            judge(report, "p2-table7", "the 3rd-order closure", c3)?;
-        }
+    for (system, fn_key) in [("fn0", "Fn_0.00"), ("fn004", "Fn_0.04")] {
+        let paper = |name: &str| r.p2(&format!("/table7_closure3/{fn_key}/{name}")).ok();
         quote_case(
             report,
-            &format!("p2.table7.closure3.{fn_label}"),
-            c3,
-            &|name| r.p2(&format!("/table7_closure3/{fn_key}/{name}")).ok(),
+            &format!("p2.table7.closure3.{system}"),
+            case(res, system, "consistent", 3)?,
+            &paper,
         )?;
-        let c4 = &res.cases[&(fn_label.to_owned(), "ours".to_owned(), 4)];
-        quote_case(report, &format!("p2.closure4.{fn_label}"), c4, &|_| None)?;
+        quote_case(
+            report,
+            &format!("p2.closure4.{system}"),
+            case(res, system, "consistent", 4)?,
+            &|_| None,
+        )?;
     }
-    let c3p = &res.cases[&("fn0".to_owned(), "paper".to_owned(), 3)];
+    let paper = |name: &str| r.p2(&format!("/table7_closure3/Fn_0.00/{name}")).ok();
     quote_case(
         report,
         "p2.table7.closure3_paper_filter.fn0",
-        c3p,
-        &|name| r.p2(&format!("/table7_closure3/Fn_0.00/{name}")).ok(),
+        case(res, "fn0_paper", "consistent", 3)?,
+        &paper,
     )?;
-    let c4p = &res.cases[&("fn0".to_owned(), "paper".to_owned(), 4)];
-    quote_case(report, "p2.closure4_paper_filter.fn0", c4p, &|_| None)?;
+    quote_case(
+        report,
+        "p2.closure4_paper_filter.fn0",
+        case(res, "fn0_paper", "consistent", 4)?,
+        &|_| None,
+    )?;
+    let k3 = case(res, "fn0", "consistent", 3)?;
+    if !(k3.stable_root && k3.moments[1] > UPRIGHT_RAD2) {
+        report.set_status(
+            "p2-table7",
+            Status::NotReproduced(format!(
+                "the 3rd-order closure finds no stable rolling root: {}",
+                k3.method
+            )),
+        )?;
+    }
+    Ok(())
+}
+
+/// Closure of every order against the Monte Carlo of the same model: E[X1²], E[X1⁴], kurtosis.
+pub fn against_monte_carlo(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let res = closure_results(ctx)?;
+    let mc = ctx
+        .p2_monte_carlo
+        .lock()
+        .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
+        .clone();
+    let mut mc = mc;
+    if !mc.contains_key("shared") {
+        let c = shared_coefficients()?;
+        let model = pararoll_ship::RollModel::new(
+            c.beta1,
+            c.beta3,
+            c.omega0,
+            c.gm_m,
+            pararoll_ship::Restoring::OddPolynomial(c.gamma),
+            pararoll_ship::GmVariation::Polynomial(c.rho.clone()),
+        )?;
+        let filter = LinearFilter::new(c.alpha.clone(), c.k)?;
+        let runs = crate::figures::p2_monte_carlo::sde_runs(
+            &model,
+            &filter,
+            ctx.realisations(100, 10),
+            44,
+        )?;
+        mc.insert(
+            "shared".to_owned(),
+            crate::figures::p2_monte_carlo::roll_moments(&runs),
+        );
+    }
+    let id = "p2-closure-mc";
+    report.section(id, "Closure against Monte Carlo — E[X1²], E[X1⁴] and kurtosis by closure order").text(
+        "Each order's steady roll moments beside the Monte Carlo of the same model (8-state SDE, Euler–Maruyama at 0.001 s, 1 h per realisation from 5° roll with the filter stationary; 95 % intervals from the spread between realisations, the kurtosis's by the jackknife). `fn0` and `fn004` are the C11-class hull at Fn = 0 and 0.04 with our fitted filters; `shared` is examples/moments_roll_dtc_c11dims.toml (the DTC's lines at the C11's dimensions, 4 ρ terms, p2's Table 1 filter). K = 2 is given from p2's start (its time average) and from the consistent start; K = 3 and 4 from the consistent start. E[X1⁴] at K = 2 and 3 follows from cumulants up to K with the rest zero: Gaussian in roll, so their kurtosis is 3.",
+    );
+    let mut claims = Vec::new();
+    for system in ["fn0", "fn004", "shared"] {
+        let Some(m) = mc.get(system) else {
+            report.text_on_last(&format!(
+                "`{system}`: no Monte Carlo in this run (run p2-table4 too)."
+            ))?;
+            continue;
+        };
+        let rows: Vec<(String, &Case)> = vec![
+            ("closure2_p2_start".to_owned(), case(res, system, "p2", 2)?),
+            ("closure2".to_owned(), case(res, system, "consistent", 2)?),
+            ("closure3".to_owned(), case(res, system, "consistent", 3)?),
+            ("closure4".to_owned(), case(res, system, "consistent", 4)?),
+        ];
+        let base = format!("p2.closure_mc.{system}");
+        report.quote(
+            &format!("{base}.mc.E[X1^2]"),
+            &format!("{system}: Monte Carlo E[X1²] ({} × 1 h)", m.realisations),
+            "rad²",
+            None,
+            m.ex2.0,
+        )?;
+        report.quote(
+            &format!("{base}.mc.E[X1^2].ci95"),
+            &format!("{system}: its 95 % half-width"),
+            "rad²",
+            None,
+            m.ex2.1,
+        )?;
+        report.quote(
+            &format!("{base}.mc.E[X1^4]"),
+            &format!("{system}: Monte Carlo E[X1⁴]"),
+            "rad⁴",
+            None,
+            m.ex4.0,
+        )?;
+        report.quote(
+            &format!("{base}.mc.E[X1^4].ci95"),
+            &format!("{system}: its 95 % half-width"),
+            "rad⁴",
+            None,
+            m.ex4.1,
+        )?;
+        report.quote(
+            &format!("{base}.mc.kurtosis"),
+            &format!("{system}: Monte Carlo kurtosis of roll"),
+            "—",
+            None,
+            m.kurtosis.0,
+        )?;
+        report.quote(
+            &format!("{base}.mc.kurtosis.ci95"),
+            &format!("{system}: its 95 % half-width (jackknife)"),
+            "—",
+            None,
+            m.kurtosis.1,
+        )?;
+        let mut rel = HashMap::new();
+        for (name, c) in &rows {
+            if c.roll_raw[1].is_nan() {
+                report.text_on_last(&format!("`{system}` {name}: {}", c.method))?;
+                continue;
+            }
+            let (e2, e4) = (c.roll_raw[1], c.roll_raw[3]);
+            let d = e2 / m.ex2.0 - 1.0;
+            rel.insert(name.clone(), d);
+            report.quote(
+                &format!("{base}.{name}.E[X1^2]"),
+                &format!("{system}: E[X1²], {name}"),
+                "rad²",
+                None,
+                e2,
+            )?;
+            report.quote(
+                &format!("{base}.{name}.E[X1^2].relative_to_mc"),
+                &format!("{system}: E[X1²] of {name} / Monte Carlo − 1"),
+                "—",
+                None,
+                d,
+            )?;
+            report.quote(
+                &format!("{base}.{name}.E[X1^4]"),
+                &format!("{system}: E[X1⁴], {name}"),
+                "rad⁴",
+                None,
+                e4,
+            )?;
+            report.quote(
+                &format!("{base}.{name}.kurtosis"),
+                &format!("{system}: kurtosis, {name}"),
+                "—",
+                None,
+                e4 / (e2 * e2),
+            )?;
+        }
+        // p2's claims, checked on our numbers.
+        if let (Some(d2), Some(d3)) = (rel.get("closure2_p2_start"), rel.get("closure3")) {
+            claims.push(format!(
+                "`{system}`: K = 3 is {} K = 2 (p2's start): |ΔE[X1²]| {:.0} % against {:.0} %",
+                if d3.abs() < d2.abs() {
+                    "closer to the Monte Carlo than"
+                } else {
+                    "not closer than"
+                },
+                100.0 * d3.abs(),
+                100.0 * d2.abs()
+            ));
+        }
+        let k2 = case(res, system, "p2", 2)?;
+        let k3 = case(res, system, "consistent", 3)?;
+        claims.push(if k2.oscillation.is_nan() {
+            format!(
+                "`{system}`: at K = 2 from p2's start nothing oscillates to compare ({}); K = 3 is {} (relative peak-to-peak over the last window {:.1e})",
+                k2.method,
+                if k3.oscillation < 1e-2 { "stationary" } else { "not stationary" },
+                k3.oscillation
+            )
+        } else {
+            format!(
+                "`{system}`: the oscillation of E[X1²] {} at K = 3 (relative peak-to-peak over the last window {:.1e} at K = 3, {:.2} at K = 2 from p2's start)",
+                if k3.oscillation < 1e-2 && k2.oscillation > 1e-2 { "vanishes" } else { "does not vanish" },
+                k3.oscillation,
+                k2.oscillation
+            )
+        });
+    }
+    if !claims.is_empty() {
+        report.text_on_last(&format!(
+            "p2's claims on our numbers: {}.",
+            claims.join("; ")
+        ))?;
+    }
     Ok(())
 }
 
@@ -425,37 +750,50 @@ fn transient_figure(
     report: &mut Report,
     id: &str,
     title: &str,
-    case: &Case,
-    which: &[usize],
+    lines: &[(&str, &Case, usize)],
 ) -> anyhow::Result<()> {
-    let (t, series) = case.transient.as_ref().context("no transient")?;
-    let mut table = CsvTable::new().column("t_s", t.clone());
-    let mut lines = Vec::new();
-    for &i in which {
-        let v: Vec<f64> = series.iter().map(|s| s[i]).collect();
-        lines.push(Series::line(
-            TABLE_MOMENTS[i].0,
+    let mut table = CsvTable::new();
+    let mut series = Vec::new();
+    for (label, case, i) in lines {
+        let Some((t, states)) = case.transient.as_ref() else {
+            report.text_on_last(&format!(
+                "{id}, {label}: no transient to draw ({})",
+                case.method
+            ))?;
+            continue;
+        };
+        let v: Vec<f64> = states.iter().map(|s| s[*i]).collect();
+        series.push(Series::line(
+            format!("{} ({label})", TABLE_MOMENTS[*i].0),
             t.iter().copied().zip(v.iter().copied()).collect(),
         ));
-        table = table.column(TABLE_MOMENTS[i].0.replace(['[', ']', '^'], "_"), v);
+        let name = format!(
+            "{}_{label}",
+            TABLE_MOMENTS[*i].0.replace(['[', ']', '^'], "_")
+        );
+        table = table
+            .column(format!("t_{name}_s"), t.clone())
+            .column(name, v);
     }
     table.write(&ctx.data_path(id))?;
     LineChart {
         title: title.to_owned(),
         x_label: "t [s]".to_owned(),
         y_label: "moment".to_owned(),
-        series: lines,
+        series,
     }
     .render(&ctx.figure_stem(id))?;
     report.figure_on_last(id)
 }
 
-/// Figs 10 and 11: the 2nd-order transients; Fig 18: the 3rd-order ones.
+/// Figs 10 and 11: the 2nd-order transients (both starts); Fig 18: the 3rd-order one; Fig 14:
+/// PDFs fitted to the best order's moments.
 pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let res = closure_results(ctx)?;
-    let k2 = &res.cases[&("fn0".to_owned(), "ours".to_owned(), 2)];
-    let k3 = &res.cases[&("fn0".to_owned(), "ours".to_owned(), 3)];
-    judge(report, "p2-fig10", "the 2nd-order closure transient", k2)?;
+    let p2s = case(res, "fn0", "p2", 2)?;
+    let k2 = case(res, "fn0", "consistent", 2)?;
+    let k3 = case(res, "fn0", "consistent", 3)?;
+    let k4 = case(res, "fn0", "consistent", 4)?;
     report
         .section(
             "p2-fig10",
@@ -467,24 +805,68 @@ pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         report,
         "p2-fig10",
         "p2 Fig 10: E[X1²], 2nd-order closure",
-        k2,
-        &[1],
+        &[("p2's start", p2s, 1), ("consistent start", k2, 1)],
     )?;
     transient_figure(
         ctx,
         report,
         "p2-fig11",
-        "p2 Fig 11: moments of X1, X2, X3, 2nd-order closure",
-        k2,
-        &[0, 1, 2, 3, 4, 5],
+        "p2 Fig 11: moments of X1, X2, X3, 2nd-order closure from p2's start",
+        &[
+            ("p2", p2s, 0),
+            ("p2", p2s, 1),
+            ("p2", p2s, 2),
+            ("p2", p2s, 3),
+            ("p2", p2s, 4),
+            ("p2", p2s, 5),
+        ],
     )?;
     transient_figure(
         ctx,
         report,
         "p2-fig18",
-        "p2 Fig 18: E[X1²], E[X2²], 3rd-order closure",
-        k3,
-        &[1, 3],
+        "p2 Fig 18: E[X1²], E[X2²], 3rd-order closure, consistent start",
+        &[("K = 3", k3, 1), ("K = 3", k3, 3)],
     )?;
+    report.set_status(
+        "p2-fig10",
+        Status::Partial(format!(
+            "{}; from a consistent start the 2nd-order transient decays to the upright state; Fig 18's 3rd-order transient {}",
+            p2_start_words(p2s),
+            if k3.transient.is_some() && k3.stable_root { "settles on a stable rolling root" } else { "does not settle" }
+        )),
+    )?;
+    // Fig 14: type 1 and type 2 fitted to the 4th-order closure's roll moments.
+    let mc = ctx
+        .p2_monte_carlo
+        .lock()
+        .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
+        .get("fn0")
+        .cloned();
+    match (mc, k4.stable_root) {
+        (Some(RollMoments { histogram, .. }), true) => {
+            fitted_pdf_figure(
+                ctx,
+                report,
+                "p2-fig14",
+                "0",
+                &histogram,
+                &k4.roll_raw,
+                k4.roll_raw[1] - k4.roll_raw[0].powi(2),
+                &[PdfFamily::Type1, PdfFamily::Type2],
+                "4th-order closure moments",
+            )?;
+            report.set_status(
+                "p2-fig14",
+                Status::StandIn("type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments of the C11-class hull (the best order: it carries the 4th cumulant), over the SDE histogram".to_owned()),
+            )?;
+        }
+        (None, _) => report
+            .text_on_last("Fig 14 needs the Monte Carlo histogram of p2-table4; run it too.")?,
+        (_, false) => report.text_on_last(&format!(
+            "Fig 14: the 4th-order closure has no stable root ({}).",
+            k4.method
+        ))?,
+    }
     Ok(())
 }

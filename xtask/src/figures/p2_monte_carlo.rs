@@ -27,7 +27,7 @@ const TRACE_DT_S: f64 = 1.0;
 
 /// One realisation: the six time averages, the histogram of X1 and, for realisation 0 of the
 /// SDE, the roll trace every [`TRACE_DT_S`] in rad.
-struct Run {
+pub(crate) struct Run {
     averages: [f64; 6],
     histogram: RollHistogram,
     trace: Vec<f64>,
@@ -40,6 +40,55 @@ fn add_powers(powers: &mut [f64; 7], x: f64) {
     for p in powers.iter_mut() {
         *p += v;
         v *= x;
+    }
+}
+
+/// E[X1²], E[X1⁴] and the kurtosis E[X1⁴]/E[X1²]² of an ensemble, each (value, 95 % half-width):
+/// moments over all samples, intervals from the spread between realisations (the kurtosis's
+/// by the jackknife over realisations).
+#[derive(Debug, Clone)]
+pub struct RollMoments {
+    /// E[X1²], rad².
+    pub ex2: (f64, f64),
+    /// E[X1⁴], rad⁴.
+    pub ex4: (f64, f64),
+    /// Kurtosis (3 for a Gaussian).
+    pub kurtosis: (f64, f64),
+    /// Realisations.
+    pub realisations: usize,
+    /// The pooled histogram of X1.
+    pub histogram: RollHistogram,
+}
+
+pub(crate) fn roll_moments(runs: &[Run]) -> RollMoments {
+    let r = runs.len();
+    let per = |k: usize| -> Vec<f64> { runs.iter().map(|x| x.powers[k] / x.powers[0]).collect() };
+    let mean_ci = |v: &[f64]| {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0).max(1.0);
+        (m, 1.96 * (var / v.len() as f64).sqrt())
+    };
+    let (e2, e4) = (per(2), per(4));
+    let (m2, m4) = (mean_ci(&e2), mean_ci(&e4));
+    let kurt = |a: f64, b: f64| b / (a * a);
+    let full = kurt(m2.0, m4.0);
+    let leave_out: Vec<f64> = (0..r)
+        .map(|i| {
+            let n = (r - 1).max(1) as f64;
+            let a = (m2.0 * r as f64 - e2[i]) / n;
+            let b = (m4.0 * r as f64 - e4[i]) / n;
+            kurt(a, b)
+        })
+        .collect();
+    let jm = leave_out.iter().sum::<f64>() / r as f64;
+    let jvar =
+        (r as f64 - 1.0) / r as f64 * leave_out.iter().map(|k| (k - jm).powi(2)).sum::<f64>();
+    RollMoments {
+        ex2: m2,
+        ex4: m4,
+        kurtosis: (full, 1.96 * jvar.sqrt()),
+        realisations: r,
+        histogram: merged(runs),
     }
 }
 
@@ -77,7 +126,7 @@ fn ensemble(per: &[Run]) -> [(f64, f64); 6] {
     })
 }
 
-fn model(ctx: &Context, beta1: f64) -> anyhow::Result<RollModel> {
+pub(crate) fn model(ctx: &Context, beta1: f64) -> anyhow::Result<RollModel> {
     let restoring = p2_restoring(ctx)?;
     let gamma: [f64; 5] = std::array::from_fn(|i| restoring.gz_fit.coefficients[i]);
     Ok(RollModel::new(
@@ -138,7 +187,7 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
     results.into_iter().collect()
 }
 
-fn sde_runs(
+pub(crate) fn sde_runs(
     model: &RollModel,
     filter: &LinearFilter,
     realisations: usize,
@@ -237,6 +286,10 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
                 report.set_status(item, Status::NotReproduced(why.clone()))?;
             }
         }
+        ctx.p2_monte_carlo
+            .lock()
+            .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
+            .insert(fn_key.to_owned(), roll_moments(&sde));
         if id == "table4" {
             fn0 = Some((merged(&sup), merged(&sde), sde[0].trace.clone(), variance));
             fn0_sde = Some((merged(&sde), raw_moments(&sde), variance));
@@ -279,6 +332,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             &raw,
             variance,
             &[PdfFamily::Type1, PdfFamily::Type2],
+            "SDE moments",
         )?;
     }
     if let Some((histogram, raw, variance)) = fn004_sde {
@@ -291,6 +345,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             &raw,
             variance,
             &[PdfFamily::Type2],
+            "SDE moments",
         )?;
     }
     Ok(())
@@ -299,7 +354,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 /// p2 Figs 15–16: PDFs of type 1 (eq 25) and type 2 (eq 26) fitted to the SDE's raw moments
 /// of X1 (orders 1–6), beside the SDE histogram.
 #[allow(clippy::too_many_arguments)]
-fn fitted_pdf_figure(
+pub(crate) fn fitted_pdf_figure(
     ctx: &Context,
     report: &mut Report,
     id: &str,
@@ -308,6 +363,7 @@ fn fitted_pdf_figure(
     raw: &[f64],
     variance_rad2: f64,
     families: &[PdfFamily],
+    moments_from: &str,
 ) -> anyhow::Result<()> {
     let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
     let half = (4.0 * sd_deg).max(0.5);
@@ -351,14 +407,14 @@ fn fitted_pdf_figure(
         ));
         table = table.column(format!("pdf_{name}_per_deg"), per_deg.clone());
         series.push(Series::line(
-            format!("{name} fitted to SDE moments"),
+            format!("{name} fitted to {moments_from}"),
             x.iter().copied().zip(per_deg).collect(),
         ));
     }
     table.write(&ctx.data_path(id))?;
     LineChart {
         title: format!(
-            "p2 Fig {}: PDFs fitted to SDE moments, Fn = {froude} (C11-class hull, real lines)",
+            "p2 Fig {}: PDFs fitted to {moments_from}, Fn = {froude} (C11-class hull)",
             &id[6..]
         ),
         x_label: "roll angle [deg]".to_owned(),
@@ -367,9 +423,9 @@ fn fitted_pdf_figure(
     }
     .render(&ctx.figure_stem(id))?;
     report
-        .section(id, &format!("p2 Figure {} — PDFs fitted to the SDE moments, Fn = {froude}", &id[6..]))
+        .section(id, &format!("p2 Figure {} — PDFs fitted to the {moments_from}, Fn = {froude}", &id[6..]))
         .text(&format!(
-            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate) to E[X1ᵏ], k = 1…6, of all samples of the Fn = {froude} SDE ensemble of the Table 4 section, drawn over the histogram of the same samples. p2 also fits to closure moments; our 2nd-order closure finds only the upright state (Tables 5–7), so that curve is not drawn here. {}.",
+            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate: p2's objective Σ|J_n| of eqs 27–28, evaluated in the standardised variable x/√E[X²]) to E[X1ᵏ], k = 1…6, of the {moments_from}, drawn over the histogram of all samples of the Fn = {froude} SDE ensemble of the Table 4 section. {}.",
             notes.join("; ")
         ))
         .figure(id);
