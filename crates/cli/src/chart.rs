@@ -5,6 +5,8 @@ use std::sync::Once;
 
 use anyhow::{Context, anyhow};
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -43,6 +45,15 @@ pub struct LineChart {
     pub series: Vec<Series>,
 }
 
+/// How a chart is laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Layout {
+    /// One panel.
+    Single,
+    /// A density twice: linear axes, then a log y axis.
+    PdfPanels,
+}
+
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
@@ -68,6 +79,18 @@ fn register_fonts() {
 impl LineChart {
     /// Writes `<stem>.svg` and `<stem>.png` (900×600 px).
     pub fn render(&self, stem: &Path) -> anyhow::Result<()> {
+        self.render_layout(stem, Layout::Single)
+    }
+
+    /// A probability density in p2's two panels (its Figs 3, 6, 13–16): the peak on a linear
+    /// axis (left) and the tails on a logarithmic one (right), where the risk is decided.
+    /// Writes `<stem>.svg` and `<stem>.png` (1400×600 px); non-positive densities are left out
+    /// of the log panel.
+    pub fn render_pdf_panels(&self, stem: &Path) -> anyhow::Result<()> {
+        self.render_layout(stem, Layout::PdfPanels)
+    }
+
+    fn render_layout(&self, stem: &Path, layout: Layout) -> anyhow::Result<()> {
         register_fonts();
         // Ids contain dots (p1-fig1.7a), so append the extension rather than replace one.
         let with_ext = |ext: &str| {
@@ -76,21 +99,43 @@ impl LineChart {
             std::path::PathBuf::from(name)
         };
         let (svg, png) = (with_ext(".svg"), with_ext(".png"));
+        let size = match layout {
+            Layout::Single => (900, 600),
+            Layout::PdfPanels => (1400, 600),
+        };
         {
-            let root = SVGBackend::new(&svg, (900, 600)).into_drawing_area();
-            self.draw(&root)
+            let root = SVGBackend::new(&svg, size).into_drawing_area();
+            self.draw_layout(&root, layout)
                 .with_context(|| format!("drawing {}", svg.display()))?;
             root.present()
                 .map_err(|e| anyhow!("writing {}: {e}", svg.display()))?;
         }
         {
-            let root = BitMapBackend::new(&png, (900, 600)).into_drawing_area();
-            self.draw(&root)
+            let root = BitMapBackend::new(&png, size).into_drawing_area();
+            self.draw_layout(&root, layout)
                 .with_context(|| format!("drawing {}", png.display()))?;
             root.present()
                 .map_err(|e| anyhow!("writing {}: {e}", png.display()))?;
         }
         Ok(())
+    }
+
+    fn draw_layout<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        layout: Layout,
+    ) -> anyhow::Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        match layout {
+            Layout::Single => self.draw(root, 22),
+            Layout::PdfPanels => {
+                let (left, right) = root.split_horizontally(700);
+                self.draw(&left, 15)?;
+                self.draw_log_y(&right, 15)
+            }
+        }
     }
 
     fn ranges(&self) -> ((f64, f64), (f64, f64)) {
@@ -117,20 +162,66 @@ impl LineChart {
         ((x0, x1), (y_low, y1 + pad))
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()>
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        caption_px: u32,
+    ) -> anyhow::Result<()>
     where
         DB::ErrorType: 'static,
     {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let ((x0, x1), (y0, y1)) = self.ranges();
-        let mut chart = ChartBuilder::on(root)
-            .caption(&self.title, ("sans-serif", 22))
+        let chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", caption_px))
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
+        self.finish(chart, &|_| true)
+    }
+
+    /// The same chart with a logarithmic y axis over the positive values.
+    fn draw_log_y<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        caption_px: u32,
+    ) -> anyhow::Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        root.fill(&WHITE).map_err(err)?;
+        let ((x0, x1), _) = self.ranges();
+        let positive = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|(x, y)| x.is_finite() && y.is_finite() && *y > 0.0)
+            .map(|p| p.1);
+        let (lo, hi) = positive.fold((f64::MAX, f64::MIN), |(a, b), y| (a.min(y), b.max(y)));
+        let (lo, hi) = if lo < hi { (lo, 2.0 * hi) } else { (1e-6, 1.0) };
+        let chart = ChartBuilder::on(root)
+            .caption("the tails, log scale", ("sans-serif", caption_px))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
+            .map_err(err)?;
+        self.finish(chart, &|y| y > 0.0)
+    }
+
+    fn finish<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
+        &self,
+        mut chart: ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
+        keep: &dyn Fn(f64) -> bool,
+    ) -> anyhow::Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
         chart
             .configure_mesh()
             .x_desc(&self.x_label)
@@ -145,7 +236,7 @@ impl LineChart {
                 .points
                 .iter()
                 .copied()
-                .filter(|(x, y)| x.is_finite() && y.is_finite());
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && keep(*y));
             let drawn = if s.markers {
                 chart
                     .draw_series(points.map(|p| Circle::new(p, 2, color.filled())))

@@ -231,7 +231,7 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             Series::line("SDE", zipx(&hd.density)),
         ],
     }
-    .render(&ctx.figure_stem(id6))?;
+    .render_pdf_panels(&ctx.figure_stem(id6))?;
     report.figure_on_last(id6)?;
 
     // Fig 7: spectra.

@@ -421,7 +421,7 @@ pub(crate) fn fitted_pdf_figure(
         y_label: "probability density [1/deg]".to_owned(),
         series,
     }
-    .render(&ctx.figure_stem(id))?;
+    .render_pdf_panels(&ctx.figure_stem(id))?;
     report
         .section(id, &format!("p2 Figure {} — PDFs fitted to the {moments_from}, Fn = {froude}", &id[6..]))
         .text(&format!(
@@ -531,7 +531,7 @@ fn roll_pdf_figure(
             ),
         ],
     }
-    .render(&ctx.figure_stem(id))?;
+    .render_pdf_panels(&ctx.figure_stem(id))?;
     report
         .section(id, "p2 Figure 13 — PDF of roll, SDE against superposition")
         .text(&format!(

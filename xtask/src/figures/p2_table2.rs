@@ -123,7 +123,7 @@ pub fn densities(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             Series::line("Gaussian, filter's exact variance", zip(&gauss)),
         ],
     }
-    .render(&ctx.figure_stem(id))?;
+    .render_pdf_panels(&ctx.figure_stem(id))?;
     report
         .section(id, "p2 Figure 3 — PDFs of the effective wave")
         .text("Histograms (60 bins over ±4.5σ) of all records of Table 2 pooled, beside the Gaussian whose variance is the exact Lyapunov variance of our filter (p2 uses the moment-equation variance, which for this linear system is the same number).")
