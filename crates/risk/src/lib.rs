@@ -28,7 +28,7 @@ pub use crossings::{counted_upcrossing_rate, rice_upcrossing_rate};
 pub use error::RiskError;
 pub use extremes::{ExtremeFit, ExtremeModel, mean_residual_life};
 pub use operational::{markov_modulated_risk, scatter_rate_per_h};
-pub use pdf_family::{FittedPdf, PdfFamily};
+pub use pdf_family::{FitObjective, FittedPdf, PdfFamily};
 pub use poisson::{
     RateEstimate, WaitingTime, mean_waiting_time_h, paper_corrected_rate, paper_corrected_risk,
     probability_of_exceedance,

@@ -14,6 +14,17 @@ pub enum PdfFamily {
     Type2,
 }
 
+/// Which moments p2's objective Σ w_n |J_n| (eqs 27–28) compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FitObjective {
+    /// p2's: J_n = ∫ xⁿ p dx − E[Xⁿ] in the units of x (raw moments). For roll in rad the
+    /// high orders are small, so the low ones dominate.
+    #[default]
+    P2Raw,
+    /// J_n of the standardised variable x/√E[X²]: every order weighs alike.
+    Standardised,
+}
+
 /// A fitted density p(x) = C exp(−Q(x)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FittedPdf {
@@ -23,9 +34,11 @@ pub struct FittedPdf {
     pub d: [f64; 4],
     /// Normalising constant C.
     pub c: f64,
-    /// The objective Σ w_n |J_n| at the optimum, with J_n = ∫ xⁿ p dx − E[Xⁿ] taken in the
-    /// standardised variable x/√E[X²].
+    /// The objective Σ w_n |J_n| at the optimum, with J_n = ∫ xⁿ p dx − E[Xⁿ] in the units
+    /// of [`FittedPdf::objective_kind`].
     pub objective: f64,
+    /// Raw (p2) or standardised moments in the objective.
+    pub objective_kind: FitObjective,
 }
 
 /// Half-width of the fitting range, in standard deviations.
@@ -79,6 +92,21 @@ impl FittedPdf {
     /// integrable density. A family that cannot match the moments (type 2 for skewed ones)
     /// returns its best fit with the objective reported.
     pub fn fit(family: PdfFamily, moments: &[f64], weights: &[f64]) -> Result<Self, RiskError> {
+        Self::fit_with(family, moments, weights, FitObjective::Standardised)
+    }
+
+    /// As [`FittedPdf::fit`], with the objective's moments chosen: [`FitObjective::P2Raw`]
+    /// is p2's eqs 27–28 exactly (raw moments; the search still runs in the standardised
+    /// variable, with J_n scaled by sⁿ, s = √E[X²]).
+    ///
+    /// # Errors
+    /// As [`FittedPdf::fit`].
+    pub fn fit_with(
+        family: PdfFamily,
+        moments: &[f64],
+        weights: &[f64],
+        kind: FitObjective,
+    ) -> Result<Self, RiskError> {
         if moments.len() < 2 {
             return Err(RiskError::TooFewData {
                 what: "moments",
@@ -112,6 +140,16 @@ impl FittedPdf {
             });
         }
         let s = m2.sqrt();
+        // p2's raw J_n is s^n times the standardised one.
+        let weights: Vec<f64> = weights
+            .iter()
+            .enumerate()
+            .map(|(i, w)| match kind {
+                FitObjective::P2Raw => w * s.powi(i as i32 + 1),
+                FitObjective::Standardised => *w,
+            })
+            .collect();
+        let weights = weights.as_slice();
         let target: Vec<f64> = moments
             .iter()
             .enumerate()
@@ -176,7 +214,7 @@ impl FittedPdf {
         let best = objective(&theta);
         if !best.is_finite() {
             return Err(RiskError::Fit(format!(
-                "no density of this family matches these moments (objective {best:e} in standardised units)"
+                "no density of this family matches these moments (objective {best:e})"
             )));
         }
         let du = [theta[0], theta[1], theta[2], theta[3].exp()];
@@ -193,6 +231,7 @@ impl FittedPdf {
             d,
             c: 1.0 / (s * z),
             objective: best,
+            objective_kind: kind,
         })
     }
 

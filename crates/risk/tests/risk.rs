@@ -207,3 +207,30 @@ fn operational_risk() {
         .is_err()
     );
 }
+
+#[test]
+fn p2_raw_objective_fits_gaussian_roll_moments() {
+    // A Gaussian roll of σ = 0.15 rad: both objectives find the Gaussian (type 1, d2 = 1/2σ²).
+    let sigma: f64 = 0.15;
+    let moments = [
+        0.0,
+        sigma.powi(2),
+        0.0,
+        3.0 * sigma.powi(4),
+        0.0,
+        15.0 * sigma.powi(6),
+    ];
+    for kind in [
+        pararoll_risk::FitObjective::P2Raw,
+        pararoll_risk::FitObjective::Standardised,
+    ] {
+        let fit = FittedPdf::fit_with(PdfFamily::Type1, &moments, &[1.0; 6], kind).unwrap();
+        assert_eq!(fit.objective_kind, kind);
+        let d2 = fit.d[1];
+        assert!(
+            (d2 * 2.0 * sigma * sigma - 1.0).abs() < 0.05,
+            "{kind:?}: d2 = {d2}"
+        );
+        assert!(fit.objective.is_finite());
+    }
+}

@@ -10,7 +10,7 @@ use pararoll_cli::chart::{LineChart, Series};
 use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_filter::{FitOptions, LinearFilter, StationarySampler, fit_filter};
 use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, rk4_step};
-use pararoll_risk::{FittedPdf, PdfFamily};
+use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
@@ -384,7 +384,7 @@ pub(crate) fn fitted_pdf_figure(
             PdfFamily::Type1 => "type1",
             PdfFamily::Type2 => "type2",
         };
-        let fit = FittedPdf::fit(*family, raw, &[1.0; 6])?;
+        let fit = FittedPdf::fit_with(*family, raw, &[1.0; 6], FitObjective::P2Raw)?;
         let per_deg: Vec<f64> = x
             .iter()
             .map(|d| fit.density(d.to_radians()) * std::f64::consts::PI / 180.0)
@@ -425,7 +425,7 @@ pub(crate) fn fitted_pdf_figure(
     report
         .section(id, &format!("p2 Figure {} — PDFs fitted to the {moments_from}, Fn = {froude}", &id[6..]))
         .text(&format!(
-            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate: p2's objective Σ|J_n| of eqs 27–28, evaluated in the standardised variable x/√E[X²]) to E[X1ᵏ], k = 1…6, of the {moments_from}, drawn over the histogram of all samples of the Fn = {froude} SDE ensemble of the Table 4 section. {}.",
+            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate) with p2's objective Σ|J_n| of eqs 27–28 in raw moments (rad; the standardised variant, J_n of x/√E[X²], is `FitObjective::Standardised`) to E[X1ᵏ], k = 1…6, of the {moments_from}, drawn over the histogram of all samples of the Fn = {froude} SDE ensemble of the Table 4 section. {}.",
             notes.join("; ")
         ))
         .figure(id);
