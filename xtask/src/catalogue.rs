@@ -77,7 +77,6 @@ pub fn list_all(report: &mut Report) {
         ("p2-fig16", "p2 Figure 16", Status::StandIn("type 2 PDF fitted to the SDE moments at Fn = 0.04 with the C11-class hull; the closure-moment curve is left out (see Fig 14)".to_owned())),
         ("p2-fig17", "p2 Figure 17", Status::Reproduced),
         ("p2-table7", "p2 Table 7 (+ our 4th order)", Status::StandIn("3rd- and 4th-order closure with the C11-class hull's restoring terms, from a consistent start, stable roots".to_owned())),
-        ("p2-closure-mc", "Closure against Monte Carlo (beyond p2)", Status::Reproduced),
     ];
     for (id, label, status) in items {
         report.catalogue(id, label, status);

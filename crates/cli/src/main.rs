@@ -23,6 +23,7 @@ mod simulate_config;
 mod spectrum_args;
 mod spectrum_command;
 mod synth_command;
+mod threshold_command;
 
 use clap::{Parser, Subcommand};
 

@@ -25,12 +25,16 @@ pub enum Steady {
     Average,
 }
 
-/// `pararoll moments --config FILE.toml --closure K [--steady newton] [--json]`.
+/// `pararoll moments --config FILE.toml --closure K [--steady stable|average]`, or
+/// `pararoll moments threshold …`.
 #[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct MomentsCommand {
+    #[command(subcommand)]
+    verb: Option<MomentsVerb>,
     /// The system TOML (docs/moments.md).
     #[arg(long, value_name = "FILE")]
-    config: PathBuf,
+    config: Option<PathBuf>,
     /// Closure order K (cumulants above K neglected; 2 = Gaussian).
     #[arg(long, default_value_t = 2)]
     closure: usize,
@@ -40,6 +44,14 @@ pub struct MomentsCommand {
     /// Print JSON (the default output is JSON too; kept for symmetry with other commands).
     #[arg(long)]
     json: bool,
+}
+
+/// `pararoll moments <verb>`.
+#[derive(Debug, clap::Subcommand)]
+enum MomentsVerb {
+    /// The significant wave height at which roll turns mean-square unstable, against mean
+    /// period and Froude number, from the closed moment equations' growth rate (JSON).
+    Threshold(crate::threshold_command::ThresholdCommand),
 }
 
 #[derive(Debug, Deserialize)]
@@ -138,10 +150,16 @@ struct RollFilterConfig {
 impl MomentsCommand {
     /// Builds, solves and prints the moments.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
-        let text = std::fs::read_to_string(&self.config)
-            .with_context(|| format!("reading {}", self.config.display()))?;
+        if let Some(MomentsVerb::Threshold(t)) = self.verb {
+            return t.run(out);
+        }
+        let Some(config) = &self.config else {
+            bail!("--config FILE: required (or use `pararoll moments threshold`)");
+        };
+        let text = std::fs::read_to_string(config)
+            .with_context(|| format!("reading {}", config.display()))?;
         let cfg: MomentsConfig = toml::from_str(&text)
-            .with_context(|| format!("{}: invalid moments file", self.config.display()))?;
+            .with_context(|| format!("{}: invalid moments file", config.display()))?;
         let roll_filter = cfg.roll_filter.as_ref().map(|r| RollFilterCoefficients {
             beta1: r.beta1,
             beta3: r.beta3,

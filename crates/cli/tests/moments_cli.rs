@@ -98,3 +98,47 @@ fn parametric_roll_closure_reports_roots_and_stability() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn threshold_map_from_an_assessment_file() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args([
+            "moments",
+            "threshold",
+            "--closure",
+            "2",
+            "--t01-s",
+            "6,10,16",
+            "--froude",
+            "0",
+            "--config",
+        ])
+        .arg(root.join("examples/assess_scatter_polynomials.toml"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let hs: Vec<f64> = v["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["hs_threshold_m"].as_f64().unwrap_or(f64::INFINITY))
+        .collect();
+    assert_eq!(hs.len(), 3);
+    assert!(
+        hs[1] < hs[0] && hs[1] < hs[2],
+        "lowest near the 2:1 resonance: {hs:?}"
+    );
+    let bad = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["moments", "threshold", "--froude", "0.9", "--config"])
+        .arg(root.join("examples/assess_scatter_polynomials.toml"))
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("froude"));
+}

@@ -85,6 +85,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Err(e) => println!("K = {k}: {e}"),
         }
     }
+    for k in [2usize, 3, 4] {
+        let t0 = Instant::now();
+        let s = c.upright_threshold_scale(k, 0.05, 20.0)?;
+        println!(
+            "K = {k}: the upright state turns mean-square unstable at {:?} × this sea's wave height ({:.0} ms)",
+            s,
+            1e3 * t0.elapsed().as_secs_f64()
+        );
+    }
     Ok(())
 }
 

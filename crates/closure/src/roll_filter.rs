@@ -164,3 +164,114 @@ impl RollFilterCoefficients {
         }
     }
 }
+
+impl RollFilterCoefficients {
+    /// The largest growth rate (1/s) of the moments about the upright state (no roll, the filter
+    /// stationary and Gaussian, an exact root at every order) at closure order `order`:
+    /// positive when roll turns mean-square unstable there.
+    ///
+    /// # Errors
+    /// The errors of [`ClosedMomentSystem::new`], [`ClosedMomentSystem::steady_newton`] and
+    /// [`ClosedMomentSystem::largest_growth_rate_per_s`].
+    pub fn upright_growth_rate_per_s(&self, order: usize) -> Result<f64, ClosureError> {
+        let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
+        let upright = self.start(
+            &sys,
+            &RollFilterStart::Consistent {
+                roll_variance_rad2: 0.0,
+                filter_covariance: self.filter_stationary_covariance()?,
+                even_perturbation: 0.0,
+            },
+        )?;
+        sys.largest_growth_rate_per_s(&upright)
+    }
+
+    /// The stationary covariance of the filter states X3… (n × n), from the filter's own moment
+    /// equations, which are linear and so closed exactly at order 2 (the Lyapunov equation).
+    ///
+    /// # Errors
+    /// [`ClosureError::Inconsistent`] for an odd or empty filter; [`ClosureError::NotConverged`]
+    /// for an unstable filter.
+    pub fn filter_stationary_covariance(&self) -> Result<DMatrix<f64>, ClosureError> {
+        let m = self.alpha.len();
+        if m == 0 || m % 2 == 1 {
+            return Err(ClosureError::Inconsistent(format!(
+                "the filter order must be even and positive, got {m}"
+            )));
+        }
+        let x = |i: usize| Polynomial::variable(m, i);
+        let drift: Vec<Polynomial> = (0..m)
+            .map(|i| {
+                let next = if i + 1 < m {
+                    x(i + 1)
+                } else {
+                    Polynomial::zero(m)
+                };
+                next.add(&x(0).scale(-self.alpha[i]))
+            })
+            .collect();
+        let mut b = DMatrix::zeros(m, 1);
+        b[(m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * self.k;
+        let sys = ClosedMomentSystem::new(&PolynomialSde::new(drift, b)?, 2)?;
+        let (s, _) = sys.steady_newton(&vec![0.0; sys.len()])?;
+        let mut out = DMatrix::zeros(m, m);
+        for i in 0..m {
+            for j in 0..m {
+                let mut e = vec![0u8; m];
+                e[i] += 1;
+                e[j] += 1;
+                if let Some(p) = sys.position(&e) {
+                    out[(i, j)] = s[p];
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The factor s by which the filter gain k (so the wave height, since the spectrum goes as
+    /// H²) must be multiplied for the upright state to turn mean-square unstable at closure
+    /// order `order`: the root of the growth rate in s, by bisection in log s on
+    /// [`min_scale`, `max_scale`] to a relative 1e-3. `None` when the upright state is
+    /// stable up to `max_scale`; `Some(min_scale)` when it is already unstable there.
+    ///
+    /// # Errors
+    /// [`ClosureError::OutOfRange`] unless 0 < min_scale < max_scale; the errors of
+    /// [`RollFilterCoefficients::upright_growth_rate_per_s`].
+    pub fn upright_threshold_scale(
+        &self,
+        order: usize,
+        min_scale: f64,
+        max_scale: f64,
+    ) -> Result<Option<f64>, ClosureError> {
+        if !(min_scale > 0.0 && max_scale > min_scale && max_scale.is_finite()) {
+            return Err(ClosureError::OutOfRange {
+                name: "threshold scale range",
+                value: min_scale,
+                allowed: "0 < min_scale < max_scale, finite",
+            });
+        }
+        let growth = |s: f64| {
+            Self {
+                k: self.k * s,
+                ..self.clone()
+            }
+            .upright_growth_rate_per_s(order)
+        };
+        if growth(max_scale)? < 0.0 {
+            return Ok(None);
+        }
+        if growth(min_scale)? >= 0.0 {
+            return Ok(Some(min_scale));
+        }
+        let (mut lo, mut hi) = (min_scale.ln(), max_scale.ln());
+        while hi - lo > 1e-3 {
+            let mid = 0.5 * (lo + hi);
+            if growth(mid.exp())? < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(Some((0.5 * (lo + hi)).exp()))
+    }
+}

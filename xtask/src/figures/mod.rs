@@ -16,6 +16,7 @@ pub mod p2_monte_carlo;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;
+mod threshold_map;
 
 use crate::context::Context;
 use crate::report::Report;
@@ -52,4 +53,5 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig17", p2_fig17::orders),
     ("p2-table7", p2_closure::table_7),
     ("p2-closure-mc", p2_closure::against_monte_carlo),
+    ("threshold-map", threshold_map::map),
 ];

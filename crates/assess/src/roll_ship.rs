@@ -1,0 +1,74 @@
+//! What the roll model of p2 eqs 18–21 needs of a ship.
+
+use crate::AssessError;
+
+/// A ship as the roll model sees it: length for Grim's effective wave and the Froude number,
+/// calm-water GM, roll period, damping (p2 eq 18), and the restoring polynomials γ (GZ/GM,
+/// p2 eq 18) and ρ (ΔGM against the effective elevation amidships, eq 19).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollShip {
+    /// Length between perpendiculars, m.
+    pub lpp_m: f64,
+    /// Calm-water metacentric height, m.
+    pub gm_m: f64,
+    /// Natural roll period, s (ω0 = 2π/T).
+    pub roll_period_s: f64,
+    /// Linear roll damping β1, 1/s.
+    pub beta1_per_s: f64,
+    /// Cubic roll damping β3, s/rad².
+    pub beta3_s_per_rad2: f64,
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad).
+    pub gamma: [f64; 5],
+    /// ρ1…ρN of ΔGM (m) in the effective elevation (m, trough positive).
+    pub rho: Vec<f64>,
+}
+
+impl RollShip {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`AssessError::OutOfRange`] naming the field.
+    pub fn validate(&self) -> Result<(), AssessError> {
+        let positive = |name, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(AssessError::OutOfRange {
+                    name,
+                    value: v,
+                    allowed: "(0, inf), finite",
+                })
+            }
+        };
+        positive("lpp_m", self.lpp_m)?;
+        positive("gm_m", self.gm_m)?;
+        positive("roll_period_s", self.roll_period_s)?;
+        for (name, v) in [
+            ("beta1_per_s", self.beta1_per_s),
+            ("beta3_s_per_rad2", self.beta3_s_per_rad2),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(AssessError::OutOfRange {
+                    name,
+                    value: v,
+                    allowed: "[0, inf), finite",
+                });
+            }
+        }
+        if let Some(&bad) = self.gamma.iter().chain(&self.rho).find(|v| !v.is_finite()) {
+            return Err(AssessError::OutOfRange {
+                name: "gamma/rho",
+                value: bad,
+                allowed: "finite coefficients",
+            });
+        }
+        if self.rho.is_empty() {
+            return Err(AssessError::OutOfRange {
+                name: "rho",
+                value: 0.0,
+                allowed: "at least one coefficient",
+            });
+        }
+        Ok(())
+    }
+}

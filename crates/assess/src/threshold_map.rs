@@ -1,0 +1,153 @@
+//! The stochastic threshold of parametric roll: the significant wave height at which the
+//! upright state turns mean-square unstable, against mean period and speed.
+
+use rayon::prelude::*;
+
+use pararoll_closure::RollFilterCoefficients;
+use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
+
+use crate::{AssessError, RollShip};
+
+/// Gravitational acceleration, m/s².
+const G: f64 = 9.81;
+
+/// A map over ITTC sea states of unit height: each cell's effective wave (Grim, Lpp), its
+/// encounter spectrum at the Froude number, the 6th-order filter fitted to it, and then the
+/// wave-height factor at which the growth rate of the closed moment equations about the upright
+/// state crosses zero. The spectrum goes as H², so the filter gain as H: one fit per cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThresholdMapSpec {
+    /// The ship.
+    pub ship: RollShip,
+    /// Mean periods T01, s.
+    pub t01_s: Vec<f64>,
+    /// Froude numbers U/√(g Lpp).
+    pub froude: Vec<f64>,
+    /// Heading, rad (π: head seas).
+    pub heading_rad: f64,
+    /// Closure order of the growth rate (3 by default; 2 is faster and cruder).
+    pub closure_order: usize,
+    /// Highest significant wave height searched, m.
+    pub hs_max_m: f64,
+}
+
+impl ThresholdMapSpec {
+    /// Head seas, closure order 3, wave heights up to 20 m.
+    pub fn new(ship: RollShip, t01_s: Vec<f64>, froude: Vec<f64>) -> Self {
+        Self {
+            ship,
+            t01_s,
+            froude,
+            heading_rad: std::f64::consts::PI,
+            closure_order: 3,
+            hs_max_m: 20.0,
+        }
+    }
+}
+
+/// One cell of the map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThresholdCell {
+    /// Mean period, s.
+    pub t01_s: f64,
+    /// Froude number.
+    pub froude: f64,
+    /// The significant wave height H1/3 (m) above which roll is mean-square unstable; `None`
+    /// when stable up to [`ThresholdMapSpec::hs_max_m`].
+    pub hs_threshold_m: Option<f64>,
+}
+
+/// Computes every cell (T01 outer, Fn inner), in parallel; `progress(done, total)` after each.
+///
+/// # Errors
+/// [`AssessError::OutOfRange`] for an empty or invalid grid, a closure order outside 2..=4 or a
+/// bad ship; [`AssessError::Cell`] naming the cell whose spectrum, filter fit or closure failed.
+pub fn threshold_map(
+    spec: &ThresholdMapSpec,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+) -> Result<Vec<ThresholdCell>, AssessError> {
+    spec.ship.validate()?;
+    if spec.t01_s.is_empty() || spec.t01_s.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
+        return Err(AssessError::OutOfRange {
+            name: "t01_s",
+            value: spec.t01_s.first().copied().unwrap_or(f64::NAN),
+            allowed: "one or more periods in (0, inf) s",
+        });
+    }
+    if spec.froude.is_empty()
+        || spec
+            .froude
+            .iter()
+            .any(|f| !(f.is_finite() && (0.0..=0.5).contains(f)))
+    {
+        return Err(AssessError::OutOfRange {
+            name: "froude",
+            value: spec.froude.first().copied().unwrap_or(f64::NAN),
+            allowed: "one or more Froude numbers in [0, 0.5]",
+        });
+    }
+    if !(2..=4).contains(&spec.closure_order) {
+        return Err(AssessError::OutOfRange {
+            name: "closure_order",
+            value: spec.closure_order as f64,
+            allowed: "2..=4 (higher orders take minutes per cell)",
+        });
+    }
+    if !(spec.hs_max_m.is_finite() && spec.hs_max_m > 0.1) {
+        return Err(AssessError::OutOfRange {
+            name: "hs_max_m",
+            value: spec.hs_max_m,
+            allowed: "(0.1, inf) m",
+        });
+    }
+    let cells: Vec<(f64, f64)> = spec
+        .t01_s
+        .iter()
+        .flat_map(|&t| spec.froude.iter().map(move |&f| (t, f)))
+        .collect();
+    let total = cells.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    cells
+        .par_iter()
+        .map(|&(t01_s, froude)| {
+            let out = cell(spec, t01_s, froude).map_err(|e| AssessError::Cell {
+                t01_s,
+                froude,
+                source: Box::new(e),
+            });
+            if let Some(p) = progress {
+                p(
+                    done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
+                    total,
+                );
+            }
+            out
+        })
+        .collect()
+}
+
+fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCell, AssessError> {
+    let s = &spec.ship;
+    let sea = Ittc::new(1.0, t01_s)?;
+    let effective = GrimEffectiveWave::new(sea, s.lpp_m, spec.heading_rad)?;
+    let speed = froude * (G * s.lpp_m).sqrt();
+    let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
+    let fit = fit_filter(&encounter, FitOptions::new(6))?;
+    let coefficients = RollFilterCoefficients {
+        beta1: s.beta1_per_s,
+        beta3: s.beta3_s_per_rad2,
+        omega0: std::f64::consts::TAU / s.roll_period_s,
+        gm_m: s.gm_m,
+        gamma: s.gamma,
+        rho: s.rho.clone(),
+        alpha: fit.filter.alpha().to_vec(),
+        k: fit.filter.k(),
+    };
+    let scale = coefficients.upright_threshold_scale(spec.closure_order, 0.02, spec.hs_max_m)?;
+    Ok(ThresholdCell {
+        t01_s,
+        froude,
+        hs_threshold_m: scale,
+    })
+}

@@ -1,0 +1,94 @@
+//! `pararoll moments threshold`: the wave height at which roll turns mean-square unstable,
+//! against mean period and Froude number (pararoll-assess's threshold map).
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
+use serde_json::json;
+
+use crate::assess_config::AssessConfig;
+use crate::assess_ship::assessed_ship;
+
+/// `pararoll moments threshold --config SHIP.toml [--closure 3] [--t01 …] [--froude …]`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct ThresholdCommand {
+    /// An assessment TOML (docs/assess.md); its `[ship]` gives the restoring, roll period and
+    /// damping; its sea states are not used.
+    #[arg(long, value_name = "FILE")]
+    config: PathBuf,
+    /// Closure order of the growth rate (2 fast and crude, 3 default, 4 slow).
+    #[arg(long, default_value_t = 3)]
+    closure: usize,
+    /// ITTC mean periods T01, s.
+    #[arg(long, value_delimiter = ',', default_values_t = [6.0, 8.0, 10.0, 12.0, 14.0], value_name = "S,S,…")]
+    t01_s: Vec<f64>,
+    /// Froude numbers.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.05, 0.1, 0.15], value_name = "FN,FN,…")]
+    froude: Vec<f64>,
+    /// Highest significant wave height searched, m.
+    #[arg(long, default_value_t = 20.0, value_name = "M")]
+    hs_max_m: f64,
+}
+
+impl ThresholdCommand {
+    /// Computes and prints the map as JSON.
+    pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let text = std::fs::read_to_string(&self.config)
+            .with_context(|| format!("reading {}", self.config.display()))?;
+        let cfg: AssessConfig = toml::from_str(&text)
+            .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
+        let base = self.config.parent().unwrap_or(Path::new("."));
+        let ship = assessed_ship(&cfg.ship, base)?;
+        let spec = ThresholdMapSpec {
+            closure_order: self.closure,
+            hs_max_m: self.hs_max_m,
+            heading_rad: cfg.ship.heading_deg.to_radians(),
+            ..ThresholdMapSpec::new(
+                RollShip {
+                    lpp_m: ship.length_m,
+                    gm_m: ship.gm_m,
+                    roll_period_s: cfg.ship.roll_period_s,
+                    beta1_per_s: cfg.ship.beta1,
+                    beta3_s_per_rad2: cfg.ship.beta3,
+                    gamma: ship.gamma,
+                    rho: ship.rho.clone(),
+                },
+                self.t01_s.clone(),
+                self.froude.clone(),
+            )
+        };
+        let bar = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
+            ProgressBar::new((self.t01_s.len() * self.froude.len()) as u64)
+        } else {
+            ProgressBar::hidden()
+        };
+        bar.set_style(
+            ProgressStyle::with_template("{bar:30} {pos}/{len} sea states ({eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        let tick = |done: usize, _total: usize| bar.set_position(done as u64);
+        let cells = threshold_map(&spec, Some(&tick))?;
+        bar.finish_and_clear();
+        let rows: Vec<serde_json::Value> = cells
+            .iter()
+            .map(|c| json!({ "t01_s": c.t01_s, "froude": c.froude, "hs_threshold_m": c.hs_threshold_m }))
+            .collect();
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &json!({
+                "closure_order": self.closure, "heading_deg": cfg.ship.heading_deg,
+                "restoring_from": ship.source, "lpp_m": ship.length_m,
+                "hs_max_m": self.hs_max_m,
+                "cells": rows,
+                "meaning": "H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (null: stable up to hs_max_m)",
+            }),
+        )?;
+        writeln!(out)?;
+        Ok(())
+    }
+}

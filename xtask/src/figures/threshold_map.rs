@@ -1,0 +1,81 @@
+//! Beyond p2: the stochastic threshold map of the C11-class hull — the significant wave height
+//! at which roll turns mean-square unstable, against mean period and speed.
+
+use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
+
+use crate::context::Context;
+use crate::csv_table::CsvTable;
+use crate::figures::p2_shared::p2_restoring;
+use crate::report::Report;
+use pararoll_cli::chart::{LineChart, Series};
+
+/// The map, through pararoll-assess (the code of `pararoll moments threshold`).
+pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
+    let id = "threshold-map";
+    let r = &ctx.reference;
+    let restoring = p2_restoring(ctx)?;
+    let ship = RollShip {
+        lpp_m: restoring.ship.perpendiculars().lpp_m(),
+        gm_m: restoring.ship.particulars().gm_m,
+        roll_period_s: r.p2("/ship_C11_table3/T_roll_s")?,
+        beta1_per_s: r.p2("/damping/Fn_0.00/beta1")?,
+        beta3_s_per_rad2: r.p2("/damping/Fn_0.00/beta3")?,
+        gamma: std::array::from_fn(|i| restoring.gz_fit.coefficients[i]),
+        rho: restoring.dgm_fit.coefficients.clone(),
+    };
+    let (t01, froude): (Vec<f64>, Vec<f64>) = if ctx.quick {
+        (vec![8.0, 10.0, 12.0], vec![0.0, 0.1])
+    } else {
+        (
+            vec![6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 14.0, 16.0],
+            vec![0.0, 0.05, 0.1, 0.15],
+        )
+    };
+    let spec = ThresholdMapSpec::new(ship, t01.clone(), froude.clone());
+    let cells = threshold_map(&spec, None)?;
+    report
+        .section(id, "Beyond p2 — the stochastic threshold map of parametric roll")
+        .text(&format!(
+            "The question a master asks: in which seas is it dangerous? For each ITTC sea of mean period T01 and the ship's Froude number, Grim's effective wave for Lpp, its encounter spectrum in head seas, the 6th-order filter fitted to it, and the 3rd-order closed moment equations of p2 eq 20 with the C11-class hull's γ and ρ and p2's damping at Fn = 0 (kept for every speed). The spectrum goes as H1/3², so the filter gain as H1/3; the threshold is the H1/3 at which the largest growth rate of the moments about the upright state crosses zero (bisection, 0.1 %). Above it the upright state is mean-square unstable: parametric roll grows from any disturbance. A blank point is stable up to {} m. `pararoll moments threshold --config FILE` computes the same map for any ship. The closure's threshold is an estimate: on a linear oscillator with coloured parametric noise (crates/closure/tests/coloured_parametric.rs) orders 3 and 4 and stochastic averaging agree within 7 % but all lie 17–26 % above the Monte Carlo threshold.",
+            spec.hs_max_m
+        ));
+    let mut table = CsvTable::new().column("t01_s", t01.clone());
+    let mut series = Vec::new();
+    for &f in &froude {
+        let hs: Vec<f64> = t01
+            .iter()
+            .map(|&t| {
+                cells
+                    .iter()
+                    .find(|c| c.t01_s == t && c.froude == f)
+                    .and_then(|c| c.hs_threshold_m)
+                    .unwrap_or(f64::NAN)
+            })
+            .collect();
+        series.push(Series::line(
+            format!("Fn = {f}"),
+            t01.iter().copied().zip(hs.iter().copied()).collect(),
+        ));
+        for (t, h) in t01.iter().zip(&hs) {
+            report.quote(
+                &format!("threshold.hs_m.t01_{t}.fn_{f}"),
+                &format!("H1/3 at which roll turns mean-square unstable, T01 = {t} s, Fn = {f}"),
+                "m",
+                None,
+                *h,
+            )?;
+        }
+        table = table.column(format!("hs_threshold_fn{f}_m"), hs);
+    }
+    table.write(&ctx.data_path(id))?;
+    LineChart {
+        title: "Where parametric roll starts: H1/3 threshold (C11-class hull, head seas, K = 3)"
+            .to_owned(),
+        x_label: "ITTC mean period T01 [s]".to_owned(),
+        y_label: "H1/3 at mean-square instability [m]".to_owned(),
+        series,
+    }
+    .render(&ctx.figure_stem(id))?;
+    report.figure_on_last(id)?;
+    Ok(())
+}
