@@ -155,7 +155,7 @@ fn monte_carlo_growth(k: f64, paths: usize, seed: u64) -> (f64, f64, f64) {
 }
 
 /// Slow: `cargo test --release -p pararoll-closure --test coloured_parametric -- --ignored
-/// --nocapture` (about 20 s on two cores). Monte Carlo mean-square growth rates at 0.7, 0.85
+/// --nocapture` (about 5 s on two cores, release). Monte Carlo mean-square growth rates at 0.7, 0.85
 /// and 1.0 × the K = 4 threshold, with bootstrap intervals, and the Monte Carlo threshold by
 /// interpolation. Measured (docs/theory.md): the mean square decays at 0.7 × and already grows
 /// at 1.0 ×, so the true threshold lies below all three approximations (averaging, K = 3,
