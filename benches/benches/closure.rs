@@ -9,28 +9,19 @@ use pararoll_closure::{
 };
 use pararoll_filter::LinearFilter;
 
+/// The shipped examples/moments_roll_dtc_c11dims.toml.
 fn coefficients() -> RollFilterCoefficients {
-    RollFilterCoefficients {
-        beta1: 3.64e-3,
-        beta3: 4.25,
-        omega0: 0.25032610785576037,
-        gm_m: 1.965,
-        gamma: [
-            0.92223160868961,
-            2.717172646314807,
-            -4.768372186061043,
-            2.325787960972929,
-            -0.3902885592215802,
-        ],
-        rho: vec![
-            0.5067800529675122,
-            0.03696167555810305,
-            -0.009462440343715996,
-            -0.003102332263786892,
-        ],
-        alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
-        k: 0.0459,
+    #[derive(serde::Deserialize)]
+    struct File {
+        roll_filter: RollFilterCoefficients,
     }
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/moments_roll_dtc_c11dims.toml"
+    );
+    toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
+        .unwrap()
+        .roll_filter
 }
 
 fn generate_and_solve(c: &mut Criterion) {

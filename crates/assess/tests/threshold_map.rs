@@ -2,26 +2,27 @@
 
 use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
 
+/// The shipped examples/moments_roll_dtc_c11dims.toml, as the roll model sees the ship.
 fn ship() -> RollShip {
+    #[derive(serde::Deserialize)]
+    struct File {
+        roll_filter: pararoll_closure::RollFilterCoefficients,
+    }
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/moments_roll_dtc_c11dims.toml"
+    );
+    let c = toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
+        .unwrap()
+        .roll_filter;
     RollShip {
         lpp_m: 262.0,
-        gm_m: 1.965,
-        roll_period_s: 25.1,
-        beta1_per_s: 3.64e-3,
-        beta3_s_per_rad2: 4.25,
-        gamma: [
-            0.92223160868961,
-            2.717172646314807,
-            -4.768372186061043,
-            2.325787960972929,
-            -0.3902885592215802,
-        ],
-        rho: vec![
-            0.5067800529675122,
-            0.03696167555810305,
-            -0.009462440343715996,
-            -0.003102332263786892,
-        ],
+        gm_m: c.gm_m,
+        roll_period_s: std::f64::consts::TAU / c.omega0,
+        beta1_per_s: c.beta1,
+        beta3_s_per_rad2: c.beta3,
+        gamma: c.gamma,
+        rho: c.rho,
     }
 }
 

@@ -72,7 +72,7 @@ struct MomentsConfig {
     initial_moment: Option<f64>,
     start: Option<StartConfig>,
     sde: Option<SdeConfig>,
-    roll_filter: Option<RollFilterConfig>,
+    roll_filter: Option<RollFilterCoefficients>,
 }
 
 fn default_duration() -> f64 {
@@ -134,19 +134,6 @@ struct Term {
     powers: Vec<u8>,
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RollFilterConfig {
-    beta1: f64,
-    beta3: f64,
-    omega0: f64,
-    gm_m: f64,
-    gamma: [f64; 5],
-    rho: Vec<f64>,
-    alpha: Vec<f64>,
-    k: f64,
-}
-
 impl MomentsCommand {
     /// Builds, solves and prints the moments.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
@@ -160,16 +147,7 @@ impl MomentsCommand {
             .with_context(|| format!("reading {}", config.display()))?;
         let cfg: MomentsConfig = toml::from_str(&text)
             .with_context(|| format!("{}: invalid moments file", config.display()))?;
-        let roll_filter = cfg.roll_filter.as_ref().map(|r| RollFilterCoefficients {
-            beta1: r.beta1,
-            beta3: r.beta3,
-            omega0: r.omega0,
-            gm_m: r.gm_m,
-            gamma: r.gamma,
-            rho: r.rho.clone(),
-            alpha: r.alpha.clone(),
-            k: r.k,
-        });
+        let roll_filter = cfg.roll_filter.clone();
         let sde = match (&cfg.sde, &roll_filter) {
             (Some(s), None) => general_sde(s)?,
             (None, Some(c)) => c.sde()?,

@@ -6,10 +6,8 @@
 
 use std::time::Instant;
 
-use nalgebra::DMatrix;
 use pararoll_closure::{
-    ClosedMomentSystem, Polynomial, PolynomialSde, RollFilterCoefficients, RollFilterStart,
-    SteadyStateOptions,
+    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadyStateOptions,
 };
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -34,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
         k: 0.0459,
     };
-    let p = filter_covariance(&c)?;
+    let p = c.filter_stationary_covariance()?;
     for k in [2usize, 3, 4] {
         let t0 = Instant::now();
         let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
@@ -95,32 +93,4 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     Ok(())
-}
-
-/// The filter's stationary covariance from its own exact (linear) moment equations.
-fn filter_covariance(
-    c: &RollFilterCoefficients,
-) -> Result<DMatrix<f64>, Box<dyn std::error::Error>> {
-    let m = c.alpha.len();
-    let x = |i: usize| Polynomial::variable(m, i);
-    let drift: Vec<Polynomial> = (0..m)
-        .map(|i| {
-            let next = if i + 1 < m {
-                x(i + 1)
-            } else {
-                Polynomial::zero(m)
-            };
-            next.add(&x(0).scale(-c.alpha[i]))
-        })
-        .collect();
-    let mut b = DMatrix::zeros(m, 1);
-    b[(m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * c.k;
-    let sys = ClosedMomentSystem::new(&PolynomialSde::new(drift, b)?, 2)?;
-    let (s, _) = sys.steady_newton(&vec![0.0; sys.len()])?;
-    Ok(DMatrix::from_fn(m, m, |i, j| {
-        let mut e = vec![0u8; m];
-        e[i] += 1;
-        e[j] += 1;
-        s[sys.position(&e).unwrap_or(0)]
-    }))
 }

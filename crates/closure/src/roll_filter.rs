@@ -4,8 +4,11 @@ use nalgebra::DMatrix;
 
 use crate::{ClosedMomentSystem, ClosureError, Polynomial, PolynomialSde};
 
-/// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3.
+/// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3. With the
+/// `serde` feature it reads the `[roll_filter]` table of a moments TOML (docs/moments.md).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct RollFilterCoefficients {
     /// Linear damping β1, 1/s.
     pub beta1: f64,

@@ -108,18 +108,8 @@ impl ClosedMomentSystem {
         self.rhs(&x, &mut f, &mut ws);
         let mut residual = norm(&f, &x);
         for iteration in 1..=50 {
-            let mut jac = DMatrix::<f64>::zeros(n, n);
-            for j in 0..n {
-                let h = 1e-7 * (1e-3 + x[j].abs());
-                let keep = x[j];
-                x[j] = keep + h;
-                self.rhs(&x, &mut fp, &mut ws);
-                x[j] = keep;
-                for i in 0..n {
-                    jac[(i, j)] = (fp[i] - f[i]) / h;
-                }
-            }
-            let Some(step) = jac
+            let Some(step) = self
+                .jacobian(&x)
                 .lu()
                 .solve(&DVector::from_iterator(n, f.iter().map(|v| -v)))
             else {

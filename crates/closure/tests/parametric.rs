@@ -8,57 +8,40 @@ use pararoll_closure::{
     SteadyStateOptions,
 };
 
-/// p2 eq 20 with the restoring of examples/moments_roll_dtc_c11dims.toml (the DTC's lines
-/// scaled to the C11's dimensions; provenance in docs/moments.md).
-fn dtc_c11dims() -> RollFilterCoefficients {
-    RollFilterCoefficients {
-        beta1: 3.64e-3,
-        beta3: 4.25,
-        omega0: 0.25032610785576037,
-        gm_m: 1.965,
-        gamma: [
-            0.92223160868961,
-            2.717172646314807,
-            -4.768372186061043,
-            2.325787960972929,
-            -0.3902885592215802,
-        ],
-        rho: vec![
-            0.5067800529675122,
-            0.03696167555810305,
-            -0.009462440343715996,
-            -0.003102332263786892,
-        ],
-        alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
-        k: 0.0459,
-    }
+/// The closure's own filter covariance matches the Lyapunov solver's.
+#[test]
+fn filter_covariance_agrees_with_lyapunov() {
+    let c = dtc_c11dims();
+    let (a, b) = (
+        c.filter_stationary_covariance().unwrap(),
+        filter_covariance(&c),
+    );
+    assert!((&a - &b).abs().max() < 1e-10 * b.abs().max(), "{a} vs {b}");
 }
 
-/// The stationary covariance of the filter alone, from its own (exact, linear) moment
-/// equations: an oracle independent of the filter crate's Lyapunov solver.
+/// p2 eq 20 with the restoring fitted to real container lines, read from the shipped
+/// examples/moments_roll_dtc_c11dims.toml (the DTC's lines scaled to the C11's dimensions;
+/// provenance in docs/moments.md).
+fn dtc_c11dims() -> RollFilterCoefficients {
+    #[derive(serde::Deserialize)]
+    struct File {
+        roll_filter: RollFilterCoefficients,
+    }
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/moments_roll_dtc_c11dims.toml"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    toml::from_str::<File>(&text).unwrap().roll_filter
+}
+
+/// The stationary covariance of the filter alone by the filter crate's Lyapunov solver: an
+/// oracle independent of the closure's own moment equations.
 fn filter_covariance(c: &RollFilterCoefficients) -> DMatrix<f64> {
-    let m = c.alpha.len();
-    let x = |i: usize| Polynomial::variable(m, i);
-    let drift: Vec<Polynomial> = (0..m)
-        .map(|i| {
-            let next = if i + 1 < m {
-                x(i + 1)
-            } else {
-                Polynomial::zero(m)
-            };
-            next.add(&x(0).scale(-c.alpha[i]))
-        })
-        .collect();
-    let mut b = DMatrix::zeros(m, 1);
-    b[(m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * c.k;
-    let sys = ClosedMomentSystem::new(&PolynomialSde::new(drift, b).unwrap(), 2).unwrap();
-    let (s, _) = sys.steady_newton(&vec![0.0; sys.len()]).unwrap();
-    DMatrix::from_fn(m, m, |i, j| {
-        let mut e = vec![0u8; m];
-        e[i] += 1;
-        e[j] += 1;
-        s[sys.position(&e).unwrap()]
-    })
+    pararoll_filter::LinearFilter::new(c.alpha.clone(), c.k)
+        .unwrap()
+        .stationary_covariance()
+        .unwrap()
 }
 
 fn position(sys: &ClosedMomentSystem, pairs: &[(usize, u8)]) -> usize {

@@ -259,19 +259,7 @@ fn consistent_case(
 /// The `[roll_filter]` table of examples/moments_roll_dtc_c11dims.toml.
 #[derive(Debug, Deserialize)]
 struct SharedFile {
-    roll_filter: SharedRollFilter,
-}
-
-#[derive(Debug, Deserialize)]
-struct SharedRollFilter {
-    beta1: f64,
-    beta3: f64,
-    omega0: f64,
-    gm_m: f64,
-    gamma: [f64; 5],
-    rho: Vec<f64>,
-    alpha: Vec<f64>,
-    k: f64,
+    roll_filter: RollFilterCoefficients,
 }
 
 /// The shared roll system's coefficients (copied into examples/, provenance in docs/moments.md).
@@ -280,17 +268,7 @@ pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let f: SharedFile = toml::from_str(&text).with_context(|| path.display().to_string())?;
-    let r = f.roll_filter;
-    Ok(RollFilterCoefficients {
-        beta1: r.beta1,
-        beta3: r.beta3,
-        omega0: r.omega0,
-        gm_m: r.gm_m,
-        gamma: r.gamma,
-        rho: r.rho,
-        alpha: r.alpha,
-        k: r.k,
-    })
+    Ok(f.roll_filter)
 }
 
 /// The systems: label, coefficients, filter.
