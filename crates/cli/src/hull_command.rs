@@ -173,9 +173,18 @@ enum HullVerb {
     },
 }
 
+/// Most heel angles one GZ curve may have (a 0.01° step over 0–100°).
+const MAX_HEELS: f64 = 10_000.0;
+
 fn steps(to: f64, step: f64) -> anyhow::Result<Vec<f64>> {
-    if !(to.is_finite() && step.is_finite() && step > 0.0 && to > 0.0 && to <= 180.0) {
-        bail!("need 0 < --step-deg and 0 < --to-deg <= 180");
+    if !(to.is_finite() && to > 0.0 && to <= 180.0) {
+        bail!("--to-deg {to}: allowed (0, 180] degrees");
+    }
+    if !(step.is_finite() && step > 0.0 && to / step <= MAX_HEELS) {
+        bail!(
+            "--step-deg {step:e}: allowed a step that gives at most {MAX_HEELS} heels up to --to-deg {to} (>= {} degrees)",
+            to / MAX_HEELS
+        );
     }
     Ok((0..=((to / step + 1e-9).floor() as usize))
         .map(|i| i as f64 * step)
@@ -235,6 +244,11 @@ impl HullCommand {
                 lambda,
                 order,
             } => {
+                if !(1..=24).contains(&order) {
+                    bail!(
+                        "--order {order}: allowed 1 to 24 (the highest power of the ΔGM polynomial)"
+                    );
+                }
                 let ship = loading.load()?;
                 if !(height.is_finite() && height > 0.0) {
                     bail!("--height {height} m must be finite and > 0");

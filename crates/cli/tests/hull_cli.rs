@@ -175,3 +175,22 @@ fn mesh_route_slicing_and_gm_on_a_crest() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn sizes_and_orders_out_of_range_are_refused_with_the_flag() {
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(args)
+            .arg("--offsets")
+            .arg(offsets())
+            .args(["--lpp-m", "262", "--draught", "11.5", "--gm", "1.965"])
+            .output()
+            .unwrap()
+    };
+    let out = run(&["hull", "gm-wave", "--height", "4", "--order", "0"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--order 0"));
+    let out = run(&["hull", "gz", "--step-deg", "1e-308"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--step-deg 1e-308"));
+}

@@ -17,6 +17,13 @@ pub struct PolynomialFit {
 }
 
 fn fit_powers(x: &[f64], y: &[f64], powers: &[i32]) -> Result<PolynomialFit, HullError> {
+    if powers.is_empty() || powers.len() > 24 {
+        return Err(HullError::OutOfRange {
+            name: "polynomial order (terms)",
+            value: powers.len() as f64,
+            allowed: "1 to 24 terms",
+        });
+    }
     if x.len() != y.len() || x.len() < powers.len() {
         return Err(HullError::Fit(
             "need at least as many points as coefficients, in equal-length columns",
