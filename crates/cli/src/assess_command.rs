@@ -7,9 +7,10 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use nalgebra::DMatrix;
 use pararoll_cli::roll_histogram::RollHistogram;
-use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
+use pararoll_closure::{
+    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
+};
 use pararoll_filter::{FitOptions, StationarySampler, fit_filter};
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
 use pararoll_risk::{
@@ -111,7 +112,6 @@ impl AssessCommand {
             let spectrum = args.build().map_err(at)?;
             let fit = fit_filter(&spectrum, FitOptions::new(6)).map_err(|e| at(e.into()))?;
             let filter = &fit.filter;
-            // Closure moments from a seeded Gaussian start.
             let coefficients = RollFilterCoefficients {
                 beta1: cfg.ship.beta1,
                 beta3: cfg.ship.beta3,
@@ -122,19 +122,40 @@ impl AssessCommand {
                 alpha: filter.alpha().to_vec(),
                 k: filter.k(),
             };
+            // Closure: the consistent start and the library's steady state with stability
+            // (the same as `pararoll moments` and the reproduction).
             let sys = ClosedMomentSystem::new(&coefficients.sde()?, a.closure)?;
             let p = filter.stationary_covariance()?;
-            let mut cov = DMatrix::<f64>::zeros(8, 8);
-            let v0 = 5f64.to_radians().powi(2);
-            cov[(0, 0)] = v0;
-            cov.view_mut((2, 2), (6, 6)).copy_from(&p);
-            cov[(0, 2)] = 0.1 * (v0 * p[(0, 0)]).sqrt();
-            cov[(2, 0)] = cov[(0, 2)];
-            let start = sys.gaussian_moments(&[0.0; 8], &cov)?;
-            let closure = sys.steady_newton(&start).ok();
-            let e11 = closure
-                .as_ref()
-                .and_then(|(m, _)| sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]).map(|i| m[i]));
+            let start = |v: f64| {
+                coefficients.start(
+                    &sys,
+                    &RollFilterStart::Consistent {
+                        roll_variance_rad2: v,
+                        filter_covariance: p.clone(),
+                        even_perturbation: 0.0,
+                    },
+                )
+            };
+            let options = SteadyStateOptions {
+                extra_starts: vec![start(0.0)?],
+                ..SteadyStateOptions::default()
+            };
+            let roll_index = sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]);
+            let (e11, closure_state, closure_stable) =
+                match sys.steady_state(&start(5f64.to_radians().powi(2))?, &options) {
+                    Ok(st) => (
+                        roll_index.map(|i| st.moments[i]),
+                        match st.source {
+                            SteadySource::Root(_) => "stable root".to_owned(),
+                            SteadySource::StationaryTransient => format!(
+                                "stationary transient, no stable root ({})",
+                                st.notes.join("; ")
+                            ),
+                        },
+                        matches!(st.source, SteadySource::Root(_)),
+                    ),
+                    Err(e) => (None, e.to_string(), false),
+                };
             // Monte Carlo check: the 8-state SDE.
             let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, filter)?;
             let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
@@ -230,7 +251,7 @@ impl AssessCommand {
             per_state.push(json!({
                 "sea_state": s, "kind": state.kind, "hs": state.hs, "tp": state.tp, "t01": state.t01, "probability": state.probability,
                 "filter": { "alpha": filter.alpha(), "k": filter.k(), "relative_l2_error": fit.relative_l2_error },
-                "closure": { "order": a.closure, "equations": sys.len(), "converged": closure.is_some(), "e_x1_sq_rad2": e11 },
+                "closure": { "order": a.closure, "equations": sys.len(), "stable_root": closure_stable, "state": closure_state, "e_x1_sq_rad2": e11 },
                 "monte_carlo": { "realisations": a.realisations, "duration_s": a.duration_s, "e_x1_sq_rad2": raw[1], "kurtosis": raw[3] / (raw[1] * raw[1]) },
                 "pdf_type2": pdf.as_ref().map(|f| json!({ "d": f.d, "objective": f.objective })),
                 "figure": figure,
@@ -281,7 +302,7 @@ impl AssessCommand {
                     st["hs"],
                     st["monte_carlo"]["e_x1_sq_rad2"].as_f64().unwrap_or(f64::NAN),
                     st["monte_carlo"]["kurtosis"].as_f64().unwrap_or(f64::NAN),
-                    st["closure"]["e_x1_sq_rad2"].as_f64().map_or("not converged".into(), |v| format!("{v:.3e} rad²")),
+                    st["closure"]["e_x1_sq_rad2"].as_f64().map_or_else(|| format!("none ({})", st["closure"]["state"].as_str().unwrap_or("")), |v| format!("{v:.3e} rad² ({})", st["closure"]["state"].as_str().unwrap_or(""))),
                 ));
                 if let Some(f) = st["figure"].as_str() {
                     md.push_str(&format!("![roll PDF, sea state {i}]({f})\n\n"));

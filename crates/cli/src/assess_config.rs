@@ -160,7 +160,7 @@ pub struct AnalysisConfig {
 impl Default for AnalysisConfig {
     fn default() -> Self {
         Self {
-            closure: 2,
+            closure: 3,
             realisations: 20,
             duration_s: 1800.0,
             thresholds_deg: default_thresholds(),

@@ -44,7 +44,7 @@ fn assess_runs_the_chain() {
     let example = std::fs::read_to_string(root.join("examples/assess_c11_class.toml")).unwrap();
     for (from, to, path) in [
         ("hs = 8.0", "hs = -8.0", "sea_states[1].hs"),
-        ("closure = 2", "closure = 0", "analysis.closure"),
+        ("closure = 3", "closure = 0", "analysis.closure"),
         (
             "roll_period_s = 25.1",
             "roll_period_s = 0",
