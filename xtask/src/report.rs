@@ -94,6 +94,41 @@ impl Report {
             .push((id.to_owned(), label.to_owned(), status));
     }
 
+    /// The short status word of the catalogued item `id` ("reproduced", "stand-in",
+    /// "partial", "not reproducible", "not reproduced"), or "section" for an uncatalogued one.
+    pub fn status_word(&self, id: &str) -> &'static str {
+        match self.catalogue.iter().find(|e| e.0 == id).map(|e| &e.2) {
+            Some(Status::Reproduced) => "reproduced",
+            Some(Status::StandIn(_)) => "stand-in",
+            Some(Status::Partial(_)) => "partial",
+            Some(Status::NotReproducible(_)) => "not reproducible",
+            Some(Status::NotReproduced(_)) => "not reproduced",
+            None => "section",
+        }
+    }
+
+    /// How many catalogued items have each status word, in a fixed order.
+    pub fn status_counts(&self) -> Vec<(&'static str, usize)> {
+        [
+            "reproduced",
+            "stand-in",
+            "partial",
+            "not reproduced",
+            "not reproducible",
+        ]
+        .into_iter()
+        .map(|w| {
+            (
+                w,
+                self.catalogue
+                    .iter()
+                    .filter(|e| self.status_word(&e.0) == w)
+                    .count(),
+            )
+        })
+        .collect()
+    }
+
     /// Replaces the catalogued status of `id` with one judged from the result (e.g. "not
     /// reproduced" when the paper's phenomenon is absent).
     ///

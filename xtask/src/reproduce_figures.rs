@@ -60,14 +60,39 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    eprintln!(
+        "reproducing {} items ({} mode) into {}",
+        selected.len(),
+        if options.quick { "quick" } else { "full" },
+        ctx.out().display()
+    );
     for (id, build) in selected {
         progress.set_message(*id);
+        let started = std::time::Instant::now();
         build(&ctx, &mut report).with_context(|| format!("reproducing {id}"))?;
+        // One line per item: id, status (as judged from the result), seconds.
+        progress.suspend(|| {
+            eprintln!(
+                "{id:<22} {:<17} {:>7.1} s",
+                report.status_word(id),
+                started.elapsed().as_secs_f64()
+            )
+        });
         progress.inc(1);
     }
     progress.finish_and_clear();
     report.write(ctx.out())?;
-    eprintln!("wrote {}", ctx.out().join("REPORT.md").display());
+    let counts: Vec<String> = report
+        .status_counts()
+        .into_iter()
+        .filter(|(_, n)| *n > 0)
+        .map(|(w, n)| format!("{n} {w}"))
+        .collect();
+    eprintln!(
+        "wrote {} — papers' items: {}",
+        ctx.out().join("REPORT.md").display(),
+        counts.join(", ")
+    );
     Ok(report)
 }
 
