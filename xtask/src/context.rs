@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::figures::p2_closure::ClosureResults;
+use crate::figures::closure_cases::ClosureResults;
 use crate::figures::p2_monte_carlo::RollMoments;
 use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;

@@ -1,5 +1,6 @@
 //! One module per figure (or group of panels) of the papers, in the papers' order.
 
+pub mod closure_cases;
 mod dtc_validation;
 mod p1_fig1_10;
 mod p1_fig1_7;
@@ -7,7 +8,8 @@ mod p1_fig1_8;
 mod p1_models;
 mod p1_printed_hs;
 mod p1_vessel;
-pub mod p2_closure;
+mod p2_closure;
+mod p2_closure_mc;
 mod p2_fig1;
 mod p2_fig17;
 mod p2_fig2;
@@ -52,6 +54,6 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-fig10", p2_closure::figures),
     ("p2-fig17", p2_fig17::orders),
     ("p2-table7", p2_closure::table_7),
-    ("p2-closure-mc", p2_closure::against_monte_carlo),
+    ("p2-closure-mc", p2_closure_mc::against_monte_carlo),
     ("threshold-map", threshold_map::map),
 ];

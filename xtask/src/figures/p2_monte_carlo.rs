@@ -17,7 +17,7 @@ use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_closure::TABLE_MOMENTS;
+use crate::figures::closure_cases::TABLE_MOMENTS;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
 use crate::report::{Report, Status};
 
