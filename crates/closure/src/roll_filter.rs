@@ -81,10 +81,10 @@ pub enum RollFilterStart {
     /// `roll_variance_rad2` and roll-rate variance ω0² times it, independent of the filter;
     /// the filter Gaussian with `filter_covariance` (its stationary covariance, from the
     /// Lyapunov equation). `even_perturbation` ε seeds the third moment that carries
-    /// parametric pumping, E[X1² X3] = ε E[X1²] √E[X3²]: a perturbation that keeps the
+    /// parametric pumping, E\[X1² X3\] = ε E\[X1²\] √E\[X3²\]: a perturbation that keeps the
     /// symmetry φ → −φ of the true stationary law (it needs closure order ≥ 3 to exist).
     Consistent {
-        /// Var[φ], rad².
+        /// Var\[φ\], rad².
         roll_variance_rad2: f64,
         /// The filter states' covariance (n × n, n the filter order).
         filter_covariance: DMatrix<f64>,

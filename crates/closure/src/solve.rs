@@ -17,7 +17,7 @@ pub struct Transient {
 /// Problems seen in a solution that are not fatal but make it suspect.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Diagnostics {
-    /// States i whose variance E[Xi²] − E[Xi]² is negative, with its value.
+    /// States i whose variance E\[Xi²\] − E\[Xi\]² is negative, with its value.
     pub negative_variances: Vec<(usize, f64)>,
     /// True when the covariance matrix is not positive semi-definite (Cholesky fails after a
     /// 1e-12 relative shift).
@@ -169,7 +169,7 @@ impl ClosedMomentSystem {
     }
 
     /// The first inequality that true moments satisfy and `m` breaks: a negative variance,
-    /// E[Xi⁴] < E[Xi²]² (when 4th moments are states), or a covariance that is not PSD.
+    /// E\[Xi⁴\] < E\[Xi²\]² (when 4th moments are states), or a covariance that is not PSD.
     pub fn violated_inequality(&self, m: &[f64]) -> Option<String> {
         let d = self.diagnose(m);
         if let Some((i, v)) = d.negative_variances.first() {

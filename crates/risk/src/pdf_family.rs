@@ -17,11 +17,11 @@ pub enum PdfFamily {
 /// Which moments p2's objective Σ w_n |J_n| (eqs 27–28) compares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum FitObjective {
-    /// p2's: J_n = ∫ xⁿ p dx − E[Xⁿ] in the units of x (raw moments). For roll in rad the
+    /// p2's: J_n = ∫ xⁿ p dx − E\[Xⁿ\] in the units of x (raw moments). For roll in rad the
     /// high orders are small, so the low ones dominate.
     #[default]
     P2Raw,
-    /// J_n of the standardised variable x/√E[X²]: every order weighs alike.
+    /// J_n of the standardised variable x/√E\[X²\]: every order weighs alike.
     Standardised,
 }
 
@@ -34,7 +34,7 @@ pub struct FittedPdf {
     pub d: [f64; 4],
     /// Normalising constant C.
     pub c: f64,
-    /// The objective Σ w_n |J_n| at the optimum, with J_n = ∫ xⁿ p dx − E[Xⁿ] in the units
+    /// The objective Σ w_n |J_n| at the optimum, with J_n = ∫ xⁿ p dx − E\[Xⁿ\] in the units
     /// of [`FittedPdf::objective_kind`].
     pub objective: f64,
     /// Raw (p2) or standardised moments in the objective.
@@ -79,16 +79,16 @@ fn standard_moments(family: PdfFamily, d: &[f64; 4]) -> [f64; 7] {
 }
 
 impl FittedPdf {
-    /// Fits `family` to the raw moments `moments[n−1] = E[Xⁿ]` (n = 1…N, 2 ≤ N ≤ 6) with
+    /// Fits `family` to the raw moments `moments[n−1] = E\[Xⁿ\]` (n = 1…N, 2 ≤ N ≤ 6) with
     /// weights `weights` (same length; p2 uses N = 6 and all weights 1), minimising
-    /// Σ w_n |∫ xⁿ p dx − E[Xⁿ]| (p2 eqs 27–28) with argmin's Nelder–Mead. The fit runs in the
-    /// standardised variable u = x/s, s = √E[X²], with d4 = e^θ > 0 so every iterate is
+    /// Σ w_n |∫ xⁿ p dx − E\[Xⁿ\]| (p2 eqs 27–28) with argmin's Nelder–Mead. The fit runs in the
+    /// standardised variable u = x/s, s = √E\[X²\], with d4 = e^θ > 0 so every iterate is
     /// integrable; the returned coefficients are for x.
     ///
     /// # Errors
     /// [`RiskError::TooFewData`] for fewer than two moments; [`RiskError::OutOfRange`] for
     /// more than six, mismatched weights, non-finite values, or moments no density can have
-    /// (E[X²] ≤ E[X]², or E[X⁴] < E[X²]²); [`RiskError::Fit`] if the optimiser finds no
+    /// (E\[X²\] ≤ E\[X\]², or E\[X⁴\] < E\[X²\]²); [`RiskError::Fit`] if the optimiser finds no
     /// integrable density. A family that cannot match the moments (type 2 for skewed ones)
     /// returns its best fit with the objective reported.
     pub fn fit(family: PdfFamily, moments: &[f64], weights: &[f64]) -> Result<Self, RiskError> {
@@ -97,7 +97,7 @@ impl FittedPdf {
 
     /// As [`FittedPdf::fit`], with the objective's moments chosen: [`FitObjective::P2Raw`]
     /// is p2's eqs 27–28 exactly (raw moments; the search still runs in the standardised
-    /// variable, with J_n scaled by sⁿ, s = √E[X²]).
+    /// variable, with J_n scaled by sⁿ, s = √E\[X²\]).
     ///
     /// # Errors
     /// As [`FittedPdf::fit`].
@@ -255,7 +255,7 @@ impl FittedPdf {
         Ok((1.0 - inside).max(0.0))
     }
 
-    /// The raw moment E[Xⁿ] of the fitted density over [−`span`, `span`].
+    /// The raw moment E\[Xⁿ\] of the fitted density over [−`span`, `span`].
     ///
     /// # Errors
     /// Quadrature errors.

@@ -14,7 +14,7 @@ pub enum AmplitudeRule {
     /// variance of a one-sided spectrum: a cosine of amplitude A has variance A²/2, so
     /// A²/2 = S Δω needs A = √(2 S Δω).
     Fixed,
-    /// Rayleigh-distributed R_k with E[R_k²] = 2 S(ω_k) Δω_k (p1 eq 1.24): together with the
+    /// Rayleigh-distributed R_k with E\[R_k²\] = 2 S(ω_k) Δω_k (p1 eq 1.24): together with the
     /// uniform phases, each component is a Gaussian pair, so the record is a Gaussian process
     /// for any N.
     Rayleigh,
