@@ -31,11 +31,18 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         .out
         .clone()
         .unwrap_or_else(|| crate::project_root().join("target").join("reproduction"));
+    // Everything goes into a staging directory that replaces `out` only when every item
+    // succeeded: a failed run leaves the previous report untouched.
+    let staged = pararoll_cli::staged_dir::StagedDir::new(&out)?;
     for sub in ["fig", "data"] {
-        std::fs::create_dir_all(out.join(sub))
-            .with_context(|| format!("creating {}", out.join(sub).display()))?;
+        std::fs::create_dir_all(staged.path().join(sub))
+            .with_context(|| format!("creating {}", staged.path().join(sub).display()))?;
     }
-    let ctx = Context::new(out, options.quick, Reference::load()?);
+    let ctx = Context::new(
+        staged.path().to_path_buf(),
+        options.quick,
+        Reference::load()?,
+    );
     let mut report = Report::new(if options.quick { "quick" } else { "full" });
     crate::catalogue::list_all(&mut report);
 
@@ -82,6 +89,8 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
     }
     progress.finish_and_clear();
     report.write(ctx.out())?;
+    drop(ctx);
+    staged.commit()?;
     let counts: Vec<String> = report
         .status_counts()
         .into_iter()
@@ -90,7 +99,7 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         .collect();
     eprintln!(
         "wrote {} — papers' items: {}",
-        ctx.out().join("REPORT.md").display(),
+        out.join("REPORT.md").display(),
         counts.join(", ")
     );
     Ok(report)

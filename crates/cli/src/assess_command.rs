@@ -59,9 +59,12 @@ impl AssessCommand {
         let sea_states = cfg.all_sea_states()?;
         let (length, gm, gamma) = (ship.length_m, ship.gm_m, ship.gamma);
         let started = Instant::now();
-        if let Some(dir) = &self.out {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        }
+        // --out is written into a staging directory that replaces it only on success.
+        let staged = self
+            .out
+            .as_deref()
+            .map(pararoll_cli::staged_dir::StagedDir::new)
+            .transpose()?;
         // Progress over all realisations of all sea states, on a terminal only.
         let total_runs = (a.realisations * sea_states.len()) as u64;
         let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
@@ -209,7 +212,7 @@ impl AssessCommand {
                 .map(|k| mc.iter().map(|m| m.sums[k]).sum::<f64>() / count)
                 .collect();
             let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
-            let figure = if let Some(dir) = &self.out {
+            let figure = if let Some(dir) = staged.as_ref().map(|d| d.path()) {
                 let name = format!("sea_state_{s}_roll_pdf");
                 let title = format!(
                     "sea state {s}: {} Hs {:?} m, roll PDF",
@@ -275,7 +278,7 @@ impl AssessCommand {
             "operational": combined,
             "elapsed_s": started.elapsed().as_secs_f64(),
         });
-        if let Some(dir) = &self.out {
+        if let Some(dir) = staged.as_ref().map(|d| d.path()) {
             std::fs::write(
                 dir.join("result.json"),
                 serde_json::to_string_pretty(&result)?,
@@ -309,6 +312,9 @@ impl AssessCommand {
                 }
             }
             std::fs::write(dir.join("report.md"), md)?;
+        }
+        if let Some(dir) = staged {
+            dir.commit()?;
         }
         serde_json::to_writer_pretty(&mut *out, &result)?;
         writeln!(out)?;

@@ -179,3 +179,68 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
     assert!(err.contains("ship.gm_m"), "{err}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// A run that fails after it started (the last scatter cell's absurd period makes its filter
+/// fit unstable, after four sea states have been computed and their figures drawn) leaves the
+/// earlier `--out` untouched, and leaves no staging directory behind.
+#[test]
+fn a_failed_run_leaves_earlier_output_untouched() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = std::env::temp_dir().join(format!("pararoll-assess-atomic-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let polynomials =
+        std::fs::read_to_string(root.join("examples/assess_scatter_polynomials.toml"))
+            .unwrap()
+            .replace("realisations = ", "realisations = 1 #")
+            .replace("duration_s = ", "duration_s = 60.0 #");
+    let good = dir.join("good.toml");
+    std::fs::write(&good, &polynomials).unwrap();
+    let out_dir = dir.join("out");
+    let run = |config: &std::path::Path| {
+        Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(["assess", "--config"])
+            .arg(config)
+            .arg("--out")
+            .arg(&out_dir)
+            .output()
+            .unwrap()
+    };
+    let first = run(&good);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let snapshot = || -> Vec<(std::ffi::OsString, Vec<u8>)> {
+        let mut files: Vec<_> = std::fs::read_dir(&out_dir)
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                (e.file_name(), std::fs::read(e.path()).unwrap())
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    let before = snapshot();
+    let late = dir.join("late.toml");
+    let broken = polynomials.replace(
+        "period_s = [8.0, 10.0, 12.0]",
+        "period_s = [8.0, 10.0, 1e6]",
+    );
+    assert_ne!(broken, polynomials);
+    std::fs::write(&late, broken).unwrap();
+    let failed = run(&late);
+    assert!(!failed.status.success(), "the last sea state should fail");
+    assert!(String::from_utf8_lossy(&failed.stderr).contains("sea_states[4]"));
+    assert!(before.len() >= 3, "result, report and figures");
+    assert!(snapshot() == before, "the earlier output changed");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".partial-"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    let _ = std::fs::remove_dir_all(dir);
+}
