@@ -4,10 +4,7 @@
 //! included — the user's path of `pararoll moments`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pararoll_closure::{
-    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
-};
-use pararoll_filter::LinearFilter;
+use pararoll_closure::{RollFilterCoefficients, SteadySource, SteadyStateOptions};
 
 /// The shipped examples/moments_roll_dtc_c11dims.toml.
 fn coefficients() -> RollFilterCoefficients {
@@ -26,9 +23,6 @@ fn coefficients() -> RollFilterCoefficients {
 
 fn generate_and_solve(c: &mut Criterion) {
     let coefficients = coefficients();
-    let sde = coefficients.sde().unwrap();
-    let filter = LinearFilter::new(coefficients.alpha.clone(), coefficients.k).unwrap();
-    let p = filter.stationary_covariance().unwrap();
     let mut group = c.benchmark_group("closure_parametric_roll_8state");
     group.sample_size(10);
     for (k, label) in [
@@ -38,25 +32,12 @@ fn generate_and_solve(c: &mut Criterion) {
     ] {
         group.bench_function(label, |b| {
             b.iter(|| {
-                let sys = ClosedMomentSystem::new(&sde, k).unwrap();
-                let start = |v: f64| {
-                    coefficients
-                        .start(
-                            &sys,
-                            &RollFilterStart::Consistent {
-                                roll_variance_rad2: v,
-                                filter_covariance: p.clone(),
-                                even_perturbation: 0.0,
-                            },
-                        )
-                        .unwrap()
-                };
-                let options = SteadyStateOptions {
-                    extra_starts: vec![start(0.0)],
-                    ..SteadyStateOptions::default()
-                };
-                let s = sys
-                    .steady_state(&start(5f64.to_radians().powi(2)), &options)
+                let (_, s) = coefficients
+                    .consistent_steady_state(
+                        k,
+                        5f64.to_radians().powi(2),
+                        &SteadyStateOptions::default(),
+                    )
                     .unwrap();
                 if k >= 3 {
                     assert!(matches!(s.source, SteadySource::Root(_)));

@@ -8,9 +8,7 @@ use anyhow::{Context, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use pararoll_cli::roll_histogram::RollHistogram;
-use pararoll_closure::{
-    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
-};
+use pararoll_closure::{RollFilterCoefficients, SteadySource, SteadyStateOptions, up_to_order};
 use pararoll_filter::{FitOptions, StationarySampler, fit_filter};
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
 use pararoll_risk::{
@@ -127,27 +125,17 @@ impl AssessCommand {
             };
             // Closure: the consistent start and the library's steady state with stability
             // (the same as `pararoll moments` and the reproduction).
-            let sys = ClosedMomentSystem::new(&coefficients.sde()?, a.closure)?;
-            let p = filter.stationary_covariance()?;
-            let start = |v: f64| {
-                coefficients.start(
-                    &sys,
-                    &RollFilterStart::Consistent {
-                        roll_variance_rad2: v,
-                        filter_covariance: p.clone(),
-                        even_perturbation: 0.0,
-                    },
-                )
-            };
-            let options = SteadyStateOptions {
-                extra_starts: vec![start(0.0)?],
-                ..SteadyStateOptions::default()
-            };
-            let roll_index = sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]);
-            let (e11, closure_state, closure_stable) =
-                match sys.steady_state(&start(5f64.to_radians().powi(2))?, &options) {
-                    Ok(st) => (
-                        roll_index.map(|i| st.moments[i]),
+            let roll_index = [2, 0, 0, 0, 0, 0, 0, 0];
+            let (equations, (e11, closure_state, closure_stable)) = match coefficients
+                .consistent_steady_state(
+                    a.closure,
+                    5f64.to_radians().powi(2),
+                    &SteadyStateOptions::default(),
+                ) {
+                Ok((sys, st)) => (
+                    sys.len(),
+                    (
+                        sys.position(&roll_index).map(|i| st.moments[i]),
                         match st.source {
                             SteadySource::Root(_) => "stable root".to_owned(),
                             SteadySource::StationaryTransient => format!(
@@ -157,8 +145,12 @@ impl AssessCommand {
                         },
                         matches!(st.source, SteadySource::Root(_)),
                     ),
-                    Err(e) => (None, e.to_string(), false),
-                };
+                ),
+                Err(e) => (
+                    up_to_order(8, a.closure).len(),
+                    (None, e.to_string(), false),
+                ),
+            };
             // Monte Carlo check: the 8-state SDE.
             let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, filter)?;
             let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
@@ -254,7 +246,7 @@ impl AssessCommand {
             per_state.push(json!({
                 "sea_state": s, "kind": state.kind, "hs": state.hs, "tp": state.tp, "t01": state.t01, "probability": state.probability,
                 "filter": { "alpha": filter.alpha(), "k": filter.k(), "relative_l2_error": fit.relative_l2_error },
-                "closure": { "order": a.closure, "equations": sys.len(), "stable_root": closure_stable, "state": closure_state, "e_x1_sq_rad2": e11 },
+                "closure": { "order": a.closure, "equations": equations, "stable_root": closure_stable, "state": closure_state, "e_x1_sq_rad2": e11 },
                 "monte_carlo": { "realisations": a.realisations, "duration_s": a.duration_s, "e_x1_sq_rad2": raw[1], "kurtosis": raw[3] / (raw[1] * raw[1]) },
                 "pdf_type2": pdf.as_ref().map(|f| json!({ "d": f.d, "objective": f.objective })),
                 "figure": figure,

@@ -45,6 +45,21 @@ pub struct LineChart {
     pub series: Vec<Series>,
 }
 
+/// The chart frame every panel shares: caption, margin and label areas.
+fn frame<'a, 'b, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    caption_px: u32,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut builder = ChartBuilder::on(root);
+    builder
+        .caption(caption, ("sans-serif", caption_px))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70);
+    builder
+}
+
 /// How a chart is laid out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Layout {
@@ -173,11 +188,7 @@ impl LineChart {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let ((x0, x1), (y0, y1)) = self.ranges();
-        let chart = ChartBuilder::on(root)
-            .caption(&self.title, ("sans-serif", caption_px))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
+        let chart = frame(root, &self.title, caption_px)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
         self.finish(chart, &|_| true)
@@ -203,11 +214,7 @@ impl LineChart {
             .map(|p| p.1);
         let (lo, hi) = positive.fold((f64::MAX, f64::MIN), |(a, b), y| (a.min(y), b.max(y)));
         let (lo, hi) = if lo < hi { (lo, 2.0 * hi) } else { (1e-6, 1.0) };
-        let chart = ChartBuilder::on(root)
-            .caption("the tails, log scale", ("sans-serif", caption_px))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
+        let chart = frame(root, "the tails, log scale", caption_px)
             .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
             .map_err(err)?;
         self.finish(chart, &|y| y > 0.0)

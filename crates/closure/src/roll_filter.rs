@@ -2,7 +2,9 @@
 
 use nalgebra::DMatrix;
 
-use crate::{ClosedMomentSystem, ClosureError, Polynomial, PolynomialSde};
+use crate::{
+    ClosedMomentSystem, ClosureError, Polynomial, PolynomialSde, SteadyState, SteadyStateOptions,
+};
 
 /// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3. With the
 /// `serde` feature it reads the `[roll_filter]` table of a moments TOML (docs/moments.md).
@@ -276,5 +278,40 @@ impl RollFilterCoefficients {
             }
         }
         Ok(Some((0.5 * (lo + hi)).exp()))
+    }
+}
+
+impl RollFilterCoefficients {
+    /// The steady state of p2 eq 20 at closure order `order` the way the product seeks it:
+    /// from the consistent start (zero means, roll Gaussian with `roll_variance_rad2`, the
+    /// filter at its stationary covariance, independent), with the upright state added as one
+    /// more Newton start, so its root is reported too, as
+    /// `RootStart::Extra(options.extra_starts.len())`. Returns the system and its steady state.
+    ///
+    /// # Errors
+    /// The errors of [`RollFilterCoefficients::filter_stationary_covariance`],
+    /// [`RollFilterCoefficients::start`] and [`ClosedMomentSystem::steady_state`].
+    pub fn consistent_steady_state(
+        &self,
+        order: usize,
+        roll_variance_rad2: f64,
+        options: &SteadyStateOptions,
+    ) -> Result<(ClosedMomentSystem, SteadyState), ClosureError> {
+        let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
+        let filter_covariance = self.filter_stationary_covariance()?;
+        let start = |v: f64| {
+            self.start(
+                &sys,
+                &RollFilterStart::Consistent {
+                    roll_variance_rad2: v,
+                    filter_covariance: filter_covariance.clone(),
+                    even_perturbation: 0.0,
+                },
+            )
+        };
+        let mut options = options.clone();
+        options.extra_starts.push(start(0.0)?);
+        let state = sys.steady_state(&start(roll_variance_rad2)?, &options)?;
+        Ok((sys, state))
     }
 }

@@ -63,8 +63,10 @@ impl ClosedMomentSystem {
             states: vec![x.clone()],
         };
         let mut violated: Option<(f64, String)> = None;
+        // The state before the step, for the blow-up report (one buffer, reused).
+        let mut last = x.clone();
         for step in 1..=steps {
-            let last = x.clone();
+            last.copy_from_slice(&x);
             rk4_step_dyn(
                 |_, m, dm| self.rhs(m, dm, &mut ws),
                 (step - 1) as f64 * dt_s,

@@ -208,8 +208,10 @@ impl ClosedMomentSystem {
         let mut recorded = (o.record_every > 0).then(|| (vec![0.0], vec![x.clone()]));
         let mut violated: Option<(f64, String)> = None;
         let (mut stationary, mut spread, mut t_end) = (false, f64::INFINITY, 0.0);
+        // The state before the step, for the blow-up report (one buffer, reused).
+        let mut last = x.clone();
         for step in 1..=steps {
-            let last = x.clone();
+            last.copy_from_slice(&x);
             rk4_step_dyn(
                 |_, m, dm| self.rhs(m, dm, &mut ws),
                 (step - 1) as f64 * o.dt_s,

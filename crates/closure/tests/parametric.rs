@@ -191,26 +191,10 @@ fn multiplicative_white_noise_oscillator_matches_its_closed_form() {
 #[test]
 fn third_and_fourth_order_find_a_stable_rolling_root() {
     let c = dtc_c11dims();
-    let p = filter_covariance(&c);
     for k in [3, 4] {
-        let sys = ClosedMomentSystem::new(&c.sde().unwrap(), k).unwrap();
-        let start = |v: f64| {
-            c.start(
-                &sys,
-                &RollFilterStart::Consistent {
-                    roll_variance_rad2: v,
-                    filter_covariance: p.clone(),
-                    even_perturbation: 0.0,
-                },
-            )
-            .unwrap()
-        };
-        let options = SteadyStateOptions {
-            extra_starts: vec![start(0.0)],
-            ..SteadyStateOptions::default()
-        };
-        let s = sys
-            .steady_state(&start(5f64.to_radians().powi(2)), &options)
+        let options = SteadyStateOptions::default();
+        let (sys, s) = c
+            .consistent_steady_state(k, 5f64.to_radians().powi(2), &options)
             .unwrap();
         let roll = position(&sys, &[(0, 2)]);
         assert!(s.stationary, "K = {k}");
@@ -228,7 +212,7 @@ fn third_and_fourth_order_find_a_stable_rolling_root() {
         let upright = s
             .roots
             .iter()
-            .find(|r| r.start == pararoll_closure::RootStart::Extra(0))
+            .find(|r| r.start == pararoll_closure::RootStart::Extra(options.extra_starts.len()))
             .expect("the upright root");
         assert!(upright.moments[roll].abs() < 1e-12);
         assert!(

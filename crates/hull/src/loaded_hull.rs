@@ -142,22 +142,18 @@ impl<H: Hydrostatics> LoadedHull<H> {
     ) -> Result<Self, HullError> {
         let t = positive("draught_m", draught_m)?;
         let gm = finite("gm_m", gm_m)?;
-        if t >= hull.lowest_top_m() {
-            return Err(HullError::OutOfRange {
-                name: "draught_m",
-                value: t,
-                allowed: "below the lowest deck point",
-            });
-        }
-        let p = particulars(
-            &hull,
-            t,
-            0.0,
-            positive("rho_kg_m3", rho_kg_m3)?,
-            perpendiculars.aft_x_m,
-            perpendiculars.lpp_m,
-        );
-        Self::new(hull, perpendiculars, t, p.km_m - gm, rho_kg_m3)
+        // One pass of the hydrostatics: KM does not depend on KG, so the particulars at
+        // KG = 0 give KG = KM − GM, and only GM changes with it.
+        let at_keel = Self::new(hull, perpendiculars, t, 0.0, rho_kg_m3)?;
+        let kg = at_keel.calm.km_m - gm;
+        Ok(Self {
+            kg_m: kg,
+            calm: Particulars {
+                gm_m: gm,
+                ..at_keel.calm
+            },
+            ..at_keel
+        })
     }
 
     /// The geometry.

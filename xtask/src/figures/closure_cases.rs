@@ -8,10 +8,9 @@ use std::f64::consts::PI;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use nalgebra::DMatrix;
 use pararoll_closure::{
     ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
-    cumulants_from_moments, moments_from_cumulants,
+    cumulants_from_moments, moments_from_cumulants, up_to_order,
 };
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
@@ -42,7 +41,7 @@ const START_ROLL_DEG: f64 = 5.0;
 pub struct Case {
     /// Equations and higher moments per evaluation.
     pub equations: usize,
-    /// Higher moments computed per evaluation.
+    /// Higher moments computed per evaluation (0 when the solve failed).
     pub higher: usize,
     /// The moments of [`TABLE_MOMENTS`].
     pub moments: [f64; 6],
@@ -161,40 +160,20 @@ fn p2_start_case(c: &RollFilterCoefficients, k: usize) -> anyhow::Result<Case> {
 
 /// Ours: the consistent start, the library's steady state with stability (the upright state
 /// as a further Newton start).
-fn consistent_case(
-    c: &RollFilterCoefficients,
-    filter_covariance: &DMatrix<f64>,
-    k: usize,
-    record: bool,
-) -> anyhow::Result<Case> {
+fn consistent_case(c: &RollFilterCoefficients, k: usize, record: bool) -> anyhow::Result<Case> {
     let t0 = Instant::now();
-    let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
-    let start = |v: f64| {
-        c.start(
-            &sys,
-            &RollFilterStart::Consistent {
-                roll_variance_rad2: v,
-                filter_covariance: filter_covariance.clone(),
-                even_perturbation: 0.0,
-            },
-        )
-    };
     let options = SteadyStateOptions {
-        extra_starts: vec![start(0.0)?],
         record_every: if record { 25 } else { 0 },
         ..SteadyStateOptions::default()
     };
-    let case = match sys.steady_state(&start(START_ROLL_DEG.to_radians().powi(2))?, &options) {
-        Ok(s) => {
+    let case = match c.consistent_steady_state(k, START_ROLL_DEG.to_radians().powi(2), &options) {
+        Ok((sys, s)) => {
+            // The upright root: no roll (it may also be where the transient ended).
+            let roll = sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]);
             let upright = s
                 .roots
                 .iter()
-                .find(|r| {
-                    r.moments
-                        .iter()
-                        .zip(&options.extra_starts[0])
-                        .all(|(a, b)| (a - b).abs() < 1e-6 * (1.0 + b.abs()))
-                })
+                .find(|r| roll.is_some_and(|i| r.moments[i].abs() < 1e-12))
                 .map(|r| r.largest_growth_rate_per_s);
             let (method, stable_root, growth) = match s.source {
                 SteadySource::Root(i) => (
@@ -234,8 +213,9 @@ fn consistent_case(
             }
         }
         Err(e) => Case {
-            equations: sys.len(),
-            higher: sys.higher_moments(),
+            // The state moments up to order K of the 8 states; higher ones unknown here.
+            equations: up_to_order(8, k).len(),
+            higher: 0,
             moments: [f64::NAN; 6],
             roll_raw: [f64::NAN; 6],
             method: e.to_string(),
@@ -265,10 +245,8 @@ pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
     Ok(f.roll_filter)
 }
 
-/// The systems: label, coefficients, filter.
-fn systems(
-    ctx: &Context,
-) -> anyhow::Result<Vec<(&'static str, RollFilterCoefficients, LinearFilter)>> {
+/// The systems: label and coefficients (the filter is in them).
+fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoefficients)>> {
     let p2 = p2_filter(ctx)?;
     let restoring = p2_restoring(ctx)?;
     let r = &ctx.reference;
@@ -290,25 +268,20 @@ fn systems(
     let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
     let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, lpp, PI)?, speed, PI)?;
     let fit_004 = fit_filter(&encounter, FitOptions::new(6))?.filter;
-    let shared = shared_coefficients()?;
-    let shared_filter = LinearFilter::new(shared.alpha.clone(), shared.k)?;
     Ok(vec![
         (
             "fn0",
             coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.fit.filter)?,
-            p2.fit.filter.clone(),
         ),
         (
             "fn0_paper",
             coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.paper)?,
-            p2.paper.clone(),
         ),
         (
             "fn004",
             coefficients(r.p2("/damping/Fn_0.04/beta1")?, &fit_004)?,
-            fit_004,
         ),
-        ("shared", shared, shared_filter),
+        ("shared", shared_coefficients()?),
     ])
 }
 
@@ -318,8 +291,7 @@ pub fn closure_results(ctx: &Context) -> anyhow::Result<&ClosureResults> {
         return Ok(r);
     }
     let mut out = ClosureResults::default();
-    for (label, c, filter) in systems(ctx)? {
-        let p = filter.stationary_covariance()?;
+    for (label, c) in systems(ctx)? {
         let record = label == "fn0";
         out.cases.insert(
             (label.to_owned(), "p2".to_owned(), 2),
@@ -328,7 +300,7 @@ pub fn closure_results(ctx: &Context) -> anyhow::Result<&ClosureResults> {
         for k in [2, 3, 4] {
             out.cases.insert(
                 (label.to_owned(), "consistent".to_owned(), k),
-                consistent_case(&c, &p, k, record && k <= 3)?,
+                consistent_case(&c, k, record && k <= 3)?,
             );
         }
     }
