@@ -14,6 +14,25 @@ pub enum AssessError {
         /// The allowed range, in words.
         allowed: &'static str,
     },
+    /// The assessment text is not valid TOML of the assessment's shape.
+    #[error("invalid assessment file: {0}")]
+    Toml(String),
+    /// A field of the assessment out of its range or in conflict with another; the message
+    /// starts with the field's path in the file (`ship.gm_m`, `sea_states[2].hs`, …).
+    #[error("{0}")]
+    Config(String),
+    /// The work an assessment asks for exceeds a stated limit.
+    #[error("{what} = {requested:.3e}: allowed at most {limit:.3e} ({hint})")]
+    TooMuchWork {
+        /// What was counted, in the file's words.
+        what: &'static str,
+        /// The count asked for.
+        requested: f64,
+        /// The limit.
+        limit: f64,
+        /// How to stay under it.
+        hint: &'static str,
+    },
     /// From the spectra layer.
     #[error("spectrum: {0}")]
     Spectrum(#[from] pararoll_spectra::SpectrumError),
@@ -23,6 +42,38 @@ pub enum AssessError {
     /// From the closure layer.
     #[error("closure: {0}")]
     Closure(#[from] pararoll_closure::ClosureError),
+    /// From the hull layer.
+    #[error("ship: {0}")]
+    Hull(#[from] pararoll_hull::HullError),
+    /// From the roll-model layer.
+    #[error("ship: roll model: {0}")]
+    Ship(#[from] pararoll_ship::ShipError),
+    /// From the integrators.
+    #[error("simulation: {0}")]
+    Integrate(#[from] pararoll_integrate::IntegrateError),
+    /// From the risk layer.
+    #[error("risk: {0}")]
+    Risk(#[from] pararoll_risk::RiskError),
+    /// The Monte Carlo ensemble left the physical range (roll beyond ±π or not finite): the
+    /// statistics would be meaningless, so none are given.
+    #[error(
+        "realisation {realisation}: roll left the physical range at t = {t_s} s \
+         (|φ| > π or not finite); the ship capsizes or the model is outside its range"
+    )]
+    BlownUp {
+        /// Index of the first realisation that blew up.
+        realisation: usize,
+        /// Time of the blow-up, s.
+        t_s: f64,
+    },
+    /// One sea state of an assessment failed; which one.
+    #[error("sea_states[{index}]: {source}")]
+    SeaState {
+        /// Index of the sea state (the `[[sea_states]]` first, then the scatter cells).
+        index: usize,
+        /// What failed.
+        source: Box<AssessError>,
+    },
     /// A cell of a map failed; which one.
     #[error("T01 = {t01_s} s, Fn = {froude}: {source}")]
     Cell {

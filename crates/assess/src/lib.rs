@@ -1,10 +1,23 @@
 //! # pararoll-assess
 //!
 //! The parametric-roll chain as a library, for the shells (CLI, reproduction, Python) to call
-//! rather than re-implement. SI units; angles in radians; one-sided spectra.
+//! rather than re-implement. SI units; angles in radians unless a name says `_deg`; one-sided
+//! spectra.
 //!
 //! ## Contents
-//! - [`RollShip`]: what the roll model of p2 eqs 18–21 needs of a ship.
+//! - [`Assessment`]: one ship, its sea states (or a scatter diagram) and the analysis, read
+//!   from TOML ([`Assessment::from_toml_str`], docs/assess.md) and run by
+//!   [`Assessment::run`] → [`AssessmentResult`]: per sea state Grim's effective wave in
+//!   encounter frequency (p2 eqs 2–6), the 6th-order filter (eqs 7–11), the closure moments
+//!   (eqs 13–24), the Monte Carlo of the 8-state SDE (eq 20), the type-2 PDF (eqs 26–28) and
+//!   Poisson rates (p1 eq 1.31); over the sea states the operational rate and risk.
+//! - [`RollShip`]: what the roll model of p2 eqs 18–21 needs of a ship, and the one place that
+//!   turns it into the path model ([`RollShip::roll_model`]) and the polynomial SDE
+//!   ([`RollShip::roll_filter_coefficients`]); [`ShipSpec::roll_ship`] makes it from a hull,
+//!   tables or polynomials.
+//! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system with its observers
+//!   (moments, histogram, threshold entries, extremes), streaming and bit-identical for any
+//!   thread count; [`RollHistogram`].
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
 //!   state ([`ThresholdMapSpec`] → [`ThresholdCell`]s).
@@ -23,10 +36,28 @@
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod assessment;
+mod assessment_result;
 mod error;
+mod roll_ensemble;
+mod roll_histogram;
 mod roll_ship;
+mod sea_state;
+mod ship_restoring;
+mod spec;
 mod threshold_map;
 
+pub use assessment::Progress;
+pub use assessment_result::{
+    AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
+    PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
+};
 pub use error::AssessError;
+pub use roll_ensemble::{
+    MAX_PATH_STEPS, MAX_REALISATIONS, RollEnsemble, RollEnsembleResult, RollPath,
+};
+pub use roll_histogram::RollHistogram;
 pub use roll_ship::RollShip;
+pub use ship_restoring::RestoringProvenance;
+pub use spec::{AnalysisSpec, Assessment, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec};
 pub use threshold_map::{ThresholdCell, ThresholdMapSpec, threshold_map};

@@ -1,5 +1,9 @@
 //! What the roll model of p2 eqs 18–21 needs of a ship.
 
+use pararoll_closure::RollFilterCoefficients;
+use pararoll_filter::LinearFilter;
+use pararoll_ship::{GmVariation, Restoring, RollModel};
+
 use crate::AssessError;
 
 /// A ship as the roll model sees it: length for Grim's effective wave and the Froude number,
@@ -70,5 +74,44 @@ impl RollShip {
             });
         }
         Ok(())
+    }
+}
+
+impl RollShip {
+    /// Natural roll frequency ω0 = 2π/T, rad/s.
+    pub fn omega0_rad_s(&self) -> f64 {
+        std::f64::consts::TAU / self.roll_period_s
+    }
+
+    /// The roll model of p2 eqs 18–19 (odd-polynomial GZ, polynomial ΔGM), for the SDE
+    /// ensemble ([`pararoll_ship::RollFilterSde`]).
+    ///
+    /// # Errors
+    /// [`AssessError::Ship`] for parameters the model rejects.
+    pub fn roll_model(&self) -> Result<RollModel, AssessError> {
+        Ok(RollModel::new(
+            self.beta1_per_s,
+            self.beta3_s_per_rad2,
+            self.omega0_rad_s(),
+            self.gm_m,
+            Restoring::OddPolynomial(self.gamma),
+            GmVariation::Polynomial(self.rho.clone()),
+        )?)
+    }
+
+    /// The same model coupled with `filter` as the polynomial Itô system of p2 eq 20, for the
+    /// moment equations: the drift agrees with [`RollShip::roll_model`] driven by the filter
+    /// (tested in the workspace's `roll_filter_models_agree`).
+    pub fn roll_filter_coefficients(&self, filter: &LinearFilter) -> RollFilterCoefficients {
+        RollFilterCoefficients {
+            beta1: self.beta1_per_s,
+            beta3: self.beta3_s_per_rad2,
+            omega0: self.omega0_rad_s(),
+            gm_m: self.gm_m,
+            gamma: self.gamma,
+            rho: self.rho.clone(),
+            alpha: filter.alpha().to_vec(),
+            k: filter.k(),
+        }
     }
 }

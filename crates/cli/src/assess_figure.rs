@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
+use pararoll_assess::RollHistogram;
 use pararoll_cli::chart::{LineChart, Series};
-use pararoll_cli::roll_histogram::RollHistogram;
 use pararoll_risk::FittedPdf;
 
 /// Writes `<stem>.svg` and `<stem>.png`: histogram, fitted PDF and Gaussian, all in 1/deg,

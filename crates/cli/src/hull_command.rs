@@ -99,7 +99,7 @@ struct Loading {
 
 impl Loading {
     fn load(&self) -> anyhow::Result<LoadedHull<HullGeometry>> {
-        let hull = hull_input::read_geometry(
+        let hull = pararoll_hull::HullGeometry::read(
             self.offsets.as_deref(),
             self.mesh.as_deref(),
             &self.mesh_args.options()?,
@@ -293,8 +293,12 @@ impl HullCommand {
                 points,
                 write,
             } => {
-                let geometry =
-                    hull_input::read_geometry(None, Some(&mesh), &mesh_args.options()?, "--mesh")?;
+                let geometry = pararoll_hull::HullGeometry::read(
+                    None,
+                    Some(&mesh),
+                    &mesh_args.options()?,
+                    "--mesh",
+                )?;
                 let HullGeometry::Mesh(m) = geometry else {
                     bail!("--mesh: expected a mesh");
                 };

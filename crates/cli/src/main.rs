@@ -5,9 +5,8 @@
 
 mod analysis_command;
 mod assess_command;
-mod assess_config;
 mod assess_figure;
-mod assess_ship;
+mod assess_report;
 mod filter_command;
 mod hull_command;
 mod hull_input;

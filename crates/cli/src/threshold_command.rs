@@ -7,11 +7,8 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
+use pararoll_assess::{Assessment, ThresholdMapSpec, threshold_map};
 use serde_json::json;
-
-use crate::assess_config::AssessConfig;
-use crate::assess_ship::assessed_ship;
 
 /// `pararoll moments threshold --config SHIP.toml [--closure 3] [--t01 …] [--froude …]`.
 #[derive(Debug, Args)]
@@ -40,27 +37,17 @@ impl ThresholdCommand {
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         let text = std::fs::read_to_string(&self.config)
             .with_context(|| format!("reading {}", self.config.display()))?;
-        let cfg: AssessConfig = toml::from_str(&text)
+        // Only `[ship]` is used, so the sea states are not required.
+        let cfg: Assessment = toml::from_str(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let ship = assessed_ship(&cfg.ship, base)?;
+        let (ship, provenance) = cfg.ship.roll_ship(base)?;
+        let lpp_m = ship.lpp_m;
         let spec = ThresholdMapSpec {
             closure_order: self.closure,
             hs_max_m: self.hs_max_m,
             heading_rad: cfg.ship.heading_deg.to_radians(),
-            ..ThresholdMapSpec::new(
-                RollShip {
-                    lpp_m: ship.length_m,
-                    gm_m: ship.gm_m,
-                    roll_period_s: cfg.ship.roll_period_s,
-                    beta1_per_s: cfg.ship.beta1,
-                    beta3_s_per_rad2: cfg.ship.beta3,
-                    gamma: ship.gamma,
-                    rho: ship.rho.clone(),
-                },
-                self.t01_s.clone(),
-                self.froude.clone(),
-            )
+            ..ThresholdMapSpec::new(ship, self.t01_s.clone(), self.froude.clone())
         };
         let bar = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
             ProgressBar::new((self.t01_s.len() * self.froude.len()) as u64)
@@ -82,7 +69,7 @@ impl ThresholdCommand {
             &mut *out,
             &json!({
                 "closure_order": self.closure, "heading_deg": cfg.ship.heading_deg,
-                "restoring_from": ship.source, "lpp_m": ship.length_m,
+                "restoring_from": provenance.source, "lpp_m": lpp_m,
                 "hs_max_m": self.hs_max_m,
                 "cells": rows,
                 "meaning": "H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (null: stable up to hs_max_m)",

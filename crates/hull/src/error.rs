@@ -41,6 +41,28 @@ pub enum HullError {
     /// A triangle mesh that is not a closed, consistently oriented hull surface.
     #[error("mesh: {0}")]
     Mesh(#[from] MeshError),
+    /// A hull file could not be opened or read.
+    #[error("{path}: {reason}")]
+    Io {
+        /// The file, as given.
+        path: String,
+        /// The system's message.
+        reason: String,
+    },
+    /// A hull file was read but its content is not a valid hull.
+    #[error("{path}: {source}")]
+    InFile {
+        /// The file, as given.
+        path: String,
+        /// What is wrong with it.
+        source: Box<HullError>,
+    },
+    /// The input names no hull file or more than one.
+    #[error("{what}: give exactly one")]
+    ExactlyOneFile {
+        /// The inputs in the caller's words (`--offsets/--mesh`, `ship.offsets, ship.mesh`).
+        what: String,
+    },
     /// Reading an offsets file failed.
     #[error("offsets file, line {line}: {reason}")]
     Parse {

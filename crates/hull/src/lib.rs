@@ -41,6 +41,7 @@ mod dtc;
 mod error;
 mod fit;
 mod froude_krylov;
+mod hull_file;
 mod hull_geometry;
 mod hydrostatics;
 mod loaded_hull;

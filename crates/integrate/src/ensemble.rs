@@ -62,6 +62,50 @@ impl Ensemble {
         indices.into_iter().zip(results).collect()
     }
 
+    /// As [`Ensemble::run`], in streaming memory: realisations run in parallel blocks of
+    /// `block` (at least 1), and each result is handed to `fold(accumulator, index, result)`
+    /// in index order as soon as its block is done, so at most `block` results are held at a
+    /// time. The accumulator is the same bit for bit for any thread count and any `block`.
+    /// `progress(done, total)` is called after each realisation.
+    pub fn run_folded<T, A, F, G>(
+        &self,
+        block: usize,
+        mut accumulator: A,
+        run: F,
+        mut fold: G,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> A
+    where
+        T: Send,
+        F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
+        G: FnMut(&mut A, usize, T),
+    {
+        let block = block.max(1);
+        let done = AtomicUsize::new(0);
+        let total = self.realisations;
+        let mut start = 0;
+        while start < total {
+            let end = start.saturating_add(block).min(total);
+            let results: Vec<T> = (start..end)
+                .into_par_iter()
+                .map(|i| {
+                    let mut rng = realisation_rng(self.seed, i as u64);
+                    let out = run(i, &mut rng);
+                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if let Some(p) = progress {
+                        p(d, total);
+                    }
+                    out
+                })
+                .collect();
+            for (k, r) in results.into_iter().enumerate() {
+                fold(&mut accumulator, start + k, r);
+            }
+            start = end;
+        }
+        accumulator
+    }
+
     fn run_indices<T, F>(
         &self,
         indices: Vec<usize>,

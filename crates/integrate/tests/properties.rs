@@ -149,3 +149,30 @@ fn ensembles_are_bit_identical_for_any_thread_count() {
     );
     assert_eq!(merged.into_iter().map(|(_, v)| v).collect::<Vec<_>>(), full);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// The streaming fold sees every realisation once, in index order, with the same
+    /// generator as the collecting run, for any block size and thread count.
+    #[test]
+    fn folded_ensembles_equal_the_collected_run(
+        realisations in 0usize..40,
+        block in 0usize..50,
+        threads in 1usize..4,
+        seed in 0u64..1000,
+    ) {
+        use rand::Rng;
+        let ensemble = Ensemble { realisations, seed };
+        let draw = |i: usize, rng: &mut rand_xoshiro::Xoshiro256PlusPlus| (i, rng.next_u64());
+        let full = ensemble.run(draw, None);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let folded = pool.install(|| {
+            ensemble.run_folded(block, Vec::new(), draw, |acc: &mut Vec<(usize, u64)>, i, r| {
+                assert_eq!(i, r.0);
+                acc.push(r);
+            }, None)
+        });
+        prop_assert_eq!(folded, full);
+    }
+}

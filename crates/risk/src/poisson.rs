@@ -72,12 +72,6 @@ impl RateEstimate {
                 got: 0,
             });
         }
-        check(
-            "confidence",
-            confidence,
-            confidence > 0.0 && confidence < 1.0,
-            "(0, 1)",
-        )?;
         let mut exposure = 0.0;
         let mut events = 0;
         for o in observations {
@@ -89,7 +83,24 @@ impl RateEstimate {
             )?;
             events += usize::from(o.event);
         }
-        check("total exposure_h", exposure, exposure > 0.0, "> 0")?;
+        Self::from_counts(events, exposure, confidence)
+    }
+
+    /// The same estimate from the counts alone: `events` Poisson events observed over a total
+    /// exposure of `exposure_h` hours (e.g. entries of simulated roll into |φ| > c, counted
+    /// over every realisation), λ̂ = d/T with the exact (Garwood) interval at `confidence`.
+    ///
+    /// # Errors
+    /// [`RiskError::OutOfRange`] for an exposure not > 0 or not finite, or a confidence
+    /// outside (0, 1).
+    pub fn from_counts(events: usize, exposure_h: f64, confidence: f64) -> Result<Self, RiskError> {
+        check(
+            "confidence",
+            confidence,
+            confidence > 0.0 && confidence < 1.0,
+            "(0, 1)",
+        )?;
+        let exposure = check("total exposure_h", exposure_h, exposure_h > 0.0, "> 0")?;
         let alpha = 1.0 - confidence;
         let d = events as f64;
         let lower = if events == 0 {

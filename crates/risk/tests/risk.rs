@@ -81,6 +81,30 @@ fn censored_mle_interval_has_its_coverage() {
     );
 }
 
+/// Counts alone give the same estimate as the waiting times they summarise, and the Garwood
+/// interval for zero events is [0, −ln(α/2)/T] (χ²(2) is exponential with mean 2).
+#[test]
+fn rate_from_counts_matches_the_waiting_times() {
+    let obs: Vec<WaitingTime> = std::iter::once(WaitingTime {
+        duration_h: 12.5,
+        event: false,
+    })
+    .chain((0..7).map(|_| WaitingTime {
+        duration_h: 0.0,
+        event: true,
+    }))
+    .collect();
+    let a = RateEstimate::censored_mle(&obs, 0.9).unwrap();
+    let b = RateEstimate::from_counts(7, 12.5, 0.9).unwrap();
+    assert_eq!(a, b);
+    let zero = RateEstimate::from_counts(0, 10.0, 0.95).unwrap();
+    assert_eq!(zero.lower_per_h, 0.0);
+    assert!((zero.upper_per_h - (-(0.025f64).ln()) / 10.0).abs() < 1e-9);
+    assert!(RateEstimate::from_counts(1, 0.0, 0.95).is_err());
+    assert!(RateEstimate::from_counts(1, f64::INFINITY, 0.95).is_err());
+    assert!(RateEstimate::from_counts(1, 1.0, 1.0).is_err());
+}
+
 #[test]
 fn gev_and_gpd_recover_known_parameters() {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);

@@ -6,12 +6,12 @@
 
 use std::f64::consts::PI;
 
+use pararoll_assess::{RollEnsemble, RollHistogram};
 use pararoll_cli::chart::{LineChart, Series};
-use pararoll_cli::roll_histogram::RollHistogram;
-use pararoll_filter::{FitOptions, LinearFilter, StationarySampler, fit_filter};
-use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, rk4_step};
+use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_integrate::{Ensemble, RunningMoments, rk4_step};
 use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
-use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
@@ -25,14 +25,19 @@ const DURATION_S: f64 = 3600.0;
 /// Spacing of the roll trace kept from realisation 0 of the SDE for Fig 12, s.
 const TRACE_DT_S: f64 = 1.0;
 
-/// One realisation: the six time averages, the histogram of X1 and, for realisation 0 of the
-/// SDE, the roll trace every [`TRACE_DT_S`] in rad.
+/// One realisation: the six time averages and, for realisation 0 of the SDE, the roll trace
+/// every [`TRACE_DT_S`] in rad.
 pub(crate) struct Run {
     averages: [f64; 6],
-    histogram: RollHistogram,
     trace: Vec<f64>,
     /// Σ X1ᵏ over the samples, k = 0…6 (k = 0 counts them).
     powers: [f64; 7],
+}
+
+/// An ensemble's realisations in index order and the histogram of X1 over all of them.
+pub(crate) struct Runs {
+    per: Vec<Run>,
+    histogram: RollHistogram,
 }
 
 fn add_powers(powers: &mut [f64; 7], x: f64) {
@@ -60,7 +65,8 @@ pub struct RollMoments {
     pub histogram: RollHistogram,
 }
 
-pub(crate) fn roll_moments(runs: &[Run]) -> RollMoments {
+pub(crate) fn roll_moments(all: &Runs) -> RollMoments {
+    let runs = &all.per;
     let r = runs.len();
     let per = |k: usize| -> Vec<f64> { runs.iter().map(|x| x.powers[k] / x.powers[0]).collect() };
     let mean_ci = |v: &[f64]| {
@@ -88,12 +94,13 @@ pub(crate) fn roll_moments(runs: &[Run]) -> RollMoments {
         ex4: m4,
         kurtosis: (full, 1.96 * jvar.sqrt()),
         realisations: r,
-        histogram: merged(runs),
+        histogram: all.histogram.clone(),
     }
 }
 
 /// E[X1ᵏ], k = 1…6, over all samples of all realisations.
-fn raw_moments(runs: &[Run]) -> Vec<f64> {
+fn raw_moments(all: &Runs) -> Vec<f64> {
+    let runs = &all.per;
     let count: f64 = runs.iter().map(|r| r.powers[0]).sum();
     (1..7)
         .map(|k| runs.iter().map(|r| r.powers[k]).sum::<f64>() / count)
@@ -144,14 +151,14 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
     effective: &S,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Vec<Run>> {
+) -> anyhow::Result<Runs> {
     let dt = 0.02;
     let grid_dt = 0.5 * dt;
     let grid = FftGrid::for_record(DURATION_S, grid_dt)?;
     let n = (DURATION_S / grid_dt) as usize + 2;
     let bins = Discretisation::equal_energy(effective, 1000)?;
     let results = Ensemble { realisations, seed }.run(
-        |_, rng| -> anyhow::Result<Run> {
+        |_, rng| -> anyhow::Result<(Run, RollHistogram)> {
             let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
             let y = wave.sample_fft(0.0, &grid, n.min(grid.samples()))?;
             let sys = DrivenRoll {
@@ -175,65 +182,55 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 histogram.add(x[0]);
                 add_powers(&mut powers, x[0]);
             }
-            Ok(Run {
-                averages: averages(&m),
+            Ok((
+                Run {
+                    averages: averages(&m),
+                    trace: Vec::new(),
+                    powers,
+                },
                 histogram,
-                trace: Vec::new(),
-                powers,
-            })
+            ))
         },
         None,
     );
-    results.into_iter().collect()
+    let mut runs = Runs {
+        per: Vec::with_capacity(realisations),
+        histogram: RollHistogram::default(),
+    };
+    for r in results {
+        let (run, h) = r?;
+        runs.histogram.merge(&h);
+        runs.per.push(run);
+    }
+    Ok(runs)
 }
 
+/// The 8-state SDE through the product's ensemble (pararoll-assess): p2's set-up, observed
+/// every 0.02 s, realisation 0's roll kept every [`TRACE_DT_S`].
 pub(crate) fn sde_runs(
     model: &RollModel,
     filter: &LinearFilter,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Vec<Run>> {
-    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
-    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
-    let stationary = StationarySampler::new(filter)?;
-    let steps = (DURATION_S / 0.001) as usize;
-    let results = Ensemble { realisations, seed }.run(
-        |index, rng| {
-            // The filter starts from its stationary distribution, the roll at 5° (p2 §4.2).
-            let y0 = stationary.sample(rng);
-            let mut x = RollFilterSde::<8>::state(5f64.to_radians(), 0.0, y0.as_slice());
-            let mut m = [
-                RunningMoments::new(),
-                RunningMoments::new(),
-                RunningMoments::new(),
-            ];
-            let mut histogram = RollHistogram::default();
-            let mut powers = [0.0; 7];
-            let mut trace = Vec::new();
-            let trace_every = (TRACE_DT_S / 0.001).round() as usize;
-            for i in 0..steps {
-                x = stepper.step(&sde, i as f64 * 0.001, &x, rng);
-                if i % 20 == 19 {
-                    m[0].push(x[0]);
-                    m[1].push(x[1]);
-                    m[2].push(x[2]);
-                    histogram.add(x[0]);
-                    add_powers(&mut powers, x[0]);
-                }
-                if index == 0 && i % trace_every == trace_every - 1 {
-                    trace.push(x[0]);
-                }
-            }
-            Run {
-                averages: averages(&m),
-                histogram,
-                trace,
-                powers,
-            }
-        },
-        None,
-    );
-    Ok(results)
+) -> anyhow::Result<Runs> {
+    let ensemble = RollEnsemble {
+        trace_every: Some((TRACE_DT_S / 0.001).round() as usize),
+        ..RollEnsemble::p2(realisations, DURATION_S, seed)
+    };
+    let result = ensemble.run(model, filter, None)?;
+    let per = result
+        .paths
+        .into_iter()
+        .map(|p| Run {
+            averages: averages(&p.moments),
+            trace: p.trace,
+            powers: p.roll_powers,
+        })
+        .collect();
+    Ok(Runs {
+        per,
+        histogram: result.histogram,
+    })
 }
 
 /// Tables 4 (Fn = 0) and 6 (Fn = 0.04), superposition and SDE columns.
@@ -275,7 +272,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
-        let variance = ensemble(&sde)[1].0 - ensemble(&sde)[0].0.powi(2);
+        let variance = ensemble(&sde.per)[1].0 - ensemble(&sde.per)[0].0.powi(2);
         // Judged from the result: with r.m.s. roll under 1° the ship has not rolled
         // parametrically (what remains is the decay of the initial 5°).
         if id == "table4" && !(variance > 1f64.to_radians().powi(2)) {
@@ -291,12 +288,17 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
             .insert(fn_key.to_owned(), roll_moments(&sde));
         if id == "table4" {
-            fn0 = Some((merged(&sup), merged(&sde), sde[0].trace.clone(), variance));
-            fn0_sde = Some((merged(&sde), raw_moments(&sde), variance));
+            fn0 = Some((
+                sup.histogram.clone(),
+                sde.histogram.clone(),
+                sde.per[0].trace.clone(),
+                variance,
+            ));
+            fn0_sde = Some((sde.histogram.clone(), raw_moments(&sde), variance));
         } else {
-            fn004_sde = Some((merged(&sde), raw_moments(&sde), variance));
+            fn004_sde = Some((sde.histogram.clone(), raw_moments(&sde), variance));
         }
-        for (kind, per) in [("superposition", &sup), ("sde", &sde)] {
+        for (kind, per) in [("superposition", &sup.per), ("sde", &sde.per)] {
             for (i, (mean, half)) in ensemble(per).iter().enumerate() {
                 let name = TABLE_MOMENTS[i].0;
                 let key = format!("p2.{id}.{kind}.{name}");
@@ -430,15 +432,6 @@ pub(crate) fn fitted_pdf_figure(
         ))
         .figure(id);
     Ok(())
-}
-
-/// The histograms of all realisations added together.
-fn merged(runs: &[Run]) -> RollHistogram {
-    let mut h = RollHistogram::default();
-    for r in runs {
-        h.merge(&r.histogram);
-    }
-    h
 }
 
 /// p2 Fig 12: roll of realisation 0 of the SDE at Fn = 0 over the hour.

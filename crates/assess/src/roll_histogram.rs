@@ -7,7 +7,7 @@ const BIN_DEG: f64 = 0.1;
 const SPAN_DEG: f64 = 60.0;
 
 /// Counts of sampled roll angles in fixed 0.1° bins over ±60°, plus those outside.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct RollHistogram {
     counts: Vec<u64>,
     outside: u64,

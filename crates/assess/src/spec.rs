@@ -1,53 +1,84 @@
-//! The assessment file of `pararoll assess` (docs/assess.md): ship, sea states, analysis,
-//! and the range check of every field, named by its path in the file.
+//! The assessment: one ship, its sea states and the analysis options, as read from TOML
+//! (docs/assess.md), with the range check of every field named by its path in the file.
 
 use std::path::PathBuf;
 
-use anyhow::bail;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+
+use crate::AssessError;
+
+/// Fails with the TOML path and the message, as `anyhow::bail!` did in the shell.
+macro_rules! bail {
+    ($($arg:tt)*) => {
+        return Err(AssessError::Config(format!($($arg)*)))
+    };
+}
 
 /// The whole file: one ship, its sea states and the analysis options.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct AssessConfig {
-    pub ship: ShipConfig,
+pub struct Assessment {
+    /// `[ship]`: hull or restoring, loading, roll period and damping.
+    pub ship: ShipSpec,
+    /// `[[sea_states]]`: the sea states taken one by one.
     #[serde(default)]
-    pub sea_states: Vec<SeaStateConfig>,
-    pub scatter: Option<ScatterConfig>,
+    pub sea_states: Vec<SeaStateSpec>,
+    /// `[scatter]`: a scatter diagram whose positive cells are added as sea states.
+    pub scatter: Option<ScatterSpec>,
+    /// `[analysis]`: closure order, Monte Carlo size, thresholds, exposure, seed.
     #[serde(default)]
-    pub analysis: AnalysisConfig,
+    pub analysis: AnalysisSpec,
 }
 
 /// `[ship]`: the restoring (from offsets, from GZ/ΔGM tables or as polynomials), loading,
 /// roll period and damping (units in the field names).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct ShipConfig {
+pub struct ShipSpec {
+    /// Offsets CSV of the hull (docs/hull.md), relative to the assessment file.
     pub offsets: Option<PathBuf>,
+    /// STL mesh of the hull (ASCII or binary, optionally gzip), relative to the assessment file.
     pub mesh: Option<PathBuf>,
+    /// Which file axes become the hull's x, y, z, e.g. `x,-y,z` (default `x,y,z`).
     pub mesh_axes: Option<String>,
+    /// Mesh scale, file units → m: one factor or one per hull axis (default 1).
     pub mesh_scale: Option<MeshScale>,
+    /// Hull-frame point (after scaling), m, that becomes the origin (default 0).
     pub mesh_origin_m: Option<[f64; 3]>,
+    /// Length between perpendiculars, m (Grim's effective wave, Froude number); required.
     pub lpp_m: Option<f64>,
+    /// x of the aft perpendicular in hull axes, m (default 0; with a hull only).
     pub aft_perpendicular_x_m: Option<f64>,
+    /// Draught, m (with a hull only).
     pub draught_m: Option<f64>,
+    /// Calm-water metacentric height, m (or `kg_m` with a hull).
     pub gm_m: Option<f64>,
+    /// Height of the centre of gravity above the baseline, m (with a hull, instead of `gm_m`).
     pub kg_m: Option<f64>,
+    /// GZ table `[heel_deg, gz_m]` rows, fitted by γ (p2 eq 18); without a hull.
     pub gz_table: Option<Vec<[f64; 2]>>,
+    /// ΔGM table `[elevation_m, dgm_m]` rows, fitted by ρ (p2 eq 19); without a hull.
     pub dgm_table: Option<Vec<[f64; 2]>>,
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (p2 eq 18, φ in rad); without a hull.
     pub gamma: Option<Vec<f64>>,
+    /// ρ1, ρ2, … of ΔGM in m against the effective elevation in m (p2 eq 19); without a hull.
     pub rho: Option<Vec<f64>>,
+    /// Natural roll period, s (ω0 = 2π/T).
     pub roll_period_s: f64,
+    /// Linear roll damping β1, 1/s (p2 eq 18).
     pub beta1: f64,
+    /// Cubic roll damping β3, s/rad² (p2 eq 18).
     pub beta3: f64,
+    /// Ship speed, m/s (default 0).
     #[serde(default)]
     pub speed_m_s: f64,
+    /// Heading from the wave direction, deg: 180 head seas (default), 0 following.
     #[serde(default = "head_seas")]
     pub heading_deg: f64,
 }
 
 /// `ship.mesh_scale`: one factor for all axes, or `[x, y, z]` (an affine stretch).
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
 #[serde(untagged)]
 pub enum MeshScale {
     /// The same factor on every axis.
@@ -61,14 +92,20 @@ fn head_seas() -> f64 {
 }
 
 /// One `[[sea_states]]` entry: spectrum kind and parameters, and its probability.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct SeaStateConfig {
+pub struct SeaStateSpec {
+    /// Spectrum family: `pm`, `jonswap` or `ittc`.
     pub kind: String,
+    /// Significant wave height (H1/3 for ITTC), m.
     pub hs: Option<f64>,
+    /// Peak period, s (PM, JONSWAP).
     pub tp: Option<f64>,
+    /// Mean period T01, s (ITTC).
     pub t01: Option<f64>,
+    /// JONSWAP peak enhancement γ (default 3.3).
     pub gamma: Option<f64>,
+    /// Probability (weight) of the sea state in the operational rate (default 1).
     #[serde(default = "one")]
     pub probability: f64,
 }
@@ -78,22 +115,26 @@ fn one() -> f64 {
 }
 
 /// `[scatter]`: a scatter diagram, probabilities of (Hs, period) cells for one spectrum kind.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct ScatterConfig {
+pub struct ScatterSpec {
+    /// Spectrum family: `pm`, `jonswap` or `ittc`.
     pub kind: String,
+    /// Significant wave heights of the rows, m.
     pub hs_m: Vec<f64>,
+    /// Periods of the columns, s (T01 or Tp, see `period`).
     pub period_s: Vec<f64>,
     /// `"t01"` or `"tp"`; defaults to t01 for ITTC and tp otherwise.
     pub period: Option<String>,
+    /// JONSWAP peak enhancement γ (default 3.3).
     pub gamma: Option<f64>,
     /// One row per Hs, one column per period.
     pub probability: Vec<Vec<f64>>,
 }
 
-impl ScatterConfig {
+impl ScatterSpec {
     /// The cells with a positive probability as sea states, row by row.
-    fn sea_states(&self) -> anyhow::Result<Vec<SeaStateConfig>> {
+    fn sea_states(&self) -> Result<Vec<SeaStateSpec>, AssessError> {
         if self.probability.len() != self.hs_m.len() {
             bail!(
                 "scatter.probability has {} rows: allowed one per scatter.hs_m ({})",
@@ -124,7 +165,7 @@ impl ScatterConfig {
                     "[0, inf)",
                 )?;
                 if *p > 0.0 {
-                    states.push(SeaStateConfig {
+                    states.push(SeaStateSpec {
                         kind: self.kind.clone(),
                         hs: Some(*hs),
                         tp: use_tp.then_some(*t),
@@ -140,24 +181,30 @@ impl ScatterConfig {
 }
 
 /// `[analysis]`: closure order, Monte Carlo size, thresholds, exposure and seed.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct AnalysisConfig {
-    #[serde(default = "two")]
+pub struct AnalysisSpec {
+    /// Closure order K, 1–8 (default 3; 2 cannot see parametric roll).
+    #[serde(default = "three")]
     pub closure: usize,
+    /// Monte Carlo realisations per sea state (default 20).
     #[serde(default = "twenty")]
     pub realisations: usize,
+    /// Duration of each realisation, s (default 1800).
     #[serde(default = "half_hour")]
     pub duration_s: f64,
+    /// Roll thresholds, deg (default 10, 20, 30).
     #[serde(default = "default_thresholds")]
     pub thresholds_deg: Vec<f64>,
+    /// Exposure over which the risk is given, h (default 100).
     #[serde(default = "hundred")]
     pub exposure_h: f64,
+    /// Seed of the Monte Carlo; sea state i uses seed + i (default 0).
     #[serde(default)]
     pub seed: u64,
 }
 
-impl Default for AnalysisConfig {
+impl Default for AnalysisSpec {
     fn default() -> Self {
         Self {
             closure: 3,
@@ -170,8 +217,8 @@ impl Default for AnalysisConfig {
     }
 }
 
-fn two() -> usize {
-    2
+fn three() -> usize {
+    3
 }
 fn twenty() -> usize {
     20
@@ -187,17 +234,17 @@ fn default_thresholds() -> Vec<f64> {
 }
 
 /// Fails unless `value` is finite and `ok(value)`; the message names `path` and `allowed`.
-fn check(path: &str, value: f64, ok: bool, allowed: &str) -> anyhow::Result<()> {
+fn check(path: &str, value: f64, ok: bool, allowed: &str) -> Result<(), AssessError> {
     if !(value.is_finite() && ok) {
         bail!("{path} = {value}: allowed {allowed}");
     }
     Ok(())
 }
 
-impl AssessConfig {
+impl Assessment {
     /// The `[[sea_states]]` in order, then the positive cells of `[scatter]`. Errors in a
     /// scatter cell name `scatter`; later errors name the expanded index `sea_states[i]`.
-    pub fn all_sea_states(&self) -> anyhow::Result<Vec<SeaStateConfig>> {
+    pub fn all_sea_states(&self) -> Result<Vec<SeaStateSpec>, AssessError> {
         let mut states = self.sea_states.clone();
         if let Some(scatter) = &self.scatter {
             states.extend(scatter.sea_states()?);
@@ -207,7 +254,7 @@ impl AssessConfig {
 
     /// Checks the ranges of every numeric field before any work starts. Physical checks that
     /// need the hull (draught below the deck) are made by the layer crates.
-    pub fn validate(&self) -> anyhow::Result<()> {
+    pub fn validate(&self) -> Result<(), AssessError> {
         let s = &self.ship;
         for (name, value) in [
             ("ship.lpp_m", s.lpp_m),
@@ -308,5 +355,19 @@ impl AssessConfig {
             "[0, inf) h",
         )?;
         Ok(())
+    }
+}
+
+impl Assessment {
+    /// Reads an assessment from TOML text (the format of docs/assess.md) and checks it.
+    ///
+    /// # Errors
+    /// [`AssessError::Toml`] for text that is not a valid assessment (unknown or missing
+    /// fields, wrong types, with the line), [`AssessError::Config`] for a value out of its
+    /// range, named by its path in the file.
+    pub fn from_toml_str(text: &str) -> Result<Self, AssessError> {
+        let spec: Self = toml::from_str(text).map_err(|e| AssessError::Toml(e.to_string()))?;
+        spec.validate()?;
+        Ok(spec)
     }
 }

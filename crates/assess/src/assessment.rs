@@ -1,0 +1,229 @@
+//! The chain for one ship and its sea states (docs/assess.md): per sea state the encountered
+//! effective wave, the fitted filter, the closure moments from the consistent start, the
+//! Monte Carlo of the 8-state SDE, the type-2 PDF and the Poisson rates of roll beyond each
+//! threshold; then the operational rate over the sea states and the risk over the exposure.
+
+use std::path::Path;
+use std::time::Instant;
+
+use pararoll_closure::{SteadySource, SteadyStateOptions, up_to_order};
+use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_risk::{
+    FittedPdf, PdfFamily, RateEstimate, probability_of_exceedance, scatter_rate_per_h,
+};
+use pararoll_ship::RollModel;
+
+use crate::assessment_result::{
+    AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
+    PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
+};
+use crate::roll_ensemble::{MAX_PATH_STEPS, RollEnsemble};
+use crate::spec::{Assessment, SeaStateSpec};
+use crate::{AssessError, RollShip};
+
+/// Initial roll of the Monte Carlo and, squared, the roll variance of the closure's
+/// consistent start: 5°.
+const START_ROLL_DEG: f64 = 5.0;
+
+/// Confidence of the rate intervals.
+const CONFIDENCE: f64 = 0.95;
+
+/// Progress of an assessment: `(realisations done, realisations in all)`.
+pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
+
+impl Assessment {
+    /// Runs the chain. `base` is the folder against which `ship.offsets` and `ship.mesh`
+    /// resolve (the assessment file's); `progress` is told of every realisation.
+    ///
+    /// # Errors
+    /// [`AssessError::Config`] for the spec (as [`Assessment::validate`]) and the ship;
+    /// [`AssessError::TooMuchWork`] above [`MAX_PATH_STEPS`] in all; a failed sea state as
+    /// [`AssessError::SeaState`] with its index, e.g. a blown-up Monte Carlo
+    /// ([`AssessError::BlownUp`]): no rate or risk is ever given from a failed simulation.
+    pub fn run(
+        &self,
+        base: &Path,
+        progress: Option<Progress<'_>>,
+    ) -> Result<AssessmentResult, AssessError> {
+        self.validate()?;
+        let started = Instant::now();
+        let a = &self.analysis;
+        let states = self.all_sea_states()?;
+        let path_steps = (states.len() * a.realisations) as f64 * (a.duration_s / 0.001);
+        if !(path_steps <= MAX_PATH_STEPS) {
+            return Err(AssessError::TooMuchWork {
+                what: "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
+                requested: path_steps,
+                limit: MAX_PATH_STEPS,
+                hint: "fewer sea states, realisations or a shorter analysis.duration_s",
+            });
+        }
+        let (ship, provenance) = self.ship.roll_ship(base)?;
+        let model = ship.roll_model()?;
+        let total = states.len() * a.realisations;
+        let mut sea_states = Vec::with_capacity(states.len());
+        for (index, state) in states.iter().enumerate() {
+            let done = index * a.realisations;
+            let tell = |d: usize, _: usize| {
+                if let Some(p) = progress {
+                    p(done + d, total);
+                }
+            };
+            let result = self
+                .sea_state(index, state, &ship, &model, &tell)
+                .map_err(|e| AssessError::SeaState {
+                    index,
+                    source: Box::new(e),
+                })?;
+            sea_states.push(result);
+        }
+        let probabilities: Vec<f64> = sea_states.iter().map(|s| s.probability).collect();
+        let operational = a
+            .thresholds_deg
+            .iter()
+            .enumerate()
+            .map(|(j, deg)| {
+                let rates: Vec<f64> = sea_states
+                    .iter()
+                    .map(|s| s.thresholds[j].rate_per_h)
+                    .collect();
+                let rate = scatter_rate_per_h(&probabilities, &rates)?;
+                Ok(OperationalRisk {
+                    threshold_deg: *deg,
+                    rate_per_h: rate,
+                    risk_over_exposure: probability_of_exceedance(rate, a.exposure_h)?,
+                })
+            })
+            .collect::<Result<_, AssessError>>()?;
+        Ok(AssessmentResult {
+            ship: ShipSummary {
+                restoring_from: provenance.source,
+                lpp_m: ship.lpp_m,
+                gm_m: ship.gm_m,
+                kg_m: provenance.kg_m,
+                gamma: ship.gamma,
+                rho: ship.rho.clone(),
+                omega0_rad_s: ship.omega0_rad_s(),
+            },
+            exposure_h: a.exposure_h,
+            sea_states,
+            operational,
+            elapsed_s: started.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// One sea state of the chain.
+    fn sea_state(
+        &self,
+        index: usize,
+        state: &SeaStateSpec,
+        ship: &RollShip,
+        model: &RollModel,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<SeaStateResult, AssessError> {
+        let a = &self.analysis;
+        let spectrum =
+            state.encountered_spectrum(ship.lpp_m, self.ship.speed_m_s, self.ship.heading_deg)?;
+        let fit = fit_filter(&spectrum, FitOptions::new(6))?;
+        let closure = closure_summary(ship, &fit.filter, a.closure);
+        let ensemble = RollEnsemble {
+            thresholds_rad: a.thresholds_deg.iter().map(|d| d.to_radians()).collect(),
+            ..RollEnsemble::p2(
+                a.realisations,
+                a.duration_s,
+                a.seed.wrapping_add(index as u64),
+            )
+        };
+        let mc = ensemble.run(model, &fit.filter, Some(progress))?;
+        let raw = mc.raw_roll_moments();
+        let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
+        let hours = a.realisations as f64 * a.duration_s / 3600.0;
+        let thresholds = a
+            .thresholds_deg
+            .iter()
+            .enumerate()
+            .map(|(j, deg)| {
+                let events = mc.entries(j);
+                let est = RateEstimate::from_counts(events, hours, CONFIDENCE)?;
+                let risk = |rate| probability_of_exceedance(rate, a.exposure_h);
+                Ok(ThresholdResult {
+                    threshold_deg: *deg,
+                    mc_entries: events,
+                    rate_per_h: est.rate_per_h,
+                    rate_95: [est.lower_per_h, est.upper_per_h],
+                    risk_over_exposure: risk(est.rate_per_h)?,
+                    risk_95: [risk(est.lower_per_h)?, risk(est.upper_per_h)?],
+                    pdf_exceedance: pdf
+                        .as_ref()
+                        .and_then(|f| f.exceedance(deg.to_radians()).ok()),
+                })
+            })
+            .collect::<Result<_, AssessError>>()?;
+        Ok(SeaStateResult {
+            sea_state: index,
+            kind: state.kind.clone(),
+            hs: state.hs,
+            tp: state.tp,
+            t01: state.t01,
+            probability: state.probability,
+            filter: FilterSummary {
+                alpha: fit.filter.alpha().to_vec(),
+                k: fit.filter.k(),
+                relative_l2_error: fit.relative_l2_error,
+            },
+            closure,
+            monte_carlo: MonteCarloSummary {
+                realisations: a.realisations,
+                duration_s: a.duration_s,
+                e_x1_sq_rad2: raw[1],
+                kurtosis: raw[3] / (raw[1] * raw[1]),
+            },
+            pdf_type2: pdf.as_ref().map(|f| PdfSummary {
+                d: f.d,
+                objective: f.objective,
+            }),
+            thresholds,
+            histogram: mc.histogram,
+            pdf,
+        })
+    }
+}
+
+/// The closure's steady state from the consistent start, as a diagnosed outcome: a closure
+/// that finds no steady state is reported with its reason, not as an error.
+fn closure_summary(
+    ship: &RollShip,
+    filter: &pararoll_filter::LinearFilter,
+    order: usize,
+) -> ClosureSummary {
+    let roll_index = [2, 0, 0, 0, 0, 0, 0, 0];
+    let found = ship
+        .roll_filter_coefficients(filter)
+        .consistent_steady_state(
+            order,
+            START_ROLL_DEG.to_radians().powi(2),
+            &SteadyStateOptions::default(),
+        );
+    match found {
+        Ok((sys, st)) => ClosureSummary {
+            order,
+            equations: sys.len(),
+            stable_root: matches!(st.source, SteadySource::Root(_)),
+            state: match st.source {
+                SteadySource::Root(_) => "stable root".to_owned(),
+                SteadySource::StationaryTransient => format!(
+                    "stationary transient, no stable root ({})",
+                    st.notes.join("; ")
+                ),
+            },
+            e_x1_sq_rad2: sys.position(&roll_index).map(|i| st.moments[i]),
+        },
+        Err(e) => ClosureSummary {
+            order,
+            equations: up_to_order(8, order).len(),
+            stable_root: false,
+            state: e.to_string(),
+            e_x1_sq_rad2: None,
+        },
+    }
+}

@@ -1,0 +1,101 @@
+//! From a sea state of the assessment to the spectrum the ship meets: the sea (PM, JONSWAP or
+//! ITTC), Grim's effective wave over the ship's length (p2 eqs 2–3) and the encounter
+//! spectrum at its speed and heading (p2 eqs 4–6).
+
+use std::sync::Arc;
+
+use pararoll_spectra::{
+    EncounterSpectrum, GrimEffectiveWave, Ittc, JONSWAP_MEAN_GAMMA, Jonswap, JonswapNormalisation,
+    PiersonMoskowitz, Spectrum,
+};
+
+use crate::AssessError;
+use crate::spec::SeaStateSpec;
+
+impl SeaStateSpec {
+    /// The sea spectrum alone, S(ω) in m²·s/rad. PM takes `hs` and `tp`; JONSWAP `hs`, `tp`
+    /// and optionally `gamma` (3.3); ITTC `hs` (H1/3) and `t01`.
+    ///
+    /// # Errors
+    /// [`AssessError::Config`] naming a missing or inapplicable field; [`AssessError::Spectrum`]
+    /// for values the spectrum rejects.
+    pub fn sea_spectrum(&self) -> Result<Arc<dyn Spectrum>, AssessError> {
+        let not_here = |names: &[(&str, bool)]| -> Result<(), AssessError> {
+            match names.iter().find(|(_, given)| *given) {
+                Some((name, _)) => Err(AssessError::Config(format!(
+                    "{name}: does not apply to kind = \"{}\"",
+                    self.kind
+                ))),
+                None => Ok(()),
+            }
+        };
+        let needs =
+            |what: &str| AssessError::Config(format!("kind = \"{}\" needs {what}", self.kind));
+        Ok(match self.kind.as_str() {
+            "pm" => {
+                not_here(&[("t01", self.t01.is_some()), ("gamma", self.gamma.is_some())])?;
+                let (Some(hs), Some(tp)) = (self.hs, self.tp) else {
+                    return Err(needs("hs and tp"));
+                };
+                Arc::new(PiersonMoskowitz::from_hs_tp(hs, tp)?)
+            }
+            "jonswap" => {
+                not_here(&[("t01", self.t01.is_some())])?;
+                let (Some(hs), Some(tp)) = (self.hs, self.tp) else {
+                    return Err(needs("hs and tp"));
+                };
+                let gamma = self.gamma.unwrap_or(JONSWAP_MEAN_GAMMA);
+                Arc::new(Jonswap::from_hs_tp(
+                    hs,
+                    tp,
+                    gamma,
+                    JonswapNormalisation::Standard,
+                )?)
+            }
+            "ittc" => {
+                not_here(&[("tp", self.tp.is_some()), ("gamma", self.gamma.is_some())])?;
+                let (Some(hs), Some(t01)) = (self.hs, self.t01) else {
+                    return Err(needs("hs (H1/3) and t01"));
+                };
+                Arc::new(Ittc::new(hs, t01)?)
+            }
+            other => {
+                return Err(AssessError::Config(format!(
+                    "kind = \"{other}\": allowed \"pm\", \"jonswap\" or \"ittc\""
+                )));
+            }
+        })
+    }
+
+    /// What the ship meets: Grim's effective wave over `lpp_m` (p2 eqs 2–3) in encounter
+    /// frequency at `speed_m_s` and `heading_deg` from the wave direction (p2 eqs 4–6; 180°
+    /// head seas).
+    ///
+    /// # Errors
+    /// As [`SeaStateSpec::sea_spectrum`]; [`AssessError::Config`] for beam seas, where the
+    /// effective wave vanishes; [`AssessError::Spectrum`] otherwise.
+    pub fn encountered_spectrum(
+        &self,
+        lpp_m: f64,
+        speed_m_s: f64,
+        heading_deg: f64,
+    ) -> Result<Arc<dyn Spectrum>, AssessError> {
+        if (heading_deg.rem_euclid(180.0) - 90.0).abs() < 1e-9 {
+            return Err(AssessError::Config(format!(
+                "ship.heading_deg = {heading_deg}: beam seas, where Grim's effective wave \
+                 vanishes (no parametric excitation); allowed headings other than 90° and 270°"
+            )));
+        }
+        let heading_rad = heading_deg.to_radians();
+        let effective = Arc::new(GrimEffectiveWave::new(
+            self.sea_spectrum()?,
+            lpp_m,
+            heading_rad,
+        )?);
+        Ok(Arc::new(EncounterSpectrum::new(
+            effective,
+            speed_m_s,
+            heading_rad,
+        )?))
+    }
+}

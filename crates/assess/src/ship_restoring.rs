@@ -1,0 +1,217 @@
+//! The restoring of the assessed ship, from one of three sources: a hull, as offsets or a mesh
+//! (hydrostatics and fits by pararoll-hull), GZ and ΔGM tables, or the polynomials γ and ρ of
+//! p2 eqs 18–19 directly.
+
+use std::path::Path;
+
+use pararoll_hull::{
+    Axis, HullGeometry, LoadedHull, MeshOptions, Perpendiculars, RestoringSampling,
+    fit_odd_polynomial, fit_polynomial_without_constant,
+};
+use serde::Serialize;
+
+use crate::spec::{MeshScale, ShipSpec};
+use crate::{AssessError, RollShip};
+
+/// Highest power of the ΔGM polynomial ρ (p2 eq 19).
+const RHO_ORDER: usize = 12;
+
+/// Density of sea water, kg/m³, for the hydrostatics of an assessed hull.
+const RHO_SEA_KG_M3: f64 = 1025.0;
+
+/// Where the roll model's restoring came from, for the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RestoringProvenance {
+    /// Height of the centre of gravity, m (known only with a hull).
+    pub kg_m: Option<f64>,
+    /// "sections", "mesh", "tables" or "polynomials" (mixed as "a + b").
+    pub source: String,
+}
+
+/// Fails with the field's path, as the file names it.
+fn config<T>(message: String) -> Result<T, AssessError> {
+    Err(AssessError::Config(message))
+}
+
+/// Adds the file's field names to an error of a layer crate.
+fn at(path: &str) -> impl Fn(AssessError) -> AssessError + '_ {
+    move |e| AssessError::Config(format!("{path}: {e}"))
+}
+
+fn not_with_hull(ship: &ShipSpec) -> Result<(), AssessError> {
+    for (name, given) in [
+        ("gz_table", ship.gz_table.is_some()),
+        ("dgm_table", ship.dgm_table.is_some()),
+        ("gamma", ship.gamma.is_some()),
+        ("rho", ship.rho.is_some()),
+    ] {
+        if given {
+            return config(format!(
+                "ship.{name}: not allowed with ship.offsets or ship.mesh (the hull gives it)"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn from_hull(
+    ship: &ShipSpec,
+    base: &Path,
+) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
+    not_with_hull(ship)?;
+    let scale = match ship.mesh_scale {
+        None => [1.0; 3],
+        Some(MeshScale::Uniform(s)) => [s; 3],
+        Some(MeshScale::PerAxis(s)) => s,
+    };
+    let options = MeshOptions {
+        axes: Axis::parse_triple(ship.mesh_axes.as_deref().unwrap_or("x,y,z"))
+            .map_err(|e| at("ship.mesh_axes")(e.into()))?,
+        scale,
+        origin_m: ship.mesh_origin_m.unwrap_or([0.0; 3]),
+    };
+    let hull = HullGeometry::read(
+        ship.offsets.as_ref().map(|p| base.join(p)).as_deref(),
+        ship.mesh.as_ref().map(|p| base.join(p)).as_deref(),
+        &options,
+        "ship.offsets, ship.mesh",
+    )?;
+    let Some(draught) = ship.draught_m else {
+        return config("ship.draught_m: required with ship.offsets or ship.mesh".into());
+    };
+    let Some(lpp) = ship.lpp_m else {
+        return config("ship.lpp_m: required (length between perpendiculars, m)".into());
+    };
+    let perp = Perpendiculars::new(ship.aft_perpendicular_x_m.unwrap_or(0.0), lpp)
+        .map_err(|e| at("ship.lpp_m, ship.aft_perpendicular_x_m")(e.into()))?;
+    let loaded = match (ship.gm_m, ship.kg_m) {
+        (Some(gm), None) => LoadedHull::with_gm(hull, perp, draught, gm, RHO_SEA_KG_M3),
+        (None, Some(kg)) => LoadedHull::new(hull, perp, draught, kg, RHO_SEA_KG_M3),
+        _ => return config("ship.gm_m, ship.kg_m: give exactly one with a hull".into()),
+    }?;
+    let gm = loaded.particulars().gm_m;
+    if !(gm > 0.0) {
+        return config(format!(
+            "ship: GM = {gm:.3} m from ship.kg_m: allowed a positive GM (an upright ship)"
+        ));
+    }
+    let sampling = RestoringSampling {
+        rho_order: RHO_ORDER,
+        ..RestoringSampling::p2(lpp)
+    };
+    let fit = loaded
+        .restoring_fit(&sampling)
+        .map_err(|e| at("ship: restoring curves")(e.into()))?;
+    let provenance = RestoringProvenance {
+        kg_m: Some(loaded.kg_m()),
+        source: loaded.hull().kind().into(),
+    };
+    Ok((fit.gamma(), fit.rho_fit.coefficients, gm, provenance))
+}
+
+fn gamma_from(ship: &ShipSpec, gm: f64) -> Result<([f64; 5], &'static str), AssessError> {
+    match (&ship.gz_table, &ship.gamma) {
+        (Some(table), None) => {
+            let heels: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
+            let ratio: Vec<f64> = table.iter().map(|r| r[1] / gm).collect();
+            let fit = fit_odd_polynomial(&heels, &ratio, 5)
+                .map_err(|e| at("ship.gz_table: [heel_deg, gz_m] rows, at least 5")(e.into()))?;
+            Ok((std::array::from_fn(|i| fit.coefficients[i]), "tables"))
+        }
+        (None, Some(gamma)) => {
+            let Ok(g) = <[f64; 5]>::try_from(gamma.as_slice()) else {
+                return config(format!(
+                    "ship.gamma has {} coefficients: allowed 5 (γ1, γ3, γ5, γ7, γ9)",
+                    gamma.len()
+                ));
+            };
+            if g.iter().any(|c| !c.is_finite()) {
+                return config("ship.gamma: allowed finite coefficients".into());
+            }
+            Ok((g, "polynomials"))
+        }
+        _ => config("ship.gz_table, ship.gamma: give exactly one without ship.offsets".into()),
+    }
+}
+
+fn rho_from(ship: &ShipSpec) -> Result<(Vec<f64>, &'static str), AssessError> {
+    match (&ship.dgm_table, &ship.rho) {
+        (Some(table), None) => {
+            let z: Vec<f64> = table.iter().map(|r| r[0]).collect();
+            let d: Vec<f64> = table.iter().map(|r| r[1]).collect();
+            let order = RHO_ORDER.min(table.len().saturating_sub(1)).max(1);
+            let fit = fit_polynomial_without_constant(&z, &d, order).map_err(|e| {
+                at("ship.dgm_table: [elevation_m, dgm_m] rows, at least 2")(e.into())
+            })?;
+            Ok((fit.coefficients, "tables"))
+        }
+        (None, Some(rho)) => {
+            if rho.is_empty() || rho.iter().any(|c| !c.is_finite()) {
+                return config(
+                    "ship.rho: allowed one or more finite coefficients (ρ1, ρ2, …)".into(),
+                );
+            }
+            Ok((rho.clone(), "polynomials"))
+        }
+        _ => config("ship.dgm_table, ship.rho: give exactly one without ship.offsets".into()),
+    }
+}
+
+impl ShipSpec {
+    /// The roll model's ship from whichever restoring source the spec gives; `base` is the
+    /// folder against which `offsets` and `mesh` are resolved (the assessment file's).
+    ///
+    /// # Errors
+    /// [`AssessError::Config`] for a missing or conflicting field, named by its path
+    /// (`ship.gm_m`, `ship.gz_table`, …); [`AssessError::Hull`] for a hull that cannot be read
+    /// or loaded, naming the file.
+    pub fn roll_ship(&self, base: &Path) -> Result<(RollShip, RestoringProvenance), AssessError> {
+        let (gamma, rho, gm, provenance) = if self.offsets.is_some() || self.mesh.is_some() {
+            from_hull(self, base)?
+        } else {
+            self.without_hull()?
+        };
+        let ship = RollShip {
+            lpp_m: self.lpp_m.unwrap_or(f64::NAN),
+            gm_m: gm,
+            roll_period_s: self.roll_period_s,
+            beta1_per_s: self.beta1,
+            beta3_s_per_rad2: self.beta3,
+            gamma,
+            rho,
+        };
+        ship.validate().map_err(at("ship"))?;
+        Ok((ship, provenance))
+    }
+
+    fn without_hull(&self) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
+        for (name, given) in [
+            ("draught_m", self.draught_m.is_some()),
+            ("kg_m", self.kg_m.is_some()),
+            (
+                "aft_perpendicular_x_m",
+                self.aft_perpendicular_x_m.is_some(),
+            ),
+            ("mesh_axes", self.mesh_axes.is_some()),
+            ("mesh_scale", self.mesh_scale.is_some()),
+            ("mesh_origin_m", self.mesh_origin_m.is_some()),
+        ] {
+            if given {
+                return config(format!(
+                    "ship.{name}: only with ship.offsets or ship.mesh (without a hull give ship.gm_m)"
+                ));
+            }
+        }
+        let (Some(_), Some(gm)) = (self.lpp_m, self.gm_m) else {
+            return config("ship.lpp_m, ship.gm_m: both required without a hull".into());
+        };
+        let (gamma, gz_source) = gamma_from(self, gm)?;
+        let (rho, dgm_source) = rho_from(self)?;
+        let source = if gz_source == dgm_source {
+            gz_source.into()
+        } else {
+            format!("{gz_source} + {dgm_source}")
+        };
+        Ok((gamma, rho, gm, RestoringProvenance { kg_m: None, source }))
+    }
+}
