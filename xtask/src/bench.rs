@@ -20,9 +20,14 @@ pub struct Options {
     /// Also run the Python/numpy peers under benches/peers/ and print the ratios.
     #[arg(long)]
     pub peers: bool,
+    /// Also time the same calls through the Python package (`pip install ./python`; the
+    /// interpreter is $PARAROLL_PYTHON or python3) and print the binding overhead.
+    #[arg(long)]
+    pub python: bool,
 }
 
-fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
+/// The shortest of `n` timed runs of `f`, s.
+pub(crate) fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
     (0..n)
         .map(|_| {
             let t = Instant::now();
@@ -108,15 +113,24 @@ fn closure_seconds(k: usize) -> anyhow::Result<f64> {
 }
 
 fn peer(script: &str) -> Result<f64, String> {
+    peer_with(script, &[])
+}
+
+/// Runs `benches/peers/<script> <args>` and reads its `RESULT <value>` line.
+fn peer_with(script: &str, args: &[&str]) -> Result<f64, String> {
     let path = crate::project_root().join("benches/peers").join(script);
-    let output = Command::new("python3")
+    let python = std::env::var("PARAROLL_PYTHON").unwrap_or_else(|_| "python3".to_owned());
+    let output = Command::new(&python)
         .arg(&path)
+        .args(args)
         .output()
         .map_err(|_| "python3 is missing".to_owned())?;
     if !output.status.success() {
         let err = String::from_utf8_lossy(&output.stderr);
         return Err(if err.contains("No module named 'numpy'") {
             "numpy is not installed (pip install numpy)".to_owned()
+        } else if err.contains("No module named 'pararoll'") {
+            "the pararoll package is not installed (pip install ./python)".to_owned()
         } else if err.contains("No module named 'numba'") {
             "numba is not installed (pip install numba)".to_owned()
         } else {
@@ -205,6 +219,22 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
                 p / synth
             ),
             Err(e) => println!("| 3 h at 20 Hz | {e} | {:.2} ms | — |", 1e3 * synth),
+        }
+    }
+    if options.python {
+        println!();
+        println!("| binding overhead (best of 5) | Rust | Python | Python / Rust |");
+        println!("|---|---|---|---|");
+        for (case, what, rust) in crate::bench_bindings::rust_cases()? {
+            match peer_with("binding_overhead.py", &[case]) {
+                Ok(py) => println!(
+                    "| {what} | {:.2} ms | {:.2} ms | {:.3} |",
+                    1e3 * rust,
+                    1e3 * py,
+                    py / rust
+                ),
+                Err(e) => println!("| {what} | {:.2} ms | {e} | — |", 1e3 * rust),
+            }
         }
     }
     Ok(())

@@ -2,9 +2,10 @@
 //!
 //! - `cargo xtask reproduce-figures [--quick] [--only ID] [--out DIR]` regenerates every
 //!   figure and table of both reference papers with a report (see docs/reproduction.md).
-//! - `cargo xtask bench [--peers]` prints the headline performance figures.
+//! - `cargo xtask bench [--peers] [--python]` prints the headline performance figures.
 
 mod bench;
+mod bench_bindings;
 mod catalogue;
 mod context;
 mod csv_table;

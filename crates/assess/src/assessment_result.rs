@@ -96,7 +96,7 @@ pub struct ClosureSummary {
     pub stable_root: bool,
     /// How the steady state was found, or why none was.
     pub state: String,
-    /// E[X1²], rad², absent when no steady state was found.
+    /// E\[X1²\], rad², absent when no steady state was found.
     pub e_x1_sq_rad2: Option<f64>,
 }
 
@@ -107,9 +107,9 @@ pub struct MonteCarloSummary {
     pub realisations: usize,
     /// Length of each, s.
     pub duration_s: f64,
-    /// E[X1²], rad².
+    /// E\[X1²\], rad².
     pub e_x1_sq_rad2: f64,
-    /// E[X1⁴]/E[X1²]² (3 for a Gaussian).
+    /// E\[X1⁴\]/E\[X1²\]² (3 for a Gaussian).
     pub kurtosis: f64,
 }
 

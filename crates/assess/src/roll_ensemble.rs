@@ -83,7 +83,7 @@ pub struct RollEnsembleResult {
 }
 
 impl RollEnsembleResult {
-    /// E[X1ᵏ], k = 1…6, over all observations of all paths (rad^k).
+    /// E\[X1ᵏ\], k = 1…6, over all observations of all paths (rad^k).
     pub fn raw_roll_moments(&self) -> [f64; 6] {
         let count: f64 = self.paths.iter().map(|p| p.roll_powers[0]).sum();
         std::array::from_fn(|k| {

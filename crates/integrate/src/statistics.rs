@@ -77,7 +77,7 @@ impl RunningMoments {
     pub fn variance(&self) -> f64 {
         self.m2 / self.count as f64
     }
-    /// E[x²] = variance + mean².
+    /// E\[x²\] = variance + mean².
     pub fn second_moment(&self) -> f64 {
         self.variance() + self.mean * self.mean
     }

@@ -43,6 +43,7 @@ mod discretisation;
 mod encounter;
 mod error;
 mod grim;
+mod hertz;
 mod ittc;
 mod jonswap;
 mod moments;
@@ -59,6 +60,7 @@ pub use discretisation::{Discretisation, DiscretisationMethod, UNIFORM_DEFAULT_T
 pub use encounter::{EncounterSpectrum, encounter_frequency};
 pub use error::SpectrumError;
 pub use grim::GrimEffectiveWave;
+pub use hertz::density_per_hz;
 pub use ittc::Ittc;
 pub use jonswap::{
     JONSWAP_MEAN_GAMMA, JONSWAP_SIGMA_ABOVE_PEAK, JONSWAP_SIGMA_BELOW_PEAK, Jonswap,

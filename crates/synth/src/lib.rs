@@ -45,6 +45,6 @@ pub use histogram::HistogramDensity;
 pub use markov::{SeaStateChain, Stay};
 pub use nonstationary::NonStationarySea;
 pub use sample_moments::SampleMoments;
-pub use superposition::{AmplitudeRule, Superposition};
+pub use superposition::{AmplitudeRule, MAX_RECORD_SAMPLES, MAX_RECORD_WORK, Superposition};
 pub use transform::NonMemoryTransform;
 pub use welch::{WelchOptions, WelchPsd, Window};

@@ -6,6 +6,11 @@ use rand::{Rng, RngExt};
 use crate::SynthError;
 use crate::parameter::finite;
 
+/// Most samples [`Superposition::sample_record`] returns (800 MB of f64).
+pub const MAX_RECORD_SAMPLES: usize = 100_000_000;
+/// Most sample-components (samples × cosines) [`Superposition::sample_record`] evaluates.
+pub const MAX_RECORD_WORK: f64 = 1e11;
+
 /// How component amplitudes are set from the component variances S(ω_k)Δω_k.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
@@ -192,6 +197,47 @@ impl Superposition {
             .zip(&self.phase_rad)
             .map(|((w, a), p)| a * (w * t_s + p).cos())
             .sum()
+    }
+
+    /// A record of η at t = 0, `dt_s`, … up to `duration_s` inclusive
+    /// (⌊duration/dt⌋ + 1 samples) by [`Superposition::sample_uniform`], after checking its
+    /// size: at most [`MAX_RECORD_SAMPLES`] samples and [`MAX_RECORD_WORK`]
+    /// sample-components, so that a mistyped duration is refused before any allocation.
+    ///
+    /// # Errors
+    /// [`SynthError::OutOfRange`] naming `duration_s` or `dt_s`, or the size over its limit.
+    pub fn sample_record(&self, duration_s: f64, dt_s: f64) -> Result<Vec<f64>, SynthError> {
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(SynthError::OutOfRange {
+                name: "dt_s",
+                value: dt_s,
+                allowed: "(0, inf), finite",
+            });
+        }
+        if !(duration_s.is_finite() && duration_s >= 0.0) {
+            return Err(SynthError::OutOfRange {
+                name: "duration_s",
+                value: duration_s,
+                allowed: "[0, inf), finite",
+            });
+        }
+        let samples = (duration_s / dt_s).floor() + 1.0;
+        if !(samples <= MAX_RECORD_SAMPLES as f64) {
+            return Err(SynthError::OutOfRange {
+                name: "samples (duration_s / dt_s + 1)",
+                value: samples,
+                allowed: "at most 1e8: a longer record needs more memory than it is worth; split it",
+            });
+        }
+        let work = samples * self.len() as f64;
+        if !(work <= MAX_RECORD_WORK) {
+            return Err(SynthError::OutOfRange {
+                name: "samples × components",
+                value: work,
+                allowed: "at most 1e11 (minutes of one core): fewer components or samples",
+            });
+        }
+        self.sample_uniform(0.0, dt_s, samples as usize)
     }
 
     /// η at t = `t0_s` + i·`dt_s`, i = 0…`n`−1: the fast path. Each component's phasor is

@@ -1,0 +1,34 @@
+//! The `pararoll` Python extension: thin bindings over the pararoll crates, NumPy arrays in
+//! and out. Every computation is the crates'; this layer converts arguments, releases the
+//! interpreter during long work, and turns the crates' typed errors into Python exceptions
+//! with the same message.
+
+use pyo3::prelude::*;
+
+mod assessment;
+mod errors;
+mod filter;
+mod hull;
+mod risk;
+mod roll;
+mod spectrum;
+
+/// The compiled module `pararoll._pararoll`; the package `pararoll` re-exports it.
+#[pymodule]
+fn _pararoll(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<spectrum::Spectrum>()?;
+    m.add_class::<filter::Filter>()?;
+    m.add_function(wrap_pyfunction!(filter::fit_filter, m)?)?;
+    m.add_class::<hull::LoadedHull>()?;
+    m.add_class::<roll::RollShip>()?;
+    m.add_function(wrap_pyfunction!(roll::roll_ensemble, m)?)?;
+    m.add_function(wrap_pyfunction!(roll::closure_steady_state, m)?)?;
+    m.add_function(wrap_pyfunction!(risk::probability_of_exceedance, m)?)?;
+    m.add_function(wrap_pyfunction!(risk::rate_from_waiting_times, m)?)?;
+    m.add_function(wrap_pyfunction!(risk::rate_from_counts, m)?)?;
+    m.add_function(wrap_pyfunction!(risk::fit_extremes, m)?)?;
+    m.add_function(wrap_pyfunction!(risk::fit_roll_pdf, m)?)?;
+    m.add_function(wrap_pyfunction!(assessment::assess, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,171 @@
+"""Filter, hull, roll ensemble, closure, risk and assess through the bindings, against the
+CLI and against closed forms."""
+
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+import pararoll
+
+SHIP = dict(
+    lpp_m=262.0,
+    gm_m=1.965,
+    roll_period_s=25.1,
+    beta1_per_s=3.64e-3,
+    beta3_s_per_rad2=4.25,
+    gamma=[0.922, 2.717, -4.768, 2.326, -0.390],
+    rho=[0.507, 0.037, -0.0095, -0.0031],
+)
+
+
+@pytest.fixture(scope="module")
+def p2_filter():
+    e = pararoll.Spectrum.ittc(5.0, 9.99).effective_wave(262.0).encounter(0.0)
+    return pararoll.fit_filter(e)
+
+
+def test_filter_fit_equals_the_cli(cli, p2_filter):
+    out = cli("filter", "fit", "--kind", "ittc", "--hs", "5", "--t01", "9.99",
+              "--effective-wave-length", "262", "--speed", "0")
+    assert p2_filter.alpha == out["alpha"]
+    assert p2_filter.k == out["k"]
+    poles = sorted((p.real, p.imag) for p in p2_filter.poles)
+    assert poles == sorted((p["re"], p["im"]) for p in out["poles"])
+
+
+def test_filter_variance_matches_the_spectrum(p2_filter):
+    e = pararoll.Spectrum.ittc(5.0, 9.99).effective_wave(262.0)
+    assert p2_filter.stationary_variance_m2() == pytest.approx(e.moments()["m0"], rel=0.05)
+    assert all(p.real < 0 for p in p2_filter.poles)
+
+
+def test_box_barge_has_the_textbook_gm(tmp_path):
+    rows = ["x_m,z_m,half_breadth_m"]
+    for i in range(11):
+        rows += [f"{10.0 * i},0,10", f"{10.0 * i},10,10"]
+    path = tmp_path / "box.csv"
+    path.write_text("\n".join(rows) + "\n")
+    hull = pararoll.LoadedHull(offsets=path, lpp_m=100.0, draught_m=4.0, kg_m=6.0)
+    p = hull.particulars()
+    assert p["gm_m"] == pytest.approx(2.0 + 400.0 / 48.0 - 6.0, abs=1e-9)
+    gz = hull.gz_curve(np.array([0.0, 5.0]))
+    assert gz[0] == pytest.approx(0.0, abs=1e-12)
+    assert gz[1] == pytest.approx(p["gm_m"] * math.sin(math.radians(5.0)), rel=0.02)
+
+
+def test_dtc_crest_amidships_lowers_gm(root):
+    hull = pararoll.LoadedHull(
+        mesh=root / "data/dtc/DTC-scaled.stl.gz",
+        mesh_scale=[43.84403943661971, 46.59372549019607, 47.115896551724134],
+        lpp_m=262.0, draught_m=11.5, gm_m=1.965,
+    )
+    assert hull.kind == "mesh"
+    dgm = hull.delta_gm_curve(np.array([-2.0, 2.0]), 262.0)
+    assert dgm[0] < 0 < dgm[1], dgm
+
+
+def test_bad_hull_input_raises():
+    with pytest.raises(OSError):
+        pararoll.LoadedHull(offsets=pathlib.Path("/nonexistent.csv"), lpp_m=100.0, draught_m=4.0, kg_m=6.0)
+    with pytest.raises(ValueError):
+        pararoll.LoadedHull(lpp_m=100.0, draught_m=4.0, kg_m=6.0)
+
+
+def test_roll_ensemble_is_a_function_of_the_seed(p2_filter):
+    ship = pararoll.RollShip(**SHIP)
+    a = pararoll.roll_ensemble(ship, p2_filter, realisations=4, duration_s=300.0, seed=5, thresholds_deg=[5.0])
+    b = pararoll.roll_ensemble(ship, p2_filter, realisations=4, duration_s=300.0, seed=5, thresholds_deg=[5.0])
+    c = pararoll.roll_ensemble(ship, p2_filter, realisations=4, duration_s=300.0, seed=6, thresholds_deg=[5.0])
+    assert np.array_equal(a["raw_roll_moments"], b["raw_roll_moments"])
+    assert not np.array_equal(a["raw_roll_moments"], c["raw_roll_moments"])
+    width = a["histogram_deg"][1] - a["histogram_deg"][0]
+    assert a["histogram_density_per_deg"].sum() * width == pytest.approx(1.0, abs=1e-9)
+    assert a["exposure_h"] == pytest.approx(4 * 300.0 / 3600.0)
+
+
+def test_roll_ensemble_refuses_work_beyond_its_budget(p2_filter):
+    ship = pararoll.RollShip(**SHIP)
+    with pytest.raises(ValueError, match="path-steps"):
+        pararoll.roll_ensemble(ship, p2_filter, realisations=1000, duration_s=1e9)
+
+
+def test_closure_sees_parametric_roll(p2_filter):
+    ship = pararoll.RollShip(**SHIP)
+    k3 = pararoll.closure_steady_state(ship, p2_filter, 3)
+    assert k3["stable_root"] and k3["e_x1_sq_rad2"] > 1e-3
+    assert k3["equations"] == 164
+    assert k3["moments"]["E[X1^2]"] == k3["e_x1_sq_rad2"]
+
+
+def test_risk_closed_forms():
+    assert pararoll.probability_of_exceedance(0.01, 100.0) == pytest.approx(1 - math.exp(-1.0))
+    r = pararoll.rate_from_counts(0, 10.0)
+    assert r["lower_per_h"] == 0.0
+    assert r["upper_per_h"] == pytest.approx(-math.log(0.025) / 10.0, rel=1e-9)
+    w = pararoll.rate_from_waiting_times(np.array([2.0, 3.0, 5.0]), [True, False, True])
+    assert w["rate_per_h"] == pytest.approx(2.0 / 10.0)
+    with pytest.raises(ValueError):
+        pararoll.probability_of_exceedance(-1.0, 1.0)
+    with pytest.raises(ValueError):
+        pararoll.fit_extremes(np.ones(5))
+
+
+def test_gaussian_moments_fit_a_gaussian_pdf():
+    s2 = 0.01
+    raw = [0.0, s2, 0.0, 3 * s2**2, 0.0, 15 * s2**3]
+    fit = pararoll.fit_roll_pdf(raw, family=1, x=np.array([0.1]))
+    gaussian_tail = math.erfc(0.1 / math.sqrt(2 * s2))
+    assert fit["exceedance"][0] == pytest.approx(gaussian_tail, rel=0.05)
+
+
+SMALL_ASSESSMENT = """
+[ship]
+lpp_m = 262.0
+gm_m = 1.965
+gamma = [0.922, 2.717, -4.768, 2.326, -0.390]
+rho = [0.507, 0.037, -0.0095, -0.0031]
+roll_period_s = 25.1
+beta1 = 3.64e-3
+beta3 = 4.25
+
+[[sea_states]]
+kind = "ittc"
+hs = 5.0
+t01 = 9.99
+
+[analysis]
+closure = 3
+realisations = 2
+duration_s = 300.0
+thresholds_deg = [5.0, 10.0]
+seed = 3
+"""
+
+
+def test_assess_equals_the_cli(cli, tmp_path):
+    config = tmp_path / "small.toml"
+    config.write_text(SMALL_ASSESSMENT)
+    ours = pararoll.assess(SMALL_ASSESSMENT)
+    theirs = cli("assess", "--config", str(config))
+    for r in (ours, theirs):
+        r.pop("elapsed_s")
+    assert ours == theirs
+    assert ours["sea_states"][0]["closure"]["stable_root"]
+
+
+def test_assess_from_a_dict_and_bad_fields(root):
+    config = {
+        "ship": dict(lpp_m=262.0, gm_m=1.965, roll_period_s=25.1, beta1=3.64e-3, beta3=4.25,
+                     gamma=SHIP["gamma"], rho=SHIP["rho"]),
+        "sea_states": [dict(kind="ittc", hs=5.0, t01=9.99)],
+        "analysis": dict(realisations=2, duration_s=120.0, closure=2, thresholds_deg=[10.0]),
+    }
+    result = pararoll.assess(config)
+    assert result["sea_states"][0]["closure"]["order"] == 2
+    config["sea_states"][0]["hs"] = -1.0
+    with pytest.raises(ValueError, match=r"sea_states\[0\]\.hs"):
+        pararoll.assess(config)
+    with pytest.raises(ValueError):
+        pararoll.assess(42)
