@@ -19,6 +19,22 @@
 //!   [`ClosedMomentSystem::steady_newton`], [`ClosedMomentSystem::diagnose`], and the steady
 //!   state with its stability, [`ClosedMomentSystem::steady_state`] ([`SteadyStateOptions`] →
 //!   [`SteadyState`] with every [`Root`] and its growth rate).
+//!
+//! ## Example
+//!
+//! ```
+//! use nalgebra::DMatrix;
+//! use pararoll_closure::{ClosedMomentSystem, Polynomial, PolynomialSde};
+//! // dX = −θX dt + σ dW (Ornstein–Uhlenbeck): the steady variance is σ²/(2θ) at any order.
+//! let (theta, sigma) = (0.5, 0.8);
+//! let drift = vec![Polynomial::variable(1, 0).scale(-theta)];
+//! let sde = PolynomialSde::new(drift, DMatrix::from_element(1, 1, sigma))?;
+//! let sys = ClosedMomentSystem::new(&sde, 2)?;
+//! let (m, _) = sys.steady_newton(&[0.0, 1.0])?;
+//! let var = m[sys.position(&[2]).unwrap()];
+//! assert!((var - sigma * sigma / (2.0 * theta)).abs() < 1e-12);
+//! # Ok::<(), pararoll_closure::ClosureError>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 

@@ -16,6 +16,20 @@
 //!   [`fit_objective`] to score any filter the same way.
 //! - Discrete AR models by Yule–Walker: [`yule_walker`].
 //! - Small linear-algebra pieces: [`solve_lyapunov`], [`polynomial_roots`].
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_filter::{FitOptions, fit_filter};
+//! use pararoll_spectra::{GrimEffectiveWave, Ittc, SpectralMoments};
+//! // p2's 6th-order filter for the effective wave of a 262 m ship in head seas (Table 1).
+//! let target = GrimEffectiveWave::new(Ittc::new(5.0, 9.99)?, 262.0, std::f64::consts::PI)?;
+//! let fit = fit_filter(&target, FitOptions::new(6))?;
+//! assert!(fit.filter.poles().iter().all(|p| p.re < 0.0)); // stable
+//! let m0 = SpectralMoments::moment(&target, 0, None)?;
+//! assert!((fit.filter.output_variance_m2()? / m0 - 1.0).abs() < 0.05);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 

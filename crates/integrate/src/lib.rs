@@ -17,6 +17,20 @@
 //! - Streaming statistics: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
 //!
 //! Time is in seconds; state units are the model's.
+//!
+//! ## Example
+//!
+//! ```
+//! use std::ops::ControlFlow;
+//! use pararoll_integrate::rk4_integrate;
+//! // x'' = −x from (1, 0) over one period 2π: back to the start to O(h⁴).
+//! let oscillator = |_t: f64, x: &[f64; 2]| [x[1], -x[0]];
+//! let steps = 1000;
+//! let h = std::f64::consts::TAU / steps as f64;
+//! let (_, x) = rk4_integrate(&oscillator, 0.0, [1.0, 0.0], h, steps, |_, _| ControlFlow::Continue(()))?;
+//! assert!((x[0] - 1.0).abs() < 1e-10 && x[1].abs() < 1e-10);
+//! # Ok::<(), pararoll_integrate::IntegrateError>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 

@@ -13,6 +13,20 @@
 //!   delta-method intervals, [`mean_residual_life`].
 //! - Non-Gaussian densities of p2 eqs 25–26 fitted to moments (eqs 27–28): [`FittedPdf`].
 //! - Operational risk: [`scatter_rate_per_h`], [`markov_modulated_risk`].
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_risk::{RateEstimate, probability_of_exceedance};
+//! // 3 roll events beyond 30° in 200 simulated hours: the rate with its exact 95 % interval
+//! // and the risk of at least one event on a 100 h passage (p1 eq 1.31).
+//! let rate = RateEstimate::from_counts(3, 200.0, 0.95)?;
+//! assert!((rate.rate_per_h - 0.015).abs() < 1e-15);
+//! assert!(rate.lower_per_h < 0.015 && 0.015 < rate.upper_per_h);
+//! let risk = probability_of_exceedance(rate.rate_per_h, 100.0)?;
+//! assert!((risk - (1.0 - (-1.5f64).exp())).abs() < 1e-12);
+//! # Ok::<(), pararoll_risk::RiskError>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 

@@ -19,6 +19,19 @@
 //! - Ince–Strutt charts [`chart_aq`], [`chart_ratio_p`]; [`floquet_threshold`] and the 1-DOF
 //!   threshold [`one_dof_threshold`] (p1 §1.2.1).
 //! - Mathieu characteristic values [`mathieu_characteristic`].
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_ship::DampedMathieu;
+//! // φ̈ + b φ̇ + (c + d cos ωt) φ = 0 (p1 eq 1.3): GM modulated at twice the roll frequency
+//! // (ω = 2√c) grows roll parametrically unless the damping is strong enough.
+//! let resonant = DampedMathieu::new(0.01, 1.0, 0.3, 2.0)?;
+//! assert!(!resonant.floquet_multipliers().is_stable());
+//! let detuned = DampedMathieu::new(0.01, 1.0, 0.3, 3.0)?;
+//! assert!(detuned.floquet_multipliers().is_stable());
+//! # Ok::<(), pararoll_ship::ShipError>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 

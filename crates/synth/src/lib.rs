@@ -21,6 +21,22 @@
 //! - [`DiscreteArma`]: ARMA(P, Q) recursions (p1 eq 1.27).
 //! - [`NonMemoryTransform`]: pointwise polynomial or tabulated maps (p2 §2).
 //! - Signal analysis: [`WelchPsd`], [`SampleMoments`], [`HistogramDensity`].
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_spectra::{Discretisation, PiersonMoskowitz};
+//! use pararoll_synth::{AmplitudeRule, Superposition};
+//! use rand::SeedableRng;
+//! // An hour of a 4 m, 10 s sea at 2 Hz from 500 equal-energy cosines (p2 eq 12).
+//! let sea = PiersonMoskowitz::from_hs_tp(4.0, 10.0)?;
+//! let bins = Discretisation::equal_energy(&sea, 500)?;
+//! let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
+//! let eta = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng).sample_record(3600.0, 0.5)?;
+//! let var = eta.iter().map(|x| x * x).sum::<f64>() / eta.len() as f64;
+//! assert!((var / 1.0 - 1.0).abs() < 0.15); // (Hs/4)² = 1 m²
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
