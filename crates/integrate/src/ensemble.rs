@@ -86,18 +86,7 @@ impl Ensemble {
         let mut start = 0;
         while start < total {
             let end = start.saturating_add(block).min(total);
-            let results: Vec<T> = (start..end)
-                .into_par_iter()
-                .map(|i| {
-                    let mut rng = realisation_rng(self.seed, i as u64);
-                    let out = run(i, &mut rng);
-                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if let Some(p) = progress {
-                        p(d, total);
-                    }
-                    out
-                })
-                .collect();
+            let results = self.run_counted((start..end).collect(), &run, &done, total, progress);
             for (k, r) in results.into_iter().enumerate() {
                 fold(&mut accumulator, start + k, r);
             }
@@ -116,8 +105,24 @@ impl Ensemble {
         T: Send,
         F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
     {
-        let done = AtomicUsize::new(0);
         let total = indices.len();
+        self.run_counted(indices, &run, &AtomicUsize::new(0), total, progress)
+    }
+
+    /// Runs `indices` in parallel, each with its own generator, counting them in `done` and
+    /// telling `progress(done, total)`; results in the order of `indices`.
+    fn run_counted<T, F>(
+        &self,
+        indices: Vec<usize>,
+        run: &F,
+        done: &AtomicUsize,
+        total: usize,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Vec<T>
+    where
+        T: Send,
+        F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
+    {
         indices
             .into_par_iter()
             .map(|i| {
