@@ -124,7 +124,20 @@ impl Assessment {
         let a = &self.analysis;
         let spectrum =
             state.encountered_spectrum(ship.lpp_m, self.ship.speed_m_s, self.ship.heading_deg)?;
-        let fit = fit_filter(&spectrum, FitOptions::new(6))?;
+        let fit = fit_filter(&spectrum, FitOptions::new(6)).map_err(|e| {
+            let following = self.ship.heading_deg.to_radians().cos() > 0.0;
+            if following && self.ship.speed_m_s > 0.0 {
+                AssessError::Config(format!(
+                    "following seas at ship.speed_m_s = {} m/s: the encounter spectrum folds onto \
+                     low frequencies (ωe → 0 where the ship keeps pace with the waves), which a \
+                     stable 6th-order filter cannot fit ({e}); assess head or bow seas, or \
+                     following seas at zero speed",
+                    self.ship.speed_m_s
+                ))
+            } else {
+                e.into()
+            }
+        })?;
         let closure = closure_summary(ship, &fit.filter, a.closure);
         let ensemble = RollEnsemble {
             thresholds_rad: a.thresholds_deg.iter().map(|d| d.to_radians()).collect(),

@@ -18,6 +18,7 @@
 //! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system with its observers
 //!   (moments, histogram, threshold entries, extremes), streaming and bit-identical for any
 //!   thread count; [`RollHistogram`].
+//! - [`reject_non_finite`]: TOML's `nan` and `inf` refused by path, for every config reader.
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
 //!   state ([`ThresholdMapSpec`] → [`ThresholdCell`]s).
@@ -46,6 +47,7 @@ mod sea_state;
 mod ship_restoring;
 mod spec;
 mod threshold_map;
+mod toml_numbers;
 
 pub use assessment::Progress;
 pub use assessment_result::{
@@ -61,3 +63,4 @@ pub use roll_ship::RollShip;
 pub use ship_restoring::RestoringProvenance;
 pub use spec::{AnalysisSpec, Assessment, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec};
 pub use threshold_map::{ThresholdCell, ThresholdMapSpec, threshold_map};
+pub use toml_numbers::{first_non_finite, reject_non_finite};

@@ -47,6 +47,26 @@ impl RollShip {
         positive("lpp_m", self.lpp_m)?;
         positive("gm_m", self.gm_m)?;
         positive("roll_period_s", self.roll_period_s)?;
+        // Domain limits: ships, not arbitrary numbers (a roll period of 1e308 s is no ship and
+        // would report zero risk from a model with no restoring).
+        for (name, v, max, allowed) in [
+            ("lpp_m", self.lpp_m, 1000.0, "(0, 1000] m"),
+            ("gm_m", self.gm_m, 100.0, "(0, 100] m"),
+            (
+                "roll_period_s",
+                self.roll_period_s,
+                600.0,
+                "(0, 600] s (ships roll in 5–60 s)",
+            ),
+        ] {
+            if v > max {
+                return Err(AssessError::OutOfRange {
+                    name,
+                    value: v,
+                    allowed,
+                });
+            }
+        }
         for (name, v) in [
             ("beta1_per_s", self.beta1_per_s),
             ("beta3_s_per_rad2", self.beta3_s_per_rad2),

@@ -72,20 +72,14 @@ impl SeaStateSpec {
     /// head seas).
     ///
     /// # Errors
-    /// As [`SeaStateSpec::sea_spectrum`]; [`AssessError::Config`] for beam seas, where the
-    /// effective wave vanishes; [`AssessError::Spectrum`] otherwise.
+    /// As [`SeaStateSpec::sea_spectrum`]; [`AssessError::Spectrum`] for beam seas, where the
+    /// effective wave vanishes, and for other values the transforms reject.
     pub fn encountered_spectrum(
         &self,
         lpp_m: f64,
         speed_m_s: f64,
         heading_deg: f64,
     ) -> Result<Arc<dyn Spectrum>, AssessError> {
-        if (heading_deg.rem_euclid(180.0) - 90.0).abs() < 1e-9 {
-            return Err(AssessError::Config(format!(
-                "ship.heading_deg = {heading_deg}: beam seas, where Grim's effective wave \
-                 vanishes (no parametric excitation); allowed headings other than 90° and 270°"
-            )));
-        }
         let heading_rad = heading_deg.to_radians();
         let effective = Arc::new(GrimEffectiveWave::new(
             self.sea_spectrum()?,

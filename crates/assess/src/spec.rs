@@ -236,7 +236,12 @@ fn default_thresholds() -> Vec<f64> {
 /// Fails unless `value` is finite and `ok(value)`; the message names `path` and `allowed`.
 fn check(path: &str, value: f64, ok: bool, allowed: &str) -> Result<(), AssessError> {
     if !(value.is_finite() && ok) {
-        bail!("{path} = {value}: allowed {allowed}");
+        let shown = if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
+            format!("{value:e}")
+        } else {
+            format!("{value}")
+        };
+        bail!("{path} = {shown}: allowed {allowed}");
     }
     Ok(())
 }
@@ -277,8 +282,8 @@ impl Assessment {
         check(
             "ship.roll_period_s",
             s.roll_period_s,
-            s.roll_period_s > 0.0,
-            "(0, inf) s",
+            s.roll_period_s > 0.0 && s.roll_period_s <= 600.0,
+            "(0, 600] s (ships roll in 5–60 s)",
         )?;
         check("ship.beta1", s.beta1, s.beta1 >= 0.0, "[0, inf) 1/s")?;
         check("ship.beta3", s.beta3, s.beta3 >= 0.0, "[0, inf) s/rad^2")?;
@@ -326,7 +331,11 @@ impl Assessment {
         }
         let a = &self.analysis;
         if !(1..=8).contains(&a.closure) {
-            bail!("analysis.closure = {}: allowed 1..=8", a.closure);
+            bail!("analysis.closure = {}: allowed 1..=4", a.closure);
+        }
+        // The roll + filter system has 8 states: order 4 is the highest that fits.
+        if let Err(e) = pararoll_closure::check_equation_count(8, a.closure) {
+            bail!("analysis.closure = {}: {e}", a.closure);
         }
         if a.realisations == 0 {
             bail!("analysis.realisations = 0: allowed 1 or more");
@@ -366,6 +375,7 @@ impl Assessment {
     /// fields, wrong types, with the line), [`AssessError::Config`] for a value out of its
     /// range, named by its path in the file.
     pub fn from_toml_str(text: &str) -> Result<Self, AssessError> {
+        crate::reject_non_finite(text)?;
         let spec: Self = toml::from_str(text).map_err(|e| AssessError::Toml(e.to_string()))?;
         spec.validate()?;
         Ok(spec)

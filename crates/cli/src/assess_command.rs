@@ -2,12 +2,11 @@
 //! by `pararoll_assess::Assessment`; this shell reads the file, shows progress, draws and
 //! writes the outputs.
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use pararoll_assess::Assessment;
 use pararoll_cli::staged_dir::StagedDir;
 
@@ -26,20 +25,6 @@ pub struct AssessCommand {
     out: Option<PathBuf>,
 }
 
-/// A bar over all realisations of all sea states, on a terminal only.
-fn progress_bar() -> ProgressBar {
-    let bar = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
-        ProgressBar::new(0)
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} realisations ({eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar
-}
-
 impl AssessCommand {
     /// Runs the chain and prints the JSON result.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
@@ -49,7 +34,7 @@ impl AssessCommand {
             Assessment::from_toml_str(&text).with_context(|| self.config.display().to_string())?;
         // --out is written into a staging directory that replaces it only on success.
         let staged = self.out.as_deref().map(StagedDir::new).transpose()?;
-        let bar = progress_bar();
+        let bar = crate::progress::bar(0, "realisations");
         let tell = |done: usize, total: usize| {
             bar.set_length(total as u64);
             bar.set_position(done as u64);

@@ -169,7 +169,16 @@ impl FilterCommand {
                 if !(args.dt.is_finite() && args.dt > 0.0) {
                     bail!("--dt {} s must be finite and > 0", args.dt);
                 }
-                let samples = (args.duration / args.dt).floor() as usize;
+                let samples = (args.duration / args.dt).floor();
+                if samples > pararoll_filter::MAX_SAMPLES as f64 {
+                    bail!(
+                        "--duration {} s at --dt {} s is {samples:.3e} samples: allowed at most {:.0e} (a longer --dt, or several runs with other --seed)",
+                        args.duration,
+                        args.dt,
+                        pararoll_filter::MAX_SAMPLES as f64
+                    );
+                }
+                let samples = samples as usize;
                 let mut rng = Xoshiro256PlusPlus::seed_from_u64(args.seed);
                 let x = match args.scheme {
                     Scheme::Exact => filter.exact_discretisation(args.dt)?.simulate(
@@ -179,14 +188,26 @@ impl FilterCommand {
                         &mut rng,
                     )?,
                     Scheme::EulerMaruyama => {
+                        if !(args.em_step.is_finite() && args.em_step > 0.0) {
+                            bail!("--em-step {} s: allowed finite and > 0", args.em_step);
+                        }
                         let every = (args.dt / args.em_step).round().max(1.0) as usize;
                         if ((every as f64 * args.em_step) / args.dt - 1.0).abs() > 1e-9 {
                             bail!("--dt must be a whole multiple of --em-step");
                         }
+                        let Some(steps) = samples.checked_mul(every).filter(|s| *s as f64 <= 1e11)
+                        else {
+                            bail!(
+                                "--duration {} s at --em-step {} s is {:.3e} steps: allowed at most 1e11 (a longer --em-step or a shorter --duration)",
+                                args.duration,
+                                args.em_step,
+                                samples as f64 * every as f64
+                            );
+                        };
                         filter.simulate_euler_maruyama(
                             Recording {
                                 dt_s: args.em_step,
-                                steps: samples * every,
+                                steps,
                                 record_every: every,
                             },
                             Start::Stationary,

@@ -8,13 +8,17 @@ mod assess_command;
 mod assess_figure;
 mod assess_report;
 mod filter_command;
+#[cfg(test)]
+mod fuzz;
 mod hull_command;
 mod hull_input;
 mod linear_range;
 mod mathieu_command;
 mod merge_command;
 mod moments_command;
+mod numeric_csv;
 mod omega_grid;
+mod progress;
 mod risk_command;
 mod series_csv;
 mod simulate_command;
@@ -85,11 +89,29 @@ fn main() {
         let broken_pipe = error.chain().any(|e| {
             e.downcast_ref::<std::io::Error>()
                 .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+                || e.downcast_ref::<serde_json::Error>()
+                    .is_some_and(|j| j.io_error_kind() == Some(std::io::ErrorKind::BrokenPipe))
         });
         if broken_pipe {
             return;
         }
-        eprintln!("error: {error:#}");
+        eprintln!("error: {}", message(&error));
         std::process::exit(1);
     }
+}
+
+/// The error and its causes joined by ": ", each cause once: the library errors already say
+/// what they wrap, so a cause whose text the message holds is not repeated.
+fn message(error: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in error.chain() {
+        let part = cause.to_string();
+        if !text.contains(&part) {
+            if !text.is_empty() {
+                text.push_str(": ");
+            }
+            text.push_str(&part);
+        }
+    }
+    text
 }

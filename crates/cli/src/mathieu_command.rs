@@ -2,6 +2,7 @@
 
 use std::io::Write;
 
+use anyhow::bail;
 use clap::{Args, Subcommand, ValueEnum};
 use pararoll_ship::{MathieuFamily, chart_aq, chart_ratio_p, mathieu_characteristic};
 use serde::Serialize;
@@ -38,13 +39,13 @@ struct ChartArgs {
     #[arg(long, value_enum, default_value = "aq")]
     form: ChartForm,
     /// First axis START:STOP:COUNT (a, or ω/ω0).
-    #[arg(long, default_value = "-1:10:111")]
+    #[arg(long, default_value = "-1:10:111", allow_hyphen_values = true)]
     x: LinearRange,
     /// Second axis START:STOP:COUNT (q, or p).
-    #[arg(long, default_value = "0:5:51")]
+    #[arg(long, default_value = "0:5:51", allow_hyphen_values = true)]
     y: LinearRange,
     /// Damping: ζ for the (a, q) form, μ/ω0 for the ship form.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     damping: f64,
 }
 
@@ -73,6 +74,14 @@ impl MathieuCommand {
         match self.verb {
             MathieuVerb::Chart(args) => {
                 let (x, y) = (args.x, args.y);
+                if !(args.damping.is_finite() && args.damping >= 0.0) {
+                    bail!(
+                        "--damping {}: allowed [0, inf) (ζ for --form aq, μ/ω0 for --form ship)",
+                        args.damping
+                    );
+                }
+                let bar = crate::progress::bar(y.count, "rows");
+                let tell = |row: usize, _: usize| bar.set_position(row as u64);
                 let points = match args.form {
                     ChartForm::Aq => chart_aq(
                         (x.start, x.stop),
@@ -80,6 +89,7 @@ impl MathieuCommand {
                         x.count,
                         y.count,
                         args.damping,
+                        Some(&tell),
                     )?,
                     ChartForm::Ship => chart_ratio_p(
                         (x.start, x.stop),
@@ -87,8 +97,10 @@ impl MathieuCommand {
                         x.count,
                         y.count,
                         args.damping,
+                        Some(&tell),
                     )?,
                 };
+                bar.finish_and_clear();
                 writeln!(out, "x,y,spectral_radius,stable")?;
                 for p in points {
                     writeln!(

@@ -7,6 +7,8 @@ use anyhow::{Context, bail};
 use clap::Args;
 use serde_json::Value;
 
+use crate::simulate_command::Realisation;
+
 /// `pararoll merge PART.json…`.
 #[derive(Debug, Args)]
 pub struct MergeCommand {
@@ -57,7 +59,21 @@ impl MergeCommand {
                 v["shard"].as_u64().unwrap_or(u64::MAX),
                 v["shards"].as_u64().unwrap_or(0),
             ));
-            all.extend(v["realisations"].as_array().cloned().unwrap_or_default());
+            let Some(realisations) = v["realisations"].as_array() else {
+                bail!("{}: `realisations` is not a list", path.display());
+            };
+            for (k, r) in realisations.iter().enumerate() {
+                let parsed: Realisation = serde_json::from_value(r.clone()).with_context(|| {
+                    format!(
+                        "{}: realisations[{k}] is not a realisation record",
+                        path.display()
+                    )
+                })?;
+                parsed
+                    .validate(total)
+                    .map_err(|e| anyhow::anyhow!("{}: realisations[{k}]: {e}", path.display()))?;
+            }
+            all.extend(realisations.iter().cloned());
         }
         all.sort_by_key(|r| r["realisation"].as_u64().unwrap_or(u64::MAX));
         for (i, r) in all.iter().enumerate() {

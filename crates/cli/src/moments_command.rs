@@ -56,7 +56,7 @@ enum MomentsVerb {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct MomentsConfig {
+pub(crate) struct MomentsConfig {
     /// Longest transient, s.
     #[serde(default = "default_duration")]
     duration_s: f64,
@@ -134,6 +134,19 @@ struct Term {
     powers: Vec<u8>,
 }
 
+/// The moments file read and its SDE built: `[sde]` (general polynomial) or `[roll_filter]`
+/// (p2 eq 20), every number finite and every coefficient in its range.
+pub(crate) fn parse_config(text: &str) -> anyhow::Result<(MomentsConfig, PolynomialSde)> {
+    pararoll_assess::reject_non_finite(text)?;
+    let cfg: MomentsConfig = toml::from_str(text)?;
+    let sde = match (&cfg.sde, &cfg.roll_filter) {
+        (Some(s), None) => general_sde(s)?,
+        (None, Some(c)) => c.sde()?,
+        _ => bail!("give exactly one of [sde] or [roll_filter]"),
+    };
+    Ok((cfg, sde))
+}
+
 impl MomentsCommand {
     /// Builds, solves and prints the moments.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
@@ -145,14 +158,9 @@ impl MomentsCommand {
         };
         let text = std::fs::read_to_string(config)
             .with_context(|| format!("reading {}", config.display()))?;
-        let cfg: MomentsConfig = toml::from_str(&text)
+        let (cfg, sde) = parse_config(&text)
             .with_context(|| format!("{}: invalid moments file", config.display()))?;
         let roll_filter = cfg.roll_filter.clone();
-        let sde = match (&cfg.sde, &roll_filter) {
-            (Some(s), None) => general_sde(s)?,
-            (None, Some(c)) => c.sde()?,
-            _ => bail!("give exactly one of [sde] or [roll_filter]"),
-        };
         let start = Instant::now();
         let sys = ClosedMomentSystem::new(&sde, self.closure)?;
         let n = sde.dimension();
@@ -179,6 +187,31 @@ impl MomentsCommand {
             },
         };
         let (initial, upright) = initial_moments(&sys, n, &start_kind, roll_filter.as_ref())?;
+        // The integration window in the file's words, before the solver names its own.
+        for (name, value, ok) in [
+            ("dt_s", cfg.dt_s, cfg.dt_s > 0.0),
+            ("duration_s", cfg.duration_s, cfg.duration_s >= cfg.dt_s),
+            (
+                "window_s",
+                cfg.window_s,
+                cfg.window_s > 0.0 && cfg.window_s <= cfg.duration_s,
+            ),
+            ("tolerance", cfg.tolerance, cfg.tolerance > 0.0),
+        ] {
+            if !(value.is_finite() && ok) {
+                bail!(
+                    "{}: {name} = {value}: allowed finite with 0 < dt_s <= duration_s (s), 0 < window_s <= duration_s (s), tolerance > 0",
+                    config.display()
+                );
+            }
+        }
+        if cfg.duration_s / cfg.dt_s > 1e8 {
+            bail!(
+                "{}: duration_s / dt_s = {:.3e} RK4 steps: allowed at most 1e8",
+                config.display(),
+                cfg.duration_s / cfg.dt_s
+            );
+        }
         let options = SteadyStateOptions {
             dt_s: cfg.dt_s,
             window_s: cfg.window_s,

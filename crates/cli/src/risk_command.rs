@@ -1,7 +1,7 @@
 //! `pararoll risk …`: Poisson risk, waiting times, extremes, PDF fits.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand, ValueEnum};
@@ -10,6 +10,8 @@ use pararoll_risk::{
     paper_corrected_rate, probability_of_exceedance,
 };
 use serde_json::json;
+
+use crate::numeric_csv;
 
 /// `pararoll risk <verb>`.
 #[derive(Debug, Args)]
@@ -86,35 +88,6 @@ enum RiskVerb {
     },
 }
 
-fn read_column(path: &Path, columns: usize) -> anyhow::Result<Vec<Vec<f64>>> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut rows = Vec::new();
-    for (i, line) in text.lines().enumerate().skip(1) {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != columns {
-            bail!(
-                "{}:{}: expected {columns} column(s), got {}",
-                path.display(),
-                i + 1,
-                fields.len()
-            );
-        }
-        let row = fields
-            .iter()
-            .map(|f| {
-                f.parse::<f64>()
-                    .with_context(|| format!("{}:{}: `{f}` is not a number", path.display(), i + 1))
-            })
-            .collect::<anyhow::Result<Vec<f64>>>()?;
-        rows.push(row);
-    }
-    Ok(rows)
-}
-
 impl RiskCommand {
     /// Runs the verb, writing JSON to `out`.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
@@ -130,14 +103,21 @@ impl RiskCommand {
                 confidence,
                 exposure_h,
             } => {
-                let rows = read_column(&file, 2)?;
-                let obs: Vec<WaitingTime> = rows
+                let table = numeric_csv::read(&file, 2, "duration_h,event")?;
+                let obs: Vec<WaitingTime> = table
+                    .rows
                     .iter()
-                    .map(|r| WaitingTime {
-                        duration_h: r[0],
-                        event: r[1] != 0.0,
+                    .enumerate()
+                    .map(|(i, r)| match r[1] {
+                        0.0 => Ok(WaitingTime { duration_h: r[0], event: false }),
+                        1.0 => Ok(WaitingTime { duration_h: r[0], event: true }),
+                        code => bail!(
+                            "{}: data row {}: event = {code}: allowed 1 (the event ended the run) or 0 (censored)",
+                            file.display(),
+                            i + 1
+                        ),
                     })
-                    .collect();
+                    .collect::<anyhow::Result<_>>()?;
                 let est = RateEstimate::censored_mle(&obs, confidence)?;
                 let t = exposure_h.unwrap_or(max_duration_h);
                 json!({
@@ -156,7 +136,11 @@ impl RiskCommand {
                 threshold,
                 return_period,
             } => {
-                let data: Vec<f64> = read_column(&file, 1)?.into_iter().map(|r| r[0]).collect();
+                let data: Vec<f64> = numeric_csv::read(&file, 1, "roll_max_deg")?
+                    .rows
+                    .into_iter()
+                    .map(|r| r[0])
+                    .collect();
                 let model = match method {
                     Method::Gev => ExtremeModel::Gev,
                     Method::Gumbel => ExtremeModel::Gumbel,

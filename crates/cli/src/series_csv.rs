@@ -2,7 +2,9 @@
 
 use std::path::Path;
 
-use anyhow::{Context, bail};
+use anyhow::bail;
+
+use crate::numeric_csv;
 
 /// A uniformly sampled series read from CSV.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,44 +19,9 @@ pub struct Series {
 
 /// Reads `path`: a header row, then rows `t,value` with t uniformly spaced.
 pub fn read(path: &Path) -> anyhow::Result<Series> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().context("the file is empty")?;
-    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
-    if columns.len() < 2 {
-        bail!(
-            "{}: the header must name two columns, e.g. t_s,eta_m",
-            path.display()
-        );
-    }
-    let mut t = Vec::new();
-    let mut values = Vec::new();
-    for (i, line) in lines {
-        let mut fields = line.split(',');
-        let mut number = |what: &str| -> anyhow::Result<f64> {
-            let field = fields
-                .next()
-                .with_context(|| format!("{}:{}: missing {what}", path.display(), i + 1))?;
-            let v: f64 = field.trim().parse().with_context(|| {
-                format!(
-                    "{}:{}: {what} `{}` is not a number",
-                    path.display(),
-                    i + 1,
-                    field.trim()
-                )
-            })?;
-            if !v.is_finite() {
-                bail!("{}:{}: {what} is not finite", path.display(), i + 1);
-            }
-            Ok(v)
-        };
-        t.push(number("time")?);
-        values.push(number("value")?);
-    }
+    let table = numeric_csv::read(path, 2, "t_s,eta_m")?;
+    let t: Vec<f64> = table.rows.iter().map(|r| r[0]).collect();
+    let values: Vec<f64> = table.rows.iter().map(|r| r[1]).collect();
     if t.len() < 2 {
         bail!("{}: need at least two samples", path.display());
     }
@@ -72,7 +39,7 @@ pub fn read(path: &Path) -> anyhow::Result<Series> {
         }
     }
     Ok(Series {
-        name: columns[1].to_owned(),
+        name: table.columns[1].clone(),
         dt_s: dt,
         values,
     })

@@ -53,6 +53,7 @@ fn parse_shard(text: &str) -> anyhow::Result<(usize, usize)> {
 
 /// One realisation: recorded rows, roll statistics and outcome.
 #[derive(Debug, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Realisation {
     realisation: usize,
     #[serde(skip)]
@@ -62,6 +63,52 @@ pub struct Realisation {
     max_roll_deg: f64,
     first_exceedance_s: Option<f64>,
     blew_up_at_s: Option<f64>,
+}
+
+impl Realisation {
+    /// Checks a realisation read back (a shard given to `pararoll merge`): its index below
+    /// `total` and every statistic in its range.
+    pub fn validate(&self, total: usize) -> Result<(), String> {
+        if self.realisation >= total {
+            return Err(format!(
+                "realisation = {}: allowed below realisations_total = {total}",
+                self.realisation
+            ));
+        }
+        let checks = [
+            (
+                "roll_mean_rad",
+                self.roll_mean_rad,
+                self.roll_mean_rad.is_finite(),
+            ),
+            (
+                "roll_variance_rad2",
+                self.roll_variance_rad2,
+                self.roll_variance_rad2.is_finite() && self.roll_variance_rad2 >= 0.0,
+            ),
+            (
+                "max_roll_deg",
+                self.max_roll_deg,
+                self.max_roll_deg.is_finite() && self.max_roll_deg >= 0.0,
+            ),
+        ];
+        for (name, value, ok) in checks {
+            if !ok {
+                return Err(format!("{name} = {value}: out of its range"));
+            }
+        }
+        for (name, value) in [
+            ("first_exceedance_s", self.first_exceedance_s),
+            ("blew_up_at_s", self.blew_up_at_s),
+        ] {
+            if let Some(t) = value
+                && !(t.is_finite() && t >= 0.0)
+            {
+                return Err(format!("{name} = {t}: allowed a time >= 0 s"));
+            }
+        }
+        Ok(())
+    }
 }
 
 struct Tracker {
@@ -125,29 +172,55 @@ fn run_ode<S: OdeSystem<N>, const N: usize>(
     tracker.finish(0)
 }
 
+/// The simulation file read and checked before any work: every number finite, the time
+/// step within the duration, and the work and memory it asks for within their limits.
+pub(crate) fn checked_config(text: &str) -> anyhow::Result<SimulateConfig> {
+    pararoll_assess::reject_non_finite(text)?;
+    let cfg: SimulateConfig = toml::from_str(text)?;
+    if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
+        bail!("duration_s = {} must be finite and > 0", cfg.duration_s);
+    }
+    if !(cfg.dt_s.is_finite() && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.duration_s) {
+        bail!(
+            "dt_s = {} must be finite, > 0 and at most duration_s",
+            cfg.dt_s
+        );
+    }
+    if cfg.record_every == 0 || cfg.realisations == 0 {
+        bail!("record_every and realisations must be at least 1");
+    }
+    if (cfg.duration_s / cfg.dt_s) > 1e9 {
+        bail!("more than 1e9 steps: raise dt_s or shorten duration_s");
+    }
+    // The work and the memory asked for, before any of it is done.
+    let path_steps = cfg.realisations as f64 * (cfg.duration_s / cfg.dt_s);
+    if cfg.realisations > pararoll_assess::MAX_REALISATIONS
+        || path_steps > pararoll_assess::MAX_PATH_STEPS
+    {
+        bail!(
+            "realisations = {} × duration_s / dt_s = {path_steps:.3e} path-steps: allowed at most {:.0e} path-steps and {} realisations (run shards with --shard I/N)",
+            cfg.realisations,
+            pararoll_assess::MAX_PATH_STEPS,
+            pararoll_assess::MAX_REALISATIONS
+        );
+    }
+    let csv_rows = path_steps / cfg.record_every as f64;
+    if cfg.output == OutputKind::Csv && csv_rows > 1e7 {
+        bail!(
+            "output = \"csv\" would hold {csv_rows:.3e} rows (realisations × duration_s / (dt_s × record_every)): allowed at most 1e7; raise record_every or use output = \"summary\""
+        );
+    }
+    Ok(cfg)
+}
+
 impl SimulateCommand {
     /// Runs the simulation, writing CSV or JSON to `out`.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         let text = std::fs::read_to_string(&self.config)
             .with_context(|| format!("reading {}", self.config.display()))?;
         let shard = self.shard.as_deref().map(parse_shard).transpose()?;
-        let cfg: SimulateConfig = toml::from_str(&text)
+        let cfg = checked_config(&text)
             .with_context(|| format!("{}: invalid simulation file", self.config.display()))?;
-        if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
-            bail!("duration_s = {} must be finite and > 0", cfg.duration_s);
-        }
-        if !(cfg.dt_s.is_finite() && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.duration_s) {
-            bail!(
-                "dt_s = {} must be finite, > 0 and at most duration_s",
-                cfg.dt_s
-            );
-        }
-        if cfg.record_every == 0 || cfg.realisations == 0 {
-            bail!("record_every and realisations must be at least 1");
-        }
-        if (cfg.duration_s / cfg.dt_s) > 1e9 {
-            bail!("more than 1e9 steps: raise dt_s or shorten duration_s");
-        }
         let tracker = || Tracker {
             roll: RunningMoments::new(),
             max_roll: 0.0,
@@ -310,14 +383,17 @@ impl SimulateCommand {
                             }
                             tr.finish(index)
                         };
+                        let bar = crate::progress::bar(cfg.realisations, "realisations");
+                        let tell = |done: usize, _: usize| bar.set_position(done as u64);
                         let results = match shard {
                             Some((i, n)) => ensemble
-                                .run_shard(i, n, run, None)
+                                .run_shard(i, n, run, Some(&tell))
                                 .into_iter()
                                 .map(|(_, r)| r)
                                 .collect(),
-                            None => ensemble.run(run, None),
+                            None => ensemble.run(run, Some(&tell)),
                         };
+                        bar.finish_and_clear();
                         (
                             vec![
                                 "phi_rad",
@@ -349,6 +425,13 @@ impl SimulateCommand {
                 "--shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)"
             );
         }
+        let blown: Vec<String> = results
+            .iter()
+            .filter_map(|r| {
+                r.blew_up_at_s
+                    .map(|t| format!("realisation {} at t = {t} s", r.realisation))
+            })
+            .collect();
         match cfg.output {
             OutputKind::Csv => {
                 writeln!(out, "realisation,t_s,{}", names.join(","))?;
@@ -385,6 +468,15 @@ impl SimulateCommand {
                 )?;
                 writeln!(out)?;
             }
+        }
+        if !blown.is_empty() {
+            bail!(
+                "the state left the finite range in {} of {} realisation(s) ({}{}): their rows stop there and their statistics cover only the time before; lower dt_s or check the model's parameters",
+                blown.len(),
+                results.len(),
+                blown[..blown.len().min(3)].join(", "),
+                if blown.len() > 3 { ", …" } else { "" }
+            );
         }
         Ok(())
     }

@@ -67,6 +67,12 @@ impl SpectrumArgs {
     /// Builds the spectrum these options describe.
     pub fn build(&self) -> anyhow::Result<Arc<dyn Spectrum>> {
         let sea = self.sea().context("invalid sea state")?;
+        if !self.heading.is_finite() {
+            bail!(
+                "--heading {}: allowed a finite angle in degrees (180 head seas, 0 following)",
+                self.heading
+            );
+        }
         let heading_rad = self.heading.to_radians();
         let mut spectrum: Arc<dyn Spectrum> = sea;
         if let Some(length) = self.effective_wave_length {

@@ -1,12 +1,11 @@
 //! `pararoll moments threshold`: the wave height at which roll turns mean-square unstable,
 //! against mean period and Froude number (pararoll-assess's threshold map).
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use pararoll_assess::{Assessment, ThresholdMapSpec, threshold_map};
 use serde_json::json;
 
@@ -38,6 +37,8 @@ impl ThresholdCommand {
         let text = std::fs::read_to_string(&self.config)
             .with_context(|| format!("reading {}", self.config.display()))?;
         // Only `[ship]` is used, so the sea states are not required.
+        pararoll_assess::reject_non_finite(&text)
+            .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let cfg: Assessment = toml::from_str(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let base = self.config.parent().unwrap_or(Path::new("."));
@@ -49,15 +50,7 @@ impl ThresholdCommand {
             heading_rad: cfg.ship.heading_deg.to_radians(),
             ..ThresholdMapSpec::new(ship, self.t01_s.clone(), self.froude.clone())
         };
-        let bar = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
-            ProgressBar::new((self.t01_s.len() * self.froude.len()) as u64)
-        } else {
-            ProgressBar::hidden()
-        };
-        bar.set_style(
-            ProgressStyle::with_template("{bar:30} {pos}/{len} sea states ({eta})")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
+        let bar = crate::progress::bar(self.t01_s.len() * self.froude.len(), "sea states");
         let tick = |done: usize, _total: usize| bar.set_position(done as u64);
         let cells = threshold_map(&spec, Some(&tick))?;
         bar.finish_and_clear();

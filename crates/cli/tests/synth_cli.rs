@@ -77,7 +77,7 @@ fn analysis_rejects_bad_files() {
     let garbage = temp_file("garbage.csv", b"t_s,eta_m\n0,1\n1,x\n");
     let out = pararoll(&["psd", garbage.to_str().unwrap()]);
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains(":3: value `x` is not a number"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("line 3: eta_m `x` is not a number"));
     let out = pararoll(&[
         "synth", "--kind", "pm", "--hs", "4", "--tp", "9", "--dt", "0",
     ]);

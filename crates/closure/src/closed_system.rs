@@ -35,11 +35,49 @@ pub struct ClosedMomentSystem {
     equations: Vec<Vec<(f64, usize)>>,
 }
 
+/// Most moment equations a closed system may have: order 4 of p2's 8-state roll + filter
+/// system (494) fits, order 5 (1286) does not.
+pub const MAX_EQUATIONS: usize = 1000;
+
+/// Number of moments of order 1..=k of n variables, C(n + k, k) − 1, without listing them
+/// (saturating, so huge systems are counted, not overflowed).
+pub fn equation_count(n: usize, k: usize) -> u128 {
+    let mut c: u128 = 1;
+    for i in 1..=k as u128 {
+        c = c.saturating_mul(n as u128 + i) / i;
+    }
+    c.saturating_sub(1)
+}
+
+/// Refuses a closure order whose equations would exceed [`MAX_EQUATIONS`].
+///
+/// # Errors
+/// [`ClosureError::TooManyEquations`] with the count and the highest order that fits.
+pub fn check_equation_count(n: usize, k: usize) -> Result<(), ClosureError> {
+    let equations = equation_count(n, k);
+    if equations > MAX_EQUATIONS as u128 {
+        let max_order = (1..k)
+            .rev()
+            .find(|&o| equation_count(n, o) <= MAX_EQUATIONS as u128)
+            .unwrap_or(0);
+        return Err(ClosureError::TooManyEquations {
+            order: k,
+            states: n,
+            equations,
+            limit: MAX_EQUATIONS,
+            max_order,
+        });
+    }
+    Ok(())
+}
+
 impl ClosedMomentSystem {
     /// Generates and compiles the closed equations of `sde` at closure order `k`.
     ///
     /// # Errors
-    /// [`ClosureError::OutOfRange`] for k = 0 or k > 8.
+    /// [`ClosureError::OutOfRange`] for k = 0 or k > 8; [`ClosureError::TooManyEquations`]
+    /// when the system would have more than [`MAX_EQUATIONS`] equations (checked before any
+    /// are generated).
     pub fn new(sde: &PolynomialSde, k: usize) -> Result<Self, ClosureError> {
         if !(1..=8).contains(&k) {
             return Err(ClosureError::OutOfRange {
@@ -49,6 +87,7 @@ impl ClosedMomentSystem {
             });
         }
         let n = sde.dimension();
+        check_equation_count(n, k)?;
         let indices = up_to_order(n, k);
         let state: HashMap<Exponents, usize> = indices
             .iter()
@@ -303,4 +342,22 @@ impl ClosedMomentSystem {
 pub struct Workspace {
     values: Vec<f64>,
     kappa: Vec<f64>,
+}
+
+#[cfg(test)]
+mod equation_count_tests {
+    use super::*;
+
+    #[test]
+    fn counts_match_the_listed_moments_and_the_cap_names_the_order() {
+        for (n, k) in [(1, 4), (2, 6), (8, 2), (8, 3), (8, 4)] {
+            assert_eq!(equation_count(n, k), up_to_order(n, k).len() as u128);
+        }
+        assert_eq!(equation_count(8, 4), 494);
+        assert!(check_equation_count(8, 4).is_ok());
+        let e = check_equation_count(8, 5).unwrap_err();
+        assert!(e.to_string().contains("1286 moment equations"), "{e}");
+        assert!(e.to_string().contains("(order 4 here)"), "{e}");
+        assert!(equation_count(1000, 8) > 1_000_000);
+    }
 }

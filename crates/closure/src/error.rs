@@ -14,6 +14,24 @@ pub enum ClosureError {
         /// The allowed range, in words.
         allowed: &'static str,
     },
+    /// A closure order whose equation count exceeds what can be solved in reasonable time and
+    /// memory (the count grows as C(n + K, K) − 1 for n states).
+    #[error(
+        "closure order {order} of a {states}-state system has {equations} moment equations: \
+         allowed at most {limit} (order {max_order} here); the dense Newton step costs the cube"
+    )]
+    TooManyEquations {
+        /// The order asked for.
+        order: usize,
+        /// Number of states of the SDE.
+        states: usize,
+        /// Equations it would need.
+        equations: u128,
+        /// The limit, [`crate::MAX_EQUATIONS`].
+        limit: usize,
+        /// The highest order within the limit for this system.
+        max_order: usize,
+    },
     /// Parts of a system that do not fit together.
     #[error("inconsistent system: {0}")]
     Inconsistent(String),

@@ -47,7 +47,9 @@ mod sde;
 mod solve;
 mod steady_state;
 
-pub use closed_system::{ClosedMomentSystem, Workspace};
+pub use closed_system::{
+    ClosedMomentSystem, MAX_EQUATIONS, Workspace, check_equation_count, equation_count,
+};
 pub use error::ClosureError;
 pub use multi_index::{cumulants_from_moments, moments_from_cumulants, of_order, up_to_order};
 pub use polynomial::{Exponents, Polynomial, order};

@@ -31,13 +31,53 @@ pub struct RollFilterCoefficients {
 }
 
 impl RollFilterCoefficients {
+    /// Checks the physical ranges: β1, β3 ≥ 0; ω0 > 0 rad/s; GM > 0 m (the upright ship is
+    /// stable in calm water); k ≥ 0; every coefficient finite.
+    ///
+    /// # Errors
+    /// [`ClosureError::OutOfRange`] naming the coefficient as in the config (`gm_m`, `omega0`).
+    pub fn validate(&self) -> Result<(), ClosureError> {
+        let check = |name: &'static str, v: f64, ok: bool, allowed: &'static str| {
+            if v.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(ClosureError::OutOfRange {
+                    name,
+                    value: v,
+                    allowed,
+                })
+            }
+        };
+        check("beta1", self.beta1, self.beta1 >= 0.0, "[0, inf) 1/s")?;
+        check("beta3", self.beta3, self.beta3 >= 0.0, "[0, inf) s/rad^2")?;
+        check("omega0", self.omega0, self.omega0 > 0.0, "(0, inf) rad/s")?;
+        check(
+            "gm_m",
+            self.gm_m,
+            self.gm_m > 0.0,
+            "(0, inf) m (an upright ship)",
+        )?;
+        check("k", self.k, self.k >= 0.0, "[0, inf)")?;
+        for (name, values) in [
+            ("gamma", &self.gamma[..]),
+            ("rho", &self.rho),
+            ("alpha", &self.alpha),
+        ] {
+            if let Some(&v) = values.iter().find(|v| !v.is_finite()) {
+                check(name, v, false, "finite coefficients")?;
+            }
+        }
+        Ok(())
+    }
     /// The Itô SDE of p2 eq 20:
     /// dX1 = X2 dt, dX2 = −(β1 X2 + β3 X2³ + ω0² Σ γ X1^{2n−1} + (ω0²/GM) Σ ρ_n X3ⁿ X1) dt,
     /// dX_{2+i} = (X_{3+i} − α_i X3) dt (+ √π k dW in filter state n/2).
     ///
     /// # Errors
-    /// [`ClosureError::Inconsistent`] for an odd or empty filter or non-finite coefficients.
+    /// [`ClosureError::Inconsistent`] for an odd or empty filter or non-finite coefficients;
+    /// [`ClosureError::OutOfRange`] for a negative damping, ω0 or GM not > 0, or k < 0.
     pub fn sde(&self) -> Result<PolynomialSde, ClosureError> {
+        self.validate()?;
         let m = self.alpha.len();
         if m == 0 || m % 2 == 1 {
             return Err(ClosureError::Inconsistent(format!(

@@ -48,6 +48,6 @@ pub use fit::{FilterFit, FitOptions, Weighting, fit_filter, fit_objective};
 pub use linear_filter::LinearFilter;
 pub use lyapunov::solve_lyapunov;
 pub use poles::{Pole, polynomial_roots};
-pub use simulation::{ExactDiscretisation, Recording, Start};
+pub use simulation::{ExactDiscretisation, MAX_SAMPLES, Recording, Start};
 pub use stationary_sampler::StationarySampler;
 pub use yule_walker::{YuleWalkerFit, yule_walker};

@@ -44,8 +44,33 @@ impl Recording {
                 allowed: "at least 1",
             });
         }
+        check_samples(self.steps / self.record_every)?;
+        if self.steps as f64 > MAX_STEPS {
+            return Err(FilterError::OutOfRange {
+                name: "steps",
+                value: self.steps as f64,
+                allowed: "at most 1e11 Euler–Maruyama steps (minutes of one core)",
+            });
+        }
         Ok(())
     }
+}
+
+/// Most samples a simulation returns (800 MB of f64): a longer record is refused before any
+/// allocation.
+pub const MAX_SAMPLES: usize = 100_000_000;
+/// Most Euler–Maruyama steps one simulation takes.
+const MAX_STEPS: f64 = 1e11;
+
+fn check_samples(samples: usize) -> Result<(), FilterError> {
+    if samples > MAX_SAMPLES {
+        return Err(FilterError::OutOfRange {
+            name: "samples",
+            value: samples as f64,
+            allowed: "at most 1e8 samples in one record (split a longer one)",
+        });
+    }
+    Ok(())
 }
 
 fn initial_state<R: Rng + ?Sized>(
@@ -104,7 +129,7 @@ impl LinearFilter {
     ///
     /// # Errors
     /// [`FilterError::OutOfRange`] for a `dt_s` that is not finite and > 0,
-    /// [`FilterError::LinearAlgebra`] when Q is not positive definite.
+    /// [`FilterError::LinearAlgebra`] when Q is not positive semi-definite (beyond rounding).
     pub fn exact_discretisation(&self, dt_s: f64) -> Result<ExactDiscretisation, FilterError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(FilterError::OutOfRange {
@@ -127,12 +152,29 @@ impl LinearFilter {
         let phi = e.view((n, n), (n, n)).transpose();
         let q = &phi * e.view((0, n), (n, n));
         let q = (&q + q.transpose()) * 0.5;
-        let chol = q.cholesky().ok_or(FilterError::LinearAlgebra(
-            "discretised noise covariance not positive definite",
-        ))?;
+        // Noise enters one state, so Q is close to singular at small dt (its eigenvalues go as
+        // dt, dt³, …, dt^(2n−1)) and rounding can make Cholesky fail on a matrix that is
+        // positive semi-definite; then the symmetric square root with the rounding-level
+        // negative eigenvalues set to zero is the same distribution.
+        let noise_factor = match q.clone().cholesky() {
+            Some(chol) => chol.l(),
+            None => {
+                let eig = q.symmetric_eigen();
+                let largest = eig.eigenvalues.max().max(0.0);
+                if eig.eigenvalues.min() < -1e-9 * largest || !(largest > 0.0) {
+                    return Err(FilterError::LinearAlgebra(
+                        "discretised noise covariance not positive semi-definite: the filter's \
+                         state space is ill-conditioned at this dt; simulate by Euler–Maruyama \
+                         (--scheme euler-maruyama) instead",
+                    ));
+                }
+                let roots = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
+                &eig.eigenvectors * DMatrix::from_diagonal(&roots)
+            }
+        };
         Ok(ExactDiscretisation {
             phi,
-            noise_factor: chol.l(),
+            noise_factor,
             dt_s,
         })
     }
@@ -169,6 +211,7 @@ impl ExactDiscretisation {
         start: Start,
         rng: &mut R,
     ) -> Result<Vec<f64>, FilterError> {
+        check_samples(samples)?;
         let n = self.phi.nrows();
         let mut x = initial_state(filter, start, rng)?;
         let mut next = DVector::zeros(n);

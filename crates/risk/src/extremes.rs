@@ -114,9 +114,8 @@ impl ExtremeFit {
                 }
                 let n = data.len() as f64;
                 let mean = data.iter().sum::<f64>() / n;
-                let sd = (data.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0))
-                    .sqrt()
-                    .max(1e-12);
+                let sd = (data.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+                check_spread("block maxima", sd, mean)?;
                 let sigma0 = sd * 6f64.sqrt() / std::f64::consts::PI;
                 let mu0 = mean - 0.5772 * sigma0;
                 if model == ExtremeModel::Gumbel {
@@ -165,6 +164,10 @@ impl ExtremeFit {
                     });
                 }
                 let mean = y.iter().sum::<f64>() / y.len() as f64;
+                let sd = (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
+                    / (y.len() as f64 - 1.0))
+                    .sqrt();
+                check_spread("excesses over the threshold", sd, mean)?;
                 let f = |p: &[f64]| gpd_nll(&y, p[0].exp(), p[1]);
                 let p = minimise(&f, &[mean.ln(), 0.05], &[0.1, 0.05], 4000)?;
                 let g = |q: &[f64]| gpd_nll(&y, q[0], q[1]);
@@ -196,6 +199,14 @@ impl ExtremeFit {
         frac: f64,
         ll: f64,
     ) -> Result<Self, RiskError> {
+        // Beyond |ξ| = 1 the likelihood has no regular maximum (it is unbounded for ξ < −1
+        // and the mean is infinite for ξ ≥ 1): an optimiser that ends there has not fitted.
+        if !(shape.abs() < 1.0 && scale.is_finite() && scale > 0.0) {
+            return Err(RiskError::Fit(format!(
+                "{model:?} fit did not reach a regular maximum (scale {scale:.3e}, shape {shape:.3}): \
+                 the sample does not look like extremes of one distribution"
+            )));
+        }
         let h = hessian(nll, at);
         let cov = h
             .clone()
@@ -292,4 +303,15 @@ pub fn mean_residual_life(data: &[f64], thresholds: &[f64]) -> Vec<Option<f64>> 
             (!ex.is_empty()).then(|| ex.iter().sum::<f64>() / ex.len() as f64)
         })
         .collect()
+}
+
+/// Refuses a sample without spread: every value the same (to 1e-12 of its size) leaves the
+/// extreme-value scale undefined.
+fn check_spread(what: &'static str, sd: f64, mean: f64) -> Result<(), RiskError> {
+    if !(sd > 1e-12 * mean.abs().max(1e-300)) {
+        return Err(RiskError::Fit(format!(
+            "the {what} have no spread (standard deviation {sd:.3e}): a fit needs varied values"
+        )));
+    }
+    Ok(())
 }

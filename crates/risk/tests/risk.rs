@@ -258,3 +258,16 @@ fn p2_raw_objective_fits_gaussian_roll_moments() {
         assert!(fit.objective.is_finite());
     }
 }
+
+/// Identical maxima have no scale: an error, not scale 5e-324 and shape 150.
+#[test]
+fn extreme_fits_refuse_degenerate_samples() {
+    use pararoll_risk::{ExtremeFit, ExtremeModel};
+    let same = vec![3.0; 50];
+    let e = ExtremeFit::fit(ExtremeModel::Gev, &same, None).unwrap_err();
+    assert!(e.to_string().contains("no spread"), "{e}");
+    assert!(ExtremeFit::fit(ExtremeModel::Gumbel, &same, None).is_err());
+    let mut excesses = vec![1.0; 40];
+    excesses.extend([0.0; 10]);
+    assert!(ExtremeFit::fit(ExtremeModel::Gpd, &excesses, Some(0.5)).is_err());
+}

@@ -39,18 +39,30 @@ fn check_range(name: &'static str, r: (f64, f64)) -> Result<(), ShipError> {
 /// characteristic values a_n(q), b_n(q).
 ///
 /// # Errors
-/// [`ShipError::OutOfRange`] for an empty range or a negative ζ.
+/// [`ShipError::OutOfRange`] for an empty range or a negative ζ. `progress(rows done, rows)`
+/// is told before each row of q.
 pub fn chart_aq(
     a_range: (f64, f64),
     q_range: (f64, f64),
     n_a: usize,
     n_q: usize,
     zeta: f64,
+    progress: Option<&dyn Fn(usize, usize)>,
 ) -> Result<Vec<ChartPoint>, ShipError> {
     check_range("a_range", a_range)?;
     check_range("q_range", q_range)?;
+    if !(zeta.is_finite() && zeta >= 0.0) {
+        return Err(ShipError::OutOfRange {
+            name: "zeta (damping ratio)",
+            value: zeta,
+            allowed: "[0, inf), finite",
+        });
+    }
     let mut out = Vec::with_capacity(n_a * n_q);
-    for &q in &grid(q_range, n_q) {
+    for (row, &q) in grid(q_range, n_q).iter().enumerate() {
+        if let Some(p) = progress {
+            p(row, n_q);
+        }
         for &a in &grid(a_range, n_a) {
             // x = t: ω = 2 for cos 2t.
             let m = DampedMathieu::new(2.0 * zeta, a, -2.0 * q, 2.0)?;
@@ -70,17 +82,29 @@ pub fn chart_aq(
 ///
 /// # Errors
 /// [`ShipError::OutOfRange`] for empty ranges, ratios ≤ 0 or negative damping.
+/// `progress(rows done, rows)` is told before each row of p.
 pub fn chart_ratio_p(
     ratio_range: (f64, f64),
     p_range: (f64, f64),
     n_ratio: usize,
     n_p: usize,
     mu_over_omega0: f64,
+    progress: Option<&dyn Fn(usize, usize)>,
 ) -> Result<Vec<ChartPoint>, ShipError> {
     check_range("ratio_range", ratio_range)?;
     check_range("p_range", p_range)?;
+    if !(mu_over_omega0.is_finite() && mu_over_omega0 >= 0.0) {
+        return Err(ShipError::OutOfRange {
+            name: "mu_over_omega0 (damping)",
+            value: mu_over_omega0,
+            allowed: "[0, inf), finite",
+        });
+    }
     let mut out = Vec::with_capacity(n_ratio * n_p);
-    for &p in &grid(p_range, n_p) {
+    for (row, &p) in grid(p_range, n_p).iter().enumerate() {
+        if let Some(tell) = progress {
+            tell(row, n_p);
+        }
         for &r in &grid(ratio_range, n_ratio) {
             let m = DampedMathieu::new(2.0 * mu_over_omega0, 1.0, p, r)?;
             out.push(ChartPoint {

@@ -37,11 +37,11 @@ pub struct Discretisation {
 pub const UNIFORM_DEFAULT_TRUNCATION: f64 = 1e-4;
 
 fn component_count(n: usize) -> Result<usize, SpectrumError> {
-    if n == 0 || n > 100_000_000 {
+    if n == 0 || n > 1_000_000 {
         return Err(SpectrumError::OutOfRange {
             name: "components",
             value: n as f64,
-            allowed: "1 to 1e8",
+            allowed: "1 to 1e6 (more cosines than a record has frequencies add cost, not accuracy)",
         });
     }
     Ok(n)

@@ -35,10 +35,19 @@ impl<S: Spectrum> GrimEffectiveWave<S> {
     ///
     /// # Errors
     /// [`SpectrumError::OutOfRange`] unless `ship_length_m` is finite and > 0 and
-    /// `heading_rad` is finite.
+    /// `heading_rad` is finite, and for beam seas (|cos χ| < 1e-6, within 6e-5° of 90° or
+    /// 270°), where H = 0 at every frequency: the effective wave vanishes, and with it the
+    /// parametric excitation this model describes.
     pub fn new(wave: S, ship_length_m: f64, heading_rad: f64) -> Result<Self, SpectrumError> {
         let l = positive("ship_length_m", ship_length_m)?;
         let chi = finite("heading_rad", heading_rad)?;
+        if chi.cos().abs() < 1e-6 {
+            return Err(SpectrumError::OutOfRange {
+                name: "heading (beam seas)",
+                value: chi.to_degrees(),
+                allowed: "a heading other than 90° or 270° (beam seas: Grim's effective wave vanishes, so there is no parametric excitation to model)",
+            });
+        }
         Ok(Self {
             wave,
             ship_length_m: l,
@@ -134,13 +143,12 @@ mod tests {
 
     #[test]
     fn beam_seas_have_no_effective_wave() {
-        let e = GrimEffectiveWave::new(
-            Ittc::new(5.0, 10.0).unwrap(),
-            262.0,
-            0.5 * std::f64::consts::PI,
-        )
-        .unwrap();
-        assert!(e.density(0.5).abs() < 1e-25);
+        let sea = Ittc::new(5.0, 10.0).unwrap();
+        let e = GrimEffectiveWave::new(sea, 262.0, 0.5 * std::f64::consts::PI).unwrap_err();
+        assert!(e.to_string().contains("beam seas"), "{e}");
+        // Just off beam seas the transfer function is already tiny: H ≈ 2a²/π².
+        let near = GrimEffectiveWave::new(sea, 262.0, 0.5 * std::f64::consts::PI - 1e-5).unwrap();
+        assert!(near.transfer(0.5).abs() < 1e-9);
     }
 
     #[test]

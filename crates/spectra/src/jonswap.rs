@@ -9,6 +9,8 @@ pub const JONSWAP_SIGMA_BELOW_PEAK: f64 = 0.07;
 pub const JONSWAP_SIGMA_ABOVE_PEAK: f64 = 0.09;
 /// Peak enhancement factor γ of the mean JONSWAP spectrum (p1 eq 1.22).
 pub const JONSWAP_MEAN_GAMMA: f64 = 3.3;
+/// Largest γ the standard (1 − 0.287 ln γ) normalisation accepts.
+pub const JONSWAP_STANDARD_MAX_GAMMA: f64 = 10.0;
 
 /// How the (Hs, Tp, γ) form sets its level.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -70,7 +72,9 @@ impl Jonswap {
     ///
     /// # Errors
     /// [`SpectrumError::OutOfRange`] for `hs_m` or `tp_s` not finite and > 0, or `gamma`
-    /// not finite and ≥ 1.
+    /// not finite and ≥ 1. With [`JonswapNormalisation::Standard`] γ must also be ≤ 10: the
+    /// factor 1 − 0.287 ln γ is an approximation fitted for moderate γ (about 1–7), and it turns
+    /// negative past γ ≈ 32.7 (S < 0); [`JonswapNormalisation::Exact`] takes any γ ≥ 1.
     pub fn from_hs_tp(
         hs_m: f64,
         tp_s: f64,
@@ -80,6 +84,13 @@ impl Jonswap {
         let hs = positive("hs_m", hs_m)?;
         let tp = positive("tp_s", tp_s)?;
         let gamma = at_least("gamma", gamma, 1.0, "[1, inf), finite")?;
+        if normalisation == JonswapNormalisation::Standard && gamma > JONSWAP_STANDARD_MAX_GAMMA {
+            return Err(SpectrumError::OutOfRange {
+                name: "gamma",
+                value: gamma,
+                allowed: "[1, 10] with the standard (1 − 0.287 ln γ) normalisation; use the exact normalisation beyond",
+            });
+        }
         let omega_p = std::f64::consts::TAU / tp;
         let pm_level = 5.0 / 16.0 * hs * hs * omega_p.powi(4);
         let standard = Self::with_level(pm_level * (1.0 - 0.287 * gamma.ln()), omega_p, gamma);
@@ -215,5 +226,23 @@ mod tests {
         assert!(Jonswap::from_fetch(10.0, -1.0).is_err());
         let e = Jonswap::from_fetch(10.0, 0.0).unwrap_err();
         assert!(e.to_string().contains("fetch_m"));
+    }
+}
+
+#[cfg(test)]
+mod gamma_range_tests {
+    use super::*;
+    use crate::Spectrum;
+
+    #[test]
+    fn standard_normalisation_refuses_gamma_where_its_factor_fails() {
+        let e = Jonswap::from_hs_tp(4.0, 10.0, 40.0, JonswapNormalisation::Standard).unwrap_err();
+        assert!(e.to_string().contains("gamma"), "{e}");
+        // The exact normalisation takes it, and stays non-negative with Hs exact.
+        let j = Jonswap::from_hs_tp(4.0, 10.0, 40.0, JonswapNormalisation::Exact).unwrap();
+        assert!(j.density(0.63) > 0.0);
+        let m0 = crate::SpectralMoments::moment(&j, 0, None).unwrap();
+        assert!((4.0 * m0.sqrt() - 4.0).abs() < 1e-8);
+        assert!(Jonswap::from_hs_tp(4.0, 10.0, 10.0, JonswapNormalisation::Standard).is_ok());
     }
 }

@@ -63,8 +63,8 @@ pub use grim::GrimEffectiveWave;
 pub use hertz::density_per_hz;
 pub use ittc::Ittc;
 pub use jonswap::{
-    JONSWAP_MEAN_GAMMA, JONSWAP_SIGMA_ABOVE_PEAK, JONSWAP_SIGMA_BELOW_PEAK, Jonswap,
-    JonswapNormalisation,
+    JONSWAP_MEAN_GAMMA, JONSWAP_SIGMA_ABOVE_PEAK, JONSWAP_SIGMA_BELOW_PEAK,
+    JONSWAP_STANDARD_MAX_GAMMA, Jonswap, JonswapNormalisation,
 };
 pub use moments::{SpectralMoments, peak_frequency};
 pub use pierson_moskowitz::{PM_ALPHA, PM_EXPONENT_COEFFICIENT, PiersonMoskowitz, U19_5_OVER_U10};

@@ -126,7 +126,7 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 pub fn stability_chart(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-ince-strutt";
     let (n_ratio, n_p) = if ctx.quick { (61, 31) } else { (161, 81) };
-    let points = chart_ratio_p((0.5, 4.5), (0.0, 1.0), n_ratio, n_p, MU_OVER_OMEGA0)?;
+    let points = chart_ratio_p((0.5, 4.5), (0.0, 1.0), n_ratio, n_p, MU_OVER_OMEGA0, None)?;
     let unstable: Vec<(f64, f64)> = points
         .iter()
         .filter(|p| p.spectral_radius > 1.0 + 1e-9)
