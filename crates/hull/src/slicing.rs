@@ -13,21 +13,22 @@ impl HullMesh {
     /// half-breadth per height.
     ///
     /// # Errors
-    /// [`HullError::OutOfRange`] for fewer than 3 stations or 2 points; the validation of
-    /// [`HullOffsets::new`].
+    /// [`HullError::OutOfRange`] for stations outside 3..=10 000 or points outside
+    /// 2..=10 000 (beyond, the offsets are larger than any hydrostatics needs); the
+    /// validation of [`HullOffsets::new`].
     pub fn to_offsets(&self, stations: usize, points: usize) -> Result<HullOffsets, HullError> {
-        if stations < 3 {
+        if !(3..=10_000).contains(&stations) {
             return Err(HullError::OutOfRange {
                 name: "stations",
                 value: stations as f64,
-                allowed: "3 or more",
+                allowed: "3 to 10000",
             });
         }
-        if points < 2 {
+        if !(2..=10_000).contains(&points) {
             return Err(HullError::OutOfRange {
                 name: "points",
                 value: points as f64,
-                allowed: "2 or more",
+                allowed: "2 to 10000",
             });
         }
         let (lo, hi) = self.bounding_box_m();
