@@ -203,6 +203,24 @@ fn derived_sizes_are_refused_before_any_allocation() {
         ],
         &["--step-deg"],
     );
+    let dtc = root()
+        .join("data/dtc/DTC-scaled.stl.gz")
+        .display()
+        .to_string();
+    let slice = temp("slice.csv", "");
+    refuses(
+        &[
+            "hull",
+            "slice",
+            "--mesh",
+            &dtc,
+            "--stations",
+            "1000000000",
+            "--write",
+            &slice,
+        ],
+        &["stations", "10000"],
+    );
     refuses(
         &[
             "hull",
