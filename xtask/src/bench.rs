@@ -147,6 +147,42 @@ fn peer_with(script: &str, args: &[&str]) -> Result<f64, String> {
 }
 
 /// Runs the headline benchmarks and prints them.
+/// Path-steps per second of the product's ensemble (`RollEnsemble::run`, lockstep SIMD
+/// lanes, observers every 20 steps) with the same model as [`sde_path_steps_per_s`], on
+/// `threads` threads.
+fn ensemble_path_steps_per_s(threads: usize) -> anyhow::Result<f64> {
+    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
+    let model = RollModel::new(
+        3.64e-3,
+        4.25,
+        std::f64::consts::TAU / 25.1,
+        1.965,
+        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
+        GmVariation::Polynomial(vec![
+            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
+        ]),
+    )?;
+    let spec = pararoll_assess::RollEnsemble {
+        thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
+        ..pararoll_assess::RollEnsemble::p2(16 * threads, 120.0, 1)
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    let mut failed = None;
+    let t = best_of(3, || {
+        pool.install(|| {
+            if let Err(e) = spec.run(&model, &filter, None) {
+                failed = Some(e);
+            }
+        })
+    });
+    if let Some(e) = failed {
+        return Err(e.into());
+    }
+    Ok(spec.realisations as f64 * spec.steps() as f64 / t)
+}
+
 pub fn run(options: &Options) -> anyhow::Result<()> {
     let sde = sde_path_steps_per_s().context("8-state SDE")?;
     let synth = synthesis_seconds().context("synthesis")?;
@@ -169,6 +205,14 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
         sde / 1e6,
         1e9 / sde
     );
+    for threads in [1, 2] {
+        let rate = ensemble_path_steps_per_s(threads).context("ensemble")?;
+        println!(
+            "| the same through `RollEnsemble::run` (assess, simulate path: lockstep lanes, observers), {threads} thread(s) | {:.1} M path-steps/s ({:.2} ns/step per core) |",
+            rate / 1e6,
+            1e9 * threads as f64 / rate
+        );
+    }
     println!(
         "| 3 h at 20 Hz from 1000 components (FFT) | {:.2} ms |",
         1e3 * synth

@@ -56,7 +56,7 @@ pub use assessment_result::{
 };
 pub use error::AssessError;
 pub use roll_ensemble::{
-    MAX_PATH_STEPS, MAX_REALISATIONS, RollEnsemble, RollEnsembleResult, RollPath,
+    LANES, MAX_PATH_STEPS, MAX_REALISATIONS, RollEnsemble, RollEnsembleResult, RollPath,
 };
 pub use roll_histogram::RollHistogram;
 pub use roll_ship::RollShip;

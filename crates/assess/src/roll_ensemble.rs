@@ -5,8 +5,9 @@
 use std::f64::consts::PI;
 
 use pararoll_filter::{LinearFilter, StationarySampler};
-use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper};
+use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, realisation_rng};
 use pararoll_ship::{RollFilterSde, RollModel};
+use rand_distr::{Distribution, StandardNormal};
 
 use crate::AssessError;
 use crate::roll_histogram::RollHistogram;
@@ -172,8 +173,11 @@ impl RollEnsemble {
         Ok(())
     }
 
-    /// Runs the ensemble of `model` driven by `filter` (the 8-state system of p2 eq 20).
-    /// Bit-identical for any thread count. `progress(done, total)` after each realisation.
+    /// Runs the ensemble of `model` driven by `filter` (the 8-state system of p2 eq 20),
+    /// [`LANES`] paths at a time in lockstep (SIMD, dispatched at run time to the widest
+    /// instructions the CPU has). Every path keeps its own generator, so the result is
+    /// bit-identical for any thread count, any lane width and any dispatch level, and equal to
+    /// stepping each path alone. `progress(done, total)` after each group of paths.
     ///
     /// # Errors
     /// As [`RollEnsemble::validate`]; [`AssessError::Ship`] or [`AssessError::Filter`] for a
@@ -187,80 +191,152 @@ impl RollEnsemble {
     ) -> Result<RollEnsembleResult, AssessError> {
         self.validate()?;
         let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
-        let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, self.dt_s)?;
         let stationary = StationarySampler::new(filter)?;
-        let steps = self.steps();
-        let every = self.record_every;
-        let path = |index: usize, rng: &mut _| -> (RollPath, RollHistogram, Option<f64>) {
-            let y0 = stationary.sample(rng);
-            let mut x = RollFilterSde::<8>::state(self.initial_roll_rad, 0.0, y0.as_slice());
-            let mut out = RollPath {
-                moments: [RunningMoments::new(); 3],
-                roll_powers: [0.0; 7],
-                entries: vec![0; self.thresholds_rad.len()],
-                max_abs_roll_rad: 0.0,
-                trace: Vec::new(),
-            };
-            let mut histogram = RollHistogram::default();
-            let mut outside = vec![false; self.thresholds_rad.len()];
-            let trace_every = self.trace_every.filter(|_| index == 0);
-            for i in 0..steps {
-                x = stepper.step(&sde, i as f64 * self.dt_s, &x, rng);
-                if i % every == every - 1 {
-                    let phi = x[0];
-                    if !(phi.abs() <= PI) {
-                        return (out, histogram, Some((i + 1) as f64 * self.dt_s));
-                    }
-                    out.moments[0].push(phi);
-                    out.moments[1].push(x[1]);
-                    out.moments[2].push(x[2]);
-                    histogram.add(phi);
-                    let mut v = 1.0;
-                    for p in &mut out.roll_powers {
-                        *p += v;
-                        v *= phi;
-                    }
-                    out.max_abs_roll_rad = out.max_abs_roll_rad.max(phi.abs());
-                    for (j, c) in self.thresholds_rad.iter().enumerate() {
-                        let o = phi.abs() > *c;
-                        if o && !outside[j] {
-                            out.entries[j] += 1;
+        let (steps, every, dt) = (self.steps(), self.record_every, self.dt_s);
+        let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
+        let arch = pulp::Arch::new();
+        let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
+            let first = g * LANES;
+            let live = (self.realisations - first).min(LANES);
+            let mut rngs: [_; LANES] =
+                std::array::from_fn(|l| realisation_rng(self.seed, (first + l) as u64));
+            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
+                let y0 = stationary.sample(&mut rngs[l]);
+                RollFilterSde::<8>::state(self.initial_roll_rad, 0.0, y0.as_slice())
+            });
+            let mut x: [[f64; LANES]; 8] =
+                std::array::from_fn(|i| std::array::from_fn(|l| starts[l][i]));
+            let mut observers: Vec<PathObserver> = (0..live)
+                .map(|l| PathObserver::new(self, first + l == 0))
+                .collect();
+            arch.dispatch(|| {
+                for i in 0..steps {
+                    let z: [f64; LANES] =
+                        std::array::from_fn(|l| StandardNormal.sample(&mut rngs[l]));
+                    x = sde.euler_maruyama_lanes(&x, &z, dt, sqrt_dt);
+                    let t_s = (i + 1) as f64 * dt;
+                    if i % every == every - 1 {
+                        for (l, o) in observers.iter_mut().enumerate() {
+                            o.observe(x[0][l], x[1][l], x[2][l], t_s);
                         }
-                        outside[j] = o;
                     }
+                    observers[0].trace(i, x[0][0]);
                 }
-                if let Some(t) = trace_every
-                    && i % t == t - 1
-                {
-                    out.trace.push(x[0]);
-                }
-            }
-            (out, histogram, None)
+            });
+            observers.into_iter().map(PathObserver::finish).collect()
         };
         let mut blown: Option<(usize, f64)> = None;
+        let total = self.realisations;
+        let tell = |groups_done: usize, _: usize| {
+            if let Some(p) = progress {
+                p((groups_done * LANES).min(total), total);
+            }
+        };
         let folded = Ensemble {
-            realisations: self.realisations,
+            realisations: total.div_ceil(LANES),
             seed: self.seed,
         }
         .run_folded(
-            BLOCK,
+            BLOCK / LANES,
             RollEnsembleResult {
-                paths: Vec::with_capacity(self.realisations),
+                paths: Vec::with_capacity(total),
                 histogram: RollHistogram::default(),
             },
-            path,
-            |acc, index, (p, h, failed)| {
-                if let Some(t_s) = failed {
-                    blown.get_or_insert((index, t_s));
+            group,
+            |acc, g, paths| {
+                for (l, (p, h, failed)) in paths.into_iter().enumerate() {
+                    if let Some(t_s) = failed {
+                        blown.get_or_insert((g * LANES + l, t_s));
+                    }
+                    acc.histogram.merge(&h);
+                    acc.paths.push(p);
                 }
-                acc.histogram.merge(&h);
-                acc.paths.push(p);
             },
-            progress,
+            Some(&tell),
         );
         match blown {
             Some((realisation, t_s)) => Err(AssessError::BlownUp { realisation, t_s }),
             None => Ok(folded),
         }
+    }
+}
+
+/// Paths stepped together by [`RollEnsemble::run`]: 8 f64 lanes fill one AVX-512 register or
+/// two AVX2 ones; the arithmetic of each lane does not depend on it.
+pub const LANES: usize = 8;
+
+/// The observers of one path: moments, histogram, threshold entries, extremes, trace, and
+/// the time it left the physical range.
+struct PathObserver<'a> {
+    spec: &'a RollEnsemble,
+    path: RollPath,
+    histogram: RollHistogram,
+    outside: Vec<bool>,
+    trace_every: Option<usize>,
+    blown_at_s: Option<f64>,
+}
+
+impl<'a> PathObserver<'a> {
+    fn new(spec: &'a RollEnsemble, keeps_trace: bool) -> Self {
+        Self {
+            spec,
+            path: RollPath {
+                moments: [RunningMoments::new(); 3],
+                roll_powers: [0.0; 7],
+                entries: vec![0; spec.thresholds_rad.len()],
+                max_abs_roll_rad: 0.0,
+                trace: Vec::new(),
+            },
+            histogram: RollHistogram::default(),
+            outside: vec![false; spec.thresholds_rad.len()],
+            trace_every: spec.trace_every.filter(|_| keeps_trace),
+            blown_at_s: None,
+        }
+    }
+
+    /// Observes roll `phi` (rad), its rate (rad/s) and the effective elevation `y` (m) at
+    /// `t_s`; after the path has left |φ| ≤ π nothing more is counted.
+    #[inline]
+    fn observe(&mut self, phi: f64, rate: f64, y: f64, t_s: f64) {
+        if self.blown_at_s.is_some() {
+            return;
+        }
+        if !(phi.abs() <= PI) {
+            self.blown_at_s = Some(t_s);
+            return;
+        }
+        let p = &mut self.path;
+        p.moments[0].push(phi);
+        p.moments[1].push(rate);
+        p.moments[2].push(y);
+        self.histogram.add(phi);
+        let mut v = 1.0;
+        for s in &mut p.roll_powers {
+            *s += v;
+            v *= phi;
+        }
+        p.max_abs_roll_rad = p.max_abs_roll_rad.max(phi.abs());
+        for (j, c) in self.spec.thresholds_rad.iter().enumerate() {
+            let o = phi.abs() > *c;
+            if o && !self.outside[j] {
+                p.entries[j] += 1;
+            }
+            self.outside[j] = o;
+        }
+    }
+
+    /// Keeps the roll after step `i` when the trace is due.
+    #[inline]
+    fn trace(&mut self, i: usize, phi: f64) {
+        if let Some(t) = self.trace_every
+            && i % t == t - 1
+            && self.blown_at_s.is_none()
+        {
+            self.path.trace.push(phi);
+        }
+    }
+
+    fn finish(self) -> (RollPath, RollHistogram, Option<f64>) {
+        (self.path, self.histogram, self.blown_at_s)
     }
 }

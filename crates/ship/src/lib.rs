@@ -42,6 +42,7 @@ mod mathieu;
 mod outcome;
 mod pendulum;
 mod roll;
+mod roll_lanes;
 mod spring_pendulum;
 mod stability_chart;
 

@@ -42,7 +42,7 @@ pub enum GmVariation {
 /// chain of four multiply-adds instead of sixteen: on the hot path of an ensemble the latency
 /// of Horner's chain, not the arithmetic, sets the speed.
 #[inline(always)]
-fn estrin16(c: &[f64; 16], y: f64) -> f64 {
+pub(crate) fn estrin16(c: &[f64; 16], y: f64) -> f64 {
     let y2 = y * y;
     let y4 = y2 * y2;
     let y8 = y4 * y4;
@@ -87,14 +87,14 @@ fn check_table(name: &'static str, x: &[f64], y: &[f64]) -> Result<(), ShipError
 /// (p2 eq 19); β1 in 1/s, β3 in s/rad², ω0 in rad/s, GM in m.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollModel {
-    beta1: f64,
-    beta3: f64,
-    omega0: f64,
-    gm_m: f64,
-    restoring: Restoring,
+    pub(crate) beta1: f64,
+    pub(crate) beta3: f64,
+    pub(crate) omega0: f64,
+    pub(crate) gm_m: f64,
+    pub(crate) restoring: Restoring,
     gm_variation: GmVariation,
     /// ρ_1…ρ_16 zero-padded, when the GM polynomial has at most 16 coefficients.
-    gm_fast: Option<[f64; 16]>,
+    pub(crate) gm_fast: Option<[f64; 16]>,
 }
 
 impl RollModel {
@@ -263,10 +263,10 @@ impl<E: Fn(f64) -> f64 + Sync> OdeSystem<2> for DrivenRoll<'_, E> {
 /// filter state with y = X3; N = 2 + filter order (8 for p2's 6th-order filter).
 #[derive(Debug, Clone)]
 pub struct RollFilterSde<'a, const N: usize> {
-    model: &'a RollModel,
+    pub(crate) model: &'a RollModel,
     /// α_1…α_n in the first N − 2 places.
-    alpha: [f64; N],
-    noise: f64,
+    pub(crate) alpha: [f64; N],
+    pub(crate) noise: f64,
 }
 
 impl<'a, const N: usize> RollFilterSde<'a, N> {

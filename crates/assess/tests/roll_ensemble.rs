@@ -1,0 +1,93 @@
+//! The lockstep (SIMD) ensemble against the naive reference: each path stepped alone by
+//! `SdeStepper` from its own generator, observed the same way. Bit-identical, for a group
+//! that is not full, for 1 and 2 threads.
+
+use pararoll_assess::{RollEnsemble, RollHistogram};
+use pararoll_filter::{LinearFilter, StationarySampler};
+use pararoll_integrate::{SdeScheme, SdeStepper, realisation_rng};
+use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+
+fn model() -> RollModel {
+    RollModel::new(
+        3.64e-3,
+        4.25,
+        std::f64::consts::TAU / 25.1,
+        1.965,
+        Restoring::OddPolynomial([0.922, 2.717, -4.768, 2.326, -0.390]),
+        GmVariation::Polynomial(vec![0.507, 0.037, -0.0095, -0.0031]),
+    )
+    .unwrap()
+}
+
+fn filter() -> LinearFilter {
+    LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap()
+}
+
+/// One path alone: the filter stationary, roll at the start angle, Euler–Maruyama, observed
+/// after every `record_every` steps; (Σ φᵏ, entries, max |φ|, histogram).
+fn reference_path(spec: &RollEnsemble, index: usize) -> ([f64; 7], Vec<usize>, f64, RollHistogram) {
+    let (m, f) = (model(), filter());
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &f).unwrap();
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
+    let mut rng = realisation_rng(spec.seed, index as u64);
+    let y0 = StationarySampler::new(&f).unwrap().sample(&mut rng);
+    let mut x = RollFilterSde::<8>::state(spec.initial_roll_rad, 0.0, y0.as_slice());
+    let (mut powers, mut max, mut h) = ([0.0; 7], 0.0f64, RollHistogram::default());
+    let mut entries = vec![0; spec.thresholds_rad.len()];
+    let mut outside = vec![false; spec.thresholds_rad.len()];
+    for i in 0..spec.steps() {
+        x = stepper.step(&sde, i as f64 * spec.dt_s, &x, &mut rng);
+        if i % spec.record_every == spec.record_every - 1 {
+            let phi = x[0];
+            h.add(phi);
+            let mut v = 1.0;
+            for p in &mut powers {
+                *p += v;
+                v *= phi;
+            }
+            max = max.max(phi.abs());
+            for (j, c) in spec.thresholds_rad.iter().enumerate() {
+                let o = phi.abs() > *c;
+                if o && !outside[j] {
+                    entries[j] += 1;
+                }
+                outside[j] = o;
+            }
+        }
+    }
+    (powers, entries, max, h)
+}
+
+#[test]
+fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count() {
+    let spec = RollEnsemble {
+        thresholds_rad: vec![3f64.to_radians(), 8f64.to_radians()],
+        ..RollEnsemble::p2(11, 60.0, 5)
+    };
+    let (m, f) = (model(), filter());
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| spec.run(&m, &f, None).unwrap())
+    };
+    let one = run(1);
+    assert_eq!(one, run(2));
+    let mut pooled = RollHistogram::default();
+    for (i, path) in one.paths.iter().enumerate() {
+        let (powers, entries, max, h) = reference_path(&spec, i);
+        for k in 0..7 {
+            assert_eq!(
+                path.roll_powers[k].to_bits(),
+                powers[k].to_bits(),
+                "path {i}, power {k}"
+            );
+        }
+        assert_eq!(path.entries, entries, "path {i}");
+        assert_eq!(path.max_abs_roll_rad.to_bits(), max.to_bits(), "path {i}");
+        pooled.merge(&h);
+    }
+    assert_eq!(one.histogram, pooled);
+    assert_eq!(one.paths.len(), 11);
+}
