@@ -9,6 +9,9 @@ use serde::Serialize;
 
 use crate::linear_range::LinearRange;
 
+/// Most points of one stability chart (about 20 s on one core).
+const MAX_CHART_POINTS: usize = 250_000;
+
 /// `pararoll mathieu <verb>`.
 #[derive(Debug, Args)]
 pub struct MathieuCommand {
@@ -78,6 +81,16 @@ impl MathieuCommand {
                     bail!(
                         "--damping {}: allowed [0, inf) (ζ for --form aq, μ/ω0 for --form ship)",
                         args.damping
+                    );
+                }
+                // Each point is one Floquet integration over a period (about 75 µs): refuse a
+                // grid that would run for minutes rather than start it.
+                let points = x.count.saturating_mul(y.count);
+                if points > MAX_CHART_POINTS {
+                    bail!(
+                        "--x and --y give {} × {} = {points} points: allowed at most {MAX_CHART_POINTS} (each is one Floquet integration); use fewer points or a smaller range",
+                        x.count,
+                        y.count
                     );
                 }
                 let bar = crate::progress::bar(y.count, "rows");

@@ -439,6 +439,10 @@ fn errors_name_the_cause_and_the_flag() {
         &["following seas", "ship.speed_m_s"],
     );
     refuses(&["mathieu", "chart", "--damping", "-1"], &["--damping -1"]);
+    refuses(
+        &["mathieu", "chart", "--x", "0:10:2000", "--y", "0:5:2000"],
+        &["4000000 points", "250000"],
+    );
     let r = pararoll(&["mathieu", "chart", "--x", "-1:10:12", "--y", "0:5:3"]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert_eq!(r.stdout.lines().count(), 1 + 12 * 3);
