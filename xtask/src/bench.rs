@@ -37,7 +37,9 @@ pub(crate) fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-fn sde_path_steps_per_s() -> anyhow::Result<f64> {
+/// The roll + filter system of the SDE rows: p2's Table 1 filter and damping, an
+/// illustrative softening GZ and a 12-term ΔGM polynomial.
+fn bench_system() -> anyhow::Result<(LinearFilter, RollModel)> {
     let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
     let model = RollModel::new(
         3.64e-3,
@@ -49,6 +51,11 @@ fn sde_path_steps_per_s() -> anyhow::Result<f64> {
             0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
         ]),
     )?;
+    Ok((filter, model))
+}
+
+fn sde_path_steps_per_s() -> anyhow::Result<f64> {
+    let (filter, model) = bench_system()?;
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter)?;
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
     let steps = 2_000_000;
@@ -151,17 +158,7 @@ fn peer_with(script: &str, args: &[&str]) -> Result<f64, String> {
 /// lanes, observers every 20 steps) with the same model as [`sde_path_steps_per_s`], on
 /// `threads` threads.
 fn ensemble_path_steps_per_s(threads: usize) -> anyhow::Result<f64> {
-    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
-    let model = RollModel::new(
-        3.64e-3,
-        4.25,
-        std::f64::consts::TAU / 25.1,
-        1.965,
-        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
-        GmVariation::Polynomial(vec![
-            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
-        ]),
-    )?;
+    let (filter, model) = bench_system()?;
     let spec = pararoll_assess::RollEnsemble {
         thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
         ..pararoll_assess::RollEnsemble::p2(16 * threads, 120.0, 1)
