@@ -28,7 +28,11 @@ impl PsdCommand {
         }
         let len = (self.segment / series.dt_s).round() as usize;
         let psd = WelchPsd::estimate(&series.values, series.dt_s, WelchOptions::new(len))?;
-        eprintln!("averaged {} segments of {len} samples", psd.averages);
+        eprintln!(
+            "read {} rows; averaged {} segments of {len} samples",
+            series.values.len(),
+            psd.averages
+        );
         writeln!(out, "omega_rad_s,s_m2s_rad")?;
         for (w, s) in psd.omega_rad_s.iter().zip(&psd.density) {
             writeln!(out, "{w},{s}")?;

@@ -75,6 +75,21 @@ pub fn parse(text: &str, columns: usize, example: &str) -> anyhow::Result<Numeri
     })
 }
 
+impl NumericTable {
+    /// Checks the header against the names a reader needs, column by column (`None`: any
+    /// name), so that columns given in another order or unit are refused, not misread.
+    pub fn expect_names(&self, names: &[Option<&str>]) -> anyhow::Result<()> {
+        for (i, (got, want)) in self.columns.iter().zip(names).enumerate() {
+            if let Some(want) = want
+                && !got.eq_ignore_ascii_case(want)
+            {
+                bail!("header column {} is `{got}`: expected `{want}`", i + 1);
+            }
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -92,5 +107,13 @@ mod tests {
         let e = parse("a,b\n1,nan\n", 2, "a,b").unwrap_err().to_string();
         assert!(e.contains("b `nan` is not finite"), "{e}");
         assert!(parse("", 1, "x").is_err());
+        let t = parse("hours,event\n1,0\n", 2, "duration_h,event").unwrap();
+        let e = t
+            .expect_names(&[Some("duration_h"), Some("event")])
+            .unwrap_err();
+        assert!(
+            e.to_string().contains("`hours`: expected `duration_h`"),
+            "{e}"
+        );
     }
 }

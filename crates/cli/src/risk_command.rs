@@ -104,6 +104,9 @@ impl RiskCommand {
                 exposure_h,
             } => {
                 let table = numeric_csv::read(&file, 2, "duration_h,event")?;
+                table
+                    .expect_names(&[Some("duration_h"), Some("event")])
+                    .with_context(|| file.display().to_string())?;
                 let obs: Vec<WaitingTime> = table
                     .rows
                     .iter()
@@ -128,6 +131,7 @@ impl RiskCommand {
                     "risk_upper": probability_of_exceedance(est.upper_per_h, t)?,
                     "risk_exposure_h": t,
                     "paper_corrected_rate_per_h": paper_corrected_rate(&obs, max_duration_h)?,
+                    "rows_read": obs.len(),
                 })
             }
             RiskVerb::Extremes {
@@ -155,6 +159,7 @@ impl RiskCommand {
                     "standard_errors": fit.standard_errors, "log_likelihood": fit.log_likelihood, "n": fit.n,
                     "return_period": return_period, "return_level": z, "return_level_95": [lo, hi],
                     "mean_residual_life_at_threshold": mrl,
+                    "rows_read": data.len(),
                 })
             }
             RiskVerb::PdfFit {

@@ -20,6 +20,13 @@ pub struct Series {
 /// Reads `path`: a header row, then rows `t,value` with t uniformly spaced.
 pub fn read(path: &Path) -> anyhow::Result<Series> {
     let table = numeric_csv::read(path, 2, "t_s,eta_m")?;
+    if !table.columns[0].to_ascii_lowercase().starts_with('t') {
+        bail!(
+            "{}: header column 1 is `{}`: expected the time, `t_s`",
+            path.display(),
+            table.columns[0]
+        );
+    }
     let t: Vec<f64> = table.rows.iter().map(|r| r[0]).collect();
     let values: Vec<f64> = table.rows.iter().map(|r| r[1]).collect();
     if t.len() < 2 {

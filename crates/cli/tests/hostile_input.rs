@@ -346,6 +346,11 @@ fn readers_are_strict() {
         &["risk", "waiting-times", &codes, "--max-duration-h", "10"],
         &["event = 2", "allowed 1", "or 0"],
     );
+    let swapped = temp("swapped.csv", "event,duration_h\n1,2.0\n");
+    refuses(
+        &["risk", "waiting-times", &swapped, "--max-duration-h", "10"],
+        &["`event`: expected `duration_h`"],
+    );
     let half = temp("half.csv", "duration_h,event\n1.0,0.5\n");
     refuses(
         &["risk", "waiting-times", &half, "--max-duration-h", "10"],
