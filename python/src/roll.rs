@@ -95,6 +95,7 @@ pub fn roll_ensemble<'py>(
         initial_roll_rad: initial_roll_deg.to_radians(),
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
+        simd: pararoll_assess::SimdLevel::Best,
     };
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();

@@ -157,10 +157,14 @@ fn peer_with(script: &str, args: &[&str]) -> Result<f64, String> {
 /// Path-steps per second of the product's ensemble (`RollEnsemble::run`, lockstep SIMD
 /// lanes, observers every 20 steps) with the same model as [`sde_path_steps_per_s`], on
 /// `threads` threads.
-fn ensemble_path_steps_per_s(threads: usize) -> anyhow::Result<f64> {
+fn ensemble_path_steps_per_s(
+    threads: usize,
+    simd: pararoll_assess::SimdLevel,
+) -> anyhow::Result<f64> {
     let (filter, model) = bench_system()?;
     let spec = pararoll_assess::RollEnsemble {
         thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
+        simd,
         ..pararoll_assess::RollEnsemble::p2(16 * threads, 120.0, 1)
     };
     let pool = rayon::ThreadPoolBuilder::new()
@@ -202,13 +206,36 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
         sde / 1e6,
         1e9 / sde
     );
+    let best = pararoll_assess::SimdLevel::detected();
+    let mut ensemble_rate = [0.0; 2];
     for threads in [1, 2] {
-        let rate = ensemble_path_steps_per_s(threads).context("ensemble")?;
+        let rate = ensemble_path_steps_per_s(threads, pararoll_assess::SimdLevel::Best)
+            .context("ensemble")?;
+        ensemble_rate[threads - 1] = rate;
         println!(
-            "| the same through `RollEnsemble::run` (assess, simulate path: lockstep lanes, observers), {threads} thread(s) | {:.1} M path-steps/s ({:.2} ns/step per core) |",
+            "| the same through `RollEnsemble::run` (assess path: lockstep lanes, ziggurat normals, observers; {}), {threads} thread(s) | {:.1} M path-steps/s ({:.2} ns/step per core) |",
+            best.name(),
             rate / 1e6,
             1e9 * threads as f64 / rate
         );
+    }
+    println!(
+        "| two threads over one | {:.2}× |",
+        ensemble_rate[1] / ensemble_rate[0]
+    );
+    for level in [
+        pararoll_assess::SimdLevel::Scalar,
+        pararoll_assess::SimdLevel::Avx2,
+        pararoll_assess::SimdLevel::Avx512,
+    ] {
+        match ensemble_path_steps_per_s(1, level) {
+            Ok(rate) => println!(
+                "| `RollEnsemble::run` dispatched at {}, 1 thread | {:.2} ns/step |",
+                level.name(),
+                1e9 / rate
+            ),
+            Err(e) => println!("| `RollEnsemble::run` at {} | {e} |", level.name()),
+        }
     }
     println!(
         "| 3 h at 20 Hz from 1000 components (FFT) | {:.2} ms |",

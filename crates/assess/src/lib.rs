@@ -55,6 +55,7 @@ pub use assessment_result::{
     PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
 };
 pub use error::AssessError;
+pub use pararoll_integrate::SimdLevel;
 pub use roll_ensemble::{
     LANES, MAX_PATH_STEPS, MAX_REALISATIONS, RollEnsemble, RollEnsembleResult, RollPath,
 };

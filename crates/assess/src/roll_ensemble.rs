@@ -5,9 +5,10 @@
 use std::f64::consts::PI;
 
 use pararoll_filter::{LinearFilter, StationarySampler};
-use pararoll_integrate::{Ensemble, RunningMoments, SdeScheme, SdeStepper, realisation_rng};
+use pararoll_integrate::{
+    Ensemble, LaneRng, PathRng, RunningMoments, SdeScheme, SdeStepper, SimdLevel, Ziggurat,
+};
 use pararoll_ship::{RollFilterSde, RollModel};
-use rand_distr::{Distribution, StandardNormal};
 
 use crate::AssessError;
 use crate::roll_histogram::RollHistogram;
@@ -40,6 +41,8 @@ pub struct RollEnsemble {
     pub thresholds_rad: Vec<f64>,
     /// Spacing of the roll trace kept from realisation 0, in steps; `None` keeps none.
     pub trace_every: Option<usize>,
+    /// SIMD instructions to step with; the result is the same bits at every level.
+    pub simd: SimdLevel,
 }
 
 impl RollEnsemble {
@@ -54,6 +57,7 @@ impl RollEnsemble {
             initial_roll_rad: 5f64.to_radians(),
             thresholds_rad: Vec::new(),
             trace_every: None,
+            simd: SimdLevel::Best,
         }
     }
 }
@@ -150,6 +154,13 @@ impl RollEnsemble {
                 allowed: "1 or more steps",
             });
         }
+        if self.trace_every == Some(0) {
+            return Err(AssessError::OutOfRange {
+                name: "trace_every",
+                value: 0.0,
+                allowed: "1 or more steps, or none",
+            });
+        }
         for c in &self.thresholds_rad {
             check("thresholds_rad", *c, *c > 0.0 && *c < PI, "(0, π) rad")?;
         }
@@ -194,34 +205,30 @@ impl RollEnsemble {
         let stationary = StationarySampler::new(filter)?;
         let (steps, every, dt) = (self.steps(), self.record_every, self.dt_s);
         let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
-        let arch = pulp::Arch::new();
+        let arch = self.simd.arch()?;
+        let normal = Ziggurat::new();
         let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
             let first = g * LANES;
             let live = (self.realisations - first).min(LANES);
-            let mut rngs: [_; LANES] =
-                std::array::from_fn(|l| realisation_rng(self.seed, (first + l) as u64));
+            let mut paths: [PathRng; LANES] =
+                std::array::from_fn(|l| PathRng::new(self.seed, (first + l) as u64));
             let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
-                let y0 = stationary.sample(&mut rngs[l]);
+                let y0 = stationary.sample(&mut paths[l]);
                 RollFilterSde::<8>::state(self.initial_roll_rad, 0.0, y0.as_slice())
             });
-            let mut x: [[f64; LANES]; 8] =
-                std::array::from_fn(|i| std::array::from_fn(|l| starts[l][i]));
             let mut observers: Vec<PathObserver> = (0..live)
                 .map(|l| PathObserver::new(self, first + l == 0))
                 .collect();
-            arch.dispatch(|| {
-                for i in 0..steps {
-                    let z: [f64; LANES] =
-                        std::array::from_fn(|l| StandardNormal.sample(&mut rngs[l]));
-                    x = sde.euler_maruyama_lanes(&x, &z, dt, sqrt_dt);
-                    let t_s = (i + 1) as f64 * dt;
-                    if i % every == every - 1 {
-                        for (l, o) in observers.iter_mut().enumerate() {
-                            o.observe(x[0][l], x[1][l], x[2][l], t_s);
-                        }
-                    }
-                    observers[0].trace(i, x[0][0]);
-                }
+            arch.dispatch(LockstepPaths {
+                sde: &sde,
+                normal,
+                paths: &paths,
+                starts: &starts,
+                observers: &mut observers,
+                steps,
+                every,
+                dt,
+                sqrt_dt,
             });
             observers.into_iter().map(PathObserver::finish).collect()
         };
@@ -261,8 +268,75 @@ impl RollEnsemble {
     }
 }
 
-/// Paths stepped together by [`RollEnsemble::run`]: 8 f64 lanes fill one AVX-512 register or
-/// two AVX2 ones; the arithmetic of each lane does not depend on it.
+/// A group of up to [`LANES`] paths stepped to the end, written as a [`pulp::WithSimd`] whose
+/// body is inlined into each dispatch level's `#[target_feature]` function. The paths go in
+/// sub-groups of the level's f64 vector width (8 for AVX-512, 4 for AVX2, 1 for scalar), so
+/// the 8 states of a sub-group stay in vector registers.
+struct LockstepPaths<'s, 'o, 'm> {
+    sde: &'s RollFilterSde<'m, 8>,
+    normal: Ziggurat,
+    paths: &'s [PathRng; LANES],
+    starts: &'s [[f64; 8]; LANES],
+    observers: &'o mut [PathObserver<'s>],
+    steps: usize,
+    every: usize,
+    dt: f64,
+    sqrt_dt: f64,
+}
+
+impl pulp::WithSimd for LockstepPaths<'_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        match S::F64_LANES {
+            8.. => self.run::<8>(),
+            4..=7 => self.run::<4>(),
+            2..=3 => self.run::<2>(),
+            _ => self.run::<1>(),
+        }
+    }
+}
+
+impl LockstepPaths<'_, '_, '_> {
+    #[inline(always)]
+    fn run<const W: usize>(self) {
+        let trace = self.observers[0].trace_every;
+        for sub in (0..self.observers.len()).step_by(W) {
+            let mut rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
+                self.paths[(sub + l) % LANES].clone()
+            }));
+            let mut x: [[f64; W]; 8] =
+                std::array::from_fn(|i| std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]));
+            let live = (self.observers.len() - sub).min(W);
+            let mut done = 0;
+            while done < self.steps {
+                // Steps up to the next observation or trace point, then those.
+                let mut run = (self.every - done % self.every).min(self.steps - done);
+                if let Some(t) = trace.filter(|_| sub == 0) {
+                    run = run.min(t - done % t);
+                }
+                for _ in 0..run {
+                    let z = self.normal.sample_lanes(&mut rng);
+                    x = self.sde.euler_maruyama_lanes(&x, &z, self.dt, self.sqrt_dt);
+                }
+                done += run;
+                if done % self.every == 0 {
+                    let t_s = done as f64 * self.dt;
+                    for l in 0..live {
+                        self.observers[sub + l].observe(x[0][l], x[1][l], x[2][l], t_s);
+                    }
+                }
+                if sub == 0 {
+                    self.observers[0].trace(done, x[0][0]);
+                }
+            }
+        }
+    }
+}
+
+/// Paths in one group of [`RollEnsemble::run`] (one AVX-512 register of f64, two AVX2 ones);
+/// the arithmetic of each path does not depend on how many share a vector.
 pub const LANES: usize = 8;
 
 /// The observers of one path: moments, histogram, threshold entries, extremes, trace, and
@@ -325,11 +399,11 @@ impl<'a> PathObserver<'a> {
         }
     }
 
-    /// Keeps the roll after step `i` when the trace is due.
+    /// Keeps the roll after `done` steps when the trace is due.
     #[inline]
-    fn trace(&mut self, i: usize, phi: f64) {
+    fn trace(&mut self, done: usize, phi: f64) {
         if let Some(t) = self.trace_every
-            && i % t == t - 1
+            && done.is_multiple_of(t)
             && self.blown_at_s.is_none()
         {
             self.path.trace.push(phi);

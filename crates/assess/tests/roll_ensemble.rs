@@ -1,10 +1,11 @@
 //! The lockstep (SIMD) ensemble against the naive reference: each path stepped alone by
-//! `SdeStepper` from its own generator, observed the same way. Bit-identical, for a group
-//! that is not full, for 1 and 2 threads.
+//! `SdeStepper` from its own generator (ziggurat normals drawn one at a time), observed the
+//! same way. Bit-identical, for a group that is not full, for 1 and 2 threads, with a trace
+//! whose spacing is not the observations'.
 
-use pararoll_assess::{RollEnsemble, RollHistogram};
+use pararoll_assess::{RollEnsemble, RollHistogram, SimdLevel};
 use pararoll_filter::{LinearFilter, StationarySampler};
-use pararoll_integrate::{SdeScheme, SdeStepper, realisation_rng};
+use pararoll_integrate::{PathRng, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
 
 fn model() -> RollModel {
@@ -24,19 +25,29 @@ fn filter() -> LinearFilter {
 }
 
 /// One path alone: the filter stationary, roll at the start angle, Euler–Maruyama, observed
-/// after every `record_every` steps; (Σ φᵏ, entries, max |φ|, histogram).
-fn reference_path(spec: &RollEnsemble, index: usize) -> ([f64; 7], Vec<usize>, f64, RollHistogram) {
+/// after every `record_every` steps; (Σ φᵏ, entries, max |φ|, histogram, trace).
+fn reference_path(
+    spec: &RollEnsemble,
+    index: usize,
+) -> ([f64; 7], Vec<usize>, f64, RollHistogram, Vec<f64>) {
     let (m, f) = (model(), filter());
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &f).unwrap();
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
-    let mut rng = realisation_rng(spec.seed, index as u64);
+    let mut rng = PathRng::new(spec.seed, index as u64);
+    let normal = Ziggurat::new();
+    let mut trace = Vec::new();
     let y0 = StationarySampler::new(&f).unwrap().sample(&mut rng);
     let mut x = RollFilterSde::<8>::state(spec.initial_roll_rad, 0.0, y0.as_slice());
     let (mut powers, mut max, mut h) = ([0.0; 7], 0.0f64, RollHistogram::default());
     let mut entries = vec![0; spec.thresholds_rad.len()];
     let mut outside = vec![false; spec.thresholds_rad.len()];
     for i in 0..spec.steps() {
-        x = stepper.step(&sde, i as f64 * spec.dt_s, &x, &mut rng);
+        x = stepper.step_with_normals(&sde, i as f64 * spec.dt_s, &x, &[normal.sample(&mut rng)]);
+        if let Some(t) = spec.trace_every.filter(|_| index == 0)
+            && (i + 1) % t == 0
+        {
+            trace.push(x[0]);
+        }
         if i % spec.record_every == spec.record_every - 1 {
             let phi = x[0];
             h.add(phi);
@@ -55,13 +66,14 @@ fn reference_path(spec: &RollEnsemble, index: usize) -> ([f64; 7], Vec<usize>, f
             }
         }
     }
-    (powers, entries, max, h)
+    (powers, entries, max, h, trace)
 }
 
 #[test]
-fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count() {
+fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level() {
     let spec = RollEnsemble {
         thresholds_rad: vec![3f64.to_radians(), 8f64.to_radians()],
+        trace_every: Some(7),
         ..RollEnsemble::p2(11, 60.0, 5)
     };
     let (m, f) = (model(), filter());
@@ -74,9 +86,18 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count() {
     };
     let one = run(1);
     assert_eq!(one, run(2));
+    // Every SIMD level this CPU has gives the same bits (no fused multiply-adds anywhere).
+    for level in SimdLevel::ALL.into_iter().filter(|l| l.arch().is_ok()) {
+        let at = RollEnsemble {
+            simd: level,
+            ..spec.clone()
+        };
+        assert_eq!(one, at.run(&m, &f, None).unwrap(), "level {}", level.name());
+    }
     let mut pooled = RollHistogram::default();
     for (i, path) in one.paths.iter().enumerate() {
-        let (powers, entries, max, h) = reference_path(&spec, i);
+        let (powers, entries, max, h, trace) = reference_path(&spec, i);
+        assert_eq!(path.trace, trace, "path {i}");
         for k in 0..7 {
             assert_eq!(
                 path.roll_powers[k].to_bits(),
@@ -90,4 +111,5 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count() {
     }
     assert_eq!(one.histogram, pooled);
     assert_eq!(one.paths.len(), 11);
+    assert_eq!(one.paths[0].trace.len(), 60_000 / 7);
 }

@@ -36,6 +36,18 @@ pub enum IntegrateError {
         /// Time reached, s.
         t_s: f64,
     },
+    /// A SIMD level this CPU does not have.
+    #[error("SIMD level `{level}` is not available on this CPU (use `best` or `scalar`)")]
+    SimdUnavailable {
+        /// The level asked for.
+        level: &'static str,
+    },
+    /// A SIMD level name that does not exist.
+    #[error("unknown SIMD level `{name}`: allowed best, scalar, avx2, avx512")]
+    UnknownSimdLevel {
+        /// The name given.
+        name: String,
+    },
 }
 
 pub(crate) fn check_step(name: &'static str, value: f64) -> Result<f64, IntegrateError> {

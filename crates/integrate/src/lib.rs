@@ -14,6 +14,9 @@
 //! - Ensembles: [`Ensemble`] runs realisations on rayon, each with its own generator
 //!   [`realisation_rng`]`(seed, index)`, returning results in index order so that anything
 //!   combined from them is bit-identical for any thread count; shards for batch systems.
+//! - Random streams for SIMD ensembles: [`PathRng`] (one path's xoshiro256++, the stream of
+//!   [`realisation_rng`]) and [`LaneRng`] (W of them in lanes); [`Ziggurat`] standard normals
+//!   from either, lane by lane identical to the one-path draws.
 //! - Streaming statistics: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
 //!
 //! Time is in seconds; state units are the model's.
@@ -37,15 +40,21 @@
 mod dormand_prince;
 mod ensemble;
 mod error;
+mod normal;
 mod ode;
+mod path_rng;
 mod rk4;
 mod sde;
+mod simd_level;
 mod statistics;
 
 pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
+pub use normal::Ziggurat;
 pub use ode::OdeSystem;
+pub use path_rng::{LaneRng, PathRng};
 pub use rk4::{Rk4Scratch, rk4_integrate, rk4_step, rk4_step_dyn};
 pub use sde::{SdeScheme, SdeStepper, SdeSystem, sde_step};
+pub use simd_level::SimdLevel;
 pub use statistics::{Extremes, RunningMoments, StreamingHistogram};

@@ -72,6 +72,24 @@ impl SdeStepper {
     {
         step_with(system, self.scheme, t, x, self.dt, self.sqrt_dt, rng)
     }
+
+    /// One step from (t, x) with the M standard normal draws `z` already made (the
+    /// increments are ΔW = √dt · z): the same arithmetic as [`SdeStepper::step`], for
+    /// callers that draw their normals themselves (e.g. with [`crate::Ziggurat`]).
+    #[inline(always)]
+    pub fn step_with_normals<S, const N: usize, const M: usize>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &[f64; N],
+        z: &[f64; M],
+    ) -> [f64; N]
+    where
+        S: SdeSystem<N, M> + ?Sized,
+    {
+        let dw: [f64; M] = std::array::from_fn(|j| self.sqrt_dt * z[j]);
+        step_increments(system, self.scheme, t, x, self.dt, &dw)
+    }
 }
 
 /// One step of `scheme` of size `dt` from (t, x), drawing the M increments from `rng`
@@ -110,8 +128,23 @@ where
         let z: f64 = StandardNormal.sample(rng);
         sq * z
     });
+    step_increments(system, scheme, t, x, dt, &dw)
+}
+
+#[inline(always)]
+fn step_increments<S, const N: usize, const M: usize>(
+    system: &S,
+    scheme: SdeScheme,
+    t: f64,
+    x: &[f64; N],
+    dt: f64,
+    dw: &[f64; M],
+) -> [f64; N]
+where
+    S: SdeSystem<N, M> + ?Sized,
+{
     let a = system.drift(t, x);
-    let noise = system.diffusion_times(t, x, &dw);
+    let noise = system.diffusion_times(t, x, dw);
     match scheme {
         SdeScheme::AdditiveHeun if system.additive() => {
             let predictor: [f64; N] = std::array::from_fn(|i| x[i] + a[i] * dt + noise[i]);

@@ -74,29 +74,30 @@ impl<const N: usize> RollFilterSde<'_, N> {
     ) -> [[f64; W]; N] {
         let acc = self.model.acceleration_lanes(&x[0], &x[1], &x[2]);
         let kicked = 2 + (N - 2) / 2 - 1;
-        let zeros = [0.0; W];
-        let mut kick = [0.0; W];
-        for l in 0..W {
-            kick[l] = self.noise * (sqrt_dt * z[l]);
-        }
         let mut out = [[0.0; W]; N];
         for l in 0..W {
             out[0][l] = x[0][l] + x[1][l] * dt_s + 0.0;
             out[1][l] = x[1][l] + acc[l] * dt_s + 0.0;
         }
-        // Branch-free rows: the noise enters state `kicked` only; the others add +0.0, as
-        // the one-path step does.
-        for i in 2..N - 1 {
+        // The filter rows; the noise enters state `kicked` only, the others add +0.0 as the
+        // one-path step does. Row by row with plain values (no selected references, which
+        // compile to gathers).
+        for i in 2..N {
             let alpha = self.alpha[i - 2];
-            let extra = if i == kicked { &kick } else { &zeros };
             for l in 0..W {
-                out[i][l] = x[i][l] + (x[i + 1][l] - alpha * x[2][l]) * dt_s + extra[l];
+                let next = if i + 1 < N { x[i + 1][l] } else { 0.0 };
+                let rate = if i + 1 < N {
+                    next - alpha * x[2][l]
+                } else {
+                    -alpha * x[2][l]
+                };
+                let noise = if i == kicked {
+                    self.noise * (sqrt_dt * z[l])
+                } else {
+                    0.0
+                };
+                out[i][l] = x[i][l] + rate * dt_s + noise;
             }
-        }
-        let alpha = self.alpha[N - 3];
-        let extra = if N - 1 == kicked { &kick } else { &zeros };
-        for l in 0..W {
-            out[N - 1][l] = x[N - 1][l] + (-alpha * x[2][l]) * dt_s + extra[l];
         }
         out
     }
