@@ -253,31 +253,31 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
     }
     if options.peers {
         println!();
-        println!("| peer (benches/peers, Python) | peer | pararoll | ratio |");
+        println!(
+            "| peer (benches/peers, Python; one thread, roll observed every 20 steps) | peer | pararoll | ratio |"
+        );
         println!("|---|---|---|---|");
-        match peer("sde_ensemble.py") {
-            Ok(p) => println!(
-                "| 8-state SDE, numpy over 1000 paths | {:.1} M path-steps/s | {:.1} M path-steps/s | pararoll {:.1}× |",
-                p / 1e6,
-                sde / 1e6,
-                sde / p
+        // Ours per core: `RollEnsemble::run` on one thread, observers included, as the
+        // peers observe too.
+        let ours_ns = 1e9 / ensemble_rate[0];
+        for (script, what) in [
+            (
+                "sde_ensemble.py",
+                "8-state SDE, numpy vectorised over 10 000 paths, in place, block normals",
             ),
-            Err(e) => println!(
-                "| 8-state SDE | {e} | {:.1} M path-steps/s | — |",
-                sde / 1e6
+            (
+                "sde_ensemble_numba.py",
+                "8-state SDE, numba fastmath loop, scalar state, block normals",
             ),
-        }
-        match peer("sde_ensemble_numba.py") {
-            Ok(p) => println!(
-                "| 8-state SDE, numba loop over 1000 paths | {:.1} M path-steps/s | {:.1} M path-steps/s | pararoll {:.1}× |",
-                p / 1e6,
-                sde / 1e6,
-                sde / p
-            ),
-            Err(e) => println!(
-                "| 8-state SDE, numba | {e} | {:.1} M path-steps/s | — |",
-                sde / 1e6
-            ),
+        ] {
+            match peer(script) {
+                Ok(p) => println!(
+                    "| {what} | {:.1} ns/path-step | {ours_ns:.2} ns/path-step | pararoll {:.1}× |",
+                    1e9 / p,
+                    1e9 / p / ours_ns
+                ),
+                Err(e) => println!("| {what} | {e} | {ours_ns:.2} ns/path-step | — |"),
+            }
         }
         match peer("synthesis.py") {
             Ok(p) => println!(

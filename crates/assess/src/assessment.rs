@@ -6,8 +6,10 @@
 use std::path::Path;
 use std::time::Instant;
 
+use rayon::prelude::*;
+
 use pararoll_closure::{SteadySource, SteadyStateOptions, up_to_order};
-use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_filter::{FilterFit, FitOptions, fit_filter};
 use pararoll_risk::{
     FittedPdf, PdfFamily, RateEstimate, probability_of_exceedance, scatter_rate_per_h,
 };
@@ -17,7 +19,7 @@ use crate::assessment_result::{
     AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
     PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
 };
-use crate::roll_ensemble::{MAX_PATH_STEPS, RollEnsemble};
+use crate::roll_ensemble::{MAX_PATH_STEPS, RollEnsemble, RollEnsembleResult};
 use crate::spec::{Assessment, SeaStateSpec};
 use crate::{AssessError, RollShip};
 
@@ -61,22 +63,46 @@ impl Assessment {
         let (ship, provenance) = self.ship.roll_ship(base)?;
         let model = ship.roll_model()?;
         let total = states.len() * a.realisations;
-        let mut sea_states = Vec::with_capacity(states.len());
-        for (index, state) in states.iter().enumerate() {
+        let in_sea_state = |index: usize| {
+            move |e: AssessError| AssessError::SeaState {
+                index,
+                source: Box::new(e),
+            }
+        };
+        // The fits and closures of all sea states at once (each is serial), then the Monte
+        // Carlo of one sea state after another (each uses every thread), then the PDF fits
+        // and rates of all at once. Errors are reported for the first failing sea state of
+        // the first failing phase.
+        let prepared: Vec<Result<Prepared, AssessError>> = states
+            .par_iter()
+            .enumerate()
+            .map(|(index, state)| self.prepare(state, &ship).map_err(in_sea_state(index)))
+            .collect();
+        let prepared: Vec<Prepared> = prepared.into_iter().collect::<Result<_, _>>()?;
+        let mut simulated = Vec::with_capacity(states.len());
+        for (index, p) in prepared.iter().enumerate() {
             let done = index * a.realisations;
             let tell = |d: usize, _: usize| {
                 if let Some(p) = progress {
                     p(done + d, total);
                 }
             };
-            let result = self
-                .sea_state(index, state, &ship, &model, &tell)
-                .map_err(|e| AssessError::SeaState {
-                    index,
-                    source: Box::new(e),
-                })?;
-            sea_states.push(result);
+            let mc = self
+                .monte_carlo(index, p, &model, &tell)
+                .map_err(in_sea_state(index))?;
+            simulated.push(mc);
         }
+        let sea_states: Vec<Result<SeaStateResult, AssessError>> = states
+            .par_iter()
+            .zip(prepared)
+            .zip(simulated)
+            .enumerate()
+            .map(|(index, ((state, p), mc))| {
+                self.summarise(index, state, p, mc)
+                    .map_err(in_sea_state(index))
+            })
+            .collect();
+        let sea_states: Vec<SeaStateResult> = sea_states.into_iter().collect::<Result<_, _>>()?;
         let probabilities: Vec<f64> = sea_states.iter().map(|s| s.probability).collect();
         let operational = a
             .thresholds_deg
@@ -112,15 +138,9 @@ impl Assessment {
         })
     }
 
-    /// One sea state of the chain.
-    fn sea_state(
-        &self,
-        index: usize,
-        state: &SeaStateSpec,
-        ship: &RollShip,
-        model: &RollModel,
-        progress: &(dyn Fn(usize, usize) + Sync),
-    ) -> Result<SeaStateResult, AssessError> {
+    /// The serial part of one sea state before its Monte Carlo: the encountered effective
+    /// wave, the fitted filter and the closure.
+    fn prepare(&self, state: &SeaStateSpec, ship: &RollShip) -> Result<Prepared, AssessError> {
         let a = &self.analysis;
         let spectrum =
             state.encountered_spectrum(ship.lpp_m, self.ship.speed_m_s, self.ship.heading_deg)?;
@@ -139,6 +159,18 @@ impl Assessment {
             }
         })?;
         let closure = closure_summary(ship, &fit.filter, a.closure);
+        Ok(Prepared { fit, closure })
+    }
+
+    /// The Monte Carlo of sea state `index` (its seed is the analysis seed + index).
+    fn monte_carlo(
+        &self,
+        index: usize,
+        prepared: &Prepared,
+        model: &RollModel,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<RollEnsembleResult, AssessError> {
+        let a = &self.analysis;
         let ensemble = RollEnsemble {
             thresholds_rad: a.thresholds_deg.iter().map(|d| d.to_radians()).collect(),
             ..RollEnsemble::p2(
@@ -147,7 +179,19 @@ impl Assessment {
                 a.seed.wrapping_add(index as u64),
             )
         };
-        let mc = ensemble.run(model, &fit.filter, Some(progress))?;
+        ensemble.run(model, &prepared.fit.filter, Some(progress))
+    }
+
+    /// The PDF, the rates and the summary of one sea state from its Monte Carlo.
+    fn summarise(
+        &self,
+        index: usize,
+        state: &SeaStateSpec,
+        prepared: Prepared,
+        mc: RollEnsembleResult,
+    ) -> Result<SeaStateResult, AssessError> {
+        let a = &self.analysis;
+        let Prepared { fit, closure } = prepared;
         let raw = mc.raw_roll_moments();
         let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
         let hours = a.realisations as f64 * a.duration_s / 3600.0;
@@ -200,6 +244,12 @@ impl Assessment {
             pdf,
         })
     }
+}
+
+/// A sea state's filter and closure, made before its Monte Carlo.
+struct Prepared {
+    fit: FilterFit,
+    closure: ClosureSummary,
 }
 
 /// The closure's steady state from the consistent start, as a diagnosed outcome: a closure

@@ -1,0 +1,126 @@
+//! SIMD lanes at each dispatch level (scalar, AVX2, AVX-512 where the CPU has them): the
+//! ziggurat normals alone, the roll + filter step alone (p2 eq 20), and the user's path
+//! `RollEnsemble::run` (normals, steps and observers), per path-step.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use pararoll_assess::{RollEnsemble, SimdLevel};
+use pararoll_filter::LinearFilter;
+use pararoll_integrate::{LaneRng, PathRng, Ziggurat};
+use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+
+const W: usize = 8;
+const STEPS: usize = 100_000;
+
+fn system() -> (LinearFilter, RollModel) {
+    let filter =
+        LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
+    let model = RollModel::new(
+        3.64e-3,
+        4.25,
+        std::f64::consts::TAU / 25.1,
+        1.965,
+        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
+        GmVariation::Polynomial(vec![
+            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
+        ]),
+    )
+    .unwrap();
+    (filter, model)
+}
+
+fn levels() -> impl Iterator<Item = SimdLevel> {
+    [SimdLevel::Scalar, SimdLevel::Avx2, SimdLevel::Avx512]
+        .into_iter()
+        .filter(|l| l.arch().is_ok())
+}
+
+/// STEPS × W normal draws through the lanes, summed per lane.
+struct Normals<'a>(&'a mut LaneRng<W>);
+
+impl pulp::WithSimd for Normals<'_> {
+    type Output = [f64; W];
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> [f64; W] {
+        let z = Ziggurat::new();
+        let mut acc = [0.0; W];
+        for _ in 0..STEPS {
+            let d = z.sample_lanes(self.0);
+            for l in 0..W {
+                acc[l] += d[l];
+            }
+        }
+        acc
+    }
+}
+
+/// STEPS lockstep steps of W paths with fixed normals (the step's arithmetic alone).
+struct Steps<'a, 'm> {
+    sde: &'a RollFilterSde<'m, 8>,
+    z: [f64; W],
+}
+
+impl pulp::WithSimd for Steps<'_, '_> {
+    type Output = [[f64; W]; 8];
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> [[f64; W]; 8] {
+        let mut x = [[0.0; W]; 8];
+        x[0] = [5f64.to_radians(); W];
+        for _ in 0..STEPS {
+            x = self
+                .sde
+                .euler_maruyama_lanes(&x, &self.z, 0.001, 0.001f64.sqrt());
+        }
+        x
+    }
+}
+
+fn lanes(c: &mut Criterion) {
+    let (filter, model) = system();
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter).unwrap();
+    let mut group = c.benchmark_group("lanes");
+    group.throughput(Throughput::Elements((STEPS * W) as u64));
+    for level in levels() {
+        let arch = level.arch().unwrap();
+        let mut rng = LaneRng::from_paths(&std::array::from_fn(|l| PathRng::new(1, l as u64)));
+        group.bench_function(format!("ziggurat_normals/{}", level.name()), |b| {
+            b.iter(|| arch.dispatch(Normals(&mut rng)))
+        });
+        let z: [f64; W] = std::array::from_fn(|l| 0.1 * l as f64 - 0.35);
+        group.bench_function(format!("roll_filter_step/{}", level.name()), |b| {
+            b.iter(|| {
+                arch.dispatch(Steps {
+                    sde: black_box(&sde),
+                    z,
+                })
+            })
+        });
+    }
+    group.finish();
+}
+
+fn roll_ensemble(c: &mut Criterion) {
+    let (filter, model) = system();
+    let mut group = c.benchmark_group("roll_ensemble_run/realisations=8_duration=60s");
+    group.throughput(Throughput::Elements(8 * 60_000));
+    group.sample_size(20);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    for level in levels() {
+        let spec = RollEnsemble {
+            thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
+            simd: level,
+            ..RollEnsemble::p2(8, 60.0, 1)
+        };
+        group.bench_function(format!("threads=1/{}", level.name()), |b| {
+            b.iter(|| pool.install(|| spec.run(&model, &filter, None).unwrap()))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, lanes, roll_ensemble);
+criterion_main!(benches);
