@@ -55,24 +55,30 @@ impl pulp::WithSimd for Normals<'_> {
     }
 }
 
-/// STEPS lockstep steps of W paths with fixed normals (the step's arithmetic alone).
+/// STEPS lockstep steps of 8 paths with fixed normals (the step's arithmetic alone), in
+/// 8 / (f64 lanes) vectors of paths one after another.
 struct Steps<'a, 'm> {
     sde: &'a RollFilterSde<'m, 8>,
-    z: [f64; W],
+    z: f64,
 }
 
 impl pulp::WithSimd for Steps<'_, '_> {
-    type Output = [[f64; W]; 8];
+    type Output = f64;
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _: S) -> [[f64; W]; 8] {
-        let mut x = [[0.0; W]; 8];
-        x[0] = [5f64.to_radians(); W];
-        for _ in 0..STEPS {
-            x = self
-                .sde
-                .euler_maruyama_lanes(&x, &self.z, 0.001, 0.001f64.sqrt());
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> f64 {
+        let mut sum = 0.0;
+        for _ in 0..(W / S::F64_LANES).max(1) {
+            let mut x = [simd.splat_f64s(0.0); 8];
+            x[0] = simd.splat_f64s(5f64.to_radians());
+            let z = simd.splat_f64s(self.z);
+            for _ in 0..STEPS {
+                x = self
+                    .sde
+                    .euler_maruyama_simd(simd, &x, z, 0.001, 0.001f64.sqrt());
+            }
+            sum += simd.reduce_sum_f64s(x[0]);
         }
-        x
+        sum
     }
 }
 
@@ -87,12 +93,11 @@ fn lanes(c: &mut Criterion) {
         group.bench_function(format!("ziggurat_normals/{}", level.name()), |b| {
             b.iter(|| arch.dispatch(Normals(&mut rng)))
         });
-        let z: [f64; W] = std::array::from_fn(|l| 0.1 * l as f64 - 0.35);
         group.bench_function(format!("roll_filter_step/{}", level.name()), |b| {
             b.iter(|| {
                 arch.dispatch(Steps {
                     sde: black_box(&sde),
-                    z,
+                    z: 0.3,
                 })
             })
         });

@@ -288,26 +288,45 @@ impl pulp::WithSimd for LockstepPaths<'_, '_, '_> {
     type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
         match S::F64_LANES {
-            8.. => self.run::<8>(),
-            4..=7 => self.run::<4>(),
-            2..=3 => self.run::<2>(),
-            _ => self.run::<1>(),
+            8 => self.run::<S, 8>(simd),
+            4 => self.run::<S, 4>(simd),
+            2 => self.run::<S, 2>(simd),
+            1 => self.run::<S, 1>(simd),
+            _ => self.run::<pulp::Scalar, 1>(pulp::Scalar),
         }
     }
 }
 
+/// W lanes as one vector of `S` (W equal to its f64 lanes).
+#[inline(always)]
+fn to_vector<S: pulp::Simd, const W: usize>(lanes: [f64; W]) -> S::f64s {
+    pulp::bytemuck::pod_read_unaligned(pulp::bytemuck::cast_slice(&lanes))
+}
+
+/// The W lanes of one vector of `S` (W equal to its f64 lanes).
+#[inline(always)]
+fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
+    let mut lanes = [0.0; W];
+    pulp::bytemuck::cast_slice_mut::<f64, u8>(&mut lanes)
+        .copy_from_slice(pulp::bytemuck::bytes_of(&v));
+    lanes
+}
+
 impl LockstepPaths<'_, '_, '_> {
+    /// The group in sub-groups of W paths, W the f64 lanes of `S` (the caller's match makes
+    /// them equal, so the casts between `[f64; W]` and `S::f64s` hold).
     #[inline(always)]
-    fn run<const W: usize>(self) {
+    fn run<S: pulp::Simd, const W: usize>(self, simd: S) {
         let trace = self.observers[0].trace_every;
         for sub in (0..self.observers.len()).step_by(W) {
             let mut rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
                 self.paths[(sub + l) % LANES].clone()
             }));
-            let mut x: [[f64; W]; 8] =
-                std::array::from_fn(|i| std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]));
+            let mut x: [S::f64s; 8] = std::array::from_fn(|i| {
+                to_vector::<S, W>(std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]))
+            });
             let live = (self.observers.len() - sub).min(W);
             let mut done = 0;
             while done < self.steps {
@@ -317,18 +336,23 @@ impl LockstepPaths<'_, '_, '_> {
                     run = run.min(t - done % t);
                 }
                 for _ in 0..run {
-                    let z = self.normal.sample_lanes(&mut rng);
-                    x = self.sde.euler_maruyama_lanes(&x, &z, self.dt, self.sqrt_dt);
+                    let z = to_vector::<S, W>(self.normal.sample_lanes(&mut rng));
+                    x = self
+                        .sde
+                        .euler_maruyama_simd(simd, &x, z, self.dt, self.sqrt_dt);
                 }
                 done += run;
+                let phi = to_lanes::<S, W>(x[0]);
                 if done % self.every == 0 {
                     let t_s = done as f64 * self.dt;
+                    let rate = to_lanes::<S, W>(x[1]);
+                    let y = to_lanes::<S, W>(x[2]);
                     for l in 0..live {
-                        self.observers[sub + l].observe(x[0][l], x[1][l], x[2][l], t_s);
+                        self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s);
                     }
                 }
                 if sub == 0 {
-                    self.observers[0].trace(done, x[0][0]);
+                    self.observers[0].trace(done, phi[0]);
                 }
             }
         }
