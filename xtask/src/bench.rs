@@ -165,13 +165,13 @@ fn ensemble_path_steps_per_s(
     let spec = pararoll_assess::RollEnsemble {
         thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
         simd,
-        ..pararoll_assess::RollEnsemble::p2(16 * threads, 120.0, 1)
+        ..pararoll_assess::RollEnsemble::p2(16 * threads, 600.0, 1)
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;
     let mut failed = None;
-    let t = best_of(3, || {
+    let t = best_of(5, || {
         pool.install(|| {
             if let Err(e) = spec.run(&model, &filter, None) {
                 failed = Some(e);

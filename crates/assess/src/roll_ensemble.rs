@@ -6,7 +6,8 @@ use std::f64::consts::PI;
 
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{
-    Ensemble, LaneRng, PathRng, RunningMoments, SdeScheme, SdeStepper, SimdLevel, Ziggurat,
+    Ensemble, LaneRng, PathRng, RunningMoments, RunningMomentsLanes, SdeScheme, SdeStepper,
+    SimdLevel, Ziggurat,
 };
 use pararoll_ship::{RollFilterSde, RollModel};
 
@@ -328,6 +329,10 @@ impl LockstepPaths<'_, '_, '_> {
                 to_vector::<S, W>(std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]))
             });
             let live = (self.observers.len() - sub).min(W);
+            // The moments and roll powers of the sub-group's paths in vectors, as long as
+            // every live path stays inside |φ| ≤ π; from the first that leaves, each path is
+            // observed alone (the vectors handed over first).
+            let mut vectors = Some(GroupMoments::new(simd));
             let mut done = 0;
             while done < self.steps {
                 // Steps up to the next observation or trace point, then those.
@@ -344,17 +349,74 @@ impl LockstepPaths<'_, '_, '_> {
                 done += run;
                 let phi = to_lanes::<S, W>(x[0]);
                 if done % self.every == 0 {
-                    let t_s = done as f64 * self.dt;
-                    let rate = to_lanes::<S, W>(x[1]);
-                    let y = to_lanes::<S, W>(x[2]);
-                    for l in 0..live {
-                        self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s);
+                    let inside = phi[..live].iter().all(|p| p.abs() <= PI);
+                    match &mut vectors {
+                        Some(g) if inside => {
+                            g.push(simd, x[0], x[1], x[2]);
+                            for l in 0..live {
+                                self.observers[sub + l].observe_counts(phi[l]);
+                            }
+                        }
+                        _ => {
+                            if let Some(g) = vectors.take() {
+                                g.hand_over(&mut self.observers[sub..sub + live]);
+                            }
+                            let t_s = done as f64 * self.dt;
+                            let rate = to_lanes::<S, W>(x[1]);
+                            let y = to_lanes::<S, W>(x[2]);
+                            for l in 0..live {
+                                self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s);
+                            }
+                        }
                     }
                 }
                 if sub == 0 {
                     self.observers[0].trace(done, phi[0]);
                 }
             }
+            if let Some(g) = vectors {
+                g.hand_over(&mut self.observers[sub..sub + live]);
+            }
+        }
+    }
+}
+
+/// The moments of X1, X2, X3 and the sums of X1ᵏ (k = 0…6) of the paths in one vector of
+/// `S`, accumulated lane-wise with the operations of [`PathObserver::observe`] in its order.
+struct GroupMoments<S: pulp::Simd> {
+    moments: [RunningMomentsLanes<S>; 3],
+    roll_powers: [S::f64s; 7],
+}
+
+impl<S: pulp::Simd> GroupMoments<S> {
+    fn new(simd: S) -> Self {
+        Self {
+            moments: [RunningMomentsLanes::new(simd); 3],
+            roll_powers: [simd.splat_f64s(0.0); 7],
+        }
+    }
+
+    #[inline(always)]
+    fn push(&mut self, simd: S, phi: S::f64s, rate: S::f64s, y: S::f64s) {
+        self.moments[0].push(simd, phi);
+        self.moments[1].push(simd, rate);
+        self.moments[2].push(simd, y);
+        let mut v = simd.splat_f64s(1.0);
+        for s in &mut self.roll_powers {
+            *s = simd.add_f64s(*s, v);
+            v = simd.mul_f64s(v, phi);
+        }
+    }
+
+    /// Gives lane l's accumulators to `observers[l]`, which has observed nothing of them yet.
+    fn hand_over(&self, observers: &mut [PathObserver<'_>]) {
+        for (l, o) in observers.iter_mut().enumerate() {
+            o.path.moments = std::array::from_fn(|k| self.moments[k].lane(l));
+            o.path.roll_powers = std::array::from_fn(|k| {
+                pulp::bytemuck::cast_slice::<S::f64s, f64>(std::slice::from_ref(
+                    &self.roll_powers[k],
+                ))[l]
+            });
         }
     }
 }
@@ -407,12 +469,20 @@ impl<'a> PathObserver<'a> {
         p.moments[0].push(phi);
         p.moments[1].push(rate);
         p.moments[2].push(y);
-        self.histogram.add(phi);
         let mut v = 1.0;
         for s in &mut p.roll_powers {
             *s += v;
             v *= phi;
         }
+        self.observe_counts(phi);
+    }
+
+    /// The histogram, the largest roll and the threshold entries of an observation of roll
+    /// `phi` inside |φ| ≤ π (the part of [`PathObserver::observe`] that is not vectorised).
+    #[inline]
+    fn observe_counts(&mut self, phi: f64) {
+        let p = &mut self.path;
+        self.histogram.add(phi);
         p.max_abs_roll_rad = p.max_abs_roll_rad.max(phi.abs());
         for (j, c) in self.spec.thresholds_rad.iter().enumerate() {
             let o = phi.abs() > *c;

@@ -5,7 +5,7 @@
 
 use pararoll_assess::{RollEnsemble, RollHistogram, SimdLevel};
 use pararoll_filter::{LinearFilter, StationarySampler};
-use pararoll_integrate::{PathRng, SdeScheme, SdeStepper, Ziggurat};
+use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
 
 fn model() -> RollModel {
@@ -29,13 +29,21 @@ fn filter() -> LinearFilter {
 fn reference_path(
     spec: &RollEnsemble,
     index: usize,
-) -> ([f64; 7], Vec<usize>, f64, RollHistogram, Vec<f64>) {
+) -> (
+    [f64; 7],
+    Vec<usize>,
+    f64,
+    RollHistogram,
+    Vec<f64>,
+    [RunningMoments; 3],
+) {
     let (m, f) = (model(), filter());
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &f).unwrap();
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
     let mut rng = PathRng::new(spec.seed, index as u64);
     let normal = Ziggurat::new();
     let mut trace = Vec::new();
+    let mut moments = [RunningMoments::new(); 3];
     let y0 = StationarySampler::new(&f).unwrap().sample(&mut rng);
     let mut x = RollFilterSde::<8>::state(spec.initial_roll_rad, 0.0, y0.as_slice());
     let (mut powers, mut max, mut h) = ([0.0; 7], 0.0f64, RollHistogram::default());
@@ -50,6 +58,9 @@ fn reference_path(
         }
         if i % spec.record_every == spec.record_every - 1 {
             let phi = x[0];
+            for k in 0..3 {
+                moments[k].push(x[k]);
+            }
             h.add(phi);
             let mut v = 1.0;
             for p in &mut powers {
@@ -66,7 +77,7 @@ fn reference_path(
             }
         }
     }
-    (powers, entries, max, h, trace)
+    (powers, entries, max, h, trace, moments)
 }
 
 #[test]
@@ -96,7 +107,8 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level(
     }
     let mut pooled = RollHistogram::default();
     for (i, path) in one.paths.iter().enumerate() {
-        let (powers, entries, max, h, trace) = reference_path(&spec, i);
+        let (powers, entries, max, h, trace, moments) = reference_path(&spec, i);
+        assert_eq!(path.moments, moments, "path {i}");
         assert_eq!(path.trace, trace, "path {i}");
         for k in 0..7 {
             assert_eq!(

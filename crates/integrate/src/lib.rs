@@ -17,7 +17,8 @@
 //! - Random streams for SIMD ensembles: [`PathRng`] (one path's xoshiro256++, the stream of
 //!   [`realisation_rng`]) and [`LaneRng`] (W of them in lanes); [`Ziggurat`] standard normals
 //!   from either, lane by lane identical to the one-path draws.
-//! - Streaming statistics: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
+//! - Streaming statistics: [`RunningMoments`] (and [`RunningMomentsLanes`] for the paths of
+//!   one SIMD vector), [`StreamingHistogram`], [`Extremes`].
 //!
 //! Time is in seconds; state units are the model's.
 //!
@@ -40,6 +41,7 @@
 mod dormand_prince;
 mod ensemble;
 mod error;
+mod moments_lanes;
 mod normal;
 mod ode;
 mod path_rng;
@@ -51,6 +53,7 @@ mod statistics;
 pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
+pub use moments_lanes::RunningMomentsLanes;
 pub use normal::Ziggurat;
 pub use ode::OdeSystem;
 pub use path_rng::{LaneRng, PathRng};

@@ -1,7 +1,9 @@
-//! Standard normal draws by the ziggurat method (Marsaglia & Tsang 2000, 256 layers, with
-//! Doornik's 2005 use of separate bits for the layer, the sign and the uniform), one path at
-//! a time or W paths in SIMD lanes. The lane version takes the common case (about 99.3 % of
-//! draws: inside a layer's rectangle) for all lanes at once and sends the rare wedge or tail
+//! Standard normal draws by the ziggurat method (Marsaglia & Tsang 2000, with Doornik's 2005
+//! use of separate bits for the layer, the sign and the uniform), one path at a time or W
+//! paths in SIMD lanes. 1024 layers, whose tail start r is solved for when the tables are
+//! built (for 256 layers the same solver gives Marsaglia & Tsang's r = 3.6541528853610088,
+//! tested), so that 99.6 % of draws fall inside a layer's rectangle. The lane version takes
+//! that common case for all lanes at once and sends the rare wedge or tail
 //! draw of a lane to the one-path code with that lane's own stream, so every lane gives
 //! exactly the numbers of its path drawn alone, at any lane width.
 
@@ -9,19 +11,16 @@ use std::sync::LazyLock;
 
 use crate::path_rng::{LaneRng, PathRng};
 
-/// Layers of the ziggurat.
-const LAYERS: usize = 256;
-/// Start of the tail, the right edge of the base layer (for 256 layers).
-const TAIL_START: f64 = 3.654_152_885_361_009;
-/// Area of every layer (base layer with its tail included), for the unnormalised density
-/// exp(−x²/2).
-const LAYER_AREA: f64 = 4.928_673_233_99e-3;
+/// Layers of the ziggurat (a power of two: the layer is the low bits of a draw).
+const LAYERS: usize = 1024;
 
 /// The layer edges and the densities at them.
 #[derive(Debug)]
 struct Tables {
+    /// Where the tail starts, r (the right edge of the base layer's rectangle part).
+    r: f64,
     /// Right edges x_i, decreasing; x_0 = area / f(r) (the base layer's rectangle width),
-    /// x_1 = r, x_256 = 0.
+    /// x_1 = r, x_LAYERS = 0.
     x: [f64; LAYERS + 1],
     /// f(x_i) = exp(−x_i²/2).
     f: [f64; LAYERS + 1],
@@ -33,25 +32,83 @@ fn density(x: f64) -> f64 {
     (-0.5 * x * x).exp()
 }
 
-static TABLES: LazyLock<Tables> = LazyLock::new(|| {
-    let mut x = [0.0; LAYERS + 1];
-    x[0] = LAYER_AREA / density(TAIL_START);
-    x[1] = TAIL_START;
-    for i in 1..LAYERS - 1 {
-        x[i + 1] = (-2.0 * (LAYER_AREA / x[i] + density(x[i])).ln()).sqrt();
+/// ∫_r^∞ exp(−x²/2) dx for r ≥ 1, by the continued fraction of Mills' ratio
+/// (exp(−r²/2) / (r + 1/(r + 2/(r + 3/(r + …))))), evaluated from 400 terms back.
+fn tail_area(r: f64) -> f64 {
+    let mut d = r;
+    for k in (1..=400).rev() {
+        d = r + k as f64 / d;
     }
+    density(r) / d
+}
+
+/// The layer area v(r) of a ziggurat whose tail starts at r: the base layer's rectangle
+/// r·f(r) plus the tail.
+fn layer_area(r: f64) -> f64 {
+    r * density(r) + tail_area(r)
+}
+
+/// The right edges of `layers` layers of area v(r) from x_1 = r upwards; `None` when they reach
+/// the top (density 1) before the last layer (r too small).
+fn edges(r: f64, layers: usize) -> Option<Vec<f64>> {
+    let v = layer_area(r);
+    let mut x = vec![0.0; layers + 1];
+    x[0] = v / density(r);
+    x[1] = r;
+    for i in 1..layers - 1 {
+        let f_next = v / x[i] + density(x[i]);
+        if f_next >= 1.0 {
+            return None;
+        }
+        x[i + 1] = (-2.0 * f_next.ln()).sqrt();
+    }
+    Some(x)
+}
+
+/// The tail start r of a ziggurat of `layers` equal layers: the r whose layers close exactly
+/// at the top (the last layer, from x_{n−1} to 0, has the common area), by bisection.
+fn solve_tail_start(layers: usize) -> f64 {
+    // Too small an r makes the layers too fat: they reach the top early, or leave a top
+    // layer smaller than the rest.
+    let closes_early = |r: f64| match edges(r, layers) {
+        None => true,
+        Some(x) => {
+            let top = x[layers - 1];
+            top * (1.0 - density(top)) < layer_area(r)
+        }
+    };
+    let (mut lo, mut hi) = (1.0, 8.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if closes_early(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+static TABLES: LazyLock<Tables> = LazyLock::new(|| {
+    let r = solve_tail_start(LAYERS);
+    let found = edges(r, LAYERS).unwrap_or_else(|| vec![0.0; LAYERS + 1]);
+    let mut x = [0.0; LAYERS + 1];
+    x.copy_from_slice(&found);
     x[LAYERS] = 0.0;
     let f = x.map(density);
     let inner = std::array::from_fn(|i| x[i + 1] / x[i]);
-    Tables { x, f, inner }
+    Tables { r, x, f, inner }
 });
 
-/// A draw's 64 bits split: layer (bits 0–7), sign (bit 8) as an f64 sign mask, and a uniform
+/// A draw's 64 bits split: layer (bits 0–9), sign (bit 10) as an f64 sign mask, and a uniform
 /// in [0, 1) from bits 12–63.
 #[inline(always)]
 fn split(bits: u64) -> (usize, u64, f64) {
-    let layer = (bits & 0xff) as usize;
-    let sign = (bits & 0x100) << 55;
+    let layer = (bits as usize) & (LAYERS - 1);
+    let sign = (bits & (LAYERS as u64)) << (63 - LAYERS.trailing_zeros());
     (layer, sign, unit(bits))
 }
 
@@ -111,7 +168,7 @@ impl Ziggurat {
         let mut width = [0.0; W];
         let mut inner = [0.0; W];
         for l in 0..W {
-            let layer = (bits[l] & 0xff) as usize;
+            let layer = (bits[l] as usize) & (LAYERS - 1);
             width[l] = self.t.x[layer];
             inner[l] = self.t.inner[layer];
         }
@@ -119,7 +176,7 @@ impl Ziggurat {
         let mut outside = [false; W];
         for l in 0..W {
             let u = unit(bits[l]);
-            let sign = (bits[l] & 0x100) << 55;
+            let (_, sign, _) = split(bits[l]);
             z[l] = signed(u * width[l], sign);
             outside[l] = !(u < inner[l]);
         }
@@ -154,7 +211,7 @@ impl Ziggurat {
                 return signed(u * t.x[layer], sign);
             }
             if layer == 0 {
-                return signed(TAIL_START + tail_excess(rng), sign);
+                return signed(t.r + tail_excess(t.r, rng), sign);
             }
             let x = u * t.x[layer];
             let height = t.f[layer] + unit(rng.next_word()) * (t.f[layer + 1] - t.f[layer]);
@@ -168,19 +225,19 @@ impl Ziggurat {
     /// A draw from the normal tail beyond r = 3.654 (the base layer's overflow), by
     /// Marsaglia's exponential rejection; exposed for testing the tail to 6σ.
     pub fn sample_tail(&self, rng: &mut PathRng) -> f64 {
-        TAIL_START + tail_excess(rng)
+        self.t.r + tail_excess(self.t.r, rng)
     }
 
     /// Where the tail starts (r).
     pub fn tail_start(&self) -> f64 {
-        TAIL_START
+        self.t.r
     }
 }
 
 /// x − r for x drawn from the normal density restricted to x > r.
-fn tail_excess(rng: &mut PathRng) -> f64 {
+fn tail_excess(r: f64, rng: &mut PathRng) -> f64 {
     loop {
-        let x = -open_unit(rng.next_word()).ln() / TAIL_START;
+        let x = -open_unit(rng.next_word()).ln() / r;
         let y = -open_unit(rng.next_word()).ln();
         if y + y >= x * x {
             return x;
@@ -194,22 +251,32 @@ mod tests {
     use proptest::prelude::*;
 
     #[test]
+    fn the_solver_gives_marsaglia_and_tsangs_256_layer_constants() {
+        // Marsaglia & Tsang (2000), J. Stat. Software 5(8): r = 3.6541528853610088,
+        // v = 4.92867323399e-3 for 256 layers.
+        let r = solve_tail_start(256);
+        assert!((r - 3.654_152_885_361_009).abs() < 1e-12, "r = {r}");
+        let v = layer_area(r);
+        assert!((v - 4.928_673_233_99e-3).abs() < 1e-13, "v = {v}");
+    }
+
+    #[test]
     fn layers_have_equal_area_and_close_at_the_top() {
         let t = &*TABLES;
-        // The top layer (x_255 to 0, density f(x_255) to 1) has the common area.
-        let top = t.x[LAYERS - 1] * (1.0 - t.f[LAYERS - 1]);
-        assert!(
-            (top / LAYER_AREA - 1.0).abs() < 1e-9,
-            "top layer area {top}"
-        );
+        let v = layer_area(t.r);
+        // The base layer: its rectangle x_0 f(r) holds the whole area v.
+        assert!((t.x[0] * t.f[1] / v - 1.0).abs() < 1e-12);
         for i in 1..LAYERS {
             assert!(t.x[i] < t.x[i - 1] && t.x[i] > 0.0, "edge {i}");
+            // Layer i spans heights f(x_i) to f(x_{i+1}); f(x_LAYERS) = 1 at the top.
             let area = t.x[i] * (t.f[i + 1] - t.f[i]);
-            assert!(
-                (area / LAYER_AREA - 1.0).abs() < 1e-9,
-                "layer {i} area {area}"
-            );
+            assert!((area / v - 1.0).abs() < 1e-9, "layer {i} area {area}");
         }
+        let inside = t.inner.iter().sum::<f64>() / LAYERS as f64;
+        assert!(
+            inside > 0.995,
+            "{inside} of the draws inside the rectangles"
+        );
     }
 
     proptest! {

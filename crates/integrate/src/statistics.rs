@@ -17,6 +17,18 @@ impl RunningMoments {
         Self::default()
     }
 
+    /// The accumulator with these parts: `count` samples of mean `mean` and central sums
+    /// M2…M4 (Σ (x − mean)^k), as [`RunningMoments::push`] keeps them.
+    pub fn from_parts(count: u64, mean: f64, m2: f64, m3: f64, m4: f64) -> Self {
+        Self {
+            count,
+            mean,
+            m2,
+            m3,
+            m4,
+        }
+    }
+
     /// Adds one sample.
     #[inline]
     pub fn push(&mut self, x: f64) {

@@ -79,7 +79,8 @@ fn tail_frequencies_to_five_sigma() {
 
 #[test]
 fn tail_sampler_to_six_sigma() {
-    // Conditional on Z > r, P(Z > c) = Q(c)/Q(r): at c = 6, about 7.6e-6.
+    // Conditional on Z > r (r ≈ 4.1 for 1024 layers), P(Z > c) = Q(c)/Q(r): at c = 6,
+    // about 5e-5.
     let z = Ziggurat::new();
     let r = z.tail_start();
     let mut rng = PathRng::new(14, 0);
@@ -87,7 +88,7 @@ fn tail_sampler_to_six_sigma() {
     let x: Vec<f64> = (0..n).map(|_| z.sample_tail(&mut rng)).collect();
     assert!(x.iter().all(|v| *v > r));
     let normal = Normal::standard();
-    for c in [4.0, 4.5, 5.0, 5.5, 6.0] {
+    for c in [4.0, 4.5, 5.0, 5.5, 6.0].into_iter().filter(|c| *c > r) {
         let count = x.iter().filter(|v| **v > c).count();
         assert_count(
             &format!("tail > {c}"),
