@@ -202,7 +202,7 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
     println!("| headline (one core unless stated) | pararoll |");
     println!("|---|---|");
     println!(
-        "| 8-state roll + filter SDE, Euler–Maruyama | {:.1} M path-steps/s ({:.1} ns/step) |",
+        "| 8-state roll + filter SDE, Euler–Maruyama, one path alone (`SdeStepper`, rand_distr normals) | {:.1} M path-steps/s ({:.1} ns/step) |",
         sde / 1e6,
         1e9 / sde
     );

@@ -19,7 +19,7 @@ use crate::assessment_result::{
     AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
     PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
 };
-use crate::roll_ensemble::{MAX_PATH_STEPS, RollEnsemble, RollEnsembleResult};
+use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble, RollEnsembleResult};
 use crate::spec::{Assessment, SeaStateSpec};
 use crate::{AssessError, RollShip};
 
@@ -51,7 +51,7 @@ impl Assessment {
         let started = Instant::now();
         let a = &self.analysis;
         let states = self.all_sea_states()?;
-        let path_steps = (states.len() * a.realisations) as f64 * (a.duration_s / 0.001);
+        let path_steps = (states.len() * a.realisations) as f64 * (a.duration_s / P2_DT_S);
         if !(path_steps <= MAX_PATH_STEPS) {
             return Err(AssessError::TooMuchWork {
                 what: "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",

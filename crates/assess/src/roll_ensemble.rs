@@ -18,6 +18,9 @@ use crate::roll_histogram::RollHistogram;
 pub const MAX_PATH_STEPS: f64 = 2e11;
 /// Most realisations one ensemble may ask for (each keeps a summary of a few hundred bytes).
 pub const MAX_REALISATIONS: usize = 1_000_000;
+/// p2's Euler–Maruyama step, s (§4.2), used by [`RollEnsemble::p2`] and by the assessment's
+/// work budget.
+pub const P2_DT_S: f64 = 0.001;
 /// Realisations run in parallel before they are folded into the totals.
 const BLOCK: usize = 256;
 
@@ -53,7 +56,7 @@ impl RollEnsemble {
             realisations,
             seed,
             duration_s,
-            dt_s: 0.001,
+            dt_s: P2_DT_S,
             record_every: 20,
             initial_roll_rad: 5f64.to_radians(),
             thresholds_rad: Vec::new(),

@@ -2,7 +2,7 @@
 //! what it says: 100 ITTC sea states whose probabilities sum to 1, 100 realisations × 1 h at
 //! p2's dt (3.6e10 path-steps, inside the work budget) and a K = 3 closure.
 
-use pararoll_assess::{Assessment, RollEnsemble};
+use pararoll_assess::Assessment;
 
 #[test]
 fn the_ten_by_ten_scatter_example_is_the_documented_case() {
@@ -19,7 +19,7 @@ fn the_ten_by_ten_scatter_example_is_the_documented_case() {
     let total: f64 = states.iter().map(|s| s.probability).sum();
     assert!((total - 1.0).abs() < 1e-6, "probabilities sum to {total}");
     assert_eq!(a.analysis.closure, 3);
-    let dt = RollEnsemble::p2(1, 1.0, 0).dt_s;
+    let dt = pararoll_assess::P2_DT_S;
     let path_steps =
         states.len() as f64 * a.analysis.realisations as f64 * a.analysis.duration_s / dt;
     assert!(
