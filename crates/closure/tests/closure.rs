@@ -89,7 +89,7 @@ fn duffing_closure_error_falls_with_order() {
     let c = 2.0 * zeta * omega / (sigma * sigma) * omega * omega;
     let weight = |x: f64| (-c * (x * x + 0.5 * eps * x.powi(4))).exp();
     let q = |f: &dyn Fn(f64) -> f64| {
-        pararoll_spectra::integrate(
+        pararoll_numeric::integrate(
             |x| f(x) * weight(x) + f(-x) * weight(-x),
             0.0,
             f64::INFINITY,

@@ -1,6 +1,7 @@
 //! Discrete AR(P) models fitted to a spectrum through its autocovariance (Yule–Walker).
 
-use pararoll_spectra::{CumulativeEnergy, Spectrum, integrate_with_tolerance};
+use pararoll_numeric::integrate_with_tolerance;
+use pararoll_spectra::{CumulativeEnergy, Spectrum, SpectrumError};
 use pararoll_synth::DiscreteArma;
 
 use crate::FilterError;
@@ -70,6 +71,7 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
                 1e-10 * variance,
             )
             .map(|i| i.value)
+            .map_err(SpectrumError::from)
         })
         .collect::<Result<_, _>>()?;
     if !(r[0] > 0.0) {

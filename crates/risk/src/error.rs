@@ -1,6 +1,6 @@
 //! The error type of the risk crate.
 
-use pararoll_spectra::SpectrumError;
+use pararoll_numeric::NumericError;
 
 /// Everything that can go wrong in a risk computation.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -29,9 +29,9 @@ pub enum RiskError {
     /// Moments that no density of the family can have, or a fit that failed.
     #[error("fit failed: {0}")]
     Fit(String),
-    /// A quadrature error.
-    #[error(transparent)]
-    Spectrum(#[from] SpectrumError),
+    /// The quadrature of a fitted PDF over roll (x = roll angle, rad) failed.
+    #[error("integrating the fitted roll PDF (x = roll angle, rad): {0}")]
+    Quadrature(#[from] NumericError),
 }
 
 pub(crate) fn check(

@@ -1,6 +1,6 @@
 //! Non-Gaussian PDF families of p2 eqs 25–26 fitted to moments by the objective of eqs 27–28.
 
-use pararoll_spectra::integrate_with_tolerance;
+use pararoll_numeric::integrate_with_tolerance;
 
 use crate::RiskError;
 use crate::numeric::minimise;

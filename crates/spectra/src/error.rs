@@ -60,6 +60,9 @@ pub enum SpectrumError {
     /// The spectrum carries no energy, so it cannot be discretised or normalised.
     #[error("the spectrum has zero variance in the requested band")]
     ZeroVariance,
+    /// Another failure of a numerical method (pararoll-numeric).
+    #[error(transparent)]
+    Numeric(pararoll_numeric::NumericError),
     /// A frequency band whose lower edge is not below its upper edge, or lies outside the spectrum.
     #[error("invalid frequency band [{lower_rad_s}, {upper_rad_s}] rad/s: {reason}")]
     InvalidBand {
@@ -70,4 +73,45 @@ pub enum SpectrumError {
         /// What is wrong with it.
         reason: &'static str,
     },
+}
+
+/// Quadrature over ω: the numeric crate's errors in the spectrum's terms (the integration
+/// variable is a frequency in rad/s).
+impl From<pararoll_numeric::NumericError> for SpectrumError {
+    fn from(e: pararoll_numeric::NumericError) -> Self {
+        use pararoll_numeric::NumericError as N;
+        match e {
+            N::OutOfRange {
+                name,
+                value,
+                allowed,
+            } => SpectrumError::OutOfRange {
+                name,
+                value,
+                allowed,
+            },
+            N::InvalidInterval {
+                lower,
+                upper,
+                reason,
+            } => SpectrumError::InvalidBand {
+                lower_rad_s: lower,
+                upper_rad_s: upper,
+                reason,
+            },
+            N::NonFiniteIntegrand { x } => SpectrumError::NonFiniteIntegrand { omega_rad_s: x },
+            N::QuadratureNotConverged {
+                tolerance,
+                value,
+                error_estimate,
+                evaluations,
+            } => SpectrumError::QuadratureNotConverged {
+                tolerance,
+                value,
+                error_estimate,
+                evaluations,
+            },
+            other => SpectrumError::Numeric(other),
+        }
+    }
 }

@@ -22,8 +22,8 @@
 //!   [`CumulativeEnergy`].
 //! - Discretisations for synthesis: [`Discretisation`] (uniform, equal energy, random
 //!   frequencies from p(ω) = S/σ², p1 eq 1.25).
-//! - Numerical quadrature: [`integrate`], [`integrate_with_breakpoints`],
-//!   [`integrate_with_tolerance`].
+//! - Quadrature over ω comes from `pararoll-numeric`; its errors arrive here as
+//!   [`SpectrumError`]s in rad/s.
 //!
 //! ```
 //! use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc, SpectralMoments};
@@ -49,7 +49,6 @@ mod jonswap;
 mod moments;
 mod parameter;
 mod pierson_moskowitz;
-mod quadrature;
 mod spectrum;
 mod sum;
 mod tabulated;
@@ -68,7 +67,6 @@ pub use jonswap::{
 };
 pub use moments::{SpectralMoments, peak_frequency};
 pub use pierson_moskowitz::{PM_ALPHA, PM_EXPONENT_COEFFICIENT, PiersonMoskowitz, U19_5_OVER_U10};
-pub use quadrature::{Integral, integrate, integrate_with_breakpoints, integrate_with_tolerance};
 pub use spectrum::{SpectralShape, Spectrum};
 pub use sum::SpectrumSum;
 pub use tabulated::TabulatedSpectrum;

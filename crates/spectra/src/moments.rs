@@ -1,7 +1,7 @@
 //! Spectral moments and the sea-state parameters derived from them.
 
-use crate::quadrature::integrate_pieces;
 use crate::{SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::integrate_pieces;
 
 /// Moments m_n = ∫ ωⁿ S(ω) dω (units m²·(rad/s)ⁿ) of a spectrum and the periods built on them.
 ///

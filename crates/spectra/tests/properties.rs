@@ -104,20 +104,40 @@ proptest! {
     }
 
     #[test]
-    fn random_frequencies_sum_to_the_variance(seed in 0u64..1000, n in 1usize..200) {
-        let sea = PiersonMoskowitz::from_hs_tp(4.0, 9.0).unwrap();
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-        let d = Discretisation::random_frequencies(&sea, n, &mut rng).unwrap();
-        // Hs = 4 m gives m0 = 1 m² exactly.
-        prop_assert!(rel(d.variance_m2(), 1.0) < 1e-9, "sum {}", d.variance_m2());
-        prop_assert!(d.omega_rad_s().windows(2).all(|p| p[0] <= p[1]));
-    }
-
-    #[test]
     fn uniform_bins_sum_to_the_variance(hs in 0.5f64..15.0, tp in 4.0f64..20.0, gamma in 1.0f64..7.0) {
         let sea = Jonswap::from_hs_tp(hs, tp, gamma, JonswapNormalisation::Exact).unwrap();
         let d = Discretisation::uniform(&sea, 1000, None).unwrap();
         // Truncation 1e-4 plus the midpoint rule's O(Δω²) error.
         prop_assert!(d.relative_variance_error().abs() < 3e-4, "{}", d.relative_variance_error());
+    }
+}
+
+#[test]
+fn random_frequencies_follow_the_normalised_spectrum() {
+    for seed in 0..16u64 {
+        // p1 eq 1.25: the drawn ω have density S(ω)/σ². For PM, S = A ω⁻⁵ exp(−B ω⁻⁴) with
+        // B = 5/4 ωp⁴, so the distribution function is F(ω) = exp(−B ω⁻⁴) in closed form.
+        let (hs, tp) = (4.0, 9.0);
+        let sea = PiersonMoskowitz::from_hs_tp(hs, tp).unwrap();
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let n = 5000;
+        let d = Discretisation::random_frequencies(&sea, n, &mut rng).unwrap();
+        let omega = d.omega_rad_s();
+        assert!(omega.windows(2).all(|p| p[0] <= p[1]));
+        let b = 1.25 * (std::f64::consts::TAU / tp).powi(4);
+        let cdf = |w: f64| (-b / w.powi(4)).exp();
+        // Kolmogorov–Smirnov distance against F; the 0.1 % critical value is 1.95/√n.
+        let ks = omega
+            .iter()
+            .enumerate()
+            .map(|(i, w)| {
+                let f = cdf(*w);
+                (f - i as f64 / n as f64).max((i + 1) as f64 / n as f64 - f)
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            ks < 1.95 / (n as f64).sqrt(),
+            "seed {seed}: KS distance {ks}"
+        );
     }
 }

@@ -162,7 +162,7 @@ mod tests {
     #[test]
     fn line_shape_integrates_to_one() {
         let (wk, d) = (0.6, 0.02);
-        let i = pararoll_spectra::integrate(|w| lorentz_pair(w, wk, d), 0.0, f64::INFINITY, 1e-10)
+        let i = pararoll_numeric::integrate(|w| lorentz_pair(w, wk, d), 0.0, f64::INFINITY, 1e-10)
             .unwrap();
         assert!((i.value - 1.0).abs() < 1e-8, "{}", i.value);
     }

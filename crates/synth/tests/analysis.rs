@@ -177,17 +177,30 @@ fn disordered_process_has_its_variance() {
 }
 
 #[test]
-fn histogram_integrates_to_one() {
-    let sea = PiersonMoskowitz::from_hs_tp(4.0, 9.0).unwrap();
-    let bins = Discretisation::equal_energy(&sea, 100).unwrap();
-    let x = Superposition::new(&bins, AmplitudeRule::Rayleigh, &mut rng(8))
-        .sample_uniform(0.0, 0.5, 20_000)
-        .unwrap();
-    let h = HistogramDensity::new(&x, 40, None).unwrap();
-    let width = h.edges[1] - h.edges[0];
-    let integral: f64 = h.density.iter().map(|d| d * width).sum();
-    assert!((integral - 1.0).abs() < 1e-12);
+fn histogram_density_of_uniform_samples_is_one_within_binomial_error() {
+    // i.i.d. uniform samples on [0, 1): each of 40 bins holds a fraction p = 1/40, so its
+    // density estimate is 1 with standard error √(p(1 − p)/n)/p.
+    let mut r = rng(8);
+    let n = 200_000;
+    let x: Vec<f64> = (0..n)
+        .map(|_| (rand::Rng::next_u64(&mut r) >> 11) as f64 / (1u64 << 53) as f64)
+        .collect();
+    let bins = 40;
+    let h = HistogramDensity::new(&x, bins, Some((0.0, 1.0))).unwrap();
     assert_eq!(h.outside, 0);
+    assert_eq!(h.density.len(), bins);
+    let p = 1.0 / bins as f64;
+    let se = (p * (1.0 - p) / n as f64).sqrt() / p;
+    for (k, d) in h.density.iter().enumerate() {
+        assert!(
+            (d - 1.0).abs() < 5.0 * se,
+            "bin {k}: density {d}, expected 1 ± {se}"
+        );
+    }
+    // Samples outside a given range are counted, not binned.
+    let h = HistogramDensity::new(&x, bins, Some((0.0, 0.5))).unwrap();
+    let expected = n as f64 * 0.5;
+    assert!((h.outside as f64 - expected).abs() < 5.0 * (n as f64 * 0.25).sqrt());
     assert!(HistogramDensity::new(&x, 0, None).is_err());
     assert!(HistogramDensity::new(&[1.0, 1.0], 4, None).is_err());
 }

@@ -3,7 +3,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::SpectrumError;
+use crate::NumericError;
 
 /// Result of a numerical integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,26 +20,26 @@ pub struct Integral {
 /// tolerance `rel_tol` with adaptive Gauss–Kronrod 7/15 quadrature.
 ///
 /// # Errors
-/// [`SpectrumError::InvalidBand`] for a band that is not `lower < upper` with a finite lower
-/// edge, [`SpectrumError::OutOfRange`] for `rel_tol` outside [1e-15, 1),
-/// [`SpectrumError::NonFiniteIntegrand`] when `f` returns NaN or ±∞ at a node, and
-/// [`SpectrumError::QuadratureNotConverged`] when the tolerance is not met.
+/// [`NumericError::InvalidInterval`] for an interval that is not `lower < upper` with a finite
+/// lower end, [`NumericError::OutOfRange`] for `rel_tol` outside [1e-15, 1),
+/// [`NumericError::NonFiniteIntegrand`] when `f` returns NaN or ±∞ at a node, and
+/// [`NumericError::QuadratureNotConverged`] when the tolerance is not met.
 ///
 /// ```
-/// let i = pararoll_spectra::integrate(|x: f64| (-x).exp(), 0.0, f64::INFINITY, 1e-12)?;
+/// let i = pararoll_numeric::integrate(|x: f64| (-x).exp(), 0.0, f64::INFINITY, 1e-12)?;
 /// assert!((i.value - 1.0).abs() < 1e-12);
-/// # Ok::<(), pararoll_spectra::SpectrumError>(())
+/// # Ok::<(), pararoll_numeric::NumericError>(())
 /// ```
 pub fn integrate<F: Fn(f64) -> f64>(
     f: F,
     lower: f64,
     upper: f64,
     rel_tol: f64,
-) -> Result<Integral, SpectrumError> {
+) -> Result<Integral, NumericError> {
     integrate_with_breakpoints(f, lower, upper, &[], rel_tol)
 }
 
-/// As [`integrate`], splitting the interval at `breakpoints` (rad/s or whatever unit `f`
+/// As [`integrate`], splitting the interval at `breakpoints` (in the unit `f`
 /// takes). A breakpoint may be a kink, a jump or an integrable singularity of the kind
 /// |x − x_b|^-½: next to each breakpoint (including one equal to `lower` or `upper`) the
 /// quadrature substitutes x = x_b ± h s², which removes such a singularity. Breakpoints outside
@@ -53,7 +53,7 @@ pub fn integrate_with_breakpoints<F: Fn(f64) -> f64>(
     upper: f64,
     breakpoints: &[f64],
     rel_tol: f64,
-) -> Result<Integral, SpectrumError> {
+) -> Result<Integral, NumericError> {
     integrate_pieces(
         |base, offset| f(base + offset),
         lower,
@@ -78,9 +78,9 @@ pub fn integrate_with_tolerance<F: Fn(f64) -> f64>(
     breakpoints: &[f64],
     rel_tol: f64,
     abs_tol: f64,
-) -> Result<Integral, SpectrumError> {
+) -> Result<Integral, NumericError> {
     if !(abs_tol.is_finite() && abs_tol >= 0.0) {
-        return Err(SpectrumError::OutOfRange {
+        return Err(NumericError::OutOfRange {
             name: "abs_tol",
             value: abs_tol,
             allowed: "[0, inf), finite",
@@ -97,13 +97,18 @@ pub fn integrate_with_tolerance<F: Fn(f64) -> f64>(
     )
 }
 
-/// The general form behind [`integrate_with_breakpoints`]: extra `plain_splits` cut the
+/// The general form behind [`integrate_with_breakpoints`], for integrands that need the
+/// offset from a breakpoint exactly (e.g. a spectrum's singular encounter peak): extra
+/// `plain_splits` cut the
 /// interval without clustering (e.g. at a spectral peak); one global adaptive pass serves
 /// every piece, so the tolerance is relative to the whole integral, and `abs_tol` is an
 /// absolute error accepted too (0 for none). The integrand is g(base, offset) =
 /// f(base + offset), where next to a breakpoint `base` is the breakpoint and `offset` exact;
 /// elsewhere `offset` = 0.
-pub(crate) fn integrate_pieces<G: Fn(f64, f64) -> f64>(
+///
+/// # Errors
+/// As [`integrate`]; `abs_tol` is not checked here.
+pub fn integrate_pieces<G: Fn(f64, f64) -> f64>(
     g: G,
     lower: f64,
     upper: f64,
@@ -111,16 +116,16 @@ pub(crate) fn integrate_pieces<G: Fn(f64, f64) -> f64>(
     plain_splits: &[f64],
     rel_tol: f64,
     abs_tol: f64,
-) -> Result<Integral, SpectrumError> {
+) -> Result<Integral, NumericError> {
     if !(lower.is_finite() && upper > lower) {
-        return Err(SpectrumError::InvalidBand {
-            lower_rad_s: lower,
-            upper_rad_s: upper,
-            reason: "need a finite lower edge below the upper edge",
+        return Err(NumericError::InvalidInterval {
+            lower,
+            upper,
+            reason: "need a finite lower end below the upper end",
         });
     }
     if !(1e-15..1.0).contains(&rel_tol) {
-        return Err(SpectrumError::OutOfRange {
+        return Err(NumericError::OutOfRange {
             name: "rel_tol",
             value: rel_tol,
             allowed: "[1e-15, 1)",
@@ -287,16 +292,14 @@ fn gk15<G: Fn(f64, f64) -> f64>(
     map: Map,
     s0: f64,
     s1: f64,
-) -> Result<(f64, f64, f64), SpectrumError> {
+) -> Result<(f64, f64, f64), NumericError> {
     let centre = 0.5 * (s0 + s1);
     let half = 0.5 * (s1 - s0);
-    let eval = |s: f64| -> Result<f64, SpectrumError> {
+    let eval = |s: f64| -> Result<f64, NumericError> {
         let (base, offset, jac) = map.apply(s);
         let y = g(base, offset);
         if !y.is_finite() {
-            return Err(SpectrumError::NonFiniteIntegrand {
-                omega_rad_s: base + offset,
-            });
+            return Err(NumericError::NonFiniteIntegrand { x: base + offset });
         }
         Ok(y * jac)
     };
@@ -340,7 +343,7 @@ fn adaptive<G: Fn(f64, f64) -> f64>(
     maps: &[Map],
     rel_tol: f64,
     abs_tol: f64,
-) -> Result<Integral, SpectrumError> {
+) -> Result<Integral, NumericError> {
     let mut heap = BinaryHeap::new();
     let mut evaluations = 0;
     let (mut total, mut total_error, mut total_floor) = (0.0, 0.0, 0.0);
@@ -411,7 +414,7 @@ fn adaptive<G: Fn(f64, f64) -> f64>(
             floor: f2,
         });
     }
-    Err(SpectrumError::QuadratureNotConverged {
+    Err(NumericError::QuadratureNotConverged {
         tolerance: rel_tol,
         value: total,
         error_estimate: total_error,
@@ -452,7 +455,7 @@ mod tests {
         assert!(integrate(|x| x, 0.0, 1.0, 0.0).is_err());
         assert!(matches!(
             integrate(|_| f64::NAN, 0.0, 1.0, 1e-10),
-            Err(SpectrumError::NonFiniteIntegrand { .. })
+            Err(NumericError::NonFiniteIntegrand { .. })
         ));
         // A non-integrable singularity does not converge.
         assert!(integrate(|x| 1.0 / x, 0.0, 1.0, 1e-10).is_err());

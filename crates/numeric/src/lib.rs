@@ -1,0 +1,33 @@
+//! # pararoll-numeric
+//!
+//! The numerical foundation under the pararoll layers, with no knowledge of waves or ships:
+//! globally adaptive Gauss–Kronrod (7/15) quadrature on finite and semi-infinite intervals,
+//! with breakpoints for kinks and |x − x_b|^-½ singularities and an absolute tolerance for
+//! integrals near zero. The spectra crate integrates spectra with it (spectral moments,
+//! cumulative energy); the risk crate integrates fitted PDFs; filter and synth integrate
+//! autocovariances and band shares.
+//!
+//! Errors are [`NumericError`]s in the integrand's own unit: a layer that integrates over ω
+//! or over roll angle says so in its own error type.
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_numeric::{integrate, integrate_with_breakpoints};
+//! // ∫₀^∞ e^{−x} dx = 1, and ∫₀² |1 − x|^-½ dx = 4 with the singular point declared.
+//! let i = integrate(|x: f64| (-x).exp(), 0.0, f64::INFINITY, 1e-12)?;
+//! assert!((i.value - 1.0).abs() < 1e-12);
+//! let j = integrate_with_breakpoints(|x: f64| (1.0 - x).abs().powf(-0.5), 0.0, 2.0, &[1.0], 1e-12)?;
+//! assert!((j.value - 4.0).abs() < 1e-10);
+//! # Ok::<(), pararoll_numeric::NumericError>(())
+//! ```
+#![deny(missing_docs)]
+#![doc(test(attr(deny(warnings))))]
+
+mod error;
+mod quadrature;
+
+pub use error::NumericError;
+pub use quadrature::{
+    Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,
+};
