@@ -14,7 +14,6 @@
 //!   [`LinearFilter::exact_discretisation`] (Van Loan).
 //! - Fitting: [`fit_filter`] with [`FitOptions`] under the stability constraint, and
 //!   [`fit_objective`] to score any filter the same way.
-//! - Discrete AR models by Yule–Walker: [`yule_walker`].
 //! - Small linear-algebra pieces: [`solve_lyapunov`], [`polynomial_roots`].
 //!
 //! ## Example
@@ -41,7 +40,6 @@ mod poles;
 mod quadratic_factors;
 mod simulation;
 mod stationary_sampler;
-mod yule_walker;
 
 pub use error::FilterError;
 pub use fit::{FilterFit, FitOptions, Weighting, fit_filter, fit_objective};
@@ -50,4 +48,3 @@ pub use lyapunov::solve_lyapunov;
 pub use poles::{Pole, polynomial_roots};
 pub use simulation::{ExactDiscretisation, MAX_SAMPLES, Recording, Start};
 pub use stationary_sampler::StationarySampler;
-pub use yule_walker::{YuleWalkerFit, yule_walker};

@@ -1,6 +1,6 @@
 //! Property-based tests of filters: spectra, exact covariance, simulation and fitting.
 
-use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter, yule_walker};
+use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter};
 use pararoll_spectra::{SpectralMoments, Spectrum};
 use proptest::prelude::*;
 use rand::SeedableRng;
@@ -131,19 +131,6 @@ fn euler_maruyama_agrees_with_the_exact_discretisation() {
     // 200 000 s of a process with ~20 s correlation time: about 3 % standard error each.
     assert!((em_var / var - 1.0).abs() < 0.1, "EM {em_var} vs {var}");
     assert!((ex_var / var - 1.0).abs() < 0.1, "exact {ex_var} vs {var}");
-}
-
-#[test]
-fn yule_walker_matches_the_variance_and_is_stationary() {
-    let f = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
-    let fit = yule_walker(&f, 12, 1.0).unwrap();
-    let var = f.output_variance_m2().unwrap();
-    assert!(fit.truncated_energy_fraction < 1e-9);
-    assert!((fit.autocovariance[0] / var - 1.0).abs() < 1e-8);
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(4);
-    let z = fit.model.simulate(400_000, 2000, &mut rng);
-    let zv = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
-    assert!((zv / var - 1.0).abs() < 0.05, "{zv} vs {var}");
 }
 
 #[test]

@@ -33,4 +33,8 @@ pub enum SynthError {
     /// An error of the spectrum layer.
     #[error(transparent)]
     Spectrum(#[from] SpectrumError),
+    /// A Yule–Walker fit that cannot be made (zero variance, an autocovariance that is not
+    /// positive definite, or a recursion that is not stationary).
+    #[error("Yule–Walker fit: {0}")]
+    YuleWalker(&'static str),
 }

@@ -18,7 +18,8 @@
 //!   fitted amplitudes.
 //! - [`SeaStateChain`] and [`NonStationarySea`]: Markov switching between sea states
 //!   (p1 §1.5.3) without jumps in elevation.
-//! - [`DiscreteArma`]: ARMA(P, Q) recursions (p1 eq 1.27).
+//! - [`DiscreteArma`]: ARMA(P, Q) recursions (p1 eq 1.27), fitted to a spectrum by
+//!   [`yule_walker`] (its autocovariance by quadrature, then Levinson–Durbin).
 //! - [`NonMemoryTransform`]: pointwise polynomial or tabulated maps (p2 §2).
 //! - Signal analysis: [`WelchPsd`], [`SampleMoments`], [`HistogramDensity`].
 //!
@@ -52,6 +53,7 @@ mod sample_moments;
 mod superposition;
 mod transform;
 mod welch;
+mod yule_walker;
 
 pub use arma::DiscreteArma;
 pub use disordered::DisorderedProcess;
@@ -64,3 +66,4 @@ pub use sample_moments::SampleMoments;
 pub use superposition::{AmplitudeRule, MAX_RECORD_SAMPLES, MAX_RECORD_WORK, Superposition};
 pub use transform::NonMemoryTransform;
 pub use welch::{WelchOptions, WelchPsd, Window};
+pub use yule_walker::{YuleWalkerFit, yule_walker};

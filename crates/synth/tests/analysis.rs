@@ -246,3 +246,22 @@ fn erf(x: f64) -> f64 {
             * (-x * x).exp();
     if x >= 0.0 { y } else { -y }
 }
+
+#[test]
+fn yule_walker_matches_the_variance_and_is_stationary() {
+    // Hs = 4 m: m0 = 1 m². The AR(P) fit reproduces R(0)…R(P), so its stationary variance
+    // is R(0) = m0 up to the truncated tail, whatever the fit's spectral accuracy.
+    let sea = PiersonMoskowitz::from_hs_tp(4.0, 9.0).unwrap();
+    let fit = pararoll_synth::yule_walker(&sea, 12, 0.5).unwrap();
+    assert!(fit.truncated_energy_fraction < 1e-9);
+    assert!(
+        (fit.autocovariance[0] - 1.0).abs() < 1e-8,
+        "{}",
+        fit.autocovariance[0]
+    );
+    let z = fit.model.simulate(400_000, 2000, &mut rng(4));
+    let zv = z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
+    assert!((zv - 1.0).abs() < 0.05, "{zv}");
+    assert!(pararoll_synth::yule_walker(&sea, 0, 0.5).is_err());
+    assert!(pararoll_synth::yule_walker(&sea, 4, f64::NAN).is_err());
+}

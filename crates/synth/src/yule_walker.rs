@@ -1,10 +1,9 @@
-//! Discrete AR(P) models fitted to a spectrum through its autocovariance (Yule–Walker).
+//! Discrete AR(P) models fitted to a spectrum through its autocovariance (Yule–Walker), for
+//! the recursive synthesis of p1 eq 1.27.
 
+use crate::{DiscreteArma, SynthError};
 use pararoll_numeric::integrate_with_tolerance;
 use pararoll_spectra::{CumulativeEnergy, Spectrum, SpectrumError};
-use pararoll_synth::DiscreteArma;
-
-use crate::FilterError;
 
 /// An AR(P) model z_t = Σ a_k z_{t−k} + ε_t sampled every dt, fitted by Yule–Walker.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,23 +25,23 @@ pub struct YuleWalkerFit {
 /// the autocovariance sequence is positive definite.
 ///
 /// # Errors
-/// [`FilterError::OutOfRange`] for order 0 or a `dt_s` that is not finite and > 0,
-/// [`FilterError::LinearAlgebra`] when the autocovariance is not positive definite, and
-/// quadrature errors.
+/// [`SynthError::OutOfRange`] for order 0 or a `dt_s` that is not finite and > 0,
+/// [`SynthError::YuleWalker`] when the autocovariance is not positive definite, and
+/// quadrature errors (as [`SynthError::Spectrum`], in rad/s).
 pub fn yule_walker<S: Spectrum + ?Sized>(
     spectrum: &S,
     order: usize,
     dt_s: f64,
-) -> Result<YuleWalkerFit, FilterError> {
+) -> Result<YuleWalkerFit, SynthError> {
     if order == 0 {
-        return Err(FilterError::OutOfRange {
+        return Err(SynthError::OutOfRange {
             name: "order",
             value: 0.0,
             allowed: "at least 1",
         });
     }
     if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(FilterError::OutOfRange {
+        return Err(SynthError::OutOfRange {
             name: "dt_s",
             value: dt_s,
             allowed: "(0, inf), finite",
@@ -75,7 +74,7 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
         })
         .collect::<Result<_, _>>()?;
     if !(r[0] > 0.0) {
-        return Err(FilterError::LinearAlgebra("zero variance"));
+        return Err(SynthError::YuleWalker("the spectrum has zero variance"));
     }
     // Levinson–Durbin.
     let mut a: Vec<f64> = Vec::with_capacity(order);
@@ -88,8 +87,8 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
                 .sum::<f64>();
         let kappa = acc / error;
         if !(kappa.abs() < 1.0) {
-            return Err(FilterError::LinearAlgebra(
-                "autocovariance not positive definite",
+            return Err(SynthError::YuleWalker(
+                "the autocovariance is not positive definite",
             ));
         }
         let previous = a.clone();
@@ -100,7 +99,7 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
         error *= 1.0 - kappa * kappa;
     }
     let model = DiscreteArma::new(a, Vec::new(), error.sqrt())
-        .map_err(|_| FilterError::LinearAlgebra("Yule-Walker fit not stationary"))?;
+        .map_err(|_| SynthError::YuleWalker("the fitted recursion is not stationary"))?;
     Ok(YuleWalkerFit {
         model,
         autocovariance: r,
