@@ -8,26 +8,13 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use pararoll_assess::{RollEnsemble, SimdLevel};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{LaneRng, PathRng, Ziggurat};
-use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_ship::{RollFilterSde, RollModel};
 
 const W: usize = 8;
 const STEPS: usize = 100_000;
 
 fn system() -> (LinearFilter, RollModel) {
-    let filter =
-        LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
-    let model = RollModel::new(
-        3.64e-3,
-        4.25,
-        std::f64::consts::TAU / 25.1,
-        1.965,
-        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
-        GmVariation::Polynomial(vec![
-            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
-        ]),
-    )
-    .unwrap();
-    (filter, model)
+    pararoll_benches::roll_filter_system().unwrap()
 }
 
 fn levels() -> impl Iterator<Item = SimdLevel> {

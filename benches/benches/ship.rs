@@ -5,25 +5,15 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{Ensemble, SdeScheme, SdeStepper};
-use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_ship::{RollFilterSde, RollModel};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 const STEPS: usize = 1_000_000;
 
 fn model() -> RollModel {
-    RollModel::new(
-        3.64e-3,
-        4.25,
-        2.0 * std::f64::consts::PI / 25.1,
-        1.965,
-        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
-        // Twelve coefficients, as p2 eq 19.
-        GmVariation::Polynomial(vec![
-            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
-        ]),
-    )
-    .unwrap()
+    // Twelve ΔGM coefficients, as p2 eq 19.
+    pararoll_benches::roll_filter_system().unwrap().1
 }
 
 fn path(sde: &RollFilterSde<'_, 8>, rng: &mut Xoshiro256PlusPlus, steps: usize) -> f64 {

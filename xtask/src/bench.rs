@@ -8,7 +8,7 @@ use anyhow::Context as _;
 use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_integrate::{SdeScheme, SdeStepper};
-use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
+use pararoll_ship::{RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc, PiersonMoskowitz};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
@@ -37,21 +37,9 @@ pub(crate) fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The roll + filter system of the SDE rows: p2's Table 1 filter and damping, an
-/// illustrative softening GZ and a 12-term ΔGM polynomial.
+/// The roll + filter system of the SDE rows, the criterion benches' own.
 fn bench_system() -> anyhow::Result<(LinearFilter, RollModel)> {
-    let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
-    let model = RollModel::new(
-        3.64e-3,
-        4.25,
-        std::f64::consts::TAU / 25.1,
-        1.965,
-        Restoring::OddPolynomial([1.0, -0.35, 0.05, -0.003, 0.0001]),
-        GmVariation::Polynomial(vec![
-            0.35, 0.02, -0.01, 1e-3, -1e-4, 1e-5, -1e-6, 1e-7, -1e-8, 1e-9, -1e-10, 1e-11,
-        ]),
-    )?;
-    Ok((filter, model))
+    Ok(pararoll_benches::roll_filter_system()?)
 }
 
 fn sde_path_steps_per_s() -> anyhow::Result<f64> {

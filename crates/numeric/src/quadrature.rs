@@ -54,15 +54,7 @@ pub fn integrate_with_breakpoints<F: Fn(f64) -> f64>(
     breakpoints: &[f64],
     rel_tol: f64,
 ) -> Result<Integral, NumericError> {
-    integrate_pieces(
-        |base, offset| f(base + offset),
-        lower,
-        upper,
-        breakpoints,
-        &[],
-        rel_tol,
-        0.0,
-    )
+    integrate_with_tolerance(f, lower, upper, breakpoints, rel_tol, 0.0)
 }
 
 /// As [`integrate_with_breakpoints`], also accepting an absolute error `abs_tol` (useful for

@@ -36,21 +36,6 @@ pub enum SpectrumError {
         /// Power p of the spectrum's tail S(ω) ~ ω^-p.
         tail_exponent: f64,
     },
-    /// Adaptive quadrature did not reach the requested tolerance.
-    #[error(
-        "quadrature did not reach relative tolerance {tolerance:e}: estimated error {error_estimate:e} \
-         of value {value:e} after {evaluations} evaluations"
-    )]
-    QuadratureNotConverged {
-        /// Requested relative tolerance.
-        tolerance: f64,
-        /// Best value obtained.
-        value: f64,
-        /// Its estimated absolute error.
-        error_estimate: f64,
-        /// Number of integrand evaluations spent.
-        evaluations: usize,
-    },
     /// The integrand returned NaN or an infinite value at a quadrature node.
     #[error("the integrand is not finite at omega = {omega_rad_s} rad/s")]
     NonFiniteIntegrand {
@@ -60,7 +45,8 @@ pub enum SpectrumError {
     /// The spectrum carries no energy, so it cannot be discretised or normalised.
     #[error("the spectrum has zero variance in the requested band")]
     ZeroVariance,
-    /// Another failure of a numerical method (pararoll-numeric).
+    /// Another failure of a numerical method (pararoll-numeric), e.g. a quadrature that did
+    /// not reach its tolerance.
     #[error(transparent)]
     Numeric(pararoll_numeric::NumericError),
     /// A frequency band whose lower edge is not below its upper edge, or lies outside the spectrum.
@@ -100,17 +86,6 @@ impl From<pararoll_numeric::NumericError> for SpectrumError {
                 reason,
             },
             N::NonFiniteIntegrand { x } => SpectrumError::NonFiniteIntegrand { omega_rad_s: x },
-            N::QuadratureNotConverged {
-                tolerance,
-                value,
-                error_estimate,
-                evaluations,
-            } => SpectrumError::QuadratureNotConverged {
-                tolerance,
-                value,
-                error_estimate,
-                evaluations,
-            },
             other => SpectrumError::Numeric(other),
         }
     }
