@@ -11,8 +11,14 @@ fn curves(c: &mut Criterion) {
     let mesh = HullMesh::from_stl_bytes(&bytes, &dtc.mesh_options()).unwrap();
     let sections = mesh.to_offsets(121, 60).unwrap();
     let by_mesh = dtc.loaded(mesh, 2.0).unwrap();
-    let by_sections =
-        LoadedHull::with_gm(sections, dtc.perpendiculars(), dtc.draught_m, 2.0, 1025.0).unwrap();
+    let by_sections = LoadedHull::with_gm(
+        sections,
+        dtc.perpendiculars(),
+        dtc.draught_m,
+        2.0,
+        pararoll_numeric::SEA_WATER_DENSITY_KG_M3,
+    )
+    .unwrap();
     let heels: Vec<f64> = (0..=40)
         .map(|i| (2.0 * f64::from(i)).to_radians())
         .collect();

@@ -8,6 +8,7 @@ use pararoll_assess::RollShip;
 use pararoll_closure::SteadyStateOptions;
 use pararoll_filter::{FitOptions, fit_filter};
 use pararoll_hull::{DtcParticulars, HullMesh, RegularWave};
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
 use crate::bench::best_of;
@@ -46,7 +47,7 @@ pub fn rust_cases() -> anyhow::Result<Vec<(&'static str, &'static str, f64)>> {
         dtc.perpendiculars(),
         dtc.draught_m,
         1.965,
-        1025.0,
+        SEA_WATER_DENSITY_KG_M3,
     )?;
     let crests: Vec<f64> = (0..27).map(|i| dtc.lpp_m * f64::from(i) / 26.0).collect();
     let gm = best_of(5, || {

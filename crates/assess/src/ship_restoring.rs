@@ -17,7 +17,7 @@ use crate::{AssessError, RollShip};
 const RHO_ORDER: usize = 12;
 
 /// Density of sea water, kg/m³, for the hydrostatics of an assessed hull.
-const RHO_SEA_KG_M3: f64 = 1025.0;
+const RHO_SEA_KG_M3: f64 = pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 
 /// Where the roll model's restoring came from, for the report.
 #[derive(Debug, Clone, PartialEq, Serialize)]

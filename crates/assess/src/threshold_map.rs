@@ -10,7 +10,7 @@ use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 use crate::{AssessError, RollShip};
 
 /// Gravitational acceleration, m/s².
-const G: f64 = 9.81;
+const G: f64 = pararoll_numeric::GRAVITY_M_S2;
 
 /// A map over ITTC sea states of unit height: each cell's effective wave (Grim, Lpp), its
 /// encounter spectrum at the Froude number, the 6th-order filter fitted to it, and then the

@@ -196,7 +196,7 @@ proptest! {
     fn offsets_csv(edits in proptest::collection::vec(mutation(), 0..6)) {
         if let Ok(hull) = HullOffsets::from_csv(&mutate(BOX_OFFSETS, &edits)) {
             let perp = pararoll_hull::Perpendiculars::new(0.0, 10.0).unwrap();
-            let _ = pararoll_hull::LoadedHull::new(hull, perp, 2.0, 3.0, 1025.0);
+            let _ = pararoll_hull::LoadedHull::new(hull, perp, 2.0, 3.0, pararoll_numeric::SEA_WATER_DENSITY_KG_M3);
         }
     }
 

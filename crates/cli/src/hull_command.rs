@@ -1,5 +1,6 @@
 //! `pararoll hull …`: particulars, GZ, GM in waves, and the C11 stand-in.
 
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -93,7 +94,7 @@ struct Loading {
     #[arg(long, value_name = "M")]
     gm: Option<f64>,
     /// Water density, kg/m³.
-    #[arg(long, default_value_t = 1025.0)]
+    #[arg(long, default_value_t = SEA_WATER_DENSITY_KG_M3)]
     rho: f64,
 }
 

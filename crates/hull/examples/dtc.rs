@@ -3,6 +3,7 @@
 //!
 //! `cargo run --release -p pararoll-hull --example dtc [-- PATH/TO/DTC-scaled.stl.gz]`
 
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 use std::time::Instant;
 
 use pararoll_hull::{DtcParticulars, HullMesh, LoadedHull, RegularWave};
@@ -27,8 +28,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let sections = mesh.to_offsets(121, 60)?;
     let by_mesh = dtc.loaded(mesh, 2.0)?;
-    let by_sections =
-        LoadedHull::with_gm(sections, dtc.perpendiculars(), dtc.draught_m, 2.0, 1025.0)?;
+    let by_sections = LoadedHull::with_gm(
+        sections,
+        dtc.perpendiculars(),
+        dtc.draught_m,
+        2.0,
+        SEA_WATER_DENSITY_KG_M3,
+    )?;
     for (name, p) in [
         ("mesh", by_mesh.particulars()),
         ("sections", by_sections.particulars()),

@@ -5,6 +5,7 @@
 use crate::hydrostatics::particulars;
 use crate::offsets::{HullOffsets, Station};
 use crate::{HullError, LoadedHull, Perpendiculars};
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 
 /// Published particulars of the C11 class (p2 Table 3).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,7 +115,15 @@ fn hull_for(p: &C11Particulars, fineness: f64) -> Result<HullOffsets, HullError>
 /// [`LoadedHull::with_gm`].
 pub fn c11_standin(p: &C11Particulars) -> Result<LoadedHull, HullError> {
     let cb_at = |f: f64| -> Result<f64, HullError> {
-        Ok(particulars(&hull_for(p, f)?, p.draught_m, 0.0, 1025.0, 0.0, p.lpp_m).cb)
+        Ok(particulars(
+            &hull_for(p, f)?,
+            p.draught_m,
+            0.0,
+            SEA_WATER_DENSITY_KG_M3,
+            0.0,
+            p.lpp_m,
+        )
+        .cb)
     };
     let (mut lo, mut hi) = (0.0, 1.0);
     let (c_lo, c_hi) = (cb_at(lo)?, cb_at(hi)?);
@@ -136,6 +145,6 @@ pub fn c11_standin(p: &C11Particulars) -> Result<LoadedHull, HullError> {
         Perpendiculars::new(0.0, p.lpp_m)?,
         p.draught_m,
         p.gm_m,
-        1025.0,
+        SEA_WATER_DENSITY_KG_M3,
     )
 }

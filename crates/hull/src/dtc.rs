@@ -3,6 +3,7 @@
 
 use crate::mesh::{HullMesh, MeshOptions};
 use crate::{C11Particulars, HullError, LoadedHull, Perpendiculars};
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 
 /// Published full-scale particulars of the DTC (el Moctar, Shigunov & Zorn 2012, Ship
 /// Technology Research 59(3)) and the frame of its mesh (`data/dtc/DTC-scaled.stl.gz`, from
@@ -51,7 +52,13 @@ impl DtcParticulars {
     /// # Errors
     /// As [`LoadedHull::with_gm`].
     pub fn loaded(&self, mesh: HullMesh, gm_m: f64) -> Result<LoadedHull<HullMesh>, HullError> {
-        LoadedHull::with_gm(mesh, self.perpendiculars(), self.draught_m, gm_m, 1025.0)
+        LoadedHull::with_gm(
+            mesh,
+            self.perpendiculars(),
+            self.draught_m,
+            gm_m,
+            SEA_WATER_DENSITY_KG_M3,
+        )
     }
 
     /// A sister hull from the DTC's lines, stretched affinely (x by Lpp, y by B, z by T) to
@@ -76,7 +83,7 @@ impl DtcParticulars {
             Perpendiculars::new(0.0, target.lpp_m)?,
             target.draught_m,
             target.gm_m,
-            1025.0,
+            SEA_WATER_DENSITY_KG_M3,
         )
     }
 }

@@ -5,9 +5,7 @@ use crate::hydrostatics::FreeSurface;
 use crate::mesh::HullMesh;
 use crate::mesh_hydrostatics::P;
 use crate::{HullError, error::positive};
-
-/// Gravitational acceleration, m/s² (the value the other crates use).
-const GRAVITY_M_S2: f64 = 9.81;
+use pararoll_numeric::GRAVITY_M_S2;
 
 impl HullMesh {
     /// Amplitude of the vertical Froude–Krylov force per unit wave amplitude, N/m, of regular

@@ -7,6 +7,9 @@
 //! cumulative energy); the risk crate integrates fitted PDFs; filter and synth integrate
 //! autocovariances and band shares.
 //!
+//! The physical constants g ([`GRAVITY_M_S2`]) and ρ of sea water
+//! ([`SEA_WATER_DENSITY_KG_M3`]) live here too, so no layer repeats them.
+//!
 //! Errors are [`NumericError`]s in the integrand's own unit: a layer that integrates over ω
 //! or over roll angle says so in its own error type.
 //!
@@ -24,9 +27,11 @@
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod constants;
 mod error;
 mod quadrature;
 
+pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
 pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,

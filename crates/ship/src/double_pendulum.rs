@@ -1,6 +1,7 @@
 //! The spring–double pendulum for heave–roll–pitch (p1 eqs 1.9–1.13).
 
 use pararoll_integrate::OdeSystem;
+use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
 use crate::error::{non_negative, positive};
@@ -46,8 +47,8 @@ impl SpringDoublePendulum {
         let total = self.mass_kg + self.pendulum_mass_kg[0] + self.pendulum_mass_kg[1];
         [
             (self.stiffness_n_m / total).sqrt(),
-            (9.81 / self.length_m[0]).sqrt(),
-            (9.81 / self.length_m[1]).sqrt(),
+            (GRAVITY_M_S2 / self.length_m[0]).sqrt(),
+            (GRAVITY_M_S2 / self.length_m[1]).sqrt(),
         ]
     }
 
@@ -65,7 +66,7 @@ impl SpringDoublePendulum {
             heave += 0.5 * m * zd * zd;
             parts[i] = 0.5 * m * (l * phid).powi(2)
                 + m * zd * l * phid * phi.sin()
-                + m * 9.81 * l * (1.0 - phi.cos());
+                + m * GRAVITY_M_S2 * l * (1.0 - phi.cos());
         }
         [heave, parts[0], parts[1], heave + parts[0] + parts[1]]
     }
@@ -87,7 +88,7 @@ impl OdeSystem<6> for SpringDoublePendulum {
             let (phi, phid) = (x[2 + 2 * i], x[3 + 2 * i]);
             let (s, co) = phi.sin_cos();
             lhs += m * co * co;
-            rhs -= m * (l * phid * phid * co - s * (c * phid + 9.81 * s));
+            rhs -= m * (l * phid * phid * co - s * (c * phid + GRAVITY_M_S2 * s));
         }
         let zdd = rhs / lhs;
         let mut out = [x[1], zdd, 0.0, 0.0, 0.0, 0.0];
@@ -95,7 +96,7 @@ impl OdeSystem<6> for SpringDoublePendulum {
             let (l, c) = (self.length_m[i], self.pendulum_damping[i]);
             let (phi, phid) = (x[2 + 2 * i], x[3 + 2 * i]);
             out[2 + 2 * i] = phid;
-            out[3 + 2 * i] = -(c * phid + (9.81 + zdd) * phi.sin()) / l;
+            out[3 + 2 * i] = -(c * phid + (GRAVITY_M_S2 + zdd) * phi.sin()) / l;
         }
         out
     }
@@ -117,13 +118,14 @@ impl OdeSystem<6> for LinearisedDoublePendulum {
             let (phi, phid) = (x[2 + 2 * i], x[3 + 2 * i]);
             // m l φ̈ φ = −m (g + z̈) φ².
             lhs += m - m * phi * phi;
-            rhs -= m * l * (phid * phid - 0.5 * phid * phid * phi * phi) - m * 9.81 * phi * phi;
+            rhs -= m * l * (phid * phid - 0.5 * phid * phid * phi * phi)
+                - m * GRAVITY_M_S2 * phi * phi;
         }
         let zdd = rhs / lhs;
         let mut out = [x[1], zdd, 0.0, 0.0, 0.0, 0.0];
         for i in 0..2 {
             out[2 + 2 * i] = x[3 + 2 * i];
-            out[3 + 2 * i] = -(9.81 + zdd) * x[2 + 2 * i] / p.length_m[i];
+            out[3 + 2 * i] = -(GRAVITY_M_S2 + zdd) * x[2 + 2 * i] / p.length_m[i];
         }
         out
     }

@@ -1,6 +1,7 @@
 //! The nonlinear parametric pendulum of roll (p1 eqs 1.1–1.2).
 
 use pararoll_integrate::OdeSystem;
+use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
 use crate::error::{finite, non_negative, positive};
@@ -52,7 +53,7 @@ impl ParametricPendulum {
     ) -> Result<Self, ShipError> {
         let i = positive("inertia_kg_m2", inertia_kg_m2)?;
         let stiffness = positive("rho_kg_m3", rho_kg_m3)?
-            * 9.81
+            * GRAVITY_M_S2
             * positive("volume_m3", volume_m3)?
             * positive("gm_mean_m", gm_mean_m)?;
         Self::new(

@@ -1,6 +1,7 @@
 //! The heave–roll spring-pendulum (p1 eqs 1.5–1.8).
 
 use pararoll_integrate::OdeSystem;
+use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
 use crate::error::{non_negative, positive};
@@ -54,7 +55,7 @@ impl SpringPendulum {
 
     /// Small-angle pendulum frequency √(g/l), rad/s: the time scale τ = ω0 t of p1 eq 1.6.
     pub fn pendulum_frequency(&self) -> f64 {
-        (9.81 / self.length_m).sqrt()
+        (GRAVITY_M_S2 / self.length_m).sqrt()
     }
 
     /// The dimensionless parameters of the linearisation (p1 eq 1.6), with time scaled by
@@ -86,7 +87,7 @@ impl SpringPendulum {
         // (M + m) u + m l s φ̈ = −b ż − k z − m l φ̇² c − (…)·0
         // m l s u + m l² φ̈ = −c_r φ̇ − m g l s
         let r1 = -self.heave_damping * zd - self.stiffness_n_m * z - m * l * phid * phid * c;
-        let r2 = -self.roll_damping * phid - m * 9.81 * l * s;
+        let r2 = -self.roll_damping * phid - m * GRAVITY_M_S2 * l * s;
         let (a11, a12, a21, a22) = (mm + m, m * l * s, m * l * s, m * l * l);
         let det = a11 * a22 - a12 * a21;
         let u = (r1 * a22 - a12 * r2) / det;
@@ -168,5 +169,6 @@ pub fn threshold_wave_amplitude_m(
 
 /// The equivalent pendulum length l = g T²/(4π²) of a roll period T (s), m (p1 §1.3.1).
 pub fn equivalent_pendulum_length_m(roll_period_s: f64) -> f64 {
-    9.81 * roll_period_s * roll_period_s / (4.0 * std::f64::consts::PI * std::f64::consts::PI)
+    GRAVITY_M_S2 * roll_period_s * roll_period_s
+        / (4.0 * std::f64::consts::PI * std::f64::consts::PI)
 }

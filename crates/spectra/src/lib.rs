@@ -6,7 +6,7 @@
 //! ## Conventions
 //! - Spectra are **one-sided**: S(ω) ≥ 0 for ω > 0 and the variance is σ² = ∫₀^∞ S(ω) dω.
 //! - Frequencies are angular, **ω in rad/s**; densities in **m²·s/rad**; SI units throughout;
-//!   g = [`G_M_S2`] = 9.81 m/s² as in both reference papers.
+//!   g = [`G_M_S2`] (pararoll-numeric's `GRAVITY_M_S2`, 9.81 m/s² as in both reference papers).
 //! - Headings χ are measured from the wave direction in radians: χ = π is head seas,
 //!   χ = 0 following seas (p2 eq 2).
 //! - "p1" is the review of extreme-roll models (eq 1.x), "p2" the linear-filter and moment
@@ -72,4 +72,4 @@ pub use sum::SpectrumSum;
 pub use tabulated::TabulatedSpectrum;
 
 /// Gravitational acceleration g, m/s², the value both reference papers use (p1 after eq 1.21).
-pub const G_M_S2: f64 = 9.81;
+pub const G_M_S2: f64 = pararoll_numeric::GRAVITY_M_S2;

@@ -3,6 +3,7 @@
 //! system) p2's own start at order 2 and the consistent start at orders 2, 3 and 4, computed
 //! once per run through the closure crate's steady state.
 
+use pararoll_numeric::GRAVITY_M_S2;
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -264,7 +265,7 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
             k: f.k(),
         })
     };
-    let speed = 0.04 * (9.81f64 * lpp).sqrt();
+    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
     let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
     let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, lpp, PI)?, speed, PI)?;
     let fit_004 = fit_filter(&encounter, FitOptions::new(6))?.filter;

@@ -3,6 +3,7 @@
 //! Not a figure of either paper; it is what the C11-class hull of p2's items rests on.
 
 use pararoll_hull::{DtcParticulars, LoadedHull, RegularWave};
+use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
@@ -28,7 +29,7 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         dtc.perpendiculars(),
         dtc.draught_m,
         GM_M,
-        1025.0,
+        SEA_WATER_DENSITY_KG_M3,
     )?;
     report.section(id, "Hull validation — the DTC container ship at its own scale").text(&format!(
         "The DTC post-Panamax container ship (el Moctar, Shigunov & Zorn 2012), from its public bare-hull mesh ({} facets, data/dtc, model scale 1:{}), at its design draught {} m with GM set to {GM_M} m (our choice; no roll result depends on it). Two routes through one hydrostatics interface: hydrostatic pressure integrated over the mesh's wetted surface clipped at the heeled, trimmed, sunk water surface, and {STATIONS} sections × {POINTS} points sliced from the same mesh. Both solve free sinkage and trim at every heel and wave position. Cb uses Lpp = {} m. In regular waves of length Lpp a crest amidships lowers GM and a trough raises it, as on every container ship.",

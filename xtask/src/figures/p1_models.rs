@@ -1,6 +1,7 @@
 //! p1 §1.2–1.4 model figures: Fig 1.2 (roll in the resonant state), a damped Ince–Strutt chart
 //! with the 1-DOF threshold, and the spring–double pendulum's energy exchange.
 
+use pararoll_numeric::GRAVITY_M_S2;
 use std::ops::ControlFlow;
 
 use pararoll_integrate::rk4_integrate;
@@ -190,14 +191,14 @@ pub fn stability_chart(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
 pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-sdpm-energy";
     let (mass, m1, m2, l1): (f64, f64, f64, f64) = (1000.0, 50.0, 100.0, 10.0);
-    let omega_roll: f64 = (9.81f64 / l1).sqrt();
+    let omega_roll: f64 = (GRAVITY_M_S2 / l1).sqrt();
     let omega_heave = 2.0 * omega_roll;
     let sdp = SpringDoublePendulum {
         mass_kg: mass,
         stiffness_n_m: (mass + m1 + m2) * omega_heave * omega_heave,
         heave_damping: 0.0,
         pendulum_mass_kg: [m1, m2],
-        length_m: [l1, 9.81 / (omega_heave * omega_heave)],
+        length_m: [l1, GRAVITY_M_S2 / (omega_heave * omega_heave)],
         pendulum_damping: [0.0, 0.0],
     }
     .validated()?;

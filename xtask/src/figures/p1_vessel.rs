@@ -2,6 +2,7 @@
 //! particulars of p2 Table 3 (MARIN's vessels X, Y, Z and p1's effective parameters are not
 //! public).
 
+use pararoll_numeric::GRAVITY_M_S2;
 use std::ops::ControlFlow;
 
 use pararoll_integrate::rk4_integrate;
@@ -22,7 +23,7 @@ use crate::report::Report;
 use crate::report::Status;
 use pararoll_cli::chart::{LineChart, Series};
 
-const RHO: f64 = 1025.0;
+const RHO: f64 = pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 /// Roll radius of gyration as a fraction of the beam (a common estimate).
 const GYRATION_OVER_BEAM: f64 = 0.4;
 /// Heave damping ratio assumed.
@@ -51,18 +52,18 @@ pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
     let inertia = mass * (GYRATION_OVER_BEAM * p.beam_m).powi(2);
     let pendulum_mass = inertia / (pendulum_length * pendulum_length);
     let waterplane = p.waterplane_area_m2;
-    let stiffness = RHO * 9.81 * waterplane;
+    let stiffness = RHO * GRAVITY_M_S2 * waterplane;
     let total = mass + pendulum_mass;
     let heave_omega = (stiffness / total).sqrt();
     let wavenumbers: Vec<f64> = (0..TRANSFER_POINTS)
-        .map(|i| (i as f64 * TRANSFER_DOMEGA).powi(2) / 9.81)
+        .map(|i| (i as f64 * TRANSFER_DOMEGA).powi(2) / GRAVITY_M_S2)
         .collect();
     let transfer_n_per_m =
         ship.hull()
             .heave_froude_krylov_n_per_m(p.draught_m, &wavenumbers, RHO)?;
     let at_lpp = interpolate(
         &transfer_n_per_m,
-        (9.81 * std::f64::consts::TAU / ship.perpendiculars().lpp_m()).sqrt(),
+        (GRAVITY_M_S2 * std::f64::consts::TAU / ship.perpendiculars().lpp_m()).sqrt(),
     );
     let model = SpringPendulum {
         mass_m_kg: mass,

@@ -4,6 +4,7 @@
 //! real lines; and p2 Figs 12,
 //! 13, 15 and 16, drawn from the same ensembles.
 
+use pararoll_numeric::GRAVITY_M_S2;
 use std::f64::consts::PI;
 
 use pararoll_assess::{RollEnsemble, RollHistogram};
@@ -238,7 +239,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let r = &ctx.reference;
     let p2 = p2_filter(ctx)?;
     let realisations = ctx.realisations(100, 10);
-    let speed = 0.04 * (9.81f64 * 262.0).sqrt();
+    let speed = 0.04 * (GRAVITY_M_S2 * 262.0).sqrt();
     let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
     let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, 262.0, PI)?, speed, PI)?;
     let fit_004 = fit_filter(&encounter, FitOptions::new(6))?;
