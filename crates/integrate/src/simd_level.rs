@@ -19,7 +19,7 @@ pub enum SimdLevel {
 }
 
 impl SimdLevel {
-    /// Every level, widest-last, as named in [`SimdLevel::name`].
+    /// Every level: `best`, then the named levels from narrowest to widest.
     pub const ALL: [SimdLevel; 4] = [
         SimdLevel::Best,
         SimdLevel::Scalar,
