@@ -33,7 +33,7 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         .unwrap_or_else(|| crate::project_root().join("target").join("reproduction"));
     // Everything goes into a staging directory that replaces `out` only when every item
     // succeeded: a failed run leaves the previous report untouched.
-    let staged = pararoll_cli::staged_dir::StagedDir::new(&out)?;
+    let staged = pararoll_plot::StagedDir::new(&out)?;
     for sub in ["fig", "data"] {
         std::fs::create_dir_all(staged.path().join(sub))
             .with_context(|| format!("creating {}", staged.path().join(sub).display()))?;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Args;
 use pararoll_assess::Assessment;
-use pararoll_cli::staged_dir::StagedDir;
+use pararoll_plot::StagedDir;
 
 use crate::assess_figure::render_roll_pdf;
 use crate::assess_report::report_markdown;

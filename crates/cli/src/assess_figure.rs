@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use pararoll_assess::RollHistogram;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 use pararoll_risk::FittedPdf;
 
 /// Writes `<stem>.svg` and `<stem>.png`: histogram, fitted PDF and Gaussian, all in 1/deg,
@@ -54,5 +54,6 @@ pub fn render_roll_pdf(
         y_label: "probability density (1/deg)".into(),
         series,
     }
-    .render(stem)
+    .render(stem)?;
+    Ok(())
 }

@@ -1,9 +1,11 @@
-//! Parallel ensembles of independent realisations, bit-identical for any thread count.
+//! Parallel ensembles of independent realisations, bit-identical for any thread count (and
+//! with or without the `parallel` feature).
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 /// The random generator of realisation `index` of an ensemble seeded with `seed`: a
@@ -30,7 +32,8 @@ pub struct Ensemble {
 }
 
 impl Ensemble {
-    /// Runs `run(index, rng)` for every realisation on rayon's current pool and returns the
+    /// Runs `run(index, rng)` for every realisation on rayon's current pool (with the
+    /// default `parallel` feature; on the calling thread without it) and returns the
     /// results in index order. Each realisation owns its generator
     /// ([`realisation_rng`]), and results are combined by the caller in index order, so the
     /// output is the same bit for bit with 1 thread or many. `progress(done, total)` is called
@@ -123,8 +126,11 @@ impl Ensemble {
         T: Send,
         F: Fn(usize, &mut Xoshiro256PlusPlus) -> T + Sync,
     {
+        #[cfg(feature = "parallel")]
+        let indices = indices.into_par_iter();
+        #[cfg(not(feature = "parallel"))]
+        let indices = indices.into_iter();
         indices
-            .into_par_iter()
             .map(|i| {
                 let mut rng = realisation_rng(self.seed, i as u64);
                 let out = run(i, &mut rng);

@@ -9,7 +9,9 @@
 //! - [`RollModel`] (p2 eqs 18–21, p1 eq 1.28): linear + cubic damping, an odd polynomial or
 //!   tabulated GZ and a polynomial or tabulated GM variation, driven by any excitation
 //!   ([`DrivenRoll`]) or coupled with a linear filter into one Itô system ([`RollFilterSde`],
-//!   8 states for p2's 6th-order filter).
+//!   8 states for p2's 6th-order filter). The filter is any [`ShapingFilter`]; the `filter`
+//!   feature implements it for `pararoll_filter::LinearFilter`, so a Mathieu chart alone does
+//!   not pull in the filter fitting (argmin) or the parallel ensembles (rayon).
 //! - [`SpringPendulum`] (p1 eq 1.5), its linearisation [`LinearisedSpringPendulum`]
 //!   (eq 1.6) with the threshold a_lin (eq 1.7) and [`threshold_wave_amplitude_m`] (eq 1.8).
 //! - [`SpringDoublePendulum`] (p1 eqs 1.9–1.12) and [`LinearisedDoublePendulum`] (eq 1.13).
@@ -43,6 +45,7 @@ mod outcome;
 mod pendulum;
 mod roll;
 mod roll_lanes;
+mod shaping_filter;
 mod spring_pendulum;
 mod stability_chart;
 
@@ -53,6 +56,7 @@ pub use mathieu::{DampedMathieu, FloquetMultipliers};
 pub use outcome::{RollOutcome, run_to_outcome};
 pub use pendulum::ParametricPendulum;
 pub use roll::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
+pub use shaping_filter::ShapingFilter;
 pub use spring_pendulum::{
     ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
     threshold_wave_amplitude_m,

@@ -1,11 +1,10 @@
 //! Roll with a polynomial GZ curve and GM variation driven by an excitation (p2 eqs 18–21,
 //! p1 eq 1.28).
 
-use pararoll_filter::LinearFilter;
 use pararoll_integrate::{OdeSystem, SdeSystem};
 
-use crate::ShipError;
-use crate::error::{non_negative, positive};
+use crate::error::{finite, non_negative, positive};
+use crate::{ShapingFilter, ShipError};
 
 /// The calm-water restoring curve GZ(φ)/GM as a function of roll φ (rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -270,22 +269,31 @@ pub struct RollFilterSde<'a, const N: usize> {
 }
 
 impl<'a, const N: usize> RollFilterSde<'a, N> {
-    /// Couples `model` with `filter`.
+    /// Couples `model` with `filter` (any [`ShapingFilter`], e.g. a fitted
+    /// `pararoll_filter::LinearFilter` with the `filter` feature).
     ///
     /// # Errors
-    /// [`ShipError::Inconsistent`] unless N = 2 + filter order.
-    pub fn new(model: &'a RollModel, filter: &LinearFilter) -> Result<Self, ShipError> {
+    /// [`ShipError::Inconsistent`] unless N = 2 + filter order; [`ShipError::OutOfRange`] for
+    /// a non-finite coefficient or a gain that is not finite and > 0.
+    pub fn new<F: ShapingFilter + ?Sized>(
+        model: &'a RollModel,
+        filter: &F,
+    ) -> Result<Self, ShipError> {
         if N != 2 + filter.order() {
             return Err(ShipError::Inconsistent(
                 "the state size must be 2 + the filter order",
             ));
         }
+        for &a in filter.alpha() {
+            finite("filter alpha", a)?;
+        }
+        let gain = positive("filter gain k", filter.gain())?;
         let mut alpha = [0.0; N];
         alpha[..N - 2].copy_from_slice(filter.alpha());
         Ok(Self {
             model,
             alpha,
-            noise: filter.k() * std::f64::consts::PI.sqrt(),
+            noise: gain * std::f64::consts::PI.sqrt(),
         })
     }
 

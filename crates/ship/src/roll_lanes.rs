@@ -134,9 +134,22 @@ impl<const N: usize> RollFilterSde<'_, N> {
 mod tests {
     use super::*;
     use crate::GmVariation;
-    use pararoll_filter::LinearFilter;
+    use crate::ShapingFilter;
     use pararoll_integrate::{SdeScheme, SdeStepper, SimdLevel};
     use proptest::prelude::*;
+
+    /// p2 Table 1's 6th-order filter as plain coefficients.
+    struct Table1Filter;
+
+    impl ShapingFilter for Table1Filter {
+        fn alpha(&self) -> &[f64] {
+            &[0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140]
+        }
+
+        fn gain(&self) -> f64 {
+            0.0459
+        }
+    }
 
     fn model(table: bool) -> RollModel {
         let restoring = if table {
@@ -209,8 +222,7 @@ mod tests {
             table in proptest::bool::ANY,
         ) {
             let m = model(table);
-            let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
-            let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &filter).unwrap();
+            let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &Table1Filter).unwrap();
             let dt = 0.001;
             let states: Vec<[f64; 8]> = states.iter().map(|s| std::array::from_fn(|i| s[i])).collect();
             let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, dt).unwrap();

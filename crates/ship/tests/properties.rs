@@ -2,12 +2,11 @@
 
 use std::ops::ControlFlow;
 
-use pararoll_filter::LinearFilter;
-use pararoll_integrate::{SdeSystem, rk4_integrate};
+use pararoll_integrate::rk4_integrate;
 use pararoll_ship::{
-    DampedMathieu, GmVariation, MathieuFamily, ParametricPendulum, Restoring, RollFilterSde,
-    RollModel, RollOutcome, SpringDoublePendulum, SpringPendulum, floquet_threshold,
-    mathieu_characteristic, one_dof_threshold, run_to_outcome,
+    DampedMathieu, GmVariation, MathieuFamily, ParametricPendulum, Restoring, RollModel,
+    RollOutcome, SpringDoublePendulum, SpringPendulum, floquet_threshold, mathieu_characteristic,
+    one_dof_threshold, run_to_outcome,
 };
 use proptest::prelude::*;
 
@@ -74,10 +73,18 @@ proptest! {
     }
 }
 
+/// Checks the coupled drift against the fitted filter's own state space (needs the `filter`
+/// feature, on in any workspace build).
+#[cfg(feature = "filter")]
 #[test]
 fn roll_filter_sde_drift_is_the_roll_and_the_filter() {
-    let filter =
-        LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap();
+    use pararoll_integrate::SdeSystem;
+    use pararoll_ship::RollFilterSde;
+    let filter = pararoll_filter::LinearFilter::new(
+        vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
+        0.0459,
+    )
+    .unwrap();
     let model = RollModel::new(
         3.64e-3,
         4.25,

@@ -9,7 +9,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::dtc_mesh;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// GM of the validation loading, m: a typical container-ship GM, our choice (the DTC's
 /// published loading conditions are not in the shared data).

@@ -17,7 +17,7 @@ use crate::csv_table::CsvTable;
 use crate::figures::p1_vessel::stand_in;
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::{Report, Status};
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const WIND_SPEEDS_M_S: [f64; 5] = [16.0, 18.0, 20.0, 22.0, 24.0];
 const MAX_DURATION_H: f64 = 10.0;

@@ -6,7 +6,7 @@ use pararoll_spectra::{Jonswap, PiersonMoskowitz, SpectralMoments, Spectrum};
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// Wind speeds of panel (a), m/s (the paper gives none; a readable set).
 const PM_WIND_SPEEDS_M_S: [f64; 4] = [10.0, 15.0, 20.0, 25.0];

@@ -10,7 +10,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::record_moments;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const U10_M_S: f64 = 21.0;
 const COMPONENTS: usize = 500;

@@ -12,7 +12,7 @@ use pararoll_ship::{
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// Stand-in roll period: the C11's 25.1 s (p2 Table 3).
 const ROLL_PERIOD_S: f64 = 25.1;

@@ -21,7 +21,7 @@ use crate::figures::p1_fig1_10::roll_model_for_p1;
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::Report;
 use crate::report::Status;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const RHO: f64 = pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 /// Roll radius of gyration as a fraction of the beam (a common estimate).

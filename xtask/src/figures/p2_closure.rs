@@ -10,7 +10,7 @@ use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::{Case, TABLE_MOMENTS, case, closure_results};
 use crate::figures::p2_monte_carlo::{RollMoments, fitted_pdf_figure};
 use crate::report::{Report, Status};
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const NOTE: &str = "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ \
     fit) and ρ (12th-order ΔGM fit), ω0 = 2π/25.1 s, GM = 1.965 m and p2's damping, coupled \
@@ -221,12 +221,14 @@ fn transient_figure(
 ) -> anyhow::Result<()> {
     let mut table = CsvTable::new();
     let mut series = Vec::new();
+    let mut missing: Vec<String> = Vec::new();
     for (label, case, i) in lines {
         let Some((t, states)) = case.transient.as_ref() else {
-            report.text_on_last(&format!(
-                "{id}, {label}: no transient to draw ({})",
-                case.method
-            ))?;
+            let note = format!("{id}, {label}: no transient to draw ({})", case.method);
+            if !missing.contains(&note) {
+                report.text_on_last(&note)?;
+                missing.push(note);
+            }
             continue;
         };
         let v: Vec<f64> = states.iter().map(|s| s[*i]).collect();
@@ -243,6 +245,13 @@ fn transient_figure(
             .column(name, v);
     }
     table.write(&ctx.data_path(id))?;
+    let drawable = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .any(|(x, y)| x.is_finite() && y.is_finite());
+    if !drawable {
+        return report.text_on_last(&format!("{id}: not drawn, no finite moment to plot"));
+    }
     LineChart {
         title: title.to_owned(),
         x_label: "t [s]".to_owned(),

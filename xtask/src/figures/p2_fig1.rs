@@ -8,7 +8,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{effective_wave_records, p2_filter};
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// Welch segment for S_SDE, samples of 0.1 s.
 const SEGMENT: usize = 4096;

@@ -7,7 +7,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::p2_filter;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// S_eff beside S_2, S_4, S_6.
 pub fn orders(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {

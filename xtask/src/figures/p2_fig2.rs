@@ -4,7 +4,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{COMPONENTS, EM_DT_S, effective_wave_records};
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const SHOWN_S: f64 = 400.0;
 

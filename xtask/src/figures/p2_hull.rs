@@ -7,7 +7,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{effective_wave_records, p2_restoring};
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 const STAND_IN: &str = "The C11's offsets are not public. The hull here is real container-ship \
     lines: the DTC post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, \

@@ -8,9 +8,9 @@ use pararoll_numeric::GRAVITY_M_S2;
 use std::f64::consts::PI;
 
 use pararoll_assess::{RollEnsemble, RollHistogram};
-use pararoll_cli::chart::{LineChart, Series};
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_integrate::{Ensemble, RunningMoments, rk4_step};
+use pararoll_plot::{LineChart, Series};
 use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};

@@ -6,7 +6,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{effective_wave_records, p2_filter};
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// Mean over records of each statistic, with the standard error of that mean.
 fn ensemble(records: &[Vec<f64>]) -> anyhow::Result<[(f64, f64); 4]> {

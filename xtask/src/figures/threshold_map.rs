@@ -7,7 +7,7 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::Report;
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, Series};
 
 /// The map, through pararoll-assess (the code of `pararoll moments threshold`).
 pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {

@@ -1,10 +1,10 @@
 //! A line chart written to SVG and PNG with the embedded fonts of pararoll's figures.
 //!
-//! `cargo run -p pararoll-cli --example chart -- /tmp/sine`
+//! `cargo run -p pararoll-plot --example chart -- /tmp/sine`
 
-use pararoll_cli::chart::{LineChart, Series};
+use pararoll_plot::{LineChart, PlotError, Series};
 
-fn main() -> anyhow::Result<()> {
+fn main() -> Result<(), PlotError> {
     let stem = std::env::args().nth(1).unwrap_or_else(|| "sine".into());
     let points: Vec<(f64, f64)> = (0..=200)
         .map(|i| {

@@ -3,12 +3,13 @@
 use std::path::Path;
 use std::sync::Once;
 
-use anyhow::{Context, anyhow};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
+
+use crate::PlotError;
 
 /// One curve of a chart.
 #[derive(Debug, Clone)]
@@ -92,8 +93,13 @@ fn register_fonts() {
 }
 
 impl LineChart {
-    /// Writes `<stem>.svg` and `<stem>.png` (900×600 px).
-    pub fn render(&self, stem: &Path) -> anyhow::Result<()> {
+    /// Writes `<stem>.svg` and `<stem>.png` (900×600 px). Points with a non-finite
+    /// coordinate are left out.
+    ///
+    /// # Errors
+    /// [`PlotError::NothingToDraw`] when no series has a finite point; [`PlotError::Draw`]
+    /// when a file cannot be drawn or written.
+    pub fn render(&self, stem: &Path) -> Result<(), PlotError> {
         self.render_layout(stem, Layout::Single)
     }
 
@@ -101,11 +107,24 @@ impl LineChart {
     /// axis (left) and the tails on a logarithmic one (right), where the risk is decided.
     /// Writes `<stem>.svg` and `<stem>.png` (1400×600 px); non-positive densities are left out
     /// of the log panel.
-    pub fn render_pdf_panels(&self, stem: &Path) -> anyhow::Result<()> {
+    ///
+    /// # Errors
+    /// As [`LineChart::render`].
+    pub fn render_pdf_panels(&self, stem: &Path) -> Result<(), PlotError> {
         self.render_layout(stem, Layout::PdfPanels)
     }
 
-    fn render_layout(&self, stem: &Path, layout: Layout) -> anyhow::Result<()> {
+    fn render_layout(&self, stem: &Path, layout: Layout) -> Result<(), PlotError> {
+        let any_finite = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .any(|(x, y)| x.is_finite() && y.is_finite());
+        if !any_finite {
+            return Err(PlotError::NothingToDraw {
+                title: self.title.clone(),
+            });
+        }
         register_fonts();
         // Ids contain dots (p1-fig1.7a), so append the extension rather than replace one.
         let with_ext = |ext: &str| {
@@ -118,19 +137,19 @@ impl LineChart {
             Layout::Single => (900, 600),
             Layout::PdfPanels => (1400, 600),
         };
+        let failed = |path: &Path| {
+            let path = path.to_path_buf();
+            move |message: String| PlotError::Draw { path, message }
+        };
         {
             let root = SVGBackend::new(&svg, size).into_drawing_area();
-            self.draw_layout(&root, layout)
-                .with_context(|| format!("drawing {}", svg.display()))?;
-            root.present()
-                .map_err(|e| anyhow!("writing {}: {e}", svg.display()))?;
+            self.draw_layout(&root, layout).map_err(failed(&svg))?;
+            root.present().map_err(|e| failed(&svg)(e.to_string()))?;
         }
         {
             let root = BitMapBackend::new(&png, size).into_drawing_area();
-            self.draw_layout(&root, layout)
-                .with_context(|| format!("drawing {}", png.display()))?;
-            root.present()
-                .map_err(|e| anyhow!("writing {}: {e}", png.display()))?;
+            self.draw_layout(&root, layout).map_err(failed(&png))?;
+            root.present().map_err(|e| failed(&png)(e.to_string()))?;
         }
         Ok(())
     }
@@ -139,7 +158,7 @@ impl LineChart {
         &self,
         root: &DrawingArea<DB, Shift>,
         layout: Layout,
-    ) -> anyhow::Result<()>
+    ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
     {
@@ -181,11 +200,11 @@ impl LineChart {
         &self,
         root: &DrawingArea<DB, Shift>,
         caption_px: u32,
-    ) -> anyhow::Result<()>
+    ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
     {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let ((x0, x1), (y0, y1)) = self.ranges();
         let chart = frame(root, &self.title, caption_px)
@@ -199,11 +218,11 @@ impl LineChart {
         &self,
         root: &DrawingArea<DB, Shift>,
         caption_px: u32,
-    ) -> anyhow::Result<()>
+    ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
     {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("{e:?}");
         root.fill(&WHITE).map_err(err)?;
         let ((x0, x1), _) = self.ranges();
         let positive = self
@@ -224,11 +243,11 @@ impl LineChart {
         &self,
         mut chart: ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
         keep: &dyn Fn(f64) -> bool,
-    ) -> anyhow::Result<()>
+    ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
     {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e:?}");
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("{e:?}");
         chart
             .configure_mesh()
             .x_desc(&self.x_label)
@@ -266,5 +285,84 @@ impl LineChart {
             .draw()
             .map_err(err)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn chart(points: Vec<(f64, f64)>) -> LineChart {
+        LineChart {
+            title: "test".into(),
+            x_label: "x (m)".into(),
+            y_label: "y (m)".into(),
+            series: vec![Series::line("a", points)],
+        }
+    }
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("pararoll-plot-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn a_chart_is_written_as_svg_and_png() {
+        let dir = scratch("render");
+        let c = chart(
+            (0..50)
+                .map(|i| (f64::from(i), f64::from(i).sin()))
+                .collect(),
+        );
+        c.render(&dir.join("p1-fig1.7a")).unwrap();
+        let svg = std::fs::read_to_string(dir.join("p1-fig1.7a.svg")).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("test") && svg.contains("x (m)"));
+        let png = std::fs::read(dir.join("p1-fig1.7a.png")).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        c.render_pdf_panels(&dir.join("pdf")).unwrap();
+        let svg = std::fs::read_to_string(dir.join("pdf.svg")).unwrap();
+        assert!(svg.contains("the tails, log scale"));
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    #[test]
+    fn nothing_finite_to_draw_is_an_error_not_an_empty_file() {
+        let dir = scratch("empty");
+        for points in [vec![], vec![(f64::NAN, 1.0), (0.0, f64::INFINITY)]] {
+            let e = chart(points).render(&dir.join("empty")).unwrap_err();
+            assert!(matches!(e, PlotError::NothingToDraw { .. }), "{e}");
+        }
+        assert!(!dir.join("empty.svg").exists());
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    #[test]
+    fn an_unwritable_file_is_a_draw_error_naming_it() {
+        let missing = std::env::temp_dir()
+            .join(format!("pararoll-plot-missing-{}", std::process::id()))
+            .join("no")
+            .join("chart");
+        let e = chart(vec![(0.0, 1.0), (1.0, 2.0)])
+            .render(&missing)
+            .unwrap_err();
+        match e {
+            PlotError::Draw { path, .. } => assert!(path.ends_with("chart.svg")),
+            other => panic!("expected a draw error, got {other}"),
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn the_axes_hold_every_finite_point(
+            points in proptest::collection::vec((-1e6f64..1e6, -1e6f64..1e6), 1..40),
+        ) {
+            let ((x0, x1), (y0, y1)) = chart(points.clone()).ranges();
+            prop_assert!(x0 < x1 && y0 < y1);
+            for (x, y) in points {
+                prop_assert!(x0 <= x && x <= x1 && y0 <= y && y <= y1);
+            }
+        }
     }
 }

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Context;
+use crate::PlotError;
 
 /// A staging directory beside `target`, created empty. Write into [`StagedDir::path`], then
 /// call [`StagedDir::commit`]; dropped without a commit, it is removed.
@@ -19,26 +19,26 @@ impl StagedDir {
     /// Creates `<parent>/.<name>.partial-<pid>` (emptied first if left by a crashed run).
     ///
     /// # Errors
-    /// When the staging directory cannot be created.
-    pub fn new(target: &Path) -> anyhow::Result<Self> {
+    /// [`PlotError::NotADirectoryName`] for a target such as `/` or `..`;
+    /// [`PlotError::Io`] when the staging directory cannot be created.
+    pub fn new(target: &Path) -> Result<Self, PlotError> {
         let name = target
             .file_name()
-            .with_context(|| format!("{}: not a directory name", target.display()))?
+            .ok_or_else(|| PlotError::NotADirectoryName {
+                path: target.to_path_buf(),
+            })?
             .to_string_lossy()
             .into_owned();
         let parent = target
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("creating {}", parent.display()))?;
+        std::fs::create_dir_all(parent).map_err(PlotError::io("creating", parent))?;
         let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
         if staging.exists() {
-            std::fs::remove_dir_all(&staging)
-                .with_context(|| format!("clearing {}", staging.display()))?;
+            std::fs::remove_dir_all(&staging).map_err(PlotError::io("clearing", &staging))?;
         }
-        std::fs::create_dir_all(&staging)
-            .with_context(|| format!("creating {}", staging.display()))?;
+        std::fs::create_dir_all(&staging).map_err(PlotError::io("creating", &staging))?;
         Ok(Self {
             target: target.to_path_buf(),
             staging,
@@ -55,8 +55,9 @@ impl StagedDir {
     /// staged one renamed into place, and the old one removed.
     ///
     /// # Errors
-    /// When a rename fails (the old output is then restored if it was moved).
-    pub fn commit(mut self) -> anyhow::Result<PathBuf> {
+    /// [`PlotError::Io`] when a rename fails (the old output is then restored if it was
+    /// moved).
+    pub fn commit(mut self) -> Result<PathBuf, PlotError> {
         let old = self.staging.with_file_name(format!(
             "{}.old",
             self.staging
@@ -66,13 +67,13 @@ impl StagedDir {
         let had_old = self.target.exists();
         if had_old {
             std::fs::rename(&self.target, &old)
-                .with_context(|| format!("moving aside {}", self.target.display()))?;
+                .map_err(PlotError::io("moving aside", &self.target))?;
         }
         if let Err(e) = std::fs::rename(&self.staging, &self.target) {
             if had_old {
                 let _ = std::fs::rename(&old, &self.target);
             }
-            return Err(e).with_context(|| format!("writing {}", self.target.display()));
+            return Err(PlotError::io("writing", &self.target)(e));
         }
         if had_old {
             let _ = std::fs::remove_dir_all(&old);
@@ -125,5 +126,16 @@ mod tests {
         );
         assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
         let _ = std::fs::remove_dir_all(root);
+    }
+
+    #[test]
+    fn a_target_without_a_name_is_refused() {
+        for bad in ["/", ".."] {
+            let e = StagedDir::new(Path::new(bad)).unwrap_err();
+            assert!(
+                matches!(e, PlotError::NotADirectoryName { .. }),
+                "{bad}: {e}"
+            );
+        }
     }
 }

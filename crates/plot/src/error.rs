@@ -1,0 +1,54 @@
+//! The error type of the plot crate.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong when drawing a chart or writing an output directory.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// A chart without a single finite point to draw.
+    #[error("chart `{title}` has no finite (x, y) point to draw")]
+    NothingToDraw {
+        /// The chart's title.
+        title: String,
+    },
+    /// The drawing backend failed (e.g. a file could not be written).
+    #[error("drawing {path}: {message}")]
+    Draw {
+        /// The file being drawn.
+        path: PathBuf,
+        /// The backend's message.
+        message: String,
+    },
+    /// A file-system operation failed.
+    #[error("{action} {path}: {source}")]
+    Io {
+        /// What was being done ("creating", "moving aside", …).
+        action: &'static str,
+        /// The path it was done to.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// An output path that does not end in a directory name (e.g. `/` or `..`).
+    #[error("{path}: not a directory name")]
+    NotADirectoryName {
+        /// The rejected path.
+        path: PathBuf,
+    },
+}
+
+impl PlotError {
+    pub(crate) fn io(
+        action: &'static str,
+        path: &std::path::Path,
+    ) -> impl FnOnce(std::io::Error) -> Self {
+        let path = path.to_path_buf();
+        move |source| Self::Io {
+            action,
+            path,
+            source,
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! # pararoll-plot
+//!
+//! Line charts of the parametric-roll chain, rendered to SVG and PNG with embedded DejaVu fonts
+//! (no system fonts needed), and output directories written atomically (a failed run leaves
+//! earlier output untouched). The science lives in the layer crates; this crate only draws and
+//! writes.
+//!
+//! - [`LineChart`] of [`Series`]: [`LineChart::render`] (one panel) and
+//!   [`LineChart::render_pdf_panels`] (a density on linear axes and with its tails on a log
+//!   axis, as p2 draws its roll PDFs, Figs 3, 6, 13–16).
+//! - [`StagedDir`]: write into a staging directory, then [`StagedDir::commit`].
+//! - Every failure is a [`PlotError`] naming the file.
+//!
+//! ## Example
+//!
+//! ```
+//! use pararoll_plot::{LineChart, Series, StagedDir};
+//! let out = std::env::temp_dir().join(format!("pararoll-plot-doc-{}", std::process::id()));
+//! let staged = StagedDir::new(&out)?;
+//! let chart = LineChart {
+//!     title: "GZ curve".into(),
+//!     x_label: "heel φ (deg)".into(),
+//!     y_label: "GZ (m)".into(),
+//!     series: vec![Series::line("calm water", vec![(0.0, 0.0), (20.0, 0.6), (40.0, 0.9)])],
+//! };
+//! chart.render(&staged.path().join("gz"))?;
+//! assert!(!out.exists()); // nothing appears before the commit
+//! staged.commit()?;
+//! assert!(out.join("gz.svg").is_file() && out.join("gz.png").is_file());
+//! std::fs::remove_dir_all(&out).unwrap();
+//! # Ok::<(), pararoll_plot::PlotError>(())
+//! ```
+#![deny(missing_docs)]
+#![doc(test(attr(deny(warnings))))]
+
+mod chart;
+mod error;
+mod staged_dir;
+
+pub use chart::{LineChart, Series};
+pub use error::PlotError;
+pub use staged_dir::StagedDir;
