@@ -61,3 +61,13 @@ pub enum FilterError {
     #[error(transparent)]
     Spectrum(#[from] SpectrumError),
 }
+
+impl From<pararoll_numeric::OutOfRange> for FilterError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! The continuous linear filter of even order n = 2m (p2 eqs 7–11, 29–32).
 
 use nalgebra::{Complex, DMatrix};
+use pararoll_numeric::positive;
 use pararoll_spectra::{SpectralShape, Spectrum};
 
 use crate::FilterError;
@@ -52,13 +53,7 @@ impl LinearFilter {
                 allowed: "finite coefficients",
             });
         }
-        if !(k.is_finite() && k > 0.0) {
-            return Err(FilterError::OutOfRange {
-                name: "k",
-                value: k,
-                allowed: "(0, inf), finite",
-            });
-        }
+        positive("k", k)?;
         let poles = polynomial_roots(&alpha);
         if let Some(p) = poles.iter().find(|p| !(p.re < 0.0)) {
             return Err(FilterError::Unstable { re: p.re, im: p.im });

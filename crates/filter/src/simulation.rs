@@ -1,6 +1,7 @@
 //! Simulating the filter SDE: Euler–Maruyama and the exact discretisation.
 
 use nalgebra::{DMatrix, DVector};
+use pararoll_numeric::positive;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
@@ -30,13 +31,7 @@ pub struct Recording {
 
 impl Recording {
     fn check(&self) -> Result<(), FilterError> {
-        if !(self.dt_s.is_finite() && self.dt_s > 0.0) {
-            return Err(FilterError::OutOfRange {
-                name: "dt_s",
-                value: self.dt_s,
-                allowed: "(0, inf), finite",
-            });
-        }
+        positive("dt_s", self.dt_s)?;
         if self.record_every == 0 {
             return Err(FilterError::OutOfRange {
                 name: "record_every",
@@ -131,13 +126,7 @@ impl LinearFilter {
     /// [`FilterError::OutOfRange`] for a `dt_s` that is not finite and > 0,
     /// [`FilterError::LinearAlgebra`] when Q is not positive semi-definite (beyond rounding).
     pub fn exact_discretisation(&self, dt_s: f64) -> Result<ExactDiscretisation, FilterError> {
-        if !(dt_s.is_finite() && dt_s > 0.0) {
-            return Err(FilterError::OutOfRange {
-                name: "dt_s",
-                value: dt_s,
-                allowed: "(0, inf), finite",
-            });
-        }
+        positive("dt_s", dt_s)?;
         let n = self.order();
         let (a, b) = self.state_space();
         let mut van_loan = DMatrix::<f64>::zeros(2 * n, 2 * n);

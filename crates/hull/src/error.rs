@@ -73,30 +73,6 @@ pub enum HullError {
     },
 }
 
-pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, HullError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(HullError::OutOfRange {
-            name,
-            value,
-            allowed: "(0, inf), finite",
-        })
-    }
-}
-
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, HullError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(HullError::OutOfRange {
-            name,
-            value,
-            allowed: "any finite number",
-        })
-    }
-}
-
 /// What is wrong with a triangle mesh, naming the facet (zero-based, in file order).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -209,5 +185,15 @@ impl std::str::FromStr for Axis {
                 });
             }
         })
+    }
+}
+
+impl From<pararoll_numeric::OutOfRange> for HullError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
     }
 }

@@ -1,11 +1,12 @@
 //! The Froude–Krylov heave force of a regular wave on a hull mesh: the incident wave's
 //! pressure integrated over the wetted surface of the hull at rest (no diffraction).
 
+use crate::HullError;
 use crate::hydrostatics::FreeSurface;
 use crate::mesh::HullMesh;
 use crate::mesh_hydrostatics::P;
-use crate::{HullError, error::positive};
 use pararoll_numeric::GRAVITY_M_S2;
+use pararoll_numeric::positive;
 
 impl HullMesh {
     /// Amplitude of the vertical Froude–Krylov force per unit wave amplitude, N/m, of regular

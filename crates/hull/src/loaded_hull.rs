@@ -2,9 +2,9 @@
 //! One implementation for every [`Hydrostatics`] (sections or mesh).
 
 use crate::HullError;
-use crate::error::{finite, positive};
 use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, particulars};
 use crate::offsets::HullOffsets;
+use pararoll_numeric::{finite, positive};
 
 /// A regular wave along the hull (head or following seas): η(x) = (H/2) cos(2π(x − x_c)/λ), m.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,8 +5,9 @@
 use std::collections::HashMap;
 use std::io::{Cursor, Read};
 
+use crate::HullError;
 use crate::error::{Axis, MeshError};
-use crate::{HullError, error::finite, error::positive};
+use pararoll_numeric::{finite, positive};
 
 /// How file coordinates become hull coordinates: first the axes are picked (and possibly
 /// reversed), then each is multiplied by its scale, then `origin_m` is subtracted.

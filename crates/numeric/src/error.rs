@@ -46,3 +46,13 @@ pub enum NumericError {
         evaluations: usize,
     },
 }
+
+impl From<crate::OutOfRange> for NumericError {
+    fn from(e: crate::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
+}

@@ -7,6 +7,10 @@
 //! cumulative energy); the risk crate integrates fitted PDFs; filter and synth integrate
 //! autocovariances and band shares.
 //!
+//! One validator set for scalar parameters ([`positive`], [`non_negative`], [`finite`],
+//! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
+//! type has an `OutOfRange { name, value, allowed }` variant and converts from it.
+//!
 //! The physical constants g ([`GRAVITY_M_S2`]) and ρ of sea water
 //! ([`SEA_WATER_DENSITY_KG_M3`]) live here too, so no layer repeats them.
 //!
@@ -30,9 +34,11 @@
 mod constants;
 mod error;
 mod quadrature;
+mod validate;
 
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
 pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,
 };
+pub use validate::{OutOfRange, at_least, count_at_least, finite, non_negative, positive};

@@ -1,5 +1,6 @@
 //! Globally adaptive Gauss–Kronrod (7/15) quadrature on finite and semi-infinite intervals.
 
+use crate::non_negative;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -71,13 +72,7 @@ pub fn integrate_with_tolerance<F: Fn(f64) -> f64>(
     rel_tol: f64,
     abs_tol: f64,
 ) -> Result<Integral, NumericError> {
-    if !(abs_tol.is_finite() && abs_tol >= 0.0) {
-        return Err(NumericError::OutOfRange {
-            name: "abs_tol",
-            value: abs_tol,
-            allowed: "[0, inf), finite",
-        });
-    }
+    non_negative("abs_tol", abs_tol)?;
     integrate_pieces(
         |base, offset| f(base + offset),
         lower,

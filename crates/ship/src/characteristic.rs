@@ -1,6 +1,7 @@
 //! Mathieu characteristic values a_n(q), b_n(q) from Fourier-series eigenproblems.
 
 use nalgebra::DMatrix;
+use pararoll_numeric::finite;
 
 use crate::ShipError;
 
@@ -29,13 +30,7 @@ pub enum MathieuFamily {
 /// # Errors
 /// [`ShipError::OutOfRange`] for a non-finite q, n > 40, or n = 0 for the odd family.
 pub fn mathieu_characteristic(family: MathieuFamily, n: usize, q: f64) -> Result<f64, ShipError> {
-    if !q.is_finite() {
-        return Err(ShipError::OutOfRange {
-            name: "q",
-            value: q,
-            allowed: "any finite number",
-        });
-    }
+    finite("q", q)?;
     if n > 40 || (family == MathieuFamily::Odd && n == 0) {
         return Err(ShipError::OutOfRange {
             name: "order",

@@ -4,7 +4,7 @@ use pararoll_integrate::OdeSystem;
 use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
-use crate::error::{non_negative, positive};
+use pararoll_numeric::{non_negative, positive};
 
 /// A mass M on a spring k (damping b) carrying two pendulums m_i, l_i (damping c_i) that swing
 /// in perpendicular planes: i = 1 roll, i = 2 pitch (p1 §1.4). State

@@ -24,38 +24,12 @@ pub enum ShipError {
     Integrate(#[from] IntegrateError),
 }
 
-pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ShipError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ShipError::OutOfRange {
-            name,
-            value,
-            allowed: "(0, inf), finite",
-        })
-    }
-}
-
-pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, ShipError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(ShipError::OutOfRange {
-            name,
-            value,
-            allowed: "[0, inf), finite",
-        })
-    }
-}
-
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ShipError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ShipError::OutOfRange {
-            name,
-            value,
-            allowed: "any finite number",
-        })
+impl From<pararoll_numeric::OutOfRange> for ShipError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
     }
 }

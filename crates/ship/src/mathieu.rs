@@ -4,7 +4,7 @@ use nalgebra::{Complex, Matrix2};
 use pararoll_integrate::rk4_step;
 
 use crate::ShipError;
-use crate::error::{finite, non_negative, positive};
+use pararoll_numeric::{finite, non_negative, positive};
 
 /// φ̈ + b φ̇ + (c + d cos ωt) φ = 0 (p1 eq 1.3): b damping (1/s), c restoring (1/s²), d its
 /// periodic modulation (1/s²), ω the modulation (encounter) frequency (rad/s).

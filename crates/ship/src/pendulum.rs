@@ -4,7 +4,7 @@ use pararoll_integrate::OdeSystem;
 use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
-use crate::error::{finite, non_negative, positive};
+use pararoll_numeric::{finite, non_negative, positive};
 
 /// (I + A) φ̈ + B φ̇ + C(t) sin φ = 0 with C(t) = ρ g Δ (GM_m + GM_a cos ωt) (p1 eqs 1.1–1.2),
 /// written per unit inertia: φ̈ + b φ̇ + ω0² (1 + h cos ωt) sin φ = 0, with b = B/(I + A) (1/s),

@@ -3,8 +3,8 @@
 
 use pararoll_integrate::{OdeSystem, SdeSystem};
 
-use crate::error::{finite, non_negative, positive};
 use crate::{ShapingFilter, ShipError};
+use pararoll_numeric::{finite, non_negative, positive};
 
 /// The calm-water restoring curve GZ(φ)/GM as a function of roll φ (rad).
 #[derive(Debug, Clone, PartialEq)]

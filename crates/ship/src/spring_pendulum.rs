@@ -4,7 +4,7 @@ use pararoll_integrate::OdeSystem;
 use pararoll_numeric::GRAVITY_M_S2;
 
 use crate::ShipError;
-use crate::error::{non_negative, positive};
+use pararoll_numeric::{non_negative, positive};
 
 /// p1 eq 1.5: a mass M on a damped spring (stiffness k, damping b) carrying a pendulum of mass m,
 /// length l and rotational damping c, on a floor moved as α cos ωt:

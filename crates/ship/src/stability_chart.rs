@@ -1,6 +1,7 @@
 //! Ince–Strutt stability charts and the 1-DOF threshold for parametric roll (p1 §1.2.1).
 
 use crate::{DampedMathieu, ShipError};
+use pararoll_numeric::non_negative;
 
 /// One point of a stability chart.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,13 +52,7 @@ pub fn chart_aq(
 ) -> Result<Vec<ChartPoint>, ShipError> {
     check_range("a_range", a_range)?;
     check_range("q_range", q_range)?;
-    if !(zeta.is_finite() && zeta >= 0.0) {
-        return Err(ShipError::OutOfRange {
-            name: "zeta (damping ratio)",
-            value: zeta,
-            allowed: "[0, inf), finite",
-        });
-    }
+    non_negative("zeta (damping ratio)", zeta)?;
     let mut out = Vec::with_capacity(n_a * n_q);
     for (row, &q) in grid(q_range, n_q).iter().enumerate() {
         if let Some(p) = progress {
@@ -93,13 +88,7 @@ pub fn chart_ratio_p(
 ) -> Result<Vec<ChartPoint>, ShipError> {
     check_range("ratio_range", ratio_range)?;
     check_range("p_range", p_range)?;
-    if !(mu_over_omega0.is_finite() && mu_over_omega0 >= 0.0) {
-        return Err(ShipError::OutOfRange {
-            name: "mu_over_omega0 (damping)",
-            value: mu_over_omega0,
-            allowed: "[0, inf), finite",
-        });
-    }
+    non_negative("mu_over_omega0 (damping)", mu_over_omega0)?;
     let mut out = Vec::with_capacity(n_ratio * n_p);
     for (row, &p) in grid(p_range, n_p).iter().enumerate() {
         if let Some(tell) = progress {

@@ -1,7 +1,7 @@
 //! Encounter frequency and the spectrum seen by a moving ship (p2 eqs 4–6).
 
-use crate::parameter::{finite, non_negative};
 use crate::{G_M_S2, SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::{finite, non_negative};
 
 /// Encounter frequency ωe = ω − ω² U cos χ / g of p2 eq 4, rad/s, for deep water.
 ///

@@ -90,3 +90,13 @@ impl From<pararoll_numeric::NumericError> for SpectrumError {
         }
     }
 }
+
+impl From<pararoll_numeric::OutOfRange> for SpectrumError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! Grim's effective wave (p2 eqs 2–3).
 
-use crate::parameter::{finite, positive};
 use crate::{G_M_S2, SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::{finite, positive};
 
 /// Grim's effective wave spectrum S_eff(ω) = |H_ζ(ω, χ)|² S_w(ω) (p2 eq 3), m²·s/rad.
 ///

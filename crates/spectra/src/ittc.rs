@@ -1,8 +1,8 @@
 //! ITTC two-parameter spectrum (p2 eq 1).
 
-use crate::parameter::positive;
 use crate::two_parameter::TwoParameterShape;
 use crate::{SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::positive;
 
 /// ITTC spectrum S(ω) = 173 H²/(T01⁴ ω⁵) · exp(−691/(T01⁴ ω⁴)) of p2 eq 1, m²·s/rad.
 ///

@@ -1,7 +1,7 @@
 //! JONSWAP spectrum of a fetch-limited sea (p1 eq 1.22) and its (Hs, Tp, γ) form.
 
-use crate::parameter::{at_least, positive};
 use crate::{G_M_S2, SpectralMoments, SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::{at_least, positive};
 
 /// Width σ of the peak enhancement below the peak, ω ≤ ωp (p1 eq 1.22).
 pub const JONSWAP_SIGMA_BELOW_PEAK: f64 = 0.07;

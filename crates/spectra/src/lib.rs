@@ -47,7 +47,6 @@ mod hertz;
 mod ittc;
 mod jonswap;
 mod moments;
-mod parameter;
 mod pierson_moskowitz;
 mod spectrum;
 mod sum;

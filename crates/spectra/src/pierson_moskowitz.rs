@@ -1,8 +1,8 @@
 //! Pierson–Moskowitz spectrum of a fully developed sea (p1 eq 1.21).
 
-use crate::parameter::positive;
 use crate::two_parameter::TwoParameterShape;
 use crate::{G_M_S2, SpectralShape, Spectrum, SpectrumError};
+use pararoll_numeric::positive;
 
 /// Phillips' constant α of the Pierson–Moskowitz spectrum (p1 eq 1.21).
 pub const PM_ALPHA: f64 = 8.1e-3;

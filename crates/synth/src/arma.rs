@@ -4,7 +4,7 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::SynthError;
-use crate::parameter::{finite, positive};
+use pararoll_numeric::{finite, positive};
 
 /// z_t = Σ_{k=1..P} a_k z_{t−k} + Σ_{l=1..Q} b_l ε_{t−l} + ε_t with ε_t ~ N(0, σ²) independent
 /// (p1 eq 1.27). Units of z are those of σ (m for elevation); t counts samples.

@@ -5,7 +5,7 @@ use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
 
 use crate::SynthError;
-use crate::parameter::{count_at_least, positive};
+use pararoll_numeric::{count_at_least, positive};
 
 /// y(t) = Σ B_k cos(ω_k t + ν_k(t)) with independent phase diffusions
 /// ν_k(t) = ν_k(0) + √(2D) W_k(t), ν_k(0) uniform, W_k standard Wiener processes (p1 eq 1.26).

@@ -38,3 +38,13 @@ pub enum SynthError {
     #[error("Yule–Walker fit: {0}")]
     YuleWalker(&'static str),
 }
+
+impl From<pararoll_numeric::OutOfRange> for SynthError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
+}

@@ -5,8 +5,8 @@ use std::sync::Arc;
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
-use crate::parameter::{finite, positive};
 use crate::{Superposition, SynthError};
+use pararoll_numeric::{finite, positive};
 
 /// The frequency grid of an FFT record: N samples at dt, lines at kΔω with Δω = 2π/(N dt).
 /// A superposition whose frequencies all lie on it repeats with period N·dt. The grid keeps

@@ -1,7 +1,7 @@
 //! Histogram estimate of a probability density.
 
 use crate::SynthError;
-use crate::parameter::count_at_least;
+use pararoll_numeric::count_at_least;
 
 /// A histogram density: bins of equal width over a range, normalised so that
 /// Σ density·width = 1 over the samples inside the range (units: 1/unit of x).

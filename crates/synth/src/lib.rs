@@ -48,7 +48,6 @@ mod fft_synthesis;
 mod histogram;
 mod markov;
 mod nonstationary;
-mod parameter;
 mod sample_moments;
 mod superposition;
 mod transform;

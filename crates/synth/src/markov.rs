@@ -3,7 +3,7 @@
 use rand::{Rng, RngExt};
 
 use crate::SynthError;
-use crate::parameter::positive;
+use pararoll_numeric::positive;
 
 /// A continuous-time Markov chain with rate matrix Q (1/s): Q_ij ≥ 0 for i ≠ j is the rate of
 /// switching from sea state i to j, and Q_ii = −Σ_{j≠i} Q_ij. The holding time in state i is

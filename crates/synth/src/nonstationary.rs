@@ -1,7 +1,7 @@
 //! A non-stationary sea: a Markov chain switching between stationary sea states (p1 §1.5.3).
 
-use crate::parameter::positive;
 use crate::{Stay, Superposition, SynthError};
+use pararoll_numeric::positive;
 
 /// η(t) that follows the sea state of a simulated [`crate::SeaStateChain`] path, each state
 /// with its own [`Superposition`], t in s, η in m.

@@ -4,7 +4,7 @@ use pararoll_spectra::Discretisation;
 use rand::{Rng, RngExt};
 
 use crate::SynthError;
-use crate::parameter::finite;
+use pararoll_numeric::{finite, non_negative, positive};
 
 /// Most samples [`Superposition::sample_record`] returns (800 MB of f64).
 pub const MAX_RECORD_SAMPLES: usize = 100_000_000;
@@ -100,13 +100,7 @@ impl Superposition {
             finite("phase_rad", p)?;
         }
         for &a in &amplitude_m {
-            if !(a.is_finite() && a >= 0.0) {
-                return Err(SynthError::OutOfRange {
-                    name: "amplitude_m",
-                    value: a,
-                    allowed: "[0, inf), finite",
-                });
-            }
+            non_negative("amplitude_m", a)?;
         }
         Ok(Self::from_parts(omega_rad_s, amplitude_m, phase_rad))
     }
@@ -207,20 +201,8 @@ impl Superposition {
     /// # Errors
     /// [`SynthError::OutOfRange`] naming `duration_s` or `dt_s`, or the size over its limit.
     pub fn sample_record(&self, duration_s: f64, dt_s: f64) -> Result<Vec<f64>, SynthError> {
-        if !(dt_s.is_finite() && dt_s > 0.0) {
-            return Err(SynthError::OutOfRange {
-                name: "dt_s",
-                value: dt_s,
-                allowed: "(0, inf), finite",
-            });
-        }
-        if !(duration_s.is_finite() && duration_s >= 0.0) {
-            return Err(SynthError::OutOfRange {
-                name: "duration_s",
-                value: duration_s,
-                allowed: "[0, inf), finite",
-            });
-        }
+        positive("dt_s", dt_s)?;
+        non_negative("duration_s", duration_s)?;
         let samples = (duration_s / dt_s).floor() + 1.0;
         if !(samples <= MAX_RECORD_SAMPLES as f64) {
             return Err(SynthError::OutOfRange {
@@ -255,13 +237,7 @@ impl Superposition {
                 allowed: "any finite time",
             });
         }
-        if !(dt_s.is_finite() && dt_s > 0.0) {
-            return Err(SynthError::OutOfRange {
-                name: "dt_s",
-                value: dt_s,
-                allowed: "(0, inf), finite",
-            });
-        }
+        positive("dt_s", dt_s)?;
         let m = self.len();
         let (rot_c, rot_s): (Vec<f64>, Vec<f64>) = self
             .omega_rad_s

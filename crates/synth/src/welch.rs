@@ -4,7 +4,7 @@ use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
 use crate::SynthError;
-use crate::parameter::{count_at_least, positive};
+use pararoll_numeric::{count_at_least, positive};
 
 /// The taper applied to each segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -3,6 +3,7 @@
 
 use crate::{DiscreteArma, SynthError};
 use pararoll_numeric::integrate_with_tolerance;
+use pararoll_numeric::positive;
 use pararoll_spectra::{CumulativeEnergy, Spectrum, SpectrumError};
 
 /// An AR(P) model z_t = Σ a_k z_{t−k} + ε_t sampled every dt, fitted by Yule–Walker.
@@ -40,13 +41,7 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
             allowed: "at least 1",
         });
     }
-    if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(SynthError::OutOfRange {
-            name: "dt_s",
-            value: dt_s,
-            allowed: "(0, inf), finite",
-        });
-    }
+    positive("dt_s", dt_s)?;
     let shape = spectrum.shape();
     let energy = CumulativeEnergy::new(spectrum)?;
     let variance = energy.variance_m2();
