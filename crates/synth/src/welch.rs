@@ -67,6 +67,35 @@ pub struct WelchPsd {
 }
 
 impl WelchPsd {
+    /// The mean of the Welch estimates of several records of one process (each taken every
+    /// `dt_s` seconds, with the same `options`): the densities averaged with equal weights,
+    /// and `averages` the total number of segments. For independent records this lowers the
+    /// variance of the estimate as averaging more segments does.
+    ///
+    /// # Errors
+    /// [`SynthError::OutOfRange`] for no record; otherwise as [`WelchPsd::estimate`] for the
+    /// first record that fails.
+    pub fn mean_of<R: AsRef<[f64]>>(
+        records: &[R],
+        dt_s: f64,
+        options: WelchOptions,
+    ) -> Result<Self, SynthError> {
+        count_at_least("records", records.len(), 1, "at least one record")?;
+        let mut mean = Self::estimate(records[0].as_ref(), dt_s, options)?;
+        for record in &records[1..] {
+            let next = Self::estimate(record.as_ref(), dt_s, options)?;
+            for (a, b) in mean.density.iter_mut().zip(&next.density) {
+                *a += b;
+            }
+            mean.averages += next.averages;
+        }
+        let count = records.len() as f64;
+        for v in &mut mean.density {
+            *v /= count;
+        }
+        Ok(mean)
+    }
+
     /// Welch estimate of `samples` taken every `dt_s` seconds.
     ///
     /// # Errors

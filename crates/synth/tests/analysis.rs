@@ -265,3 +265,43 @@ fn yule_walker_matches_the_variance_and_is_stationary() {
     assert!(pararoll_synth::yule_walker(&sea, 0, 0.5).is_err());
     assert!(pararoll_synth::yule_walker(&sea, 4, f64::NAN).is_err());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// The mean of the Welch estimates of several records is, bin by bin, the mean of the
+    /// estimates made one at a time, with the segments counted over all records.
+    #[test]
+    fn welch_mean_of_records_is_the_mean_of_their_estimates(
+        records in proptest::collection::vec(proptest::collection::vec(-3.0f64..3.0, 64..200), 1..5),
+    ) {
+        let options = WelchOptions::new(32);
+        let mean = WelchPsd::mean_of(&records, 0.5, options).unwrap();
+        let each: Vec<WelchPsd> = records
+            .iter()
+            .map(|r| WelchPsd::estimate(r, 0.5, options).unwrap())
+            .collect();
+        prop_assert_eq!(&mean.omega_rad_s, &each[0].omega_rad_s);
+        prop_assert_eq!(mean.averages, each.iter().map(|e| e.averages).sum::<usize>());
+        for (k, m) in mean.density.iter().enumerate() {
+            let naive = each.iter().map(|e| e.density[k]).sum::<f64>() / each.len() as f64;
+            prop_assert!((m - naive).abs() <= 1e-12 * naive.abs().max(1e-300), "bin {k}: {m} vs {naive}");
+        }
+    }
+}
+
+#[test]
+fn welch_mean_of_no_records_is_refused() {
+    let none: [Vec<f64>; 0] = [];
+    let e = WelchPsd::mean_of(&none, 0.5, WelchOptions::new(32)).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            pararoll_synth::SynthError::OutOfRange {
+                name: "records",
+                ..
+            }
+        ),
+        "{e}"
+    );
+}

@@ -312,7 +312,12 @@ pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             if k3.transient.is_some() && k3.stable_root { "settles on a stable rolling root" } else { "does not settle" }
         )),
     )?;
-    // Fig 14: type 1 and type 2 fitted to the 4th-order closure's roll moments.
+    closure_pdf_figure(ctx, report, k4)
+}
+
+/// Fig 14: type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments, over the
+/// SDE histogram of p2-table4.
+fn closure_pdf_figure(ctx: &Context, report: &mut Report, k4: &Case) -> anyhow::Result<()> {
     let mc = ctx
         .p2_monte_carlo
         .lock()

@@ -6,7 +6,7 @@ use pararoll_synth::{WelchOptions, WelchPsd};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::{effective_wave_records, p2_filter};
+use crate::figures::p2_shared::{P2Filter, effective_wave_records, p2_filter};
 use crate::report::Report;
 use pararoll_plot::{LineChart, Series};
 
@@ -19,25 +19,7 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
     let p2 = p2_filter(ctx)?;
     let records = effective_wave_records(ctx)?;
     // S_SDE: Welch estimates of every SDE record, averaged.
-    let mut s_sde: Option<WelchPsd> = None;
-    for x in &records.sde {
-        let psd = WelchPsd::estimate(x, records.dt_s, WelchOptions::new(SEGMENT))?;
-        s_sde = Some(match s_sde {
-            None => psd,
-            Some(mut acc) => {
-                for (a, b) in acc.density.iter_mut().zip(&psd.density) {
-                    *a += b;
-                }
-                acc.averages += psd.averages;
-                acc
-            }
-        });
-    }
-    let mut s_sde = s_sde.ok_or_else(|| anyhow::anyhow!("no SDE records"))?;
-    let count = records.sde.len() as f64;
-    for v in &mut s_sde.density {
-        *v /= count;
-    }
+    let s_sde = WelchPsd::mean_of(&records.sde, records.dt_s, WelchOptions::new(SEGMENT))?;
 
     let omega: Vec<f64> = (1..=600).map(|i| 0.0025 * f64::from(i)).collect();
     let column = |f: &dyn Fn(f64) -> f64| -> Vec<f64> { omega.iter().map(|&w| f(w)).collect() };
@@ -80,9 +62,20 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
     }
     .render(&ctx.figure_stem(id))?;
 
-    let m_w = SpectralMoments::of(&p2.sea, None)?;
-    let m_eff = SpectralMoments::of(&p2.effective, None)?;
-    let r = &ctx.reference;
+    describe(report, id, records.sde.len());
+    quote_moments(ctx, report, p2)?;
+    let sde_integral: f64 = s_sde.density.iter().sum::<f64>() * s_sde.omega_rad_s[1];
+    report.quote(
+        "p2.fig1.ssde.variance",
+        "∫S_SDE dω of the simulated records",
+        "m²",
+        None,
+        sde_integral,
+    )
+}
+
+/// The section and how each spectrum is made.
+fn describe(report: &mut Report, id: &str, sde_records: usize) {
     report
         .section(
             id,
@@ -95,9 +88,17 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
              estimate (Hann, {SEGMENT} samples of 0.1 s) averaged over the {} SDE records of \
              Table 2. p2 prints no variance for S_eff; the nearest printed number is the sample \
              variance of its superposition series in Table 2, quoted beside our exact ∫S_eff dω.",
-            records.sde.len()
+            sde_records
         ))
         .figure(id);
+}
+
+/// The moments of S_w (Hs and T01 beside p2's sea state) and of S_eff (its variance beside
+/// Table 2's sample variance).
+fn quote_moments(ctx: &Context, report: &mut Report, p2: &P2Filter) -> anyhow::Result<()> {
+    let m_w = SpectralMoments::of(&p2.sea, None)?;
+    let m_eff = SpectralMoments::of(&p2.effective, None)?;
+    let r = &ctx.reference;
     report.quote(
         "p2.fig1.sw.variance",
         "variance m0 of S_w",
@@ -141,16 +142,7 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
         None,
         m_eff.peak_rad_s(),
     )?;
-    report.quote("p2.fig1.seff.tp_s", "Tp of S_eff", "s", None, m_eff.tp_s())?;
-    let sde_integral: f64 = s_sde.density.iter().sum::<f64>() * s_sde.omega_rad_s[1];
-    report.quote(
-        "p2.fig1.ssde.variance",
-        "∫S_SDE dω of the simulated records",
-        "m²",
-        None,
-        sde_integral,
-    )?;
-    Ok(())
+    report.quote("p2.fig1.seff.tp_s", "Tp of S_eff", "s", None, m_eff.tp_s())
 }
 
 /// Linear interpolation in sorted (x, y) points; 0 outside.

@@ -5,7 +5,7 @@ use pararoll_synth::{HistogramDensity, NonMemoryTransform, SampleMoments, WelchO
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::{effective_wave_records, p2_restoring};
+use crate::figures::p2_shared::{P2Restoring, effective_wave_records, p2_restoring};
 use crate::report::Report;
 use pararoll_plot::{LineChart, Series};
 
@@ -74,6 +74,18 @@ pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p2-fig4";
     let r = p2_restoring(ctx)?;
+    delta_gm_chart(ctx, r, id)?;
+    report
+        .section(id, "p2 Figure 4 — ΔGM against the effective-wave elevation (C11-class hull, real lines)")
+        .text(&format!(
+            "{STAND_IN} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. A crest amidships lowers GM and a trough raises it, as on every container ship (p1 §1.2): the fine, flared ends emerge or immerse while the wall-sided midbody changes little; the rise in a trough is the larger."
+        ))
+        .figure(id);
+    quote_delta_gm(report, r)
+}
+
+/// Fig 4's data and chart: the computed ΔGM points and the 12th-order fit through them.
+fn delta_gm_chart(ctx: &Context, r: &P2Restoring, id: &str) -> anyhow::Result<()> {
     let g = NonMemoryTransform::polynomial(
         std::iter::once(0.0)
             .chain(r.dgm_fit.coefficients.iter().copied())
@@ -112,12 +124,11 @@ pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ],
     }
     .render(&ctx.figure_stem(id))?;
-    report
-        .section(id, "p2 Figure 4 — ΔGM against the effective-wave elevation (C11-class hull, real lines)")
-        .text(&format!(
-            "{STAND_IN} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. A crest amidships lowers GM and a trough raises it, as on every container ship (p1 §1.2): the fine, flared ends emerge or immerse while the wall-sided midbody changes little; the rise in a trough is the larger."
-        ))
-        .figure(id);
+    Ok(())
+}
+
+/// Fig 4's numbers: ρ1…ρ12, the fit's residual, ΔGM in crests and troughs of 3 and 6 m.
+fn quote_delta_gm(report: &mut Report, r: &P2Restoring) -> anyhow::Result<()> {
     for (i, c) in r.dgm_fit.coefficients.iter().enumerate() {
         report.quote(
             &format!("p2.fig4.rho{}", i + 1),
@@ -177,8 +188,20 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let sup: Vec<Vec<f64>> = records.superposition.iter().map(|x| transform(x)).collect();
     let sde: Vec<Vec<f64>> = records.sde.iter().map(|x| transform(x)).collect();
     let dt = records.dt_s;
+    gm_variation_series(ctx, report, &sup, &sde, dt)?;
+    let pooled = gm_variation_pdfs(ctx, report, &sup, &sde)?;
+    gm_variation_spectra(ctx, report, &sup, &sde, dt)?;
+    quote_gm_variation_moments(report, &pooled)
+}
 
-    // Fig 5: time series.
+/// Fig 5: the first 400 s of realisation 0 of each kind, and the section's account.
+fn gm_variation_series(
+    ctx: &Context,
+    report: &mut Report,
+    sup: &[Vec<f64>],
+    sde: &[Vec<f64>],
+    dt: f64,
+) -> anyhow::Result<()> {
     let id5 = "p2-fig5";
     let shown = (400.0 / dt) as usize;
     let t: Vec<f64> = (0..shown).map(|j| j as f64 * dt).collect();
@@ -202,11 +225,20 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         .section(id5, "p2 Figures 5–7 — GM variation from the effective wave (C11-class hull, real lines)")
         .text(&format!("{STAND_IN} ΔGM(t) is the non-memory transform (p2 §2) of the effective-wave records of Table 2 by the Fig 4 fit, held at its value at |y| = 6 m beyond the fitted range. Fig 5: first 400 s of realisation 0 of each kind; Fig 6: pooled PDFs; Fig 7: averaged Welch spectra. The process is non-Gaussian: skewed by the asymmetric ΔGM curve."))
         .figure(id5);
+    Ok(())
+}
 
-    // Fig 6: PDFs.
+/// Fig 6: the pooled PDFs of both kinds on one set of bins; returns the pooled samples
+/// (superposition, SDE).
+fn gm_variation_pdfs(
+    ctx: &Context,
+    report: &mut Report,
+    sup: &[Vec<f64>],
+    sde: &[Vec<f64>],
+) -> anyhow::Result<(Vec<f64>, Vec<f64>)> {
     let id6 = "p2-fig6";
     let pool = |r: &[Vec<f64>]| r.iter().flatten().copied().collect::<Vec<f64>>();
-    let (ps, pd) = (pool(&sup), pool(&sde));
+    let (ps, pd) = (pool(sup), pool(sde));
     let lo = ps.iter().chain(&pd).copied().fold(f64::INFINITY, f64::min);
     let hi = ps
         .iter()
@@ -233,31 +265,20 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     }
     .render_pdf_panels(&ctx.figure_stem(id6))?;
     report.figure_on_last(id6)?;
+    Ok((ps, pd))
+}
 
-    // Fig 7: spectra.
+/// Fig 7: the Welch spectra averaged over the records of each kind, up to 2 rad/s.
+fn gm_variation_spectra(
+    ctx: &Context,
+    report: &mut Report,
+    sup: &[Vec<f64>],
+    sde: &[Vec<f64>],
+    dt: f64,
+) -> anyhow::Result<()> {
     let id7 = "p2-fig7";
-    let average = |rs: &[Vec<f64>]| -> anyhow::Result<WelchPsd> {
-        let mut acc: Option<WelchPsd> = None;
-        for x in rs {
-            let p = WelchPsd::estimate(x, dt, WelchOptions::new(4096))?;
-            acc = Some(match acc {
-                None => p,
-                Some(mut a) => {
-                    a.density
-                        .iter_mut()
-                        .zip(&p.density)
-                        .for_each(|(u, v)| *u += v);
-                    a.averages += p.averages;
-                    a
-                }
-            });
-        }
-        let mut a = acc.ok_or_else(|| anyhow::anyhow!("no records"))?;
-        let n = rs.len() as f64;
-        a.density.iter_mut().for_each(|v| *v /= n);
-        Ok(a)
-    };
-    let (ws, wd) = (average(&sup)?, average(&sde)?);
+    let average = |rs: &[Vec<f64>]| WelchPsd::mean_of(rs, dt, WelchOptions::new(4096));
+    let (ws, wd) = (average(sup)?, average(sde)?);
     let keep: Vec<usize> = (1..ws.omega_rad_s.len())
         .filter(|&k| ws.omega_rad_s[k] <= 2.0)
         .collect();
@@ -280,8 +301,15 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ],
     }
     .render(&ctx.figure_stem(id7))?;
-    report.figure_on_last(id7)?;
-    for (kind, pooled) in [("superposition", &ps), ("sde", &pd)] {
+    report.figure_on_last(id7)
+}
+
+/// Fig 6's numbers: mean, variance, skewness and kurtosis of ΔGM of each kind.
+fn quote_gm_variation_moments(
+    report: &mut Report,
+    (ps, pd): &(Vec<f64>, Vec<f64>),
+) -> anyhow::Result<()> {
+    for (kind, pooled) in [("superposition", ps), ("sde", pd)] {
         let m = SampleMoments::of(pooled)?;
         report.quote(
             &format!("p2.fig6.{kind}.mean_m"),
@@ -319,6 +347,27 @@ pub fn gm_variation(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p2-fig9";
     let r = p2_restoring(ctx)?;
+    gz_chart(ctx, r, id)?;
+    let gm = r.ship.particulars().gm_m;
+    // Where GZ departs from GM·φ by 10 %.
+    let departs = r
+        .heels_rad
+        .iter()
+        .zip(&r.gz_m)
+        .skip(1)
+        .find(|(h, g)| ((*g / (gm * **h)) - 1.0).abs() > 0.1)
+        .map_or(f64::NAN, |(h, _)| h.to_degrees());
+    report
+        .section(id, "p2 Figure 9 — GZ in still water (C11-class hull, real lines)")
+        .text(&format!(
+            "{STAND_IN} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), hydrostatic pressure integrated over the mesh's wetted surface clipped at the inclined waterline. p2 states that the C11's GZ is linear up to about 40°; this hull's departs from GM·φ by 10 % at {departs:.0}°."
+        ))
+        .figure(id);
+    quote_gz(report, r, departs)
+}
+
+/// Fig 9's data and chart: computed GZ, its odd 9th-order fit and GM·φ.
+fn gz_chart(ctx: &Context, r: &P2Restoring, id: &str) -> anyhow::Result<()> {
     let gm = r.ship.particulars().gm_m;
     let heels_deg: Vec<f64> = r.heels_rad.iter().map(|h| h.to_degrees()).collect();
     let fit: Vec<f64> = r
@@ -355,20 +404,12 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ],
     }
     .render(&ctx.figure_stem(id))?;
-    // Where GZ departs from GM·φ by 10 %.
-    let departs = r
-        .heels_rad
-        .iter()
-        .zip(&r.gz_m)
-        .skip(1)
-        .find(|(h, g)| ((*g / (gm * **h)) - 1.0).abs() > 0.1)
-        .map_or(f64::NAN, |(h, _)| h.to_degrees());
-    report
-        .section(id, "p2 Figure 9 — GZ in still water (C11-class hull, real lines)")
-        .text(&format!(
-            "{STAND_IN} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), hydrostatic pressure integrated over the mesh's wetted surface clipped at the inclined waterline. p2 states that the C11's GZ is linear up to about 40°; this hull's departs from GM·φ by 10 % at {departs:.0}°."
-        ))
-        .figure(id);
+    Ok(())
+}
+
+/// Fig 9's numbers: γ1…γ9 of GZ/GM, the fit's residual, where GZ stops being linear and the
+/// largest GZ.
+fn quote_gz(report: &mut Report, r: &P2Restoring, departs: f64) -> anyhow::Result<()> {
     for (i, c) in r.gz_fit.coefficients.iter().enumerate() {
         report.quote(
             &format!("p2.fig9.gamma{}", 2 * i + 1),

@@ -246,8 +246,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (C11-class hull, real lines)").text(&format!(
         "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull is fuller than the C11 (Cb 0.661 against 0.562) and its ΔGM curve is not the C11's (which is not public), so the level of E[X1²] is not expected to match p2's; it is quoted as measured, never tuned."
     ));
-    let mut fn0 = None;
-    let (mut fn0_sde, mut fn004_sde) = (None, None);
+    let mut simulated = Vec::with_capacity(2);
     for (id, fn_key, table, beta_key, filter, spectrum_encounter) in [
         (
             "table4",
@@ -274,79 +273,101 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
         let variance = ensemble(&sde.per)[1].0 - ensemble(&sde.per)[0].0.powi(2);
-        // Judged from the result: with r.m.s. roll under 1° the ship has not rolled
-        // parametrically (what remains is the decay of the initial 5°).
-        if id == "table4" && !(variance > 1f64.to_radians().powi(2)) {
-            let why = format!(
-                "no parametric roll: the SDE's roll variance is {variance:.1e} rad² (r.m.s. under 1°)"
-            );
-            for item in ["p2-table4", "p2-fig12", "p2-fig13", "p2-fig15", "p2-fig16"] {
-                report.set_status(item, Status::NotReproduced(why.clone()))?;
-            }
+        if id == "table4" {
+            judge_parametric_roll(report, variance)?;
         }
         ctx.p2_monte_carlo
             .lock()
             .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
             .insert(fn_key.to_owned(), roll_moments(&sde));
-        if id == "table4" {
-            fn0 = Some((
-                sup.histogram.clone(),
-                sde.histogram.clone(),
-                sde.per[0].trace.clone(),
-                variance,
-            ));
-            fn0_sde = Some((sde.histogram.clone(), raw_moments(&sde), variance));
-        } else {
-            fn004_sde = Some((sde.histogram.clone(), raw_moments(&sde), variance));
-        }
-        for (kind, per) in [("superposition", &sup.per), ("sde", &sde.per)] {
-            for (i, (mean, half)) in ensemble(per).iter().enumerate() {
-                let name = TABLE_MOMENTS[i].0;
-                let key = format!("p2.{id}.{kind}.{name}");
-                let paper = r.p2(&format!("/{table}/{kind}/{name}")).ok();
-                report.quote(
-                    &key,
-                    &format!("{name}, {kind}, {fn_key}"),
-                    "rad, rad/s, m",
-                    paper,
-                    *mean,
-                )?;
-                report.quote(
-                    &format!("{key}.ci95"),
-                    &format!("half-width of the 95 % interval of {name}"),
-                    "",
-                    None,
-                    *half,
-                )?;
-            }
+        quote_runs(
+            ctx,
+            report,
+            [id, fn_key, table],
+            [("superposition", &sup), ("sde", &sde)],
+        )?;
+        simulated.push((sup, sde, variance));
+    }
+    monte_carlo_figures(ctx, report, &simulated)
+}
+
+/// Judged from the result: with r.m.s. roll under 1° the ship has not rolled parametrically
+/// (what remains is the decay of the initial 5°), and the items that show the roll say so.
+fn judge_parametric_roll(report: &mut Report, variance_rad2: f64) -> anyhow::Result<()> {
+    if !(variance_rad2 > 1f64.to_radians().powi(2)) {
+        let why = format!(
+            "no parametric roll: the SDE's roll variance is {variance_rad2:.1e} rad² (r.m.s. under 1°)"
+        );
+        for item in ["p2-table4", "p2-fig12", "p2-fig13", "p2-fig15", "p2-fig16"] {
+            report.set_status(item, Status::NotReproduced(why.clone()))?;
         }
     }
-    if let Some((sup, sde, trace, variance)) = fn0 {
-        roll_trace_figure(ctx, report, &trace)?;
-        roll_pdf_figure(ctx, report, &sup, &sde, variance)?;
+    Ok(())
+}
+
+/// The six ensemble moments of each kind with their 95 % half-widths, beside the paper's
+/// column of `table`; `[id, fn_key, table]` name the summary keys, the case and the reference.
+fn quote_runs(
+    ctx: &Context,
+    report: &mut Report,
+    [id, fn_key, table]: [&str; 3],
+    kinds: [(&str, &Runs); 2],
+) -> anyhow::Result<()> {
+    for (kind, runs) in kinds {
+        for (i, (mean, half)) in ensemble(&runs.per).iter().enumerate() {
+            let name = TABLE_MOMENTS[i].0;
+            let key = format!("p2.{id}.{kind}.{name}");
+            let paper = ctx.reference.p2(&format!("/{table}/{kind}/{name}")).ok();
+            report.quote(
+                &key,
+                &format!("{name}, {kind}, {fn_key}"),
+                "rad, rad/s, m",
+                paper,
+                *mean,
+            )?;
+            report.quote(
+                &format!("{key}.ci95"),
+                &format!("half-width of the 95 % interval of {name}"),
+                "",
+                None,
+                *half,
+            )?;
+        }
     }
-    if let Some((histogram, raw, variance)) = fn0_sde {
+    Ok(())
+}
+
+/// Figs 12, 13 and 15 from the Fn = 0 ensembles and Fig 16 from the Fn = 0.04 SDE ensemble;
+/// `simulated` holds (superposition, SDE, SDE roll variance in rad²) for each.
+fn monte_carlo_figures(
+    ctx: &Context,
+    report: &mut Report,
+    simulated: &[(Runs, Runs, f64)],
+) -> anyhow::Result<()> {
+    if let Some((sup, sde, variance)) = simulated.first() {
+        roll_trace_figure(ctx, report, &sde.per[0].trace)?;
+        roll_pdf_figure(ctx, report, &sup.histogram, &sde.histogram, *variance)?;
         fitted_pdf_figure(
             ctx,
             report,
             "p2-fig15",
             "0",
-            &histogram,
-            &raw,
-            variance,
+            &sde.histogram,
+            &raw_moments(sde),
+            *variance,
             &[PdfFamily::Type1, PdfFamily::Type2],
             "SDE moments",
         )?;
     }
-    if let Some((histogram, raw, variance)) = fn004_sde {
+    if let Some((_, sde, variance)) = simulated.get(1) {
         fitted_pdf_figure(
             ctx,
             report,
             "p2-fig16",
             "0.04",
-            &histogram,
-            &raw,
-            variance,
+            &sde.histogram,
+            &raw_moments(sde),
+            *variance,
             &[PdfFamily::Type2],
             "SDE moments",
         )?;

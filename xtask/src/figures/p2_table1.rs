@@ -3,14 +3,21 @@
 use pararoll_filter::fit_objective;
 
 use crate::context::Context;
-use crate::figures::p2_shared::p2_filter;
+use crate::figures::p2_shared::{P2Filter, p2_filter};
 use crate::report::Report;
 
 /// Table 1 and the poles of p2 eq 11.
 pub fn coefficients(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let p2 = p2_filter(ctx)?;
-    let ours = &p2.fit.filter;
     let paper_objective = fit_objective(&p2.effective, &p2.paper, p2.options)?;
+    describe_fit(report, p2, paper_objective);
+    quote_coefficients(report, p2)?;
+    quote_poles(ctx, report, p2)?;
+    quote_scores(report, p2, paper_objective)
+}
+
+/// The section and its account of the fit, with which coefficients score better.
+fn describe_fit(report: &mut Report, p2: &P2Filter, paper_objective: f64) {
     let (lo, hi) = p2.fit.band_rad_s;
     let verdict = if p2.fit.objective <= paper_objective {
         "Ours scores no worse than the paper's coefficients on this objective"
@@ -36,6 +43,11 @@ pub fn coefficients(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             p2.fit.objective,
             paper_objective,
         ));
+}
+
+/// α_1…α_6 and k, ours beside the paper's.
+fn quote_coefficients(report: &mut Report, p2: &P2Filter) -> anyhow::Result<()> {
+    let ours = &p2.fit.filter;
     for (i, (&a, &pa)) in ours.alpha().iter().zip(p2.paper.alpha()).enumerate() {
         report.quote(
             &format!("p2.table1.alpha{}", i + 1),
@@ -51,7 +63,13 @@ pub fn coefficients(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "—",
         Some(p2.paper.k()),
         ours.k(),
-    )?;
+    )
+}
+
+/// The upper-half-plane poles (p2 eq 11) by rising imaginary part: ours beside the paper's
+/// printed ones, and those recomputed from the paper's rounded α.
+fn quote_poles(ctx: &Context, report: &mut Report, p2: &P2Filter) -> anyhow::Result<()> {
+    let ours = &p2.fit.filter;
     let upper = |f: &pararoll_filter::LinearFilter| -> Vec<(f64, f64)> {
         let mut p: Vec<(f64, f64)> = f
             .poles()
@@ -105,6 +123,12 @@ pub fn coefficients(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             im,
         )?;
     }
+    Ok(())
+}
+
+/// Both coefficient sets scored on our objective, their variances, and the fit's time.
+fn quote_scores(report: &mut Report, p2: &P2Filter, paper_objective: f64) -> anyhow::Result<()> {
+    let ours = &p2.fit.filter;
     report.quote(
         "p2.table1.objective",
         "our objective J of our fit",
