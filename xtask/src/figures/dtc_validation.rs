@@ -2,7 +2,7 @@
 //! by the mesh route and by sections sliced from the mesh, against its published particulars.
 //! Not a figure of either paper; it is what the C11-class hull of p2's items rests on.
 
-use pararoll_hull::{DtcParticulars, LoadedHull, RegularWave};
+use pararoll_hull::{DtcParticulars, HullMesh, HullOffsets, LoadedHull, RegularWave};
 use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 
 use crate::context::Context;
@@ -35,9 +35,28 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "The DTC post-Panamax container ship (el Moctar, Shigunov & Zorn 2012), from its public bare-hull mesh ({} facets, data/dtc, model scale 1:{}), at its design draught {} m with GM set to {GM_M} m (our choice; no roll result depends on it). Two routes through one hydrostatics interface: hydrostatic pressure integrated over the mesh's wetted surface clipped at the heeled, trimmed, sunk water surface, and {STATIONS} sections × {POINTS} points sliced from the same mesh. Both solve free sinkage and trim at every heel and wave position. Cb uses Lpp = {} m. In regular waves of length Lpp a crest amidships lowers GM and a trough raises it, as on every container ship.",
         mesh.facet_count(), dtc.mesh_scale, dtc.draught_m, dtc.lpp_m
     ));
+    let routes = Routes {
+        mesh: &by_mesh,
+        sections: &by_sections,
+    };
+    quote_particulars(report, &routes)?;
+    gz_figure(ctx, report, &routes)?;
+    quote_gm_in_waves(report, &routes)?;
+    delta_gm_figure(ctx, report, &routes)
+}
+
+/// The DTC loaded by both routes through one hydrostatics interface.
+struct Routes<'a> {
+    mesh: &'a LoadedHull<HullMesh>,
+    sections: &'a LoadedHull<HullOffsets>,
+}
+
+/// ∇, Cb, beam (beside the published values), LCB, KB and BM by both routes.
+fn quote_particulars(report: &mut Report, routes: &Routes) -> anyhow::Result<()> {
+    let dtc = DtcParticulars::PUBLISHED;
     for (route, ship) in [
-        ("mesh", by_mesh.particulars()),
-        ("sections", by_sections.particulars()),
+        ("mesh", routes.mesh.particulars()),
+        ("sections", routes.sections.particulars()),
     ] {
         report.quote(
             &format!("dtc.{route}.volume_m3"),
@@ -82,6 +101,12 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             ship.bm_m,
         )?;
     }
+    Ok(())
+}
+
+/// The calm-water GZ curves of both routes, 0–80° in 2° steps, and their largest GZ.
+fn gz_figure(ctx: &Context, report: &mut Report, routes: &Routes) -> anyhow::Result<()> {
+    let (by_mesh, by_sections) = (routes.mesh, routes.sections);
     let heels: Vec<f64> = (0..=40)
         .map(|i| (2.0 * f64::from(i)).to_radians())
         .collect();
@@ -120,7 +145,14 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "m",
         None,
         largest(&gz_sections),
-    )?;
+    )
+}
+
+/// ΔGM with a crest or a trough amidships in regular waves of length Lpp and height 4, 8 and
+/// 12 m, by both routes.
+fn quote_gm_in_waves(report: &mut Report, routes: &Routes) -> anyhow::Result<()> {
+    let (by_mesh, by_sections) = (routes.mesh, routes.sections);
+    let dtc = DtcParticulars::PUBLISHED;
     let mid = dtc.perpendiculars().amidships_x_m();
     let (calm_mesh, calm_sections) = (by_mesh.gm_m(None)?, by_sections.gm_m(None)?);
     for h in [4.0, 8.0, 12.0] {
@@ -148,6 +180,14 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             )?;
         }
     }
+    Ok(())
+}
+
+/// The ΔGM curves of both routes over effective elevations of ±6 m, and their largest
+/// relative difference.
+fn delta_gm_figure(ctx: &Context, report: &mut Report, routes: &Routes) -> anyhow::Result<()> {
+    let (by_mesh, by_sections) = (routes.mesh, routes.sections);
+    let dtc = DtcParticulars::PUBLISHED;
     let elevations: Vec<f64> = (0..=24).map(|i| -6.0 + 0.5 * f64::from(i)).collect();
     let dgm_mesh: Vec<f64> = by_mesh
         .delta_gm_curve(&elevations, dtc.lpp_m)?
@@ -189,6 +229,5 @@ pub fn dtc(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ],
     }
     .render(&ctx.figure_stem(dgm_id))?;
-    report.figure_on_last(dgm_id)?;
-    Ok(())
+    report.figure_on_last(dgm_id)
 }

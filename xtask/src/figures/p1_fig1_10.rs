@@ -14,7 +14,7 @@ use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p1_vessel::stand_in;
+use crate::figures::p1_vessel::{StandIn, stand_in};
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::{Report, Status};
 use pararoll_plot::{LineChart, Series};
@@ -87,9 +87,33 @@ pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
 pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.10";
     let v = stand_in(ctx)?;
+    let sims = ctx.realisations(100, 10);
+    let rows = simulate_wind_speeds(ctx, &v, sims)?;
+    let added_by_model = risk_figure(ctx, id, &rows, sims)?;
+    let added_text: Vec<String> = added_by_model
+        .iter()
+        .map(|(label, a)| format!("{a} for the {label}"))
+        .collect();
+    report
+        .section(id, "p1 Figure 1.10 — risk of roll beyond 20° against wind speed (two models of the C11-class hull)")
+        .text(&format!(
+            "{} Beside it, in the same seas (the same random components), the 1-DOF roll of p2 eq 18 with the same hull's own restoring: its calm GZ fit and its ΔGM curve over ±10 m of effective elevation (a table, held beyond), driven by Grim's effective wave for Lpp in head seas at zero speed, with p2's damping at Fn = 0, from 1° roll. For each wind speed, {sims} simulations (p1: 100; `--quick` fewer), each with its own random PM spectrum (500 frequencies from S/σ², fixed amplitudes; the forcing on the 0.1 s FFT grid) from 0.01 m heave and 1° roll, stopped when the roll exceeds {THRESHOLD_DEG}° or after {MAX_DURATION_H} h (RK4, 0.2 s). Risk over {MAX_DURATION_H} h exposure by p1 eq 1.31 from the censored-exponential MLE with its exact 95 % interval, and by p1's own correction (rate minus one event per {MAX_DURATION_H} h, plus the smallest observed event fraction: {}). Whatever comes out is reported; nothing is tuned.",
+            v.description,
+            added_text.join(", ")
+        ))
+        .figure(id);
+    quote_rows(report, &rows)?;
+    judge(report, id, &rows, sims)
+}
+
+/// One model at one wind speed: the model, U10 (m/s), the censored MLE of the rate, p1's
+/// corrected rate (1/h) and the number of simulations that reached the threshold.
+type WindRow = (Model, f64, RateEstimate, f64, usize);
+
+/// `sims` simulations of both models at each wind speed, in the same random seas.
+fn simulate_wind_speeds(ctx: &Context, v: &StandIn, sims: usize) -> anyhow::Result<Vec<WindRow>> {
     let roll = roll_model_for_p1(ctx)?;
     let lpp = p2_restoring(ctx)?.ship.perpendiculars().lpp_m();
-    let sims = ctx.realisations(100, 10);
     let n = (MAX_DURATION_H * 3600.0 / FORCE_DT_S) as usize;
     let grid = FftGrid::for_record(MAX_DURATION_H * 3600.0, FORCE_DT_S)?;
     let h = 2.0 * FORCE_DT_S;
@@ -146,6 +170,17 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
             ));
         }
     }
+    Ok(rows)
+}
+
+/// The risk curves of both models (censored MLE with its upper bound, and p1's correction)
+/// against wind speed; returns the event fraction p1's correction adds, by model.
+fn risk_figure(
+    ctx: &Context,
+    id: &str,
+    rows: &[WindRow],
+    sims: usize,
+) -> anyhow::Result<Vec<(&'static str, f64)>> {
     let mut sections: Vec<(Model, &str, &str)> = vec![
         (
             Model::SpringPendulum,
@@ -175,23 +210,7 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
             0.0
         };
         added_by_model.push((label, added));
-        let risk = |rate: f64| probability_of_exceedance(rate, MAX_DURATION_H);
-        let mle: Vec<f64> = these
-            .iter()
-            .map(|r| risk(r.2.rate_per_h))
-            .collect::<Result<_, _>>()?;
-        let lower: Vec<f64> = these
-            .iter()
-            .map(|r| risk(r.2.lower_per_h))
-            .collect::<Result<_, _>>()?;
-        let upper: Vec<f64> = these
-            .iter()
-            .map(|r| risk(r.2.upper_per_h))
-            .collect::<Result<_, _>>()?;
-        let corrected: Vec<f64> = these
-            .iter()
-            .map(|r| paper_corrected_risk(r.3, MAX_DURATION_H, added))
-            .collect::<Result<_, _>>()?;
+        let [mle, lower, upper, corrected] = risk_curves(&these, added)?;
         let zip = |v: &[f64]| {
             WIND_SPEEDS_M_S
                 .iter()
@@ -222,20 +241,35 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
         series,
     }
     .render(&ctx.figure_stem(id))?;
-    let added_text: Vec<String> = added_by_model
+    Ok(added_by_model)
+}
+
+/// Risk over [`MAX_DURATION_H`] by wind speed for one model's rows: the censored MLE, its
+/// lower and upper 95 % bounds, and p1's correction adding the event fraction `added`.
+fn risk_curves(these: &[&WindRow], added: f64) -> anyhow::Result<[Vec<f64>; 4]> {
+    let risk = |rate: f64| probability_of_exceedance(rate, MAX_DURATION_H);
+    let mle: Vec<f64> = these
         .iter()
-        .map(|(label, a)| format!("{a} for the {label}"))
-        .collect();
-    report
-        .section(id, "p1 Figure 1.10 — risk of roll beyond 20° against wind speed (two models of the C11-class hull)")
-        .text(&format!(
-            "{} Beside it, in the same seas (the same random components), the 1-DOF roll of p2 eq 18 with the same hull's own restoring: its calm GZ fit and its ΔGM curve over ±10 m of effective elevation (a table, held beyond), driven by Grim's effective wave for Lpp in head seas at zero speed, with p2's damping at Fn = 0, from 1° roll. For each wind speed, {sims} simulations (p1: 100; `--quick` fewer), each with its own random PM spectrum (500 frequencies from S/σ², fixed amplitudes; the forcing on the 0.1 s FFT grid) from 0.01 m heave and 1° roll, stopped when the roll exceeds {THRESHOLD_DEG}° or after {MAX_DURATION_H} h (RK4, 0.2 s). Risk over {MAX_DURATION_H} h exposure by p1 eq 1.31 from the censored-exponential MLE with its exact 95 % interval, and by p1's own correction (rate minus one event per {MAX_DURATION_H} h, plus the smallest observed event fraction: {}). Whatever comes out is reported; nothing is tuned.",
-            v.description,
-            added_text.join(", ")
-        ))
-        .figure(id);
-    let mut any_events = false;
-    for (model, u10, est, _, events) in &rows {
+        .map(|r| risk(r.2.rate_per_h))
+        .collect::<Result<_, _>>()?;
+    let lower: Vec<f64> = these
+        .iter()
+        .map(|r| risk(r.2.lower_per_h))
+        .collect::<Result<_, _>>()?;
+    let upper: Vec<f64> = these
+        .iter()
+        .map(|r| risk(r.2.upper_per_h))
+        .collect::<Result<_, _>>()?;
+    let corrected: Vec<f64> = these
+        .iter()
+        .map(|r| paper_corrected_risk(r.3, MAX_DURATION_H, added))
+        .collect::<Result<_, _>>()?;
+    Ok([mle, lower, upper, corrected])
+}
+
+/// Events, MLE rate and its upper bound for each model and wind speed.
+fn quote_rows(report: &mut Report, rows: &[WindRow]) -> anyhow::Result<()> {
+    for (model, u10, est, _, events) in rows {
         let key = match model {
             Model::SpringPendulum => format!("p1.fig1.10.u10_{u10}"),
             Model::Roll1Dof => format!("p1.fig1.10.roll_1dof.u10_{u10}"),
@@ -244,7 +278,6 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
             Model::SpringPendulum => "spring-pendulum",
             Model::Roll1Dof => "1-DOF roll",
         };
-        any_events |= *events > 0;
         report.quote(
             &format!("{key}.events"),
             &format!("{what} simulations reaching 20° at U10 = {u10} m/s"),
@@ -267,6 +300,12 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
             est.upper_per_h,
         )?;
     }
+    Ok(())
+}
+
+/// The status, judged from the events: none at all is "not reproduced".
+fn judge(report: &mut Report, id: &str, rows: &[WindRow], sims: usize) -> anyhow::Result<()> {
+    let any_events = rows.iter().any(|r| r.4 > 0);
     let events_of = |m: Model| rows.iter().filter(|r| r.0 == m).map(|r| r.4).sum::<usize>();
     let (spring, one_dof) = (events_of(Model::SpringPendulum), events_of(Model::Roll1Dof));
     let total = sims * WIND_SPEEDS_M_S.len();
@@ -279,6 +318,5 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
             "C11-class hull from real lines, two models in the same seas: {one_dof} of {total} runs of the 1-DOF roll with the hull's GM variation and {spring} of {total} runs of p1's spring-pendulum reach {THRESHOLD_DEG}° within {MAX_DURATION_H} h; p1's vessel data are not public, so only the trend with wind speed compares"
         ))
     };
-    report.set_status(id, status)?;
-    Ok(())
+    report.set_status(id, status)
 }

@@ -14,8 +14,6 @@ use crate::csv_table::CsvTable;
 use crate::report::Report;
 use pararoll_plot::{LineChart, Series};
 
-/// Stand-in roll period: the C11's 25.1 s (p2 Table 3).
-const ROLL_PERIOD_S: f64 = 25.1;
 /// Damping ratio μ/ω0 of the stand-in.
 const MU_OVER_OMEGA0: f64 = 0.02;
 /// GM modulation p = GM_a/GM_m of Fig 1.2 (above the threshold 4μ/ω0 = 0.08).
@@ -24,7 +22,9 @@ const MODULATION: f64 = 0.3;
 /// Fig 1.2: roll of the parametric pendulum at ω = 2ω0 with GM(t).
 pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.2";
-    let omega0 = std::f64::consts::TAU / ROLL_PERIOD_S;
+    // The stand-in's roll period is the C11's (p2 Table 3).
+    let roll_period_s = ctx.reference.p2("/ship_C11_table3/T_roll_s")?;
+    let omega0 = std::f64::consts::TAU / roll_period_s;
     let p = ParametricPendulum::new(
         2.0 * MU_OVER_OMEGA0 * omega0,
         omega0,
@@ -59,16 +59,62 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         f64::NAN
     };
     let max_roll = roll.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    resonant_roll_chart(ctx, id, &t, &roll, &gm, max_roll)?;
+    report
+        .section(id, "p1 Figure 1.2 — roll in the resonant state")
+        .text(&format!(
+            "The nonlinear parametric pendulum of p1 eqs 1.1–1.2 per unit inertia, with a \
+             stand-in: ω0 from the C11's roll period {roll_period_s} s (p2 Table 3), damping \
+             ratio μ/ω0 = {MU_OVER_OMEGA0}, GM modulation GM_a/GM_m = {MODULATION} (above the \
+             1-DOF threshold 4μ/ω0 = {:.2}), encounter frequency ω = 2ω0, roll starting at 1°. \
+             The roll grows and saturates through the sin φ nonlinearity. Its period is twice \
+             the GM period, the period doubling the figure shows. p1 gives no parameters \
+             for its figure.",
+            one_dof_threshold(MU_OVER_OMEGA0)
+        ))
+        .figure(id);
+    report.quote(
+        "p1.fig1.2.gm_period_s",
+        "period of the GM variation",
+        "s",
+        None,
+        roll_period_s / 2.0,
+    )?;
+    report.quote(
+        "p1.fig1.2.roll_period_s",
+        "measured roll period after 400 s (zero up-crossings)",
+        "s",
+        None,
+        roll_period,
+    )?;
+    report.quote(
+        "p1.fig1.2.max_roll_deg",
+        "largest roll",
+        "deg",
+        None,
+        max_roll,
+    )
+}
+
+/// Fig 1.2's data and chart: roll (deg) and the GM variation scaled to the roll's size.
+fn resonant_roll_chart(
+    ctx: &Context,
+    id: &str,
+    t: &[f64],
+    roll: &[f64],
+    gm: &[f64],
+    max_roll: f64,
+) -> anyhow::Result<()> {
     CsvTable::new()
-        .column("t_s", t.clone())
-        .column("roll_deg", roll.clone())
-        .column("gm_over_gm_mean", gm.clone())
+        .column("t_s", t.to_vec())
+        .column("roll_deg", roll.to_vec())
+        .column("gm_over_gm_mean", gm.to_vec())
         .write(&ctx.data_path(id))?;
     let scale = max_roll / MODULATION;
     let mut gm_series = Series::line(
         format!("(GM/GM_m − 1) × {scale:.0}"),
         t.iter()
-            .zip(&gm)
+            .zip(gm)
             .map(|(a, g)| (*a, (g - 1.0) * scale))
             .collect(),
     );
@@ -86,40 +132,6 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ],
     }
     .render(&ctx.figure_stem(id))?;
-    report
-        .section(id, "p1 Figure 1.2 — roll in the resonant state")
-        .text(&format!(
-            "The nonlinear parametric pendulum of p1 eqs 1.1–1.2 per unit inertia, with a \
-             stand-in: ω0 from the C11's roll period {ROLL_PERIOD_S} s (p2 Table 3), damping \
-             ratio μ/ω0 = {MU_OVER_OMEGA0}, GM modulation GM_a/GM_m = {MODULATION} (above the \
-             1-DOF threshold 4μ/ω0 = {:.2}), encounter frequency ω = 2ω0, roll starting at 1°. \
-             The roll grows and saturates through the sin φ nonlinearity. Its period is twice \
-             the GM period, the period doubling the figure shows. p1 gives no parameters \
-             for its figure.",
-            one_dof_threshold(MU_OVER_OMEGA0)
-        ))
-        .figure(id);
-    report.quote(
-        "p1.fig1.2.gm_period_s",
-        "period of the GM variation",
-        "s",
-        None,
-        ROLL_PERIOD_S / 2.0,
-    )?;
-    report.quote(
-        "p1.fig1.2.roll_period_s",
-        "measured roll period after 400 s (zero up-crossings)",
-        "s",
-        None,
-        roll_period,
-    )?;
-    report.quote(
-        "p1.fig1.2.max_roll_deg",
-        "largest roll",
-        "deg",
-        None,
-        max_roll,
-    )?;
     Ok(())
 }
 

@@ -122,6 +122,45 @@ fn interpolate(table: &[f64], omega: f64) -> f64 {
 pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.5";
     let v = stand_in(ctx)?;
+    let omega0 = v.model.pendulum_frequency();
+    let minima = threshold_figure(ctx, id, &v)?;
+    let r = &ctx.reference;
+    report
+        .section(id, "p1 Figure 1.5 — threshold amplitudes, stand-in vessel")
+        .text(&format!(
+            "{} The threshold a_lin of p1 eq 1.7 at η = ωe/ω0 (ωe the encounter frequency in \
+             head seas, ω0 = √(g/l) = {omega0:.3} rad/s) becomes a wave amplitude by p1 eq 1.8. \
+             p1 reports, for its vessels, resonance likely below {} rad/s with thresholds from \
+             about {} m to {} m; only the shape can be compared: a deep minimum where the encounter \
+             frequency is twice the roll frequency, rising steeply on both sides.",
+            v.description,
+            r.p1("/fig1.5/resonance_range_rad_s/1")?,
+            r.p1("/fig1.5/threshold_wave_amplitude_m/0")?,
+            r.p1("/fig1.5/threshold_wave_amplitude_m/1")?,
+        ))
+        .figure(id);
+    for (speed, w, a) in minima {
+        report.quote(
+            &format!("p1.fig1.5.u{speed}.min_threshold_m"),
+            &format!("smallest threshold amplitude at U = {speed} m/s"),
+            "m",
+            None,
+            a,
+        )?;
+        report.quote(
+            &format!("p1.fig1.5.u{speed}.omega_at_min"),
+            &format!("wave frequency of that minimum at U = {speed} m/s"),
+            "rad/s",
+            None,
+            w,
+        )?;
+    }
+    Ok(())
+}
+
+/// The threshold curves at 0, 4 and 8 m/s in head seas; returns each speed's smallest
+/// threshold as (speed m/s, ω rad/s, amplitude m).
+fn threshold_figure(ctx: &Context, id: &str, v: &StandIn) -> anyhow::Result<Vec<(f64, f64, f64)>> {
     let lin = v.model.linearised();
     let omega0 = v.model.pendulum_frequency();
     let omega: Vec<f64> = (0..=210).map(|i| 0.15 + 0.005 * f64::from(i)).collect();
@@ -172,38 +211,7 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         series,
     }
     .render(&ctx.figure_stem(id))?;
-    let r = &ctx.reference;
-    report
-        .section(id, "p1 Figure 1.5 — threshold amplitudes, stand-in vessel")
-        .text(&format!(
-            "{} The threshold a_lin of p1 eq 1.7 at η = ωe/ω0 (ωe the encounter frequency in \
-             head seas, ω0 = √(g/l) = {omega0:.3} rad/s) becomes a wave amplitude by p1 eq 1.8. \
-             p1 reports, for its vessels, resonance likely below {} rad/s with thresholds from \
-             about {} m to {} m; only the shape can be compared: a deep minimum where the encounter \
-             frequency is twice the roll frequency, rising steeply on both sides.",
-            v.description,
-            r.p1("/fig1.5/resonance_range_rad_s/1")?,
-            r.p1("/fig1.5/threshold_wave_amplitude_m/0")?,
-            r.p1("/fig1.5/threshold_wave_amplitude_m/1")?,
-        ))
-        .figure(id);
-    for (speed, w, a) in minima {
-        report.quote(
-            &format!("p1.fig1.5.u{speed}.min_threshold_m"),
-            &format!("smallest threshold amplitude at U = {speed} m/s"),
-            "m",
-            None,
-            a,
-        )?;
-        report.quote(
-            &format!("p1.fig1.5.u{speed}.omega_at_min"),
-            &format!("wave frequency of that minimum at U = {speed} m/s"),
-            "rad/s",
-            None,
-            w,
-        )?;
-    }
-    Ok(())
+    Ok(minima)
 }
 
 /// Figs 1.8–1.9: the stand-in under PM seas at U10 = 21 and 22 m/s.
@@ -230,96 +238,161 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             v.description
         ));
     for (u10, figure) in [(21.0, "p1-fig1.8-ship"), (22.0, "p1-fig1.9-ship")] {
-        let sea = PiersonMoskowitz::from_wind(u10)?;
-        let grim = GrimEffectiveWave::new(sea, lpp, std::f64::consts::PI)?;
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1_008);
-        let bins = Discretisation::random_frequencies(&sea, 500, &mut rng)?;
-        let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng);
-        let force = wave.filtered(|w| v.transfer(w) / v.heave_mass_kg)?;
-        let effective = wave.filtered(|w| grim.transfer(w))?;
-        let system = ForcedSpringPendulum {
-            model: &v.model,
-            floor_acceleration: |t: f64| force.elevation_m(t),
-        };
-        let (mut t, mut heave, mut roll) = (vec![0.0], vec![0.01], vec![1.0]);
-        let mut max_roll: f64 = 1.0;
-        let driven = DrivenRoll {
-            model: &one_dof,
-            excitation: |t: f64| effective.elevation_m(t),
-        };
-        let mut roll_1dof = vec![1.0];
-        let mut max_roll_1dof: f64 = 1.0;
-        rk4_integrate(
-            &driven,
-            0.0,
-            [1f64.to_radians(), 0.0],
-            dt,
-            (duration / dt) as usize,
-            |time, x| {
-                let r = x[0].to_degrees();
-                max_roll_1dof = max_roll_1dof.max(r.abs());
-                if ((time / dt).round() as usize).is_multiple_of(5) {
-                    roll_1dof.push(r);
-                }
-                // Past capsize the 1-DOF model has no meaning: stop at 60°.
-                if r.abs() > 60.0 {
-                    ControlFlow::Break(())
-                } else {
-                    ControlFlow::Continue(())
-                }
-            },
-        )?;
-        rk4_integrate(
-            &system,
-            0.0,
-            [0.01, 0.0, 1f64.to_radians(), 0.0],
-            dt,
-            (duration / dt) as usize,
-            |time, x| {
-                let r = x[2].to_degrees();
-                max_roll = max_roll.max(r.abs());
-                if ((time / dt).round() as usize).is_multiple_of(5) {
-                    t.push(time);
-                    heave.push(x[0]);
-                    roll.push(r);
-                }
+        let run = simulate_sea(&v, &one_dof, lpp, u10, duration, dt)?;
+        sea_figure(ctx, figure, u10, &run)?;
+        quote_sea(report, figure, u10, &run)?;
+        resonant.push((u10, run.max_roll > 10.0, run.max_roll_1dof > 10.0));
+    }
+    judge_random_seas(report, &resonant)
+}
+
+/// One sea state's run of both models: the spring-pendulum's heave and roll and the 1-DOF
+/// roll, every 0.5 s, with their largest roll.
+struct SeaRun {
+    /// Times, s.
+    t: Vec<f64>,
+    /// Heave, m.
+    heave: Vec<f64>,
+    /// Roll of the spring-pendulum, deg.
+    roll: Vec<f64>,
+    /// Roll of the 1-DOF model, deg (shorter when it stopped past 60°).
+    roll_1dof: Vec<f64>,
+    /// Largest |roll| of the spring-pendulum, deg.
+    max_roll: f64,
+    /// Largest |roll| of the 1-DOF model, deg.
+    max_roll_1dof: f64,
+}
+
+/// Both models in the PM sea of `u10` (seed 1008), RK4 at `dt` for `duration` s.
+fn simulate_sea(
+    v: &StandIn,
+    one_dof: &pararoll_ship::RollModel,
+    lpp: f64,
+    u10: f64,
+    duration: f64,
+    dt: f64,
+) -> anyhow::Result<SeaRun> {
+    let sea = PiersonMoskowitz::from_wind(u10)?;
+    let grim = GrimEffectiveWave::new(sea, lpp, std::f64::consts::PI)?;
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1_008);
+    let bins = Discretisation::random_frequencies(&sea, 500, &mut rng)?;
+    let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng);
+    let force = wave.filtered(|w| v.transfer(w) / v.heave_mass_kg)?;
+    let effective = wave.filtered(|w| grim.transfer(w))?;
+    let system = ForcedSpringPendulum {
+        model: &v.model,
+        floor_acceleration: |t: f64| force.elevation_m(t),
+    };
+    let (mut t, mut heave, mut roll) = (vec![0.0], vec![0.01], vec![1.0]);
+    let mut max_roll: f64 = 1.0;
+    let driven = DrivenRoll {
+        model: one_dof,
+        excitation: |t: f64| effective.elevation_m(t),
+    };
+    let mut roll_1dof = vec![1.0];
+    let mut max_roll_1dof: f64 = 1.0;
+    rk4_integrate(
+        &driven,
+        0.0,
+        [1f64.to_radians(), 0.0],
+        dt,
+        (duration / dt) as usize,
+        |time, x| {
+            let r = x[0].to_degrees();
+            max_roll_1dof = max_roll_1dof.max(r.abs());
+            if ((time / dt).round() as usize).is_multiple_of(5) {
+                roll_1dof.push(r);
+            }
+            // Past capsize the 1-DOF model has no meaning: stop at 60°.
+            if r.abs() > 60.0 {
+                ControlFlow::Break(())
+            } else {
                 ControlFlow::Continue(())
-            },
-        )?;
-        CsvTable::new()
-            .column("t_s", t.clone())
-            .column("heave_m", heave.clone())
-            .column("roll_deg", roll.clone())
-            .column("roll_1dof_deg", {
-                let mut r = roll_1dof.clone();
-                r.resize(t.len(), f64::NAN);
-                r
-            })
-            .write(&ctx.data_path(figure))?;
-        LineChart {
-            title: format!(
-                "p1 Fig {} (stand-in): heave [m] and roll [deg], U10 = {u10} m/s",
-                if u10 < 21.5 { "1.8" } else { "1.9" }
+            }
+        },
+    )?;
+    rk4_integrate(
+        &system,
+        0.0,
+        [0.01, 0.0, 1f64.to_radians(), 0.0],
+        dt,
+        (duration / dt) as usize,
+        |time, x| {
+            let r = x[2].to_degrees();
+            max_roll = max_roll.max(r.abs());
+            if ((time / dt).round() as usize).is_multiple_of(5) {
+                t.push(time);
+                heave.push(x[0]);
+                roll.push(r);
+            }
+            ControlFlow::Continue(())
+        },
+    )?;
+    Ok(SeaRun {
+        t,
+        heave,
+        roll,
+        roll_1dof,
+        max_roll,
+        max_roll_1dof,
+    })
+}
+
+/// Figs 1.8 and 1.9: heave and both rolls against time.
+fn sea_figure(ctx: &Context, figure: &str, u10: f64, run: &SeaRun) -> anyhow::Result<()> {
+    let SeaRun {
+        t,
+        heave,
+        roll,
+        roll_1dof,
+        ..
+    } = run;
+    CsvTable::new()
+        .column("t_s", t.clone())
+        .column("heave_m", heave.clone())
+        .column("roll_deg", roll.clone())
+        .column("roll_1dof_deg", {
+            let mut r = roll_1dof.clone();
+            r.resize(t.len(), f64::NAN);
+            r
+        })
+        .write(&ctx.data_path(figure))?;
+    LineChart {
+        title: format!(
+            "p1 Fig {} (stand-in): heave [m] and roll [deg], U10 = {u10} m/s",
+            if u10 < 21.5 { "1.8" } else { "1.9" }
+        ),
+        x_label: "t [s]".to_owned(),
+        y_label: "heave [m], roll [deg]".to_owned(),
+        series: vec![
+            Series::line(
+                "heave [m]",
+                t.iter().copied().zip(heave.iter().copied()).collect(),
             ),
-            x_label: "t [s]".to_owned(),
-            y_label: "heave [m], roll [deg]".to_owned(),
-            series: vec![
-                Series::line(
-                    "heave [m]",
-                    t.iter().copied().zip(heave.iter().copied()).collect(),
-                ),
-                Series::line(
-                    "roll, spring-pendulum [deg]",
-                    t.iter().copied().zip(roll.iter().copied()).collect(),
-                ),
-                Series::line(
-                    "roll, 1-DOF with the hull's ΔGM [deg]",
-                    t.iter().copied().zip(roll_1dof.iter().copied()).collect(),
-                ),
-            ],
-        }
-        .render(&ctx.figure_stem(figure))?;
-        report.text_on_last(&format!(
+            Series::line(
+                "roll, spring-pendulum [deg]",
+                t.iter().copied().zip(roll.iter().copied()).collect(),
+            ),
+            Series::line(
+                "roll, 1-DOF with the hull's ΔGM [deg]",
+                t.iter().copied().zip(roll_1dof.iter().copied()).collect(),
+            ),
+        ],
+    }
+    .render(&ctx.figure_stem(figure))?;
+    Ok(())
+}
+
+/// The largest rolls, whether each is resonant, beside p1's verdict, and the largest heave.
+fn quote_sea(report: &mut Report, figure: &str, u10: f64, run: &SeaRun) -> anyhow::Result<()> {
+    let SeaRun {
+        heave,
+        max_roll,
+        max_roll_1dof,
+        ..
+    } = run;
+    let (max_roll, max_roll_1dof) = (*max_roll, *max_roll_1dof);
+    report.text_on_last(&format!(
             "U10 = {u10} m/s: largest roll of the spring-pendulum {max_roll:.2}° ({}), of the 1-DOF roll with the hull's ΔGM {max_roll_1dof:.1}°{} ({}); p1 reports {}.",
             if max_roll > 10.0 {
                 "resonant"
@@ -338,35 +411,37 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
                 "stochastic resonance"
             }
         ))?;
-        report.figure_on_last(figure)?;
-        let key = if u10 < 21.5 {
-            "p1.fig1.8.ship"
-        } else {
-            "p1.fig1.9.ship"
-        };
-        report.quote(
-            &format!("{key}.max_roll_deg"),
-            &format!("largest roll of the stand-in at U10 = {u10} m/s"),
-            "deg",
-            None,
-            max_roll,
-        )?;
-        report.quote(
+    report.figure_on_last(figure)?;
+    let key = if u10 < 21.5 {
+        "p1.fig1.8.ship"
+    } else {
+        "p1.fig1.9.ship"
+    };
+    report.quote(
+        &format!("{key}.max_roll_deg"),
+        &format!("largest roll of the stand-in at U10 = {u10} m/s"),
+        "deg",
+        None,
+        max_roll,
+    )?;
+    report.quote(
             &format!("{key}.max_roll_1dof_deg"),
             &format!("largest roll of the 1-DOF model with the hull's ΔGM at U10 = {u10} m/s (stopped past 60°)"),
             "deg",
             None,
             max_roll_1dof,
         )?;
-        resonant.push((u10, max_roll > 10.0, max_roll_1dof > 10.0));
-        report.quote(
-            &format!("{key}.max_heave_m"),
-            &format!("largest heave at U10 = {u10} m/s"),
-            "m",
-            None,
-            heave.iter().fold(0.0f64, |m, h| m.max(h.abs())),
-        )?;
-    }
+    report.quote(
+        &format!("{key}.max_heave_m"),
+        &format!("largest heave at U10 = {u10} m/s"),
+        "m",
+        None,
+        heave.iter().fold(0.0f64, |m, h| m.max(h.abs())),
+    )
+}
+
+/// The status from which model is resonant at which wind speed.
+fn judge_random_seas(report: &mut Report, resonant: &[(f64, bool, bool)]) -> anyhow::Result<()> {
     // p1: no parametric roll at 21 m/s, stochastic resonance at 22 m/s.
     let word = |r: bool| if r { "resonant" } else { "not resonant" };
     let pattern = |pick: fn(&(f64, bool, bool)) -> bool| {
@@ -393,6 +468,5 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         } else {
             Status::NotReproduced(summary)
         },
-    )?;
-    Ok(())
+    )
 }
