@@ -173,6 +173,19 @@ fn ensemble_path_steps_per_s(
 }
 
 pub fn run(options: &Options) -> anyhow::Result<()> {
+    let (ensemble_one_thread, synth) = headline()?;
+    if options.peers {
+        peers(ensemble_one_thread, synth);
+    }
+    if options.python {
+        bindings()?;
+    }
+    Ok(())
+}
+
+/// The headline table; returns the one-thread `RollEnsemble::run` rate (path-steps/s) and
+/// the synthesis time (s), which the peers are compared with.
+fn headline() -> anyhow::Result<(f64, f64)> {
     let sde = sde_path_steps_per_s().context("8-state SDE")?;
     let synth = synthesis_seconds().context("synthesis")?;
     let fit = best_of(3, || {
@@ -239,58 +252,63 @@ pub fn run(options: &Options) -> anyhow::Result<()> {
             1e3 * t
         );
     }
-    if options.peers {
-        println!();
-        println!(
-            "| peer (benches/peers, Python; one thread, roll observed every 20 steps) | peer | pararoll | ratio |"
-        );
-        println!("|---|---|---|---|");
-        // Ours per core: `RollEnsemble::run` on one thread, observers included, as the
-        // peers observe too.
-        let ours_ns = 1e9 / ensemble_rate[0];
-        for (script, what) in [
-            (
-                "sde_ensemble.py",
-                "8-state SDE, numpy vectorised over 10 000 paths, in place, block normals",
-            ),
-            (
-                "sde_ensemble_numba.py",
-                "8-state SDE, numba fastmath loop, scalar state, block normals",
-            ),
-        ] {
-            match peer(script) {
-                Ok(p) => println!(
-                    "| {what} | {:.1} ns/path-step | {ours_ns:.2} ns/path-step | pararoll {:.1}× |",
-                    1e9 / p,
-                    1e9 / p / ours_ns
-                ),
-                Err(e) => println!("| {what} | {e} | {ours_ns:.2} ns/path-step | — |"),
-            }
-        }
-        match peer("synthesis.py") {
+    Ok((ensemble_rate[0], synth))
+}
+
+/// The Python peers of benches/peers beside our one-thread ensemble and synthesis.
+fn peers(ensemble_one_thread: f64, synth: f64) {
+    println!();
+    println!(
+        "| peer (benches/peers, Python; one thread, roll observed every 20 steps) | peer | pararoll | ratio |"
+    );
+    println!("|---|---|---|---|");
+    // Ours per core: `RollEnsemble::run` on one thread, observers included, as the
+    // peers observe too.
+    let ours_ns = 1e9 / ensemble_one_thread;
+    for (script, what) in [
+        (
+            "sde_ensemble.py",
+            "8-state SDE, numpy vectorised over 10 000 paths, in place, block normals",
+        ),
+        (
+            "sde_ensemble_numba.py",
+            "8-state SDE, numba fastmath loop, scalar state, block normals",
+        ),
+    ] {
+        match peer(script) {
             Ok(p) => println!(
-                "| 3 h at 20 Hz, numpy irfft | {:.2} ms | {:.2} ms | pararoll {:.1}× |",
-                1e3 * p,
-                1e3 * synth,
-                p / synth
+                "| {what} | {:.1} ns/path-step | {ours_ns:.2} ns/path-step | pararoll {:.1}× |",
+                1e9 / p,
+                1e9 / p / ours_ns
             ),
-            Err(e) => println!("| 3 h at 20 Hz | {e} | {:.2} ms | — |", 1e3 * synth),
+            Err(e) => println!("| {what} | {e} | {ours_ns:.2} ns/path-step | — |"),
         }
     }
-    if options.python {
-        println!();
-        println!("| binding overhead (best of 5) | Rust | Python | Python / Rust |");
-        println!("|---|---|---|---|");
-        for (case, what, rust) in crate::bench_bindings::rust_cases()? {
-            match peer_with("binding_overhead.py", &[case]) {
-                Ok(py) => println!(
-                    "| {what} | {:.2} ms | {:.2} ms | {:.3} |",
-                    1e3 * rust,
-                    1e3 * py,
-                    py / rust
-                ),
-                Err(e) => println!("| {what} | {:.2} ms | {e} | — |", 1e3 * rust),
-            }
+    match peer("synthesis.py") {
+        Ok(p) => println!(
+            "| 3 h at 20 Hz, numpy irfft | {:.2} ms | {:.2} ms | pararoll {:.1}× |",
+            1e3 * p,
+            1e3 * synth,
+            p / synth
+        ),
+        Err(e) => println!("| 3 h at 20 Hz | {e} | {:.2} ms | — |", 1e3 * synth),
+    }
+}
+
+/// The cost of calling through the Python bindings against the same work in Rust.
+fn bindings() -> anyhow::Result<()> {
+    println!();
+    println!("| binding overhead (best of 5) | Rust | Python | Python / Rust |");
+    println!("|---|---|---|---|");
+    for (case, what, rust) in crate::bench_bindings::rust_cases()? {
+        match peer_with("binding_overhead.py", &[case]) {
+            Ok(py) => println!(
+                "| {what} | {:.2} ms | {:.2} ms | {:.3} |",
+                1e3 * rust,
+                1e3 * py,
+                py / rust
+            ),
+            Err(e) => println!("| {what} | {:.2} ms | {e} | — |", 1e3 * rust),
         }
     }
     Ok(())

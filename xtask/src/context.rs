@@ -7,6 +7,7 @@ use crate::figures::closure_cases::ClosureResults;
 use crate::figures::p2_monte_carlo::RollMoments;
 use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;
+use crate::study::P2Study;
 
 /// The shared inputs of the figure builders.
 #[derive(Debug)]
@@ -16,6 +17,8 @@ pub struct Context {
     pub quick: bool,
     /// The papers' printed numbers.
     pub reference: Reference,
+    /// p2's sea state, ship and damping, read once from `reference`.
+    pub p2: P2Study,
     /// p2's fitted effective-wave filter, computed once for every item that uses it.
     pub p2_filter: OnceLock<P2Filter>,
     /// p2's effective-wave records (superposition and SDE), computed once.
@@ -33,10 +36,14 @@ pub struct Context {
 
 impl Context {
     /// A context writing below `out` (which must contain `fig/` and `data/`).
-    pub fn new(out: PathBuf, quick: bool, reference: Reference) -> Self {
-        Self {
+    ///
+    /// # Errors
+    /// When the reference lacks a number of p2's study.
+    pub fn new(out: PathBuf, quick: bool, reference: Reference) -> anyhow::Result<Self> {
+        Ok(Self {
             out,
             quick,
+            p2: P2Study::from_reference(&reference)?,
             reference,
             p2_filter: OnceLock::new(),
             p2_records: OnceLock::new(),
@@ -44,7 +51,7 @@ impl Context {
             p2_restoring: OnceLock::new(),
             p2_monte_carlo: std::sync::Mutex::new(std::collections::BTreeMap::new()),
             p2_closure: OnceLock::new(),
-        }
+        })
     }
 
     /// `full` realisations normally, `quick` with `--quick`.

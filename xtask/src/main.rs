@@ -14,6 +14,7 @@ mod record_moments;
 mod reference;
 mod report;
 mod reproduce_figures;
+mod study;
 
 use std::path::PathBuf;
 

@@ -42,7 +42,7 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         staged.path().to_path_buf(),
         options.quick,
         Reference::load()?,
-    );
+    )?;
     let mut report = Report::new(if options.quick { "quick" } else { "full" });
     crate::catalogue::list_all(&mut report);
 

@@ -14,7 +14,7 @@ use pararoll_closure::{
     cumulants_from_moments, moments_from_cumulants, up_to_order,
 };
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
-use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
+use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave};
 use serde::Deserialize;
 
 use crate::context::Context;
@@ -250,14 +250,12 @@ pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
 fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoefficients)>> {
     let p2 = p2_filter(ctx)?;
     let restoring = p2_restoring(ctx)?;
-    let r = &ctx.reference;
     let lpp = restoring.ship.perpendiculars().lpp_m();
-    let t_roll = r.p2("/ship_C11_table3/T_roll_s")?;
     let coefficients = |beta1: f64, f: &LinearFilter| -> anyhow::Result<RollFilterCoefficients> {
         Ok(RollFilterCoefficients {
             beta1,
-            beta3: r.p2("/damping/Fn_0.00/beta3")?,
-            omega0: 2.0 * PI / t_roll,
+            beta3: ctx.p2.damping_fn0.beta3_s_per_rad2,
+            omega0: ctx.p2.omega0_rad_s(),
             gm_m: restoring.ship.particulars().gm_m,
             gamma: std::array::from_fn(|i| restoring.gz_fit.coefficients[i]),
             rho: restoring.dgm_fit.coefficients.clone(),
@@ -266,21 +264,21 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
         })
     };
     let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
-    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
+    let sea = ctx.p2.sea()?;
     let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, lpp, PI)?, speed, PI)?;
     let fit_004 = fit_filter(&encounter, FitOptions::new(6))?.filter;
     Ok(vec![
         (
             "fn0",
-            coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.fit.filter)?,
+            coefficients(ctx.p2.damping_fn0.beta1_per_s, &p2.fit.filter)?,
         ),
         (
             "fn0_paper",
-            coefficients(r.p2("/damping/Fn_0.00/beta1")?, &p2.paper)?,
+            coefficients(ctx.p2.damping_fn0.beta1_per_s, &p2.paper)?,
         ),
         (
             "fn004",
-            coefficients(r.p2("/damping/Fn_0.04/beta1")?, &fit_004)?,
+            coefficients(ctx.p2.damping_fn004.beta1_per_s, &fit_004)?,
         ),
         ("shared", shared_coefficients()?),
     ])

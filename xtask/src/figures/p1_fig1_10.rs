@@ -62,7 +62,6 @@ fn first_passage<const N: usize>(
 /// past the ±6 m of p2's polynomial fit).
 pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
     let restoring = p2_restoring(ctx)?;
-    let r = &ctx.reference;
     let ship = &restoring.ship;
     let y: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
     let dgm: Vec<f64> = ship
@@ -70,10 +69,11 @@ pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
         .into_iter()
         .map(|p| p.1)
         .collect();
+    let damping = ctx.p2.damping_fn0;
     Ok(RollModel::new(
-        r.p2("/damping/Fn_0.00/beta1")?,
-        r.p2("/damping/Fn_0.00/beta3")?,
-        std::f64::consts::TAU / r.p2("/ship_C11_table3/T_roll_s")?,
+        damping.beta1_per_s,
+        damping.beta3_s_per_rad2,
+        ctx.p2.omega0_rad_s(),
         ship.particulars().gm_m,
         Restoring::OddPolynomial(std::array::from_fn(|i| restoring.gz_fit.coefficients[i])),
         GmVariation::Table {

@@ -23,7 +23,7 @@ const MODULATION: f64 = 0.3;
 pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.2";
     // The stand-in's roll period is the C11's (p2 Table 3).
-    let roll_period_s = ctx.reference.p2("/ship_C11_table3/T_roll_s")?;
+    let roll_period_s = ctx.p2.roll_period_s;
     let omega0 = std::f64::consts::TAU / roll_period_s;
     let p = ParametricPendulum::new(
         2.0 * MU_OVER_OMEGA0 * omega0,

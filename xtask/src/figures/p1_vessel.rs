@@ -42,11 +42,10 @@ pub(crate) struct StandIn {
 }
 
 pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
-    let r = &ctx.reference;
     let ship = &p2_restoring(ctx)?.ship;
     let p = ship.particulars();
-    let t_roll = r.p2("/ship_C11_table3/T_roll_s")?;
-    let beta1 = r.p2("/damping/Fn_0.00/beta1")?;
+    let t_roll = ctx.p2.roll_period_s;
+    let beta1 = ctx.p2.damping_fn0.beta1_per_s;
     let mass = p.displacement_kg;
     let pendulum_length = equivalent_pendulum_length_m(t_roll);
     let inertia = mass * (GYRATION_OVER_BEAM * p.beam_m).powi(2);

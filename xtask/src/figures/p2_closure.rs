@@ -10,11 +10,20 @@ use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::{Case, TABLE_MOMENTS, case, closure_results};
 use crate::figures::p2_monte_carlo::{RollMoments, fitted_pdf_figure};
 use crate::report::{Report, Status};
+use crate::study::P2Study;
 use pararoll_plot::{LineChart, Series};
 
-const NOTE: &str = "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ \
-    fit) and ρ (12th-order ΔGM fit), ω0 = 2π/25.1 s, GM = 1.965 m and p2's damping, coupled \
-    with the 6th-order filter into p2 eq 20. Two starts. **p2's**: every moment 0.01, RK4 at \
+/// The roll model of the closure items, in the study's numbers, and what each start means.
+fn note(study: &P2Study) -> String {
+    format!(
+        "The roll model is p2 eq 18 with the C11-class hull's γ (odd 9th-order GZ fit) and ρ \
+         (12th-order ΔGM fit), ω0 = 2π/{} s, GM = {} m and p2's damping, coupled {NOTE_REST}",
+        study.roll_period_s, study.c11.gm_m
+    )
+}
+
+/// [`note`] after its numbers.
+const NOTE_REST: &str = "with the 6th-order filter into p2 eq 20. Two starts. **p2's**: every moment 0.01, RK4 at \
     0.01 s for 3000 s, the average of the last 30 % (p2 §4.2). Those numbers are not the \
     moments of any distribution, and they break the symmetry φ → −φ of the true stationary \
     law. **Ours (consistent)**: the moments of a Gaussian with zero means, roll variance \
@@ -129,7 +138,7 @@ pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     ] {
         let p2s = case(res, system, "p2", 2)?;
         let ours = case(res, system, "consistent", 2)?;
-        report.section(id, title).text(NOTE).text(&format!(
+        report.section(id, title).text(&note(&ctx.p2)).text(&format!(
             "{} equations, {} higher moments per evaluation. p2's start: {}; the relative peak-to-peak of E[X1²] over the averaging window is {:.2} (p2 too averages an oscillating solution). Consistent start: {}.",
             p2s.equations, p2s.higher, p2s.method, p2s.oscillation, ours.method
         ));
@@ -170,7 +179,7 @@ pub fn table_7(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "p2-table7",
             "p2 Table 7 — 3rd-order closure, and our 4th order",
         )
-        .text(NOTE);
+        .text(&note(&ctx.p2));
     for (system, fn_key) in [("fn0", "Fn_0.00"), ("fn004", "Fn_0.04")] {
         let paper = |name: &str| r.p2(&format!("/table7_closure3/{fn_key}/{name}")).ok();
         quote_case(
@@ -275,7 +284,7 @@ pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "p2-fig10",
             "p2 Figures 10, 11 and 18 — moment transients (C11-class hull, real lines, Fn = 0)",
         )
-        .text(NOTE);
+        .text(&note(&ctx.p2));
     transient_figure(
         ctx,
         report,

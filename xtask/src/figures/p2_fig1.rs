@@ -49,7 +49,10 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
     let mut sde_series = Series::line("S_SDE (Welch of our filter's records)", sde);
     sde_series.markers = true;
     LineChart {
-        title: "p2 Fig 1: ITTC H1/3 = 5 m, T01 = 9.99 s, L = 262 m, head seas".to_owned(),
+        title: format!(
+            "p2 Fig 1: ITTC H1/3 = {} m, T01 = {} s, L = {} m, head seas",
+            ctx.p2.h13_m, ctx.p2.t01_s, ctx.p2.effective_wave_length_m
+        ),
         x_label: "ω [rad/s]".to_owned(),
         y_label: "S(ω) [m²·s/rad]".to_owned(),
         series: vec![
@@ -62,7 +65,12 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
     }
     .render(&ctx.figure_stem(id))?;
 
-    describe(report, id, records.sde.len());
+    describe(
+        report,
+        id,
+        ctx.p2.effective_wave_length_m,
+        records.sde.len(),
+    );
     quote_moments(ctx, report, p2)?;
     let sde_integral: f64 = s_sde.density.iter().sum::<f64>() * s_sde.omega_rad_s[1];
     report.quote(
@@ -75,7 +83,7 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
 }
 
 /// The section and how each spectrum is made.
-fn describe(report: &mut Report, id: &str, sde_records: usize) {
+fn describe(report: &mut Report, id: &str, length_m: f64, sde_records: usize) {
     report
         .section(
             id,
@@ -83,12 +91,12 @@ fn describe(report: &mut Report, id: &str, sde_records: usize) {
         )
         .text(&format!(
             "S_w is p2 eq 1; S_eff = |H_ζ|² S_w with Grim's transfer function of p2 eq 2 for \
-             L = 262 m in head seas at Fn = 0 (p2 eq 3, no encounter shift). S_6 is p2 eq 10 \
+             L = {} m in head seas at Fn = 0 (p2 eq 3, no encounter shift). S_6 is p2 eq 10 \
              with our coefficients (Table 1 section) and with the paper's. S_SDE is the Welch \
              estimate (Hann, {SEGMENT} samples of 0.1 s) averaged over the {} SDE records of \
              Table 2. p2 prints no variance for S_eff; the nearest printed number is the sample \
              variance of its superposition series in Table 2, quoted beside our exact ∫S_eff dω.",
-            sde_records
+            length_m, sde_records
         ))
         .figure(id);
 }

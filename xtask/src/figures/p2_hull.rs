@@ -7,15 +7,29 @@ use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::p2_shared::{P2Restoring, effective_wave_records, p2_restoring};
 use crate::report::Report;
+use crate::study::P2Study;
 use pararoll_plot::{LineChart, Series};
 
-const STAND_IN: &str = "The C11's offsets are not public. The hull here is real container-ship \
-    lines: the DTC post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, \
-    data/dtc) stretched affinely to the C11's Lpp 262 m, B 40 m and T 11.5 m and loaded to its GM \
-    1.965 m (roll period 25.1 s in the roll model). An affine stretch keeps the DTC's Cb of 0.661 \
-    against the C11's 0.562, so this hull is fuller than the C11; its curves are computed from \
-    the mesh (pressure integration over the wetted surface), never tuned to any roll result, and \
-    differences from p2 below may come from the hull.";
+/// What the C11-class hull is, in the study's own numbers.
+fn stand_in(study: &P2Study) -> String {
+    let c = &study.c11;
+    format!(
+        "The C11's offsets are not public. The hull here is real container-ship lines: the DTC \
+         post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, data/dtc) \
+         stretched affinely to the C11's Lpp {} m, B {} m and T {} m and loaded to its GM {} m \
+         (roll period {} s in the roll model). An affine stretch keeps the DTC's Cb of {} \
+         against the C11's {}, so this hull is fuller than the C11; its curves are computed from \
+         the mesh (pressure integration over the wetted surface), never tuned to any roll \
+         result, and differences from p2 below may come from the hull.",
+        c.lpp_m,
+        c.beam_m,
+        c.draught_m,
+        c.gm_m,
+        study.roll_period_s,
+        pararoll_hull::DtcParticulars::PUBLISHED.cb,
+        c.cb
+    )
+}
 
 /// Table 3: the C11-class hull's particulars beside the C11's.
 pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
@@ -27,7 +41,7 @@ pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "p2-table3",
             "p2 Table 3 — principal particulars (C11-class hull from the DTC's lines)",
         )
-        .text(STAND_IN);
+        .text(&stand_in(&ctx.p2));
     report.quote(
         "p2.table3.lpp_m",
         "Lpp",
@@ -78,7 +92,7 @@ pub fn delta_gm(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report
         .section(id, "p2 Figure 4 — ΔGM against the effective-wave elevation (C11-class hull, real lines)")
         .text(&format!(
-            "{STAND_IN} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. A crest amidships lowers GM and a trough raises it, as on every container ship (p1 §1.2): the fine, flared ends emerge or immerse while the wall-sided midbody changes little; the rise in a trough is the larger."
+            "{} A regular wave of the ship's length with its trough (elevation > 0) or crest (< 0) amidships; equilibrium sinkage and trim at each; GM = GZ(2°)/sin 2° as p2 §2 describes; ΔGM = GM(wave) − GM(calm). Fitted by ρ1…ρ12 (no constant) in a scaled variable. A crest amidships lowers GM and a trough raises it, as on every container ship (p1 §1.2): the fine, flared ends emerge or immerse while the wall-sided midbody changes little; the rise in a trough is the larger.", stand_in(&ctx.p2)
         ))
         .figure(id);
     quote_delta_gm(report, r)
@@ -223,7 +237,7 @@ fn gm_variation_series(
     .render(&ctx.figure_stem(id5))?;
     report
         .section(id5, "p2 Figures 5–7 — GM variation from the effective wave (C11-class hull, real lines)")
-        .text(&format!("{STAND_IN} ΔGM(t) is the non-memory transform (p2 §2) of the effective-wave records of Table 2 by the Fig 4 fit, held at its value at |y| = 6 m beyond the fitted range. Fig 5: first 400 s of realisation 0 of each kind; Fig 6: pooled PDFs; Fig 7: averaged Welch spectra. The process is non-Gaussian: skewed by the asymmetric ΔGM curve."))
+        .text(&format!("{} ΔGM(t) is the non-memory transform (p2 §2) of the effective-wave records of Table 2 by the Fig 4 fit, held at its value at |y| = 6 m beyond the fitted range. Fig 5: first 400 s of realisation 0 of each kind; Fig 6: pooled PDFs; Fig 7: averaged Welch spectra. The process is non-Gaussian: skewed by the asymmetric ΔGM curve.", stand_in(&ctx.p2)))
         .figure(id5);
     Ok(())
 }
@@ -360,7 +374,7 @@ pub fn gz_curve(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report
         .section(id, "p2 Figure 9 — GZ in still water (C11-class hull, real lines)")
         .text(&format!(
-            "{STAND_IN} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), hydrostatic pressure integrated over the mesh's wetted surface clipped at the inclined waterline. p2 states that the C11's GZ is linear up to about 40°; this hull's departs from GM·φ by 10 % at {departs:.0}°."
+            "{} GZ from 0° to 80° in 2° steps, each heel with free sinkage and trim (Newton on volume and LCB), hydrostatic pressure integrated over the mesh's wetted surface clipped at the inclined waterline. p2 states that the C11's GZ is linear up to about 40°; this hull's departs from GM·φ by 10 % at {departs:.0}°.", stand_in(&ctx.p2)
         ))
         .figure(id);
     quote_gz(report, r, departs)
@@ -485,7 +499,7 @@ pub fn body_plan(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     report
         .section(id, "p2 Figure 8 — body plan (C11-class hull, real lines)")
         .text(&format!(
-            "{STAND_IN} 21 stations cut from the mesh between its ends (transom overhang to bulb tip); the offsets format keeps the outer half-breadth at each height, so the hollow above the bulb is filled."
+            "{} 21 stations cut from the mesh between its ends (transom overhang to bulb tip); the offsets format keeps the outer half-breadth at each height, so the hollow above the bulb is filled.", stand_in(&ctx.p2)
         ))
         .figure(id);
     Ok(())

@@ -13,7 +13,7 @@ use pararoll_integrate::{Ensemble, RunningMoments, rk4_step};
 use pararoll_plot::{LineChart, Series};
 use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
-use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave, Ittc};
+use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
@@ -21,6 +21,7 @@ use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::TABLE_MOMENTS;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
 use crate::report::{Report, Status};
+use crate::study::Damping;
 
 const DURATION_S: f64 = 3600.0;
 /// Spacing of the roll trace kept from realisation 0 of the SDE for Fig 12, s.
@@ -134,13 +135,14 @@ fn ensemble(per: &[Run]) -> [(f64, f64); 6] {
     })
 }
 
-pub(crate) fn model(ctx: &Context, beta1: f64) -> anyhow::Result<RollModel> {
+/// The roll model of p2 eq 18 for the C11-class hull with p2's `damping` and roll period.
+pub(crate) fn model(ctx: &Context, damping: Damping) -> anyhow::Result<RollModel> {
     let restoring = p2_restoring(ctx)?;
     let gamma: [f64; 5] = std::array::from_fn(|i| restoring.gz_fit.coefficients[i]);
     Ok(RollModel::new(
-        beta1,
-        4.25,
-        2.0 * PI / 25.1,
+        damping.beta1_per_s,
+        damping.beta3_s_per_rad2,
+        ctx.p2.omega0_rad_s(),
         restoring.ship.particulars().gm_m,
         Restoring::OddPolynomial(gamma),
         GmVariation::Polynomial(restoring.dgm_fit.coefficients.clone()),
@@ -236,23 +238,23 @@ pub(crate) fn sde_runs(
 
 /// Tables 4 (Fn = 0) and 6 (Fn = 0.04), superposition and SDE columns.
 pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
-    let r = &ctx.reference;
     let p2 = p2_filter(ctx)?;
     let realisations = ctx.realisations(100, 10);
-    let speed = 0.04 * (GRAVITY_M_S2 * 262.0).sqrt();
-    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
-    let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, 262.0, PI)?, speed, PI)?;
+    let lpp = ctx.p2.effective_wave_length_m;
+    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
+    let encounter =
+        EncounterSpectrum::new(GrimEffectiveWave::new(ctx.p2.sea()?, lpp, PI)?, speed, PI)?;
     let fit_004 = fit_filter(&encounter, FitOptions::new(6))?;
     report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (C11-class hull, real lines)").text(&format!(
         "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull is fuller than the C11 (Cb 0.661 against 0.562) and its ΔGM curve is not the C11's (which is not public), so the level of E[X1²] is not expected to match p2's; it is quoted as measured, never tuned."
     ));
     let mut simulated = Vec::with_capacity(2);
-    for (id, fn_key, table, beta_key, filter, spectrum_encounter) in [
+    for (id, fn_key, table, damping, filter, spectrum_encounter) in [
         (
             "table4",
             "fn0",
             "table4_Fn0.00",
-            "/damping/Fn_0.00/beta1",
+            ctx.p2.damping_fn0,
             &p2.fit.filter,
             false,
         ),
@@ -260,12 +262,12 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "table6",
             "fn004",
             "table6_Fn0.04",
-            "/damping/Fn_0.04/beta1",
+            ctx.p2.damping_fn004,
             &fit_004.filter,
             true,
         ),
     ] {
-        let m = model(ctx, r.p2(beta_key)?)?;
+        let m = model(ctx, damping)?;
         let sup = if spectrum_encounter {
             superposition_runs(&m, &encounter, realisations, 41)?
         } else {

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use pararoll_filter::{FilterFit, FitOptions, LinearFilter, Recording, Start, fit_filter};
-use pararoll_hull::{C11Particulars, DtcParticulars, HullMesh, LoadedHull, RestoringSampling};
+use pararoll_hull::{DtcParticulars, HullMesh, LoadedHull, RestoringSampling};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
@@ -19,7 +19,7 @@ use crate::context::Context;
 pub struct P2Filter {
     /// ITTC spectrum, H1/3 = 5 m, T01 = 9.99 s.
     pub sea: Ittc,
-    /// Grim's effective wave, L = 262 m, head seas, Fn = 0.
+    /// Grim's effective wave for p2's L (Lpp), head seas, Fn = 0.
     pub effective: GrimEffectiveWave<Ittc>,
     /// The options of the fit (defaults of `FitOptions::new(6)`).
     pub options: FitOptions,
@@ -81,19 +81,6 @@ pub fn dtc_mesh(ctx: &Context) -> anyhow::Result<&HullMesh> {
     ctx.dtc_mesh.get().context("mesh cache")
 }
 
-/// The C11's published particulars (p2 Table 3) from the reference file.
-pub fn c11_particulars(ctx: &Context) -> anyhow::Result<C11Particulars> {
-    let r = |k: &str| ctx.reference.p2(&format!("/ship_C11_table3/{k}"));
-    Ok(C11Particulars {
-        lpp_m: r("Lpp_m")?,
-        beam_m: r("B_m")?,
-        depth_m: r("D_m")?,
-        draught_m: r("d_m")?,
-        cb: r("Cb")?,
-        gm_m: r("GM_m")?,
-    })
-}
-
 /// The shared restoring terms of the real-lines C11-class hull, computed on first use and
 /// written to `data/c11-class-restoring.json` for the crates downstream.
 pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
@@ -101,14 +88,18 @@ pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
         return Ok(r);
     }
     let start = Instant::now();
-    let target = c11_particulars(ctx)?;
+    let target = ctx.p2.c11;
     let ship = DtcParticulars::PUBLISHED.scaled_to(dtc_mesh(ctx)?, &target)?;
     let t_mesh = start.elapsed().as_secs_f64();
     let start = Instant::now();
     let fit = ship.restoring_fit(&RestoringSampling::p2(target.lpp_m))?;
     let t_fit = start.elapsed().as_secs_f64();
     let restoring = serde_json::json!({
-        "note": "C11-class hull from real lines: the DTC scaled affinely to the C11's Lpp, B and T (Cb stays the DTC's 0.661), loaded to GM 1.965 m",
+        "note": format!(
+            "C11-class hull from real lines: the DTC scaled affinely to the C11's Lpp, B and T (Cb stays the DTC's {}), loaded to GM {} m",
+            DtcParticulars::PUBLISHED.cb,
+            target.gm_m
+        ),
         "lpp_m": target.lpp_m,
         "gm_m": fit.gm_m,
         "kg_m": ship.kg_m(),
@@ -149,8 +140,8 @@ pub fn p2_filter(ctx: &Context) -> anyhow::Result<&P2Filter> {
         return Ok(f);
     }
     let r = &ctx.reference;
-    let sea = Ittc::new(r.p2("/sea_state/H13_m")?, r.p2("/sea_state/T01_s")?)?;
-    let effective = GrimEffectiveWave::new(sea, r.p2("/sea_state/effective_wave_length_m")?, PI)?;
+    let sea = ctx.p2.sea()?;
+    let effective = GrimEffectiveWave::new(sea, ctx.p2.effective_wave_length_m, PI)?;
     let options = FitOptions::new(6);
     let start = Instant::now();
     let fit = fit_filter(&effective, options)?;

@@ -12,14 +12,13 @@ use pararoll_plot::{LineChart, Series};
 /// The map, through pararoll-assess (the code of `pararoll moments threshold`).
 pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "threshold-map";
-    let r = &ctx.reference;
     let restoring = p2_restoring(ctx)?;
     let ship = RollShip {
         lpp_m: restoring.ship.perpendiculars().lpp_m(),
         gm_m: restoring.ship.particulars().gm_m,
-        roll_period_s: r.p2("/ship_C11_table3/T_roll_s")?,
-        beta1_per_s: r.p2("/damping/Fn_0.00/beta1")?,
-        beta3_s_per_rad2: r.p2("/damping/Fn_0.00/beta3")?,
+        roll_period_s: ctx.p2.roll_period_s,
+        beta1_per_s: ctx.p2.damping_fn0.beta1_per_s,
+        beta3_s_per_rad2: ctx.p2.damping_fn0.beta3_s_per_rad2,
         gamma: std::array::from_fn(|i| restoring.gz_fit.coefficients[i]),
         rho: restoring.dgm_fit.coefficients.clone(),
     };
