@@ -1,8 +1,8 @@
 //! `cargo xtask bench [--peers]`: the headline performance figures in one table, and the same
 //! work in plain Python/numpy beside them.
 
+use crate::best_of::best_of;
 use std::process::Command;
-use std::time::Instant;
 
 use anyhow::Context as _;
 use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
@@ -24,17 +24,6 @@ pub struct Options {
     /// interpreter is $PARAROLL_PYTHON or python3) and print the binding overhead.
     #[arg(long)]
     pub python: bool,
-}
-
-/// The shortest of `n` timed runs of `f`, s.
-pub(crate) fn best_of<T>(n: usize, mut f: impl FnMut() -> T) -> f64 {
-    (0..n)
-        .map(|_| {
-            let t = Instant::now();
-            std::hint::black_box(f());
-            t.elapsed().as_secs_f64()
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// The roll + filter system of the SDE rows, the criterion benches' own.

@@ -11,7 +11,7 @@ use pararoll_hull::{DtcParticulars, HullMesh, RegularWave};
 use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
-use crate::bench::best_of;
+use crate::best_of::best_of;
 
 /// The ship of the closure case (p2's damping, the polynomial example's γ and ρ).
 fn ship() -> RollShip {

@@ -3,10 +3,10 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::figures::closure_cases::ClosureResults;
-use crate::figures::p2_monte_carlo::RollMoments;
-use crate::figures::p2_shared::{EffectiveWaveRecords, P2Filter, P2Restoring};
 use crate::reference::Reference;
+use crate::shared_results::{
+    ClosureResults, EffectiveWaveRecords, P2Filter, P2Restoring, RollMoments,
+};
 use crate::study::P2Study;
 
 /// The shared inputs of the figure builders.

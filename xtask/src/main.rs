@@ -6,6 +6,7 @@
 
 mod bench;
 mod bench_bindings;
+mod best_of;
 mod catalogue;
 mod context;
 mod csv_table;
@@ -14,6 +15,7 @@ mod record_moments;
 mod reference;
 mod report;
 mod reproduce_figures;
+mod shared_results;
 mod study;
 
 use std::path::PathBuf;

@@ -19,6 +19,7 @@ use serde::Deserialize;
 
 use crate::context::Context;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
+use crate::shared_results::{Case, ClosureResults};
 
 /// The moments p2's tables list: (name, exponents of X1, X2, X3).
 pub const TABLE_MOMENTS: [(&str, [u8; 3]); 6] = [
@@ -36,41 +37,6 @@ const P2_DT_S: f64 = 0.01;
 const P2_TRANSIENT_S: f64 = 3000.0;
 /// Our consistent start: roll variance (5°)², the filter stationary, independent.
 const START_ROLL_DEG: f64 = 5.0;
-
-/// One closure solution.
-#[derive(Debug, Clone)]
-pub struct Case {
-    /// Equations and higher moments per evaluation.
-    pub equations: usize,
-    /// Higher moments computed per evaluation (0 when the solve failed).
-    pub higher: usize,
-    /// The moments of [`TABLE_MOMENTS`].
-    pub moments: [f64; 6],
-    /// E[X1ᵏ], k = 1…6, from the closure's cumulants (those above K zero).
-    pub roll_raw: [f64; 6],
-    /// How the state was obtained, in words.
-    pub method: String,
-    /// A stable root (not a time average or a stationary transient).
-    pub stable_root: bool,
-    /// Largest growth rate at the returned root and at the upright root, 1/s.
-    pub growth_root_per_s: Option<f64>,
-    /// Largest growth rate at the upright root, 1/s.
-    pub growth_upright_per_s: Option<f64>,
-    /// Relative peak-to-peak of E[X1²] over the last window of the transient.
-    pub oscillation: f64,
-    /// Wall time, s.
-    pub seconds: f64,
-    /// E[X1²] over time for the figures: (t_s, the six table moments).
-    pub transient: Option<(Vec<f64>, Vec<[f64; 6]>)>,
-}
-
-/// Every case: key (system, start, K) with system `fn0`, `fn0_paper`, `fn004`, `shared` and
-/// start `consistent` or `p2`.
-#[derive(Debug, Default)]
-pub struct ClosureResults {
-    /// The solutions.
-    pub cases: HashMap<(String, String, usize), Case>,
-}
 
 fn select(sys: &ClosedMomentSystem, m: &[f64]) -> [f64; 6] {
     std::array::from_fn(|i| {

@@ -8,13 +8,13 @@ use pararoll_risk::{
     RateEstimate, WaitingTime, paper_corrected_rate, paper_corrected_risk,
     probability_of_exceedance,
 };
-use pararoll_ship::{DrivenRoll, ForcedSpringPendulum, GmVariation, Restoring, RollModel};
+use pararoll_ship::{DrivenRoll, ForcedSpringPendulum};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, PiersonMoskowitz};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p1_vessel::{StandIn, stand_in};
+use crate::figures::p1_vessel::{StandIn, roll_model_for_p1, stand_in};
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::{Report, Status};
 use pararoll_plot::{LineChart, Series};
@@ -55,32 +55,6 @@ fn first_passage<const N: usize>(
         duration_h: MAX_DURATION_H,
         event: false,
     }
-}
-
-/// The C11-class hull's roll model for p1's seas: p2's damping at Fn = 0 and the hull's ΔGM
-/// curve over ±10 m of effective elevation as a table (held beyond it; p1's steepest seas reach
-/// past the ±6 m of p2's polynomial fit).
-pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
-    let restoring = p2_restoring(ctx)?;
-    let ship = &restoring.ship;
-    let y: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
-    let dgm: Vec<f64> = ship
-        .delta_gm_curve(&y, ship.perpendiculars().lpp_m())?
-        .into_iter()
-        .map(|p| p.1)
-        .collect();
-    let damping = ctx.p2.damping_fn0;
-    Ok(RollModel::new(
-        damping.beta1_per_s,
-        damping.beta3_s_per_rad2,
-        ctx.p2.omega0_rad_s(),
-        ship.particulars().gm_m,
-        Restoring::OddPolynomial(std::array::from_fn(|i| restoring.gz_fit.coefficients[i])),
-        GmVariation::Table {
-            y_m: y,
-            delta_gm_m: dgm,
-        },
-    )?)
 }
 
 /// Fig 1.10.

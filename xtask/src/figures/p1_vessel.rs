@@ -7,8 +7,8 @@ use std::ops::ControlFlow;
 
 use pararoll_integrate::rk4_integrate;
 use pararoll_ship::{
-    DrivenRoll, ForcedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
-    threshold_wave_amplitude_m,
+    DrivenRoll, ForcedSpringPendulum, GmVariation, Restoring, RollModel, SpringPendulum,
+    equivalent_pendulum_length_m, threshold_wave_amplitude_m,
 };
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, PiersonMoskowitz, encounter_frequency};
 use pararoll_synth::{AmplitudeRule, Superposition};
@@ -17,7 +17,6 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p1_fig1_10::roll_model_for_p1;
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::Report;
 use crate::report::Status;
@@ -115,6 +114,32 @@ fn interpolate(table: &[f64], omega: f64) -> f64 {
     }
     let (i, f) = (i as usize, u - i);
     table[i] * (1.0 - f) + table[i + 1] * f
+}
+
+/// The C11-class hull's roll model for p1's seas: p2's damping at Fn = 0 and the hull's ΔGM
+/// curve over ±10 m of effective elevation as a table (held beyond it; p1's steepest seas reach
+/// past the ±6 m of p2's polynomial fit).
+pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
+    let restoring = p2_restoring(ctx)?;
+    let ship = &restoring.ship;
+    let y: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
+    let dgm: Vec<f64> = ship
+        .delta_gm_curve(&y, ship.perpendiculars().lpp_m())?
+        .into_iter()
+        .map(|p| p.1)
+        .collect();
+    let damping = ctx.p2.damping_fn0;
+    Ok(RollModel::new(
+        damping.beta1_per_s,
+        damping.beta3_s_per_rad2,
+        ctx.p2.omega0_rad_s(),
+        ship.particulars().gm_m,
+        Restoring::OddPolynomial(std::array::from_fn(|i| restoring.gz_fit.coefficients[i])),
+        GmVariation::Table {
+            y_m: y,
+            delta_gm_m: dgm,
+        },
+    )?)
 }
 
 /// Fig 1.5: threshold wave amplitudes (p1 eqs 1.7–1.8) against wave frequency for three speeds.
@@ -265,7 +290,7 @@ struct SeaRun {
 /// Both models in the PM sea of `u10` (seed 1008), RK4 at `dt` for `duration` s.
 fn simulate_sea(
     v: &StandIn,
-    one_dof: &pararoll_ship::RollModel,
+    one_dof: &RollModel,
     lpp: f64,
     u10: f64,
     duration: f64,

@@ -7,9 +7,10 @@ use pararoll_risk::PdfFamily;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::closure_cases::{Case, TABLE_MOMENTS, case, closure_results};
-use crate::figures::p2_monte_carlo::{RollMoments, fitted_pdf_figure};
+use crate::figures::closure_cases::{TABLE_MOMENTS, case, closure_results};
+use crate::figures::p2_monte_carlo::fitted_pdf_figure;
 use crate::report::{Report, Status};
+use crate::shared_results::{Case, RollMoments};
 use crate::study::P2Study;
 use pararoll_plot::{LineChart, Series};
 

@@ -6,11 +6,9 @@ use std::collections::{BTreeMap, HashMap};
 use pararoll_filter::LinearFilter;
 
 use crate::context::Context;
-use crate::figures::closure_cases::{
-    Case, ClosureResults, case, closure_results, shared_coefficients,
-};
-use crate::figures::p2_monte_carlo::RollMoments;
+use crate::figures::closure_cases::{case, closure_results, shared_coefficients};
 use crate::report::Report;
+use crate::shared_results::{Case, ClosureResults, RollMoments};
 
 /// Closure of every order against the Monte Carlo of the same model: E[X1²], E[X1⁴], kurtosis.
 pub fn against_monte_carlo(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {

@@ -6,8 +6,9 @@ use pararoll_synth::{WelchOptions, WelchPsd};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::{P2Filter, effective_wave_records, p2_filter};
+use crate::figures::p2_shared::{effective_wave_records, p2_filter};
 use crate::report::Report;
+use crate::shared_results::P2Filter;
 use pararoll_plot::{LineChart, Series};
 
 /// Welch segment for S_SDE, samples of 0.1 s.

@@ -5,8 +5,9 @@ use pararoll_synth::{HistogramDensity, NonMemoryTransform, SampleMoments, WelchO
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::{P2Restoring, effective_wave_records, p2_restoring};
+use crate::figures::p2_shared::{effective_wave_records, p2_restoring};
 use crate::report::Report;
+use crate::shared_results::P2Restoring;
 use crate::study::P2Study;
 use pararoll_plot::{LineChart, Series};
 

@@ -21,6 +21,7 @@ use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::TABLE_MOMENTS;
 use crate::figures::p2_shared::{p2_filter, p2_restoring};
 use crate::report::{Report, Status};
+use crate::shared_results::RollMoments;
 use crate::study::Damping;
 
 const DURATION_S: f64 = 3600.0;
@@ -48,23 +49,6 @@ fn add_powers(powers: &mut [f64; 7], x: f64) {
         *p += v;
         v *= x;
     }
-}
-
-/// E[X1²], E[X1⁴] and the kurtosis E[X1⁴]/E[X1²]² of an ensemble, each (value, 95 % half-width):
-/// moments over all samples, intervals from the spread between realisations (the kurtosis's
-/// by the jackknife over realisations).
-#[derive(Debug, Clone)]
-pub struct RollMoments {
-    /// E[X1²], rad².
-    pub ex2: (f64, f64),
-    /// E[X1⁴], rad⁴.
-    pub ex4: (f64, f64),
-    /// Kurtosis (3 for a Gaussian).
-    pub kurtosis: (f64, f64),
-    /// Realisations.
-    pub realisations: usize,
-    /// The pooled histogram of X1.
-    pub histogram: RollHistogram,
 }
 
 pub(crate) fn roll_moments(all: &Runs) -> RollMoments {

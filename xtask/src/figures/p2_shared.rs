@@ -5,64 +5,15 @@ use std::f64::consts::PI;
 use std::time::Instant;
 
 use anyhow::Context as _;
-use pararoll_filter::{FilterFit, FitOptions, LinearFilter, Recording, Start, fit_filter};
-use pararoll_hull::{DtcParticulars, HullMesh, LoadedHull, RestoringSampling};
-use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc};
+use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter};
+use pararoll_hull::{DtcParticulars, HullMesh, RestoringSampling};
+use pararoll_spectra::{Discretisation, GrimEffectiveWave};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
-
-/// The sea state, its effective wave, our 6th-order fit and p2's Table 1 filter.
-#[derive(Debug)]
-pub struct P2Filter {
-    /// ITTC spectrum, H1/3 = 5 m, T01 = 9.99 s.
-    pub sea: Ittc,
-    /// Grim's effective wave for p2's L (Lpp), head seas, Fn = 0.
-    pub effective: GrimEffectiveWave<Ittc>,
-    /// The options of the fit (defaults of `FitOptions::new(6)`).
-    pub options: FitOptions,
-    /// Our fit.
-    pub fit: FilterFit,
-    /// Wall time of the fit, s.
-    pub fit_seconds: f64,
-    /// p2 Table 1's coefficients as a filter.
-    pub paper: LinearFilter,
-}
-
-/// 100 (quick: 10) one-hour effective-wave records by superposition and by the SDE.
-#[derive(Debug)]
-pub struct EffectiveWaveRecords {
-    /// Sample interval of the records, s.
-    pub dt_s: f64,
-    /// Superposition records (p2 eq 12, 1000 equal-energy components, FFT evaluation).
-    pub superposition: Vec<Vec<f64>>,
-    /// SDE records (our filter, Euler–Maruyama at 0.001 s, kept every 0.1 s).
-    pub sde: Vec<Vec<f64>>,
-}
-
-/// The C11-class hull from real lines (the DTC scaled affinely to the C11's Lpp, B and T and
-/// loaded to its GM), its GZ and ΔGM curves and their fits (γ of p2 eq 18, ρ of eq 19).
-#[derive(Debug)]
-pub struct P2Restoring {
-    /// The hull, loaded to p2's draught and GM.
-    pub ship: LoadedHull<HullMesh>,
-    /// Heel angles of the GZ curve, rad.
-    pub heels_rad: Vec<f64>,
-    /// GZ at those heels, m.
-    pub gz_m: Vec<f64>,
-    /// Odd 9th-order fit of GZ/GM (γ1…γ9).
-    pub gz_fit: pararoll_hull::PolynomialFit,
-    /// Effective-wave elevations amidships, m (trough positive).
-    pub elevations_m: Vec<f64>,
-    /// ΔGM at those elevations, m.
-    pub delta_gm_m: Vec<f64>,
-    /// 12th-order fit of ΔGM (ρ1…ρ12).
-    pub dgm_fit: pararoll_hull::PolynomialFit,
-    /// Wall time of reading the mesh and of the two curves with their fits, s.
-    pub seconds: (f64, f64),
-}
+use crate::shared_results::{EffectiveWaveRecords, P2Filter, P2Restoring};
 
 /// The DTC mesh shipped in the repository (data/dtc, provenance in docs/hull.md).
 pub fn dtc_mesh_path() -> std::path::PathBuf {

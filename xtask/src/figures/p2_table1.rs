@@ -3,8 +3,9 @@
 use pararoll_filter::fit_objective;
 
 use crate::context::Context;
-use crate::figures::p2_shared::{P2Filter, p2_filter};
+use crate::figures::p2_shared::p2_filter;
 use crate::report::Report;
+use crate::shared_results::P2Filter;
 
 /// Table 1 and the poles of p2 eq 11.
 pub fn coefficients(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
