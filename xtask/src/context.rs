@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 
 use crate::reference::Reference;
 use crate::shared_results::{
-    ClosureResults, EffectiveWaveRecords, P2Filter, P2Restoring, RollMoments,
+    ClosureResults, EffectiveWaveRecords, P2EncounterFilter, P2Filter, P2Restoring, RollMoments,
 };
 use crate::study::P2Study;
 
@@ -21,6 +21,8 @@ pub struct Context {
     pub p2: P2Study,
     /// p2's fitted effective-wave filter, computed once for every item that uses it.
     pub p2_filter: OnceLock<P2Filter>,
+    /// p2's Fn = 0.04 encounter spectrum and our filter fitted to it, computed once.
+    pub p2_filter_fn004: OnceLock<P2EncounterFilter>,
     /// p2's effective-wave records (superposition and SDE), computed once.
     pub p2_records: OnceLock<EffectiveWaveRecords>,
     /// The full-scale DTC mesh, read once.
@@ -46,6 +48,7 @@ impl Context {
             p2: P2Study::from_reference(&reference)?,
             reference,
             p2_filter: OnceLock::new(),
+            p2_filter_fn004: OnceLock::new(),
             p2_records: OnceLock::new(),
             dtc_mesh: OnceLock::new(),
             p2_restoring: OnceLock::new(),

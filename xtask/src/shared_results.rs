@@ -8,7 +8,7 @@ use std::collections::HashMap;
 use pararoll_assess::RollHistogram;
 use pararoll_filter::{FilterFit, FitOptions, LinearFilter};
 use pararoll_hull::{HullMesh, LoadedHull};
-use pararoll_spectra::{GrimEffectiveWave, Ittc};
+use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
 /// The sea state, its effective wave, our 6th-order fit and p2's Table 1 filter.
 #[derive(Debug)]
@@ -110,4 +110,14 @@ pub struct RollMoments {
     pub realisations: usize,
     /// The pooled histogram of X1.
     pub histogram: RollHistogram,
+}
+
+/// The Fn = 0.04 case of p2 Table 6: Grim's effective wave in head seas at the encounter
+/// frequency of Fn = 0.04, and our 6th-order fit to it.
+#[derive(Debug)]
+pub struct P2EncounterFilter {
+    /// The encounter spectrum of the effective wave, Fn = 0.04, head seas.
+    pub encounter: EncounterSpectrum<GrimEffectiveWave<Ittc>>,
+    /// Our fit (defaults of `FitOptions::new(6)`).
+    pub fit: FilterFit,
 }

@@ -3,9 +3,7 @@
 //! system) p2's own start at order 2 and the consistent start at orders 2, 3 and 4, computed
 //! once per run through the closure crate's steady state.
 
-use pararoll_numeric::GRAVITY_M_S2;
 use std::collections::HashMap;
-use std::f64::consts::PI;
 use std::time::Instant;
 
 use anyhow::Context as _;
@@ -13,12 +11,11 @@ use pararoll_closure::{
     ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
     cumulants_from_moments, moments_from_cumulants, up_to_order,
 };
-use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
-use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave};
+use pararoll_filter::LinearFilter;
 use serde::Deserialize;
 
 use crate::context::Context;
-use crate::figures::p2_shared::{p2_filter, p2_restoring};
+use crate::figures::p2_shared::{p2_filter, p2_filter_fn004, p2_restoring};
 use crate::shared_results::{Case, ClosureResults};
 
 /// The moments p2's tables list: (name, exponents of X1, X2, X3).
@@ -216,7 +213,6 @@ pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
 fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoefficients)>> {
     let p2 = p2_filter(ctx)?;
     let restoring = p2_restoring(ctx)?;
-    let lpp = restoring.ship.perpendiculars().lpp_m();
     let coefficients = |beta1: f64, f: &LinearFilter| -> anyhow::Result<RollFilterCoefficients> {
         Ok(RollFilterCoefficients {
             beta1,
@@ -229,10 +225,7 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
             k: f.k(),
         })
     };
-    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
-    let sea = ctx.p2.sea()?;
-    let encounter = EncounterSpectrum::new(GrimEffectiveWave::new(sea, lpp, PI)?, speed, PI)?;
-    let fit_004 = fit_filter(&encounter, FitOptions::new(6))?.filter;
+    let fit_004 = &p2_filter_fn004(ctx)?.fit.filter;
     Ok(vec![
         (
             "fn0",
@@ -244,7 +237,7 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
         ),
         (
             "fn004",
-            coefficients(ctx.p2.damping_fn004.beta1_per_s, &fit_004)?,
+            coefficients(ctx.p2.damping_fn004.beta1_per_s, fit_004)?,
         ),
         ("shared", shared_coefficients()?),
     ])

@@ -4,22 +4,19 @@
 //! real lines; and p2 Figs 12,
 //! 13, 15 and 16, drawn from the same ensembles.
 
-use pararoll_numeric::GRAVITY_M_S2;
-use std::f64::consts::PI;
-
 use pararoll_assess::{RollEnsemble, RollHistogram};
-use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
+use pararoll_filter::LinearFilter;
 use pararoll_integrate::{Ensemble, RunningMoments, rk4_step};
 use pararoll_plot::{LineChart, Series};
 use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
-use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave};
+use pararoll_spectra::Discretisation;
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::TABLE_MOMENTS;
-use crate::figures::p2_shared::{p2_filter, p2_restoring};
+use crate::figures::p2_shared::{p2_filter, p2_filter_fn004, p2_restoring};
 use crate::report::{Report, Status};
 use crate::shared_results::RollMoments;
 use crate::study::Damping;
@@ -224,13 +221,11 @@ pub(crate) fn sde_runs(
 pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let p2 = p2_filter(ctx)?;
     let realisations = ctx.realisations(100, 10);
-    let lpp = ctx.p2.effective_wave_length_m;
-    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
-    let encounter =
-        EncounterSpectrum::new(GrimEffectiveWave::new(ctx.p2.sea()?, lpp, PI)?, speed, PI)?;
-    let fit_004 = fit_filter(&encounter, FitOptions::new(6))?;
+    let fn004 = p2_filter_fn004(ctx)?;
     report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (C11-class hull, real lines)").text(&format!(
-        "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull is fuller than the C11 (Cb 0.661 against 0.562) and its ΔGM curve is not the C11's (which is not public), so the level of E[X1²] is not expected to match p2's; it is quoted as measured, never tuned."
+        "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull is fuller than the C11 (Cb {} against {}) and its ΔGM curve is not the C11's (which is not public), so the level of E[X1²] is not expected to match p2's; it is quoted as measured, never tuned.",
+        pararoll_hull::DtcParticulars::PUBLISHED.cb,
+        ctx.p2.c11.cb
     ));
     let mut simulated = Vec::with_capacity(2);
     for (id, fn_key, table, damping, filter, spectrum_encounter) in [
@@ -247,13 +242,13 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "fn004",
             "table6_Fn0.04",
             ctx.p2.damping_fn004,
-            &fit_004.filter,
+            &fn004.fit.filter,
             true,
         ),
     ] {
         let m = model(ctx, damping)?;
         let sup = if spectrum_encounter {
-            superposition_runs(&m, &encounter, realisations, 41)?
+            superposition_runs(&m, &fn004.encounter, realisations, 41)?
         } else {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };

@@ -7,13 +7,14 @@ use std::time::Instant;
 use anyhow::Context as _;
 use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter};
 use pararoll_hull::{DtcParticulars, HullMesh, RestoringSampling};
-use pararoll_spectra::{Discretisation, GrimEffectiveWave};
+use pararoll_numeric::GRAVITY_M_S2;
+use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
-use crate::shared_results::{EffectiveWaveRecords, P2Filter, P2Restoring};
+use crate::shared_results::{EffectiveWaveRecords, P2EncounterFilter, P2Filter, P2Restoring};
 
 /// The DTC mesh shipped in the repository (data/dtc, provenance in docs/hull.md).
 pub fn dtc_mesh_path() -> std::path::PathBuf {
@@ -110,6 +111,22 @@ pub fn p2_filter(ctx: &Context) -> anyhow::Result<&P2Filter> {
         paper,
     });
     ctx.p2_filter.get().context("filter cache")
+}
+
+/// The Fn = 0.04 encounter spectrum (Lpp of p2, head seas) and our fit to it, on first use.
+pub fn p2_filter_fn004(ctx: &Context) -> anyhow::Result<&P2EncounterFilter> {
+    if let Some(f) = ctx.p2_filter_fn004.get() {
+        return Ok(f);
+    }
+    let lpp = ctx.p2.effective_wave_length_m;
+    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
+    let encounter =
+        EncounterSpectrum::new(GrimEffectiveWave::new(ctx.p2.sea()?, lpp, PI)?, speed, PI)?;
+    let fit = fit_filter(&encounter, FitOptions::new(6))?;
+    let _ = ctx
+        .p2_filter_fn004
+        .set(P2EncounterFilter { encounter, fit });
+    ctx.p2_filter_fn004.get().context("Fn = 0.04 filter cache")
 }
 
 /// The shared records, simulated on first use, in parallel over realisations; each record is
