@@ -66,7 +66,7 @@ fn linear_systems_are_exact_at_every_order() {
     a8[(1, 2)] = 0.05;
     let mut b8 = DMatrix::<f64>::zeros(8, 1);
     b8[(4, 0)] = b[(2, 0)];
-    let exact = pararoll_filter::solve_lyapunov(&a8, &(&b8 * b8.transpose())).unwrap();
+    let exact = pararoll_numeric::solve_lyapunov(&a8, &(&b8 * b8.transpose())).unwrap();
     let sde8 = linear_sde(&a8, &b8);
     for k in [2usize, 3] {
         let sys = ClosedMomentSystem::new(&sde8, k).unwrap();

@@ -5,9 +5,9 @@ use argmin::solver::neldermead::NelderMead;
 use nalgebra::{DMatrix, DVector};
 use pararoll_spectra::{CumulativeEnergy, Spectrum, peak_frequency};
 
-use crate::lyapunov::solve_lyapunov;
 use crate::quadratic_factors::QuadraticFactors;
 use crate::{FilterError, LinearFilter};
+use pararoll_numeric::solve_lyapunov;
 
 /// How the squared errors of the fit are weighted across the band.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

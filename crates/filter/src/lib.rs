@@ -14,7 +14,8 @@
 //!   [`LinearFilter::exact_discretisation`] (Van Loan).
 //! - Fitting: [`fit_filter`] with [`FitOptions`] under the stability constraint, and
 //!   [`fit_objective`] to score any filter the same way.
-//! - Small linear-algebra pieces: [`solve_lyapunov`], [`polynomial_roots`].
+//! - [`poles_of`]: the roots of a denominator as [`Pole`]s (the linear algebra itself,
+//!   Lyapunov and polynomial roots, is `pararoll-numeric`'s).
 //!
 //! ## Example
 //!
@@ -35,7 +36,6 @@
 mod error;
 mod fit;
 mod linear_filter;
-mod lyapunov;
 mod poles;
 mod quadratic_factors;
 mod simulation;
@@ -44,7 +44,6 @@ mod stationary_sampler;
 pub use error::FilterError;
 pub use fit::{FilterFit, FitOptions, Weighting, fit_filter, fit_objective};
 pub use linear_filter::LinearFilter;
-pub use lyapunov::solve_lyapunov;
-pub use poles::{Pole, polynomial_roots};
+pub use poles::{Pole, poles_of};
 pub use simulation::{ExactDiscretisation, MAX_SAMPLES, Recording, Start};
 pub use stationary_sampler::StationarySampler;

@@ -1,12 +1,11 @@
 //! The continuous linear filter of even order n = 2m (p2 eqs 7–11, 29–32).
 
 use nalgebra::{Complex, DMatrix};
-use pararoll_numeric::positive;
+use pararoll_numeric::{positive, solve_lyapunov};
 use pararoll_spectra::{SpectralShape, Spectrum};
 
 use crate::FilterError;
-use crate::lyapunov::solve_lyapunov;
-use crate::poles::{Pole, polynomial_roots};
+use crate::poles::{Pole, poles_of};
 
 /// The filter x^{(n)} + α_1 x^{(n−1)} + … + α_n x = k√π (d/dt)^{m} Ẇ, n = 2m, driven by a
 /// standard Wiener process W (p2 eq 7 for n = 6; eqs 29–32 for n = 2, 4).
@@ -54,7 +53,7 @@ impl LinearFilter {
             });
         }
         positive("k", k)?;
-        let poles = polynomial_roots(&alpha);
+        let poles = poles_of(&alpha);
         if let Some(p) = poles.iter().find(|p| !(p.re < 0.0)) {
             return Err(FilterError::Unstable { re: p.re, im: p.im });
         }
@@ -117,6 +116,7 @@ impl LinearFilter {
     pub fn stationary_covariance(&self) -> Result<DMatrix<f64>, FilterError> {
         let (a, b) = self.state_space();
         solve_lyapunov(&a, &(&b * b.transpose()))
+            .map_err(|_| FilterError::LinearAlgebra("singular Lyapunov system"))
     }
 
     /// Var x_1 = P_11, which equals ∫₀^∞ S_n dω; m² for an elevation.

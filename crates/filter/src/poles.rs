@@ -1,6 +1,6 @@
 //! Roots of the filter denominator (p2 eq 11).
 
-use nalgebra::DMatrix;
+use pararoll_numeric::polynomial_roots;
 
 /// A root of the denominator s^n + α_1 s^{n−1} + … + α_n (p2 eq 11).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,27 +23,14 @@ impl Pole {
     }
 }
 
-/// Roots of s^n + c_1 s^{n−1} + … + c_n, from the eigenvalues of its companion matrix, sorted by
-/// imaginary part then real part.
-pub fn polynomial_roots(coefficients: &[f64]) -> Vec<Pole> {
-    let n = coefficients.len();
-    if n == 0 {
-        return Vec::new();
-    }
-    let mut companion = DMatrix::<f64>::zeros(n, n);
-    for (j, c) in coefficients.iter().enumerate() {
-        companion[(0, j)] = -c;
-    }
-    for i in 1..n {
-        companion[(i, i - 1)] = 1.0;
-    }
-    let mut roots: Vec<Pole> = companion
-        .complex_eigenvalues()
-        .iter()
+/// Roots of s^n + α_1 s^{n−1} + … + α_n (`alpha` = α_1 … α_n) as poles, sorted by imaginary
+/// part then real part (the companion-matrix eigenvalues of
+/// [`pararoll_numeric::polynomial_roots`]).
+pub fn poles_of(alpha: &[f64]) -> Vec<Pole> {
+    polynomial_roots(alpha)
+        .into_iter()
         .map(|z| Pole { re: z.re, im: z.im })
-        .collect();
-    roots.sort_by(|a, b| a.im.total_cmp(&b.im).then(a.re.total_cmp(&b.re)));
-    roots
+        .collect()
 }
 
 #[cfg(test)]
@@ -53,7 +40,7 @@ mod tests {
     #[test]
     fn roots_of_a_known_quadratic_product() {
         // (s² + 0.2 s + 1)(s + 2) = s³ + 2.2 s² + 1.4 s + 2
-        let r = polynomial_roots(&[2.2, 1.4, 2.0]);
+        let r = poles_of(&[2.2, 1.4, 2.0]);
         assert_eq!(r.len(), 3);
         let real = r.iter().find(|p| p.im.abs() < 1e-9).unwrap();
         assert!((real.re + 2.0).abs() < 1e-10);

@@ -30,6 +30,18 @@ pub enum NumericError {
         /// Where the non-finite value was met, in the integrand's unit.
         x: f64,
     },
+    /// Matrices whose sizes do not fit the equation.
+    #[error("mismatched dimensions: {what}")]
+    Dimensions {
+        /// What had to hold.
+        what: &'static str,
+    },
+    /// A linear system without a unique solution.
+    #[error("singular system: {what}")]
+    Singular {
+        /// Which system, and why it is singular.
+        what: &'static str,
+    },
     /// Adaptive quadrature did not reach the requested tolerance.
     #[error(
         "quadrature did not reach relative tolerance {tolerance:e}: estimated error {error_estimate:e} \

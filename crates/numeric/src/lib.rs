@@ -7,6 +7,9 @@
 //! cumulative energy); the risk crate integrates fitted PDFs; filter and synth integrate
 //! autocovariances and band shares.
 //!
+//! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
+//! [`polynomial_roots`] (companion-matrix eigenvalues).
+//!
 //! One validator set for scalar parameters ([`positive`], [`non_negative`], [`finite`],
 //! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
 //! type has an `OutOfRange { name, value, allowed }` variant and converts from it.
@@ -33,11 +36,15 @@
 
 mod constants;
 mod error;
+mod lyapunov;
+mod polynomial_roots;
 mod quadrature;
 mod validate;
 
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
+pub use lyapunov::solve_lyapunov;
+pub use polynomial_roots::polynomial_roots;
 pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,
 };

@@ -2,16 +2,22 @@
 
 use nalgebra::DMatrix;
 
-use crate::FilterError;
+use crate::NumericError;
 
 /// Solves A P + P Aᵀ + Q = 0 for P by the Kronecker form (I ⊗ A + A ⊗ I) vec P = −vec Q with an
 /// LU decomposition (n² unknowns; fine for the filter orders used here, n ≤ 16). For a stable
 /// A and Q = B Bᵀ, P is the stationary covariance of dx = A x dt + B dW.
 ///
 /// # Errors
-/// [`FilterError::LinearAlgebra`] when the system is singular (A has eigenvalues λ_i + λ_j = 0).
-pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, FilterError> {
+/// [`NumericError::Dimensions`] unless A and Q are square of one size;
+/// [`NumericError::Singular`] when the system is singular (A has eigenvalues λ_i + λ_j = 0).
+pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, NumericError> {
     let n = a.nrows();
+    if a.ncols() != n || q.shape() != (n, n) {
+        return Err(NumericError::Dimensions {
+            what: "A and Q of the Lyapunov equation must be square of one size",
+        });
+    }
     let mut big = DMatrix::<f64>::zeros(n * n, n * n);
     // vec P is column-major: P_ij at index j n + i.
     for i in 0..n {
@@ -26,10 +32,9 @@ pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>
         }
     }
     let rhs = DMatrix::from_iterator(n * n, 1, q.iter().map(|v| -v));
-    let solution = big
-        .lu()
-        .solve(&rhs)
-        .ok_or(FilterError::LinearAlgebra("singular Lyapunov system"))?;
+    let solution = big.lu().solve(&rhs).ok_or(NumericError::Singular {
+        what: "the Lyapunov system (A has eigenvalues λ_i + λ_j = 0)",
+    })?;
     let p = DMatrix::from_iterator(n, n, solution.iter().copied());
     // Symmetrise away round-off.
     Ok((&p + p.transpose()) * 0.5)
@@ -56,5 +61,21 @@ mod tests {
         let p = solve_lyapunov(&a, &q).unwrap();
         let r = &a * &p + &p * a.transpose() + q;
         assert!(r.amax() < 1e-13);
+    }
+
+    #[test]
+    fn mismatched_or_singular_systems_are_errors() {
+        let a = DMatrix::from_element(2, 3, -1.0);
+        let q = DMatrix::identity(2, 2);
+        assert!(matches!(
+            solve_lyapunov(&a, &q),
+            Err(NumericError::Dimensions { .. })
+        ));
+        // λ = ±i: λ_1 + λ_2 = 0.
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0, 0.0]);
+        assert!(matches!(
+            solve_lyapunov(&a, &q),
+            Err(NumericError::Singular { .. })
+        ));
     }
 }
