@@ -221,7 +221,17 @@ impl SimulateCommand {
         let shard = self.shard.as_deref().map(parse_shard).transpose()?;
         let cfg = checked_config(&text)
             .with_context(|| format!("{}: invalid simulation file", self.config.display()))?;
-        let tracker = || Tracker {
+        check_shard(&cfg, shard)?;
+        let (names, results) = simulate(&cfg, shard)?;
+        write_output(out, &cfg, &text, shard, &names, &results)?;
+        blow_ups(&results)
+    }
+}
+
+impl Tracker {
+    /// A tracker of the roll statistics and rows `cfg` asks for.
+    fn for_config(cfg: &SimulateConfig) -> Self {
+        Tracker {
             roll: RunningMoments::new(),
             max_roll: 0.0,
             exceedance: None,
@@ -230,254 +240,296 @@ impl SimulateCommand {
             rows: Vec::new(),
             keep_rows: cfg.output == OutputKind::Csv,
             every: cfg.record_every,
-        };
-        let deterministic = |r: &Realisation| -> anyhow::Result<()> {
-            if cfg.realisations > 1 {
-                bail!(
-                    "realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")"
-                );
-            }
-            let _ = r;
-            Ok(())
-        };
-        let (names, results): (Vec<&str>, Vec<Realisation>) = match &cfg.model {
-            ModelConfig::Mathieu {
-                b,
-                c,
-                d,
-                omega,
-                initial,
-            } => {
-                let m = DampedMathieu::new(*b, *c, *d, *omega)?;
-                let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
-                let r = run_ode(&sys, *initial, &cfg, 0, tracker());
-                deterministic(&r)?;
-                (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
-            }
-            ModelConfig::ParametricPendulum {
-                b,
-                omega0,
-                h,
-                omega,
-                initial,
-            } => {
-                let p = ParametricPendulum::new(*b, *omega0, *h, *omega)?;
-                let r = run_ode(&p, *initial, &cfg, 0, tracker());
-                deterministic(&r)?;
-                (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
-            }
-            ModelConfig::SpringPendulum {
-                mass_kg,
-                pendulum_mass_kg,
-                length_m,
-                stiffness_n_m,
-                heave_damping,
-                roll_damping,
-                amplitude_m,
-                omega,
-                initial,
-            } => {
-                let sp = SpringPendulum {
-                    mass_m_kg: *mass_kg,
-                    pendulum_mass_kg: *pendulum_mass_kg,
-                    length_m: *length_m,
-                    stiffness_n_m: *stiffness_n_m,
-                    heave_damping: *heave_damping,
-                    roll_damping: *roll_damping,
-                    amplitude_m: *amplitude_m,
-                    omega: *omega,
-                }
-                .validated()?;
-                let r = run_ode(&sp, *initial, &cfg, 2, tracker());
-                deterministic(&r)?;
-                (
-                    vec!["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"],
-                    vec![r],
-                )
-            }
-            ModelConfig::SpringDoublePendulum {
-                mass_kg,
-                stiffness_n_m,
-                heave_damping,
-                pendulum_mass_kg,
-                length_m,
-                pendulum_damping,
-                initial,
-            } => {
-                let sdp = SpringDoublePendulum {
-                    mass_kg: *mass_kg,
-                    stiffness_n_m: *stiffness_n_m,
-                    heave_damping: *heave_damping,
-                    pendulum_mass_kg: *pendulum_mass_kg,
-                    length_m: *length_m,
-                    pendulum_damping: *pendulum_damping,
-                }
-                .validated()?;
-                let r = run_ode(&sdp, *initial, &cfg, 2, tracker());
-                deterministic(&r)?;
-                (
-                    vec![
-                        "z_m",
-                        "z_dot_m_s",
-                        "phi1_rad",
-                        "phi1_dot_rad_s",
-                        "phi2_rad",
-                        "phi2_dot_rad_s",
-                    ],
-                    vec![r],
-                )
-            }
-            ModelConfig::Roll {
-                beta1,
-                beta3,
-                omega0,
-                gm_m,
-                gamma,
-                rho,
-                initial,
-                excitation,
-            } => {
-                let model = RollModel::new(
-                    *beta1,
-                    *beta3,
-                    *omega0,
-                    *gm_m,
-                    Restoring::OddPolynomial(*gamma),
-                    GmVariation::Polynomial(rho.clone()),
-                )?;
-                match excitation {
-                    ExcitationConfig::Regular { amplitude_m, omega } => {
-                        let (a, w) = (*amplitude_m, *omega);
-                        let sys = DrivenRoll {
-                            model: &model,
-                            excitation: move |t: f64| a * (w * t).cos(),
-                        };
-                        let r = run_ode(&sys, *initial, &cfg, 0, tracker());
-                        deterministic(&r)?;
-                        (vec!["phi_rad", "phi_dot_rad_s"], vec![r])
-                    }
-                    ExcitationConfig::Filter { alpha, k } => {
-                        let filter = LinearFilter::new(alpha.clone(), *k)?;
-                        if filter.order() != 6 {
-                            bail!(
-                                "model.excitation: the roll + filter SDE is built for p2's 6th-order filter; got order {}",
-                                filter.order()
-                            );
-                        }
-                        let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter)?;
-                        let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
-                        let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
-                        let ensemble = Ensemble {
-                            realisations: cfg.realisations,
-                            seed: cfg.seed,
-                        };
-                        let run = |index: usize, rng: &mut rand_xoshiro::Xoshiro256PlusPlus| {
-                            let mut tr = tracker();
-                            let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-                            tr.observe(0, 0.0, &x, 0);
-                            for i in 1..=steps {
-                                x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
-                                if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
-                                    break;
-                                }
-                            }
-                            tr.finish(index)
-                        };
-                        let bar = crate::progress::bar(cfg.realisations, "realisations");
-                        let tell = |done: usize, _: usize| bar.set_position(done as u64);
-                        let results = match shard {
-                            Some((i, n)) => ensemble
-                                .run_shard(i, n, run, Some(&tell))
-                                .into_iter()
-                                .map(|(_, r)| r)
-                                .collect(),
-                            None => ensemble.run(run, Some(&tell)),
-                        };
-                        bar.finish_and_clear();
-                        (
-                            vec![
-                                "phi_rad",
-                                "phi_dot_rad_s",
-                                "y1_m",
-                                "y2",
-                                "y3",
-                                "y4",
-                                "y5",
-                                "y6",
-                            ],
-                            results,
-                        )
-                    }
-                }
-            }
-        };
-        if shard.is_some()
-            && (cfg.output != OutputKind::Summary
-                || !matches!(
-                    cfg.model,
-                    ModelConfig::Roll {
-                        excitation: ExcitationConfig::Filter { .. },
-                        ..
-                    }
-                ))
-        {
-            bail!(
-                "--shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)"
-            );
         }
-        let blown: Vec<String> = results
-            .iter()
-            .filter_map(|r| {
-                r.blew_up_at_s
-                    .map(|t| format!("realisation {} at t = {t} s", r.realisation))
-            })
-            .collect();
-        match cfg.output {
-            OutputKind::Csv => {
-                writeln!(out, "realisation,t_s,{}", names.join(","))?;
-                for r in &results {
-                    for (t, x) in &r.rows {
-                        let values: Vec<String> = x.iter().map(f64::to_string).collect();
-                        writeln!(out, "{},{},{}", r.realisation, t, values.join(","))?;
-                    }
-                }
-            }
-            OutputKind::Summary if shard.is_some() => {
-                let (i, n) = shard.unwrap_or((0, 1));
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &serde_json::json!({
-                        "pararoll_partial": 1,
-                        "config_fingerprint": config_fingerprint(&text),
-                        "realisations_total": cfg.realisations,
-                        "shard": i,
-                        "shards": n,
-                        "threshold_deg": cfg.threshold_deg,
-                        "realisations": results,
-                    }),
-                )?;
-                writeln!(out)?;
-            }
-            OutputKind::Summary => {
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &serde_json::json!({
-                        "threshold_deg": cfg.threshold_deg,
-                        "realisations": results,
-                    }),
-                )?;
-                writeln!(out)?;
-            }
-        }
-        if !blown.is_empty() {
-            bail!(
-                "the state left the finite range in {} of {} realisation(s) ({}{}): their rows stop there and their statistics cover only the time before; lower dt_s or check the model's parameters",
-                blown.len(),
-                results.len(),
-                blown[..blown.len().min(3)].join(", "),
-                if blown.len() > 3 { ", …" } else { "" }
-            );
-        }
-        Ok(())
     }
+}
+
+/// One deterministic realisation; refused when the file asks for more than one.
+fn deterministic(cfg: &SimulateConfig, r: Realisation) -> anyhow::Result<Vec<Realisation>> {
+    if cfg.realisations > 1 {
+        bail!("realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")");
+    }
+    Ok(vec![r])
+}
+
+/// The names of a model's states, in row order.
+type StateNames = Vec<&'static str>;
+
+/// Runs the model of `cfg`: its state names and one result per realisation (of the shard,
+/// with one).
+fn simulate(
+    cfg: &SimulateConfig,
+    shard: Option<(usize, usize)>,
+) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
+    let tracker = || Tracker::for_config(cfg);
+    Ok(match &cfg.model {
+        ModelConfig::Mathieu {
+            b,
+            c,
+            d,
+            omega,
+            initial,
+        } => {
+            let m = DampedMathieu::new(*b, *c, *d, *omega)?;
+            let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
+            let r = run_ode(&sys, *initial, cfg, 0, tracker());
+            (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+        }
+        ModelConfig::ParametricPendulum {
+            b,
+            omega0,
+            h,
+            omega,
+            initial,
+        } => {
+            let p = ParametricPendulum::new(*b, *omega0, *h, *omega)?;
+            let r = run_ode(&p, *initial, cfg, 0, tracker());
+            (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+        }
+        ModelConfig::SpringPendulum { .. } | ModelConfig::SpringDoublePendulum { .. } => {
+            simulate_spring_pendulum(cfg)?
+        }
+        ModelConfig::Roll {
+            beta1,
+            beta3,
+            omega0,
+            gm_m,
+            gamma,
+            rho,
+            initial,
+            excitation,
+        } => {
+            let model = RollModel::new(
+                *beta1,
+                *beta3,
+                *omega0,
+                *gm_m,
+                Restoring::OddPolynomial(*gamma),
+                GmVariation::Polynomial(rho.clone()),
+            )?;
+            match excitation {
+                ExcitationConfig::Regular { amplitude_m, omega } => {
+                    let (a, w) = (*amplitude_m, *omega);
+                    let sys = DrivenRoll {
+                        model: &model,
+                        excitation: move |t: f64| a * (w * t).cos(),
+                    };
+                    let r = run_ode(&sys, *initial, cfg, 0, tracker());
+                    (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+                }
+                ExcitationConfig::Filter { alpha, k } => {
+                    let filter = LinearFilter::new(alpha.clone(), *k)?;
+                    simulate_roll_filter(cfg, shard, &model, &filter, *initial)?
+                }
+            }
+        }
+    })
+}
+
+/// p1's spring-pendulum (eq 1.5) or spring–double pendulum (eq 1.12), one realisation by RK4.
+fn simulate_spring_pendulum(
+    cfg: &SimulateConfig,
+) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
+    let tracker = Tracker::for_config(cfg);
+    Ok(match &cfg.model {
+        ModelConfig::SpringPendulum {
+            mass_kg,
+            pendulum_mass_kg,
+            length_m,
+            stiffness_n_m,
+            heave_damping,
+            roll_damping,
+            amplitude_m,
+            omega,
+            initial,
+        } => {
+            let sp = SpringPendulum {
+                mass_m_kg: *mass_kg,
+                pendulum_mass_kg: *pendulum_mass_kg,
+                length_m: *length_m,
+                stiffness_n_m: *stiffness_n_m,
+                heave_damping: *heave_damping,
+                roll_damping: *roll_damping,
+                amplitude_m: *amplitude_m,
+                omega: *omega,
+            }
+            .validated()?;
+            let r = run_ode(&sp, *initial, cfg, 2, tracker);
+            (
+                vec!["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"],
+                deterministic(cfg, r)?,
+            )
+        }
+        ModelConfig::SpringDoublePendulum {
+            mass_kg,
+            stiffness_n_m,
+            heave_damping,
+            pendulum_mass_kg,
+            length_m,
+            pendulum_damping,
+            initial,
+        } => {
+            let sdp = SpringDoublePendulum {
+                mass_kg: *mass_kg,
+                stiffness_n_m: *stiffness_n_m,
+                heave_damping: *heave_damping,
+                pendulum_mass_kg: *pendulum_mass_kg,
+                length_m: *length_m,
+                pendulum_damping: *pendulum_damping,
+            }
+            .validated()?;
+            let r = run_ode(&sdp, *initial, cfg, 2, tracker);
+            (
+                vec![
+                    "z_m",
+                    "z_dot_m_s",
+                    "phi1_rad",
+                    "phi1_dot_rad_s",
+                    "phi2_rad",
+                    "phi2_dot_rad_s",
+                ],
+                deterministic(cfg, r)?,
+            )
+        }
+        _ => bail!("not a spring-pendulum model"),
+    })
+}
+
+/// The roll model driven by p2's 6th-order filter: the 8-state Itô system of p2 eq 20 as an
+/// ensemble by Euler–Maruyama, the filter starting at rest, each realisation from its own
+/// generator (the same results for any thread count or shard).
+fn simulate_roll_filter(
+    cfg: &SimulateConfig,
+    shard: Option<(usize, usize)>,
+    model: &RollModel,
+    filter: &LinearFilter,
+    initial: [f64; 2],
+) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
+    if filter.order() != 6 {
+        bail!(
+            "model.excitation: the roll + filter SDE is built for p2's 6th-order filter; got order {}",
+            filter.order()
+        );
+    }
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
+    let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
+    let ensemble = Ensemble {
+        realisations: cfg.realisations,
+        seed: cfg.seed,
+    };
+    let run = |index: usize, rng: &mut rand_xoshiro::Xoshiro256PlusPlus| {
+        let mut tr = Tracker::for_config(cfg);
+        let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        tr.observe(0, 0.0, &x, 0);
+        for i in 1..=steps {
+            x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
+            if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
+                break;
+            }
+        }
+        tr.finish(index)
+    };
+    let bar = crate::progress::bar(cfg.realisations, "realisations");
+    let tell = |done: usize, _: usize| bar.set_position(done as u64);
+    let results = match shard {
+        Some((i, n)) => ensemble
+            .run_shard(i, n, run, Some(&tell))
+            .into_iter()
+            .map(|(_, r)| r)
+            .collect(),
+        None => ensemble.run(run, Some(&tell)),
+    };
+    bar.finish_and_clear();
+    let names = vec![
+        "phi_rad",
+        "phi_dot_rad_s",
+        "y1_m",
+        "y2",
+        "y3",
+        "y4",
+        "y5",
+        "y6",
+    ];
+    Ok((names, results))
+}
+
+/// `--shard` needs summary output of an ensemble (a roll model with a filter excitation).
+fn check_shard(cfg: &SimulateConfig, shard: Option<(usize, usize)>) -> anyhow::Result<()> {
+    let ensemble = matches!(
+        cfg.model,
+        ModelConfig::Roll {
+            excitation: ExcitationConfig::Filter { .. },
+            ..
+        }
+    );
+    if shard.is_some() && (cfg.output != OutputKind::Summary || !ensemble) {
+        bail!(
+            "--shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)"
+        );
+    }
+    Ok(())
+}
+
+/// Writes the CSV rows, or the JSON summary (a partial one for `pararoll merge` with a shard).
+fn write_output(
+    out: &mut dyn Write,
+    cfg: &SimulateConfig,
+    text: &str,
+    shard: Option<(usize, usize)>,
+    names: &[&str],
+    results: &[Realisation],
+) -> anyhow::Result<()> {
+    match cfg.output {
+        OutputKind::Csv => {
+            writeln!(out, "realisation,t_s,{}", names.join(","))?;
+            for r in results {
+                for (t, x) in &r.rows {
+                    let values: Vec<String> = x.iter().map(f64::to_string).collect();
+                    writeln!(out, "{},{},{}", r.realisation, t, values.join(","))?;
+                }
+            }
+        }
+        OutputKind::Summary => {
+            let summary = match shard {
+                Some((i, n)) => serde_json::json!({
+                    "pararoll_partial": 1,
+                    "config_fingerprint": config_fingerprint(text),
+                    "realisations_total": cfg.realisations,
+                    "shard": i,
+                    "shards": n,
+                    "threshold_deg": cfg.threshold_deg,
+                    "realisations": results,
+                }),
+                None => serde_json::json!({
+                    "threshold_deg": cfg.threshold_deg,
+                    "realisations": results,
+                }),
+            };
+            serde_json::to_writer_pretty(&mut *out, &summary)?;
+            writeln!(out)?;
+        }
+    }
+    Ok(())
+}
+
+/// An error, after the output is written, when a state left the finite range.
+fn blow_ups(results: &[Realisation]) -> anyhow::Result<()> {
+    let blown: Vec<String> = results
+        .iter()
+        .filter_map(|r| {
+            r.blew_up_at_s
+                .map(|t| format!("realisation {} at t = {t} s", r.realisation))
+        })
+        .collect();
+    if !blown.is_empty() {
+        bail!(
+            "the state left the finite range in {} of {} realisation(s) ({}{}): their rows stop there and their statistics cover only the time before; lower dt_s or check the model's parameters",
+            blown.len(),
+            results.len(),
+            blown[..blown.len().min(3)].join(", "),
+            if blown.len() > 3 { ", …" } else { "" }
+        );
+    }
+    Ok(())
 }
