@@ -181,15 +181,26 @@ impl Ziggurat {
             outside[l] = !(u < inner[l]);
         }
         if outside.contains(&true) {
-            self.fix_lanes(&bits, &mut z, rng);
+            // By value, not by reference: the lanes' state and draws stay in registers on
+            // the hot path, and only this rare call spills them.
+            let (fixed, state) = self.fix_lanes(bits, z, rng.s);
+            rng.s = state;
+            return fixed;
         }
         z
     }
 
-    /// The lanes whose draw fell outside its layer's rectangle, each redone alone.
+    /// The lanes whose draw fell outside its layer's rectangle, each redone alone from its
+    /// own stream; returns the draws and the streams' new state.
     #[cold]
     #[inline(never)]
-    fn fix_lanes<const W: usize>(&self, bits: &[u64; W], z: &mut [f64; W], rng: &mut LaneRng<W>) {
+    fn fix_lanes<const W: usize>(
+        &self,
+        bits: [u64; W],
+        mut z: [f64; W],
+        state: [[u64; W]; 4],
+    ) -> ([f64; W], [[u64; W]; 4]) {
+        let mut rng = LaneRng { s: state };
         for l in 0..W {
             let (layer, _, u) = split(bits[l]);
             if !(u < self.t.inner[layer]) {
@@ -198,6 +209,7 @@ impl Ziggurat {
                 rng.set_lane(l, &path);
             }
         }
+        (z, rng.s)
     }
 
     /// The rest of a draw whose bits fell outside the rectangle of their layer: the wedge

@@ -73,7 +73,7 @@ impl TryRng for PathRng {
 /// words of the [`PathRng`] it was built from.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LaneRng<const W: usize> {
-    s: [[u64; W]; 4],
+    pub(crate) s: [[u64; W]; 4],
 }
 
 impl<const W: usize> LaneRng<W> {
