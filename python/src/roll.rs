@@ -93,6 +93,8 @@ pub fn roll_ensemble<'py>(
         dt_s,
         record_every,
         initial_roll_rad: initial_roll_deg.to_radians(),
+        initial_roll_rate_rad_s: 0.0,
+        filter_start: pararoll_assess::FilterStart::Stationary,
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
         simd: pararoll_assess::SimdLevel::Best,

@@ -24,9 +24,22 @@ pub const P2_DT_S: f64 = 0.001;
 /// Realisations run in parallel before they are folded into the totals.
 const BLOCK: usize = 256;
 
-/// An ensemble of roll + filter paths: the filter starts from its stationary distribution,
-/// roll at `initial_roll_rad` with zero rate (p2 §4.2); the state is observed every
-/// `record_every` steps (at t = k · record_every · dt_s, k ≥ 1).
+/// How the filter part of each path starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FilterStart {
+    /// A draw from the filter's stationary distribution (p2 §4.2), from the path's own
+    /// stream: the excitation is stationary from t = 0.
+    #[default]
+    Stationary,
+    /// Every filter state at 0: the excitation builds up from rest over the filter's
+    /// correlation time (tens of seconds for p2's filter).
+    AtRest,
+}
+
+/// An ensemble of roll + filter paths: the filter starts as `filter_start` says (by default
+/// from its stationary distribution), roll at `initial_roll_rad` with rate
+/// `initial_roll_rate_rad_s` (p2 §4.2: 5° and 0); the state is observed every `record_every`
+/// steps (at t = k · record_every · dt_s, k ≥ 1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollEnsemble {
     /// Number of realisations; realisation i uses the generator of (seed, i).
@@ -41,6 +54,10 @@ pub struct RollEnsemble {
     pub record_every: usize,
     /// Initial roll, rad.
     pub initial_roll_rad: f64,
+    /// Initial roll rate, rad/s.
+    pub initial_roll_rate_rad_s: f64,
+    /// How the filter starts.
+    pub filter_start: FilterStart,
     /// Roll thresholds c, rad: entries of |φ| into (c, ∞) are counted at the observations.
     pub thresholds_rad: Vec<f64>,
     /// Spacing of the roll trace kept from realisation 0, in steps; `None` keeps none.
@@ -59,6 +76,8 @@ impl RollEnsemble {
             dt_s: P2_DT_S,
             record_every: 20,
             initial_roll_rad: 5f64.to_radians(),
+            initial_roll_rate_rad_s: 0.0,
+            filter_start: FilterStart::Stationary,
             thresholds_rad: Vec::new(),
             trace_every: None,
             simd: SimdLevel::Best,
@@ -76,6 +95,8 @@ pub struct RollPath {
     pub roll_powers: [f64; 7],
     /// Entries into |φ| > c, one count per threshold.
     pub entries: Vec<usize>,
+    /// Time of the first observation with |φ| > c, s, one per threshold (`None`: never).
+    pub first_entry_s: Vec<Option<f64>>,
     /// Largest observed |φ|, rad.
     pub max_abs_roll_rad: f64,
     /// The roll trace of realisation 0, rad (empty otherwise).
@@ -151,6 +172,12 @@ impl RollEnsemble {
             self.initial_roll_rad.abs() < PI,
             "(-π, π) rad",
         )?;
+        check(
+            "initial_roll_rate_rad_s",
+            self.initial_roll_rate_rad_s,
+            true,
+            "any finite rate, rad/s",
+        )?;
         if self.record_every == 0 {
             return Err(AssessError::OutOfRange {
                 name: "record_every",
@@ -204,6 +231,44 @@ impl RollEnsemble {
         filter: &LinearFilter,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
+        let all: Vec<usize> = (0..self.realisations).collect();
+        self.run_realisations(&all, model, filter, progress)
+    }
+
+    /// As [`RollEnsemble::run`] for the realisations `shard`, `shard + shards`, … only (the
+    /// partial ensemble of a batch job); each path's results are those of the full run, and
+    /// the result's paths are in that order. The histogram pools the shard's paths.
+    ///
+    /// # Errors
+    /// As [`RollEnsemble::run`]; [`AssessError::OutOfRange`] unless shard < shards.
+    pub fn run_shard(
+        &self,
+        shard: usize,
+        shards: usize,
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Result<RollEnsembleResult, AssessError> {
+        if shard >= shards {
+            return Err(AssessError::OutOfRange {
+                name: "shard",
+                value: shard as f64,
+                allowed: "below the number of shards",
+            });
+        }
+        let mine: Vec<usize> = (shard..self.realisations).step_by(shards).collect();
+        self.run_realisations(&mine, model, filter, progress)
+    }
+
+    /// The ensemble restricted to the realisations `indices` (ascending, below
+    /// `realisations`), in lockstep groups of [`LANES`].
+    fn run_realisations(
+        &self,
+        indices: &[usize],
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Result<RollEnsembleResult, AssessError> {
         self.validate()?;
         let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
         let stationary = StationarySampler::new(filter)?;
@@ -211,17 +276,23 @@ impl RollEnsemble {
         let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
         let arch = self.simd.arch()?;
         let normal = Ziggurat::new();
+        let (roll, rate) = (self.initial_roll_rad, self.initial_roll_rate_rad_s);
         let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
             let first = g * LANES;
-            let live = (self.realisations - first).min(LANES);
+            let live = (indices.len() - first).min(LANES);
+            // Lanes past the live ones repeat a live path; their results are dropped.
+            let index = |l: usize| indices[first + l % live] as u64;
             let mut paths: [PathRng; LANES] =
-                std::array::from_fn(|l| PathRng::new(self.seed, (first + l) as u64));
-            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
-                let y0 = stationary.sample(&mut paths[l]);
-                RollFilterSde::<8>::state(self.initial_roll_rad, 0.0, y0.as_slice())
+                std::array::from_fn(|l| PathRng::new(self.seed, index(l)));
+            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| match self.filter_start {
+                FilterStart::Stationary => {
+                    let y0 = stationary.sample(&mut paths[l]);
+                    RollFilterSde::<8>::state(roll, rate, y0.as_slice())
+                }
+                FilterStart::AtRest => RollFilterSde::<8>::state(roll, rate, &[]),
             });
             let mut observers: Vec<PathObserver> = (0..live)
-                .map(|l| PathObserver::new(self, first + l == 0))
+                .map(|l| PathObserver::new(self, index(l) == 0))
                 .collect();
             arch.dispatch(LockstepPaths {
                 sde: &sde,
@@ -237,7 +308,7 @@ impl RollEnsemble {
             observers.into_iter().map(PathObserver::finish).collect()
         };
         let mut blown: Option<(usize, f64)> = None;
-        let total = self.realisations;
+        let total = indices.len();
         let tell = |groups_done: usize, _: usize| {
             if let Some(p) = progress {
                 p((groups_done * LANES).min(total), total);
@@ -257,7 +328,7 @@ impl RollEnsemble {
             |acc, g, paths| {
                 for (l, (p, h, failed)) in paths.into_iter().enumerate() {
                     if let Some(t_s) = failed {
-                        blown.get_or_insert((g * LANES + l, t_s));
+                        blown.get_or_insert((indices[g * LANES + l], t_s));
                     }
                     acc.histogram.merge(&h);
                     acc.paths.push(p);
@@ -356,8 +427,9 @@ impl LockstepPaths<'_, '_, '_> {
                     match &mut vectors {
                         Some(g) if inside => {
                             g.push(simd, x[0], x[1], x[2]);
+                            let t_s = done as f64 * self.dt;
                             for l in 0..live {
-                                self.observers[sub + l].observe_counts(phi[l]);
+                                self.observers[sub + l].observe_counts(phi[l], t_s);
                             }
                         }
                         _ => {
@@ -447,6 +519,7 @@ impl<'a> PathObserver<'a> {
                 moments: [RunningMoments::new(); 3],
                 roll_powers: [0.0; 7],
                 entries: vec![0; spec.thresholds_rad.len()],
+                first_entry_s: vec![None; spec.thresholds_rad.len()],
                 max_abs_roll_rad: 0.0,
                 trace: Vec::new(),
             },
@@ -477,13 +550,14 @@ impl<'a> PathObserver<'a> {
             *s += v;
             v *= phi;
         }
-        self.observe_counts(phi);
+        self.observe_counts(phi, t_s);
     }
 
     /// The histogram, the largest roll and the threshold entries of an observation of roll
-    /// `phi` inside |φ| ≤ π (the part of [`PathObserver::observe`] that is not vectorised).
+    /// `phi` inside |φ| ≤ π at `t_s` (the part of [`PathObserver::observe`] that is not
+    /// vectorised).
     #[inline]
-    fn observe_counts(&mut self, phi: f64) {
+    fn observe_counts(&mut self, phi: f64, t_s: f64) {
         let p = &mut self.path;
         self.histogram.add(phi);
         p.max_abs_roll_rad = p.max_abs_roll_rad.max(phi.abs());
@@ -491,6 +565,7 @@ impl<'a> PathObserver<'a> {
             let o = phi.abs() > *c;
             if o && !self.outside[j] {
                 p.entries[j] += 1;
+                p.first_entry_s[j].get_or_insert(t_s);
             }
             self.outside[j] = o;
         }

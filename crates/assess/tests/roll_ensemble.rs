@@ -3,7 +3,7 @@
 //! same way. Bit-identical, for a group that is not full, for 1 and 2 threads, with a trace
 //! whose spacing is not the observations'.
 
-use pararoll_assess::{RollEnsemble, RollHistogram, SimdLevel};
+use pararoll_assess::{FilterStart, RollEnsemble, RollHistogram, SimdLevel};
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
@@ -25,13 +25,15 @@ fn filter() -> LinearFilter {
 }
 
 /// One path alone: the filter stationary, roll at the start angle, Euler–Maruyama, observed
-/// after every `record_every` steps; (Σ φᵏ, entries, max |φ|, histogram, trace).
+/// after every `record_every` steps; (Σ φᵏ, entries with their first times, max |φ|,
+/// histogram, trace, moments).
+#[allow(clippy::type_complexity)]
 fn reference_path(
     spec: &RollEnsemble,
     index: usize,
 ) -> (
     [f64; 7],
-    Vec<usize>,
+    (Vec<usize>, Vec<Option<f64>>),
     f64,
     RollHistogram,
     Vec<f64>,
@@ -44,10 +46,18 @@ fn reference_path(
     let normal = Ziggurat::new();
     let mut trace = Vec::new();
     let mut moments = [RunningMoments::new(); 3];
-    let y0 = StationarySampler::new(&f).unwrap().sample(&mut rng);
-    let mut x = RollFilterSde::<8>::state(spec.initial_roll_rad, 0.0, y0.as_slice());
+    let y0 = match spec.filter_start {
+        FilterStart::Stationary => StationarySampler::new(&f).unwrap().sample(&mut rng),
+        FilterStart::AtRest => nalgebra::DVector::zeros(6),
+    };
+    let mut x = RollFilterSde::<8>::state(
+        spec.initial_roll_rad,
+        spec.initial_roll_rate_rad_s,
+        y0.as_slice(),
+    );
     let (mut powers, mut max, mut h) = ([0.0; 7], 0.0f64, RollHistogram::default());
     let mut entries = vec![0; spec.thresholds_rad.len()];
+    let mut first = vec![None; spec.thresholds_rad.len()];
     let mut outside = vec![false; spec.thresholds_rad.len()];
     for i in 0..spec.steps() {
         x = stepper.step_with_normals(&sde, i as f64 * spec.dt_s, &x, &[normal.sample(&mut rng)]);
@@ -72,12 +82,13 @@ fn reference_path(
                 let o = phi.abs() > *c;
                 if o && !outside[j] {
                     entries[j] += 1;
+                    first[j].get_or_insert((i + 1) as f64 * spec.dt_s);
                 }
                 outside[j] = o;
             }
         }
     }
-    (powers, entries, max, h, trace, moments)
+    (powers, (entries, first), max, h, trace, moments)
 }
 
 #[test]
@@ -117,11 +128,49 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level(
                 "path {i}, power {k}"
             );
         }
-        assert_eq!(path.entries, entries, "path {i}");
+        assert_eq!(
+            (&path.entries, &path.first_entry_s),
+            (&entries.0, &entries.1),
+            "path {i}"
+        );
         assert_eq!(path.max_abs_roll_rad.to_bits(), max.to_bits(), "path {i}");
         pooled.merge(&h);
     }
     assert_eq!(one.histogram, pooled);
     assert_eq!(one.paths.len(), 11);
     assert_eq!(one.paths[0].trace.len(), 60_000 / 7);
+}
+
+/// A path started with a roll rate and the filter at rest (what `pararoll simulate` runs),
+/// observed at every step, is the same path stepped alone; a shard's paths are the full run's.
+#[test]
+fn a_start_from_rest_and_a_shard_are_the_paths_alone() {
+    let spec = RollEnsemble {
+        thresholds_rad: vec![4f64.to_radians()],
+        initial_roll_rate_rad_s: 0.02,
+        filter_start: FilterStart::AtRest,
+        record_every: 1,
+        ..RollEnsemble::p2(19, 30.0, 9)
+    };
+    let (m, f) = (model(), filter());
+    let full = spec.run(&m, &f, None).unwrap();
+    for (i, path) in full.paths.iter().enumerate() {
+        let (powers, entries, max, _, _, moments) = reference_path(&spec, i);
+        assert_eq!(path.moments, moments, "path {i}");
+        assert_eq!(
+            path.roll_powers.map(f64::to_bits),
+            powers.map(f64::to_bits),
+            "path {i}"
+        );
+        assert_eq!(
+            (&path.entries, &path.first_entry_s),
+            (&entries.0, &entries.1),
+            "path {i}"
+        );
+        assert_eq!(path.max_abs_roll_rad.to_bits(), max.to_bits(), "path {i}");
+    }
+    let shard = spec.run_shard(2, 3, &m, &f, None).unwrap();
+    let expected: Vec<_> = full.paths.iter().skip(2).step_by(3).cloned().collect();
+    assert_eq!(shard.paths, expected);
+    assert!(spec.run_shard(3, 3, &m, &f, None).is_err());
 }

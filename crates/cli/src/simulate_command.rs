@@ -5,8 +5,11 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use clap::Args;
+use pararoll_assess::{AssessError, FilterStart, RollEnsemble, SimdLevel};
 use pararoll_filter::LinearFilter;
-use pararoll_integrate::{Ensemble, OdeSystem, RunningMoments, SdeScheme, SdeStepper, rk4_step};
+use pararoll_integrate::{
+    OdeSystem, PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat, rk4_step,
+};
 use pararoll_ship::{
     DampedMathieu, DrivenRoll, GmVariation, ParametricPendulum, Restoring, RollFilterSde,
     RollModel, SpringDoublePendulum, SpringPendulum,
@@ -395,9 +398,24 @@ fn simulate_spring_pendulum(
     })
 }
 
+/// The state names of the roll + filter system's rows.
+const ROLL_FILTER_NAMES: [&str; 8] = [
+    "phi_rad",
+    "phi_dot_rad_s",
+    "y1_m",
+    "y2",
+    "y3",
+    "y4",
+    "y5",
+    "y6",
+];
+
 /// The roll model driven by p2's 6th-order filter: the 8-state Itô system of p2 eq 20 as an
-/// ensemble by Euler–Maruyama, the filter starting at rest, each realisation from its own
-/// generator (the same results for any thread count or shard).
+/// ensemble by Euler–Maruyama, the filter starting at rest. Summary output runs the library's
+/// lockstep ensemble (`pararoll_assess::RollEnsemble`, SIMD lanes); CSV output steps each
+/// path alone with the same generator and normals, so its rows are those paths' states.
+/// Either way a realisation is a function of (seed, index) only: the same for any thread
+/// count or shard.
 fn simulate_roll_filter(
     cfg: &SimulateConfig,
     shard: Option<(usize, usize)>,
@@ -411,47 +429,93 @@ fn simulate_roll_filter(
             filter.order()
         );
     }
-    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
-    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
-    let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
-    let ensemble = Ensemble {
+    let results = match cfg.output {
+        OutputKind::Summary => roll_filter_summary(cfg, shard, model, filter, initial)?,
+        OutputKind::Csv => roll_filter_rows(cfg, model, filter, initial)?,
+    };
+    Ok((ROLL_FILTER_NAMES.to_vec(), results))
+}
+
+/// The summary of each realisation from the lockstep ensemble, observed every `record_every`
+/// steps.
+fn roll_filter_summary(
+    cfg: &SimulateConfig,
+    shard: Option<(usize, usize)>,
+    model: &RollModel,
+    filter: &LinearFilter,
+    initial: [f64; 2],
+) -> anyhow::Result<Vec<Realisation>> {
+    let spec = RollEnsemble {
         realisations: cfg.realisations,
         seed: cfg.seed,
-    };
-    let run = |index: usize, rng: &mut rand_xoshiro::Xoshiro256PlusPlus| {
-        let mut tr = Tracker::for_config(cfg);
-        let mut x = [initial[0], initial[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        tr.observe(0, 0.0, &x, 0);
-        for i in 1..=steps {
-            x = stepper.step(&sde, (i - 1) as f64 * cfg.dt_s, &x, rng);
-            if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
-                break;
-            }
-        }
-        tr.finish(index)
+        duration_s: cfg.duration_s,
+        dt_s: cfg.dt_s,
+        record_every: cfg.record_every,
+        initial_roll_rad: initial[0],
+        initial_roll_rate_rad_s: initial[1],
+        filter_start: FilterStart::AtRest,
+        thresholds_rad: vec![cfg.threshold_deg.to_radians()],
+        trace_every: None,
+        simd: SimdLevel::Best,
     };
     let bar = crate::progress::bar(cfg.realisations, "realisations");
     let tell = |done: usize, _: usize| bar.set_position(done as u64);
-    let results = match shard {
-        Some((i, n)) => ensemble
-            .run_shard(i, n, run, Some(&tell))
-            .into_iter()
-            .map(|(_, r)| r)
-            .collect(),
-        None => ensemble.run(run, Some(&tell)),
+    let result = match shard {
+        Some((i, n)) => spec.run_shard(i, n, model, filter, Some(&tell)),
+        None => spec.run(model, filter, Some(&tell)),
     };
     bar.finish_and_clear();
-    let names = vec![
-        "phi_rad",
-        "phi_dot_rad_s",
-        "y1_m",
-        "y2",
-        "y3",
-        "y4",
-        "y5",
-        "y6",
-    ];
-    Ok((names, results))
+    let result = result.map_err(|e| match e {
+        AssessError::BlownUp { realisation, t_s } => anyhow::anyhow!(
+            "the state left the finite range in realisation {realisation} at t = {t_s} s (|roll| > 180° or not finite): no summary is given from a failed simulation; lower dt_s or check the model's parameters"
+        ),
+        other => other.into(),
+    })?;
+    let (first, step) = shard.unwrap_or((0, 1));
+    Ok(result
+        .paths
+        .iter()
+        .enumerate()
+        .map(|(k, p)| Realisation {
+            realisation: first + k * step,
+            rows: Vec::new(),
+            roll_mean_rad: p.moments[0].mean(),
+            roll_variance_rad2: p.moments[0].variance(),
+            max_roll_deg: p.max_abs_roll_rad.to_degrees(),
+            first_exceedance_s: p.first_entry_s[0],
+            blew_up_at_s: None,
+        })
+        .collect())
+}
+
+/// Every `record_every`-th state of each realisation, stepping each path alone from its own
+/// stream with the ensemble's normals (`PathRng`, `Ziggurat`).
+fn roll_filter_rows(
+    cfg: &SimulateConfig,
+    model: &RollModel,
+    filter: &LinearFilter,
+    initial: [f64; 2],
+) -> anyhow::Result<Vec<Realisation>> {
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
+    let normal = Ziggurat::new();
+    let steps = (cfg.duration_s / cfg.dt_s) as usize;
+    Ok((0..cfg.realisations)
+        .map(|index| {
+            let mut rng = PathRng::new(cfg.seed, index as u64);
+            let mut tr = Tracker::for_config(cfg);
+            let mut x = RollFilterSde::<8>::state(initial[0], initial[1], &[]);
+            tr.observe(0, 0.0, &x, 0);
+            for i in 1..=steps {
+                let z = [normal.sample(&mut rng)];
+                x = stepper.step_with_normals(&sde, (i - 1) as f64 * cfg.dt_s, &x, &z);
+                if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
+                    break;
+                }
+            }
+            tr.finish(index)
+        })
+        .collect())
 }
 
 /// `--shard` needs summary output of an ensemble (a roll model with a filter excitation).

@@ -80,3 +80,75 @@ fn bad_files_name_the_problem() {
         let _ = std::fs::remove_file(path);
     }
 }
+
+/// The roll + filter summary (the library's lockstep ensemble) and the CSV rows (each path
+/// stepped alone) are the same paths: the largest roll and the first exceedance agree to the
+/// bit, realisation by realisation.
+#[test]
+fn the_summary_is_the_csv_paths() {
+    let text = std::fs::read_to_string(root().join("examples/simulate_roll_filter.toml")).unwrap();
+    let short = text
+        .replace("duration_s = 600.0", "duration_s = 60.0")
+        .replace("threshold_deg = 20.0", "threshold_deg = 6.0");
+    let dir = std::env::temp_dir().join(format!("pararoll-sim-agree-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |output: &str| {
+        let path = dir.join(format!("{output}.toml"));
+        std::fs::write(
+            &path,
+            short.replace("output = \"summary\"", &format!("output = \"{output}\"")),
+        )
+        .unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(["simulate", "--config"])
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let summary: serde_json::Value = serde_json::from_str(&run("summary")).unwrap();
+    let csv = run("csv");
+    let crossed = summary["realisations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["first_exceedance_s"].as_f64().is_some_and(|t| t > 1.0))
+        .count();
+    assert!(
+        crossed > 0,
+        "no realisation crosses 6° after the start: the check is empty"
+    );
+    for (i, r) in summary["realisations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        // The rows after the start, every 20 steps: the summary observes the same states.
+        let rows: Vec<(f64, f64)> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .filter(|f| f[0] == i.to_string() && f[1] != "0")
+            .map(|f| (f[1].parse().unwrap(), f[2].parse().unwrap()))
+            .collect();
+        assert_eq!(rows.len(), 3_000, "realisation {i}");
+        let max = rows.iter().map(|r| r.1.abs()).fold(0.0f64, f64::max);
+        assert_eq!(
+            r["max_roll_deg"].as_f64().unwrap(),
+            max.to_degrees(),
+            "realisation {i}"
+        );
+        let first = rows
+            .iter()
+            .find(|r| r.1.abs() > 6f64.to_radians())
+            .map(|r| r.0);
+        assert_eq!(r["first_exceedance_s"].as_f64(), first, "realisation {i}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
