@@ -18,7 +18,8 @@
 //!   [`realisation_rng`]) and [`LaneRng`] (W of them in lanes); [`Ziggurat`] standard normals
 //!   from either, lane by lane identical to the one-path draws.
 //! - Streaming statistics: [`RunningMoments`] (and [`RunningMomentsLanes`] for the paths of
-//!   one SIMD vector), [`StreamingHistogram`], [`Extremes`].
+//!   one SIMD vector), [`StreamingHistogram`], [`Extremes`] (the first three from
+//!   `pararoll-numeric`, re-exported).
 //!
 //! Time is in seconds; state units are the model's.
 //!
@@ -48,7 +49,6 @@ mod path_rng;
 mod rk4;
 mod sde;
 mod simd_level;
-mod statistics;
 
 pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
@@ -56,8 +56,8 @@ pub use error::IntegrateError;
 pub use moments_lanes::RunningMomentsLanes;
 pub use normal::Ziggurat;
 pub use ode::OdeSystem;
+pub use pararoll_numeric::{Extremes, RunningMoments, StreamingHistogram};
 pub use path_rng::{LaneRng, PathRng};
 pub use rk4::{Rk4Scratch, rk4_integrate, rk4_step, rk4_step_dyn};
 pub use sde::{SdeScheme, SdeStepper, SdeSystem, sde_step};
 pub use simd_level::SimdLevel;
-pub use statistics::{Extremes, RunningMoments, StreamingHistogram};

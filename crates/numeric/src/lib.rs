@@ -7,6 +7,9 @@
 //! cumulative energy); the risk crate integrates fitted PDFs; filter and synth integrate
 //! autocovariances and band shares.
 //!
+//! Streaming statistics, mergeable in a fixed order so that ensemble results do not depend on
+//! the thread count: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
+//!
 //! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
 //! [`polynomial_roots`] (companion-matrix eigenvalues).
 //!
@@ -39,6 +42,7 @@ mod error;
 mod lyapunov;
 mod polynomial_roots;
 mod quadrature;
+mod statistics;
 mod validate;
 
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
@@ -48,4 +52,5 @@ pub use polynomial_roots::polynomial_roots;
 pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,
 };
+pub use statistics::{Extremes, RunningMoments, StreamingHistogram};
 pub use validate::{OutOfRange, at_least, count_at_least, finite, non_negative, positive};

@@ -255,4 +255,68 @@ mod tests {
         assert!((all.variance() / var - 1.0).abs() < 1e-12);
         assert!((all.kurtosis() / k - 1.0).abs() < 1e-10);
     }
+
+    mod properties {
+        use super::super::*;
+        use proptest::prelude::*;
+
+        proptest! {
+            /// Any split, merged, gives the two-pass moments of the whole sample.
+            #[test]
+            fn a_merged_split_is_the_two_pass_moments(
+                xs in proptest::collection::vec(-50.0f64..50.0, 4..300),
+                cut in 0.0f64..1.0,
+            ) {
+                let k = ((xs.len() as f64) * cut) as usize;
+                let (mut a, mut b) = (RunningMoments::new(), RunningMoments::new());
+                xs[..k].iter().for_each(|&x| a.push(x));
+                xs[k..].iter().for_each(|&x| b.push(x));
+                let m = a.merge(&b);
+                let n = xs.len() as f64;
+                let mean = xs.iter().sum::<f64>() / n;
+                let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+                prop_assert_eq!(m.count(), xs.len() as u64);
+                prop_assert!((m.mean() - mean).abs() <= 1e-10 * (1.0 + mean.abs()));
+                prop_assert!((m.variance() - var).abs() <= 1e-9 * (1.0 + var));
+            }
+
+            /// Every sample lands in one bin or outside, and merging adds the counts.
+            #[test]
+            fn histogram_counts_every_sample_once(
+                xs in proptest::collection::vec(-3.0f64..3.0, 0..200),
+                ys in proptest::collection::vec(-3.0f64..3.0, 0..200),
+            ) {
+                let mut h = StreamingHistogram::new(-2.0, 2.0, 16).unwrap();
+                let mut g = StreamingHistogram::new(-2.0, 2.0, 16).unwrap();
+                xs.iter().for_each(|&x| h.push(x));
+                ys.iter().for_each(|&y| g.push(y));
+                let total = |h: &StreamingHistogram| {
+                    let (below, above) = h.outside();
+                    h.counts().iter().sum::<u64>() + below + above
+                };
+                prop_assert_eq!(total(&h), xs.len() as u64);
+                let inside = xs.iter().filter(|x| (-2.0..2.0).contains(*x)).count() as u64;
+                prop_assert!(h.counts().iter().sum::<u64>() >= inside.saturating_sub(1));
+                h.merge(&g);
+                prop_assert_eq!(total(&h), (xs.len() + ys.len()) as u64);
+            }
+
+            /// The largest |x| and the first time above each threshold, against a plain scan.
+            #[test]
+            fn extremes_are_the_plain_scan(
+                xs in proptest::collection::vec(-5.0f64..5.0, 1..200),
+                c in 0.5f64..4.0,
+            ) {
+                let mut e = Extremes::new(vec![c]);
+                for (i, &x) in xs.iter().enumerate() {
+                    e.push(i as f64, x);
+                }
+                let max = xs.iter().map(|x| x.abs()).fold(0.0, f64::max);
+                prop_assert_eq!(e.max_abs(), max);
+                let first = xs.iter().position(|x| x.abs() > c).map(|i| i as f64);
+                let found = e.first_exceedance_s()[0];
+                prop_assert!(found == first || xs.iter().any(|x| x.abs() == c), "{found:?} vs {first:?}");
+            }
+        }
+    }
 }
