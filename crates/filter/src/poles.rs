@@ -38,16 +38,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn roots_of_a_known_quadratic_product() {
-        // (s² + 0.2 s + 1)(s + 2) = s³ + 2.2 s² + 1.4 s + 2
-        let r = poles_of(&[2.2, 1.4, 2.0]);
-        assert_eq!(r.len(), 3);
-        let real = r.iter().find(|p| p.im.abs() < 1e-9).unwrap();
-        assert!((real.re + 2.0).abs() < 1e-10);
-        let upper = r.iter().find(|p| p.im > 0.0).unwrap();
-        assert!((upper.re + 0.1).abs() < 1e-10);
-        assert!((upper.im - (1.0f64 - 0.01).sqrt()).abs() < 1e-10);
-        assert!((upper.natural_frequency_rad_s() - 1.0).abs() < 1e-10);
-        assert!((upper.damping_ratio() - 0.1).abs() < 1e-10);
+    fn a_pole_knows_its_natural_frequency_and_damping_ratio() {
+        // s² + 2ζω s + ω² with ω = 1.5 rad/s, ζ = 0.2: poles −ζω ± iω√(1 − ζ²).
+        let (w, zeta) = (1.5f64, 0.2f64);
+        let poles = poles_of(&[2.0 * zeta * w, w * w]);
+        assert_eq!(poles.len(), 2);
+        assert!(
+            poles[0].im < 0.0 && poles[1].im > 0.0,
+            "sorted by imaginary part"
+        );
+        for p in poles {
+            assert!((p.natural_frequency_rad_s() - w).abs() < 1e-12);
+            assert!((p.damping_ratio() - zeta).abs() < 1e-12);
+        }
     }
 }

@@ -24,11 +24,11 @@
 /// assert_eq!(Table1.order(), 6);
 /// ```
 pub trait ShapingFilter {
-    /// Denominator coefficients α_1 … α_n (dimensionless in s^−i units of the ith derivative).
+    /// Denominator coefficients α_1 … α_n (α_i in s^−i).
     fn alpha(&self) -> &[f64];
 
-    /// The gain k of p2 eq 7 (m·s^{(n−m)−1/2} for y in m); the noise intensity entering the
-    /// state space is k√π.
+    /// The gain k of p2 eq 7 (m·s^{m−n+1/2} for y in m: m·s^−2.5 for p2's n = 6); the noise
+    /// intensity entering the state space is k√π.
     fn gain(&self) -> f64;
 
     /// The filter order n (the number of coefficients).
