@@ -17,12 +17,32 @@ pub struct OutOfRange {
     pub allowed: &'static str,
 }
 
+/// `value` when `ok`, else the error naming `name` with `allowed`.
+fn accept<T>(
+    ok: bool,
+    value: T,
+    name: &'static str,
+    as_f64: f64,
+    allowed: &'static str,
+) -> Result<T, OutOfRange> {
+    if ok {
+        Ok(value)
+    } else {
+        Err(OutOfRange {
+            name,
+            value: as_f64,
+            allowed,
+        })
+    }
+}
+
 /// Accepts a finite value strictly greater than zero.
 ///
 /// # Errors
 /// [`OutOfRange`] naming `name`, allowed "(0, inf), finite".
 pub fn positive(name: &'static str, value: f64) -> Result<f64, OutOfRange> {
-    at_least_strictly(name, value, 0.0, "(0, inf), finite")
+    let ok = value.is_finite() && value > 0.0;
+    accept(ok, value, name, value, "(0, inf), finite")
 }
 
 /// Accepts a finite value greater than or equal to zero.
@@ -38,15 +58,7 @@ pub fn non_negative(name: &'static str, value: f64) -> Result<f64, OutOfRange> {
 /// # Errors
 /// [`OutOfRange`] naming `name`, allowed "any finite number".
 pub fn finite(name: &'static str, value: f64) -> Result<f64, OutOfRange> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(OutOfRange {
-            name,
-            value,
-            allowed: "any finite number",
-        })
-    }
+    accept(value.is_finite(), value, name, value, "any finite number")
 }
 
 /// Accepts a finite value of at least `minimum`; `allowed` says so in the caller's words.
@@ -59,15 +71,8 @@ pub fn at_least(
     minimum: f64,
     allowed: &'static str,
 ) -> Result<f64, OutOfRange> {
-    if value.is_finite() && value >= minimum {
-        Ok(value)
-    } else {
-        Err(OutOfRange {
-            name,
-            value,
-            allowed,
-        })
-    }
+    let ok = value.is_finite() && value >= minimum;
+    accept(ok, value, name, value, allowed)
 }
 
 /// Accepts a count of at least `minimum`; `allowed` says so in the caller's words.
@@ -80,32 +85,7 @@ pub fn count_at_least(
     minimum: usize,
     allowed: &'static str,
 ) -> Result<usize, OutOfRange> {
-    if value >= minimum {
-        Ok(value)
-    } else {
-        Err(OutOfRange {
-            name,
-            value: value as f64,
-            allowed,
-        })
-    }
-}
-
-fn at_least_strictly(
-    name: &'static str,
-    value: f64,
-    minimum: f64,
-    allowed: &'static str,
-) -> Result<f64, OutOfRange> {
-    if value.is_finite() && value > minimum {
-        Ok(value)
-    } else {
-        Err(OutOfRange {
-            name,
-            value,
-            allowed,
-        })
-    }
+    accept(value >= minimum, value, name, value as f64, allowed)
 }
 
 #[cfg(test)]
