@@ -277,6 +277,11 @@ impl RollEnsemble {
         let arch = self.simd.arch()?;
         let normal = Ziggurat::new();
         let (roll, rate) = (self.initial_roll_rad, self.initial_roll_rate_rad_s);
+        let lowest_threshold_rad = self
+            .thresholds_rad
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
         let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
             let first = g * LANES;
             let live = (indices.len() - first).min(LANES);
@@ -302,6 +307,7 @@ impl RollEnsemble {
                 observers: &mut observers,
                 steps,
                 every,
+                lowest_threshold_rad,
                 dt,
                 sqrt_dt,
             });
@@ -355,6 +361,8 @@ struct LockstepPaths<'s, 'o, 'm> {
     observers: &'o mut [PathObserver<'s>],
     steps: usize,
     every: usize,
+    /// The smallest of the spec's thresholds, rad (+∞ without any).
+    lowest_threshold_rad: f64,
     dt: f64,
     sqrt_dt: f64,
 }
@@ -407,36 +415,53 @@ impl LockstepPaths<'_, '_, '_> {
             // every live path stays inside |φ| ≤ π; from the first that leaves, each path is
             // observed alone (the vectors handed over first).
             let mut vectors = Some(GroupMoments::new(simd));
-            let mut done = 0;
+            // Whether a live path of the sub-group was beyond a threshold at the last
+            // observation: until one is, or one's roll passes the smallest threshold, the
+            // per-path threshold checks are skipped (they would change nothing).
+            let mut beyond_any = false;
+            let lowest = self.lowest_threshold_rad;
+            let (mut done, mut next_obs) = (0, self.every);
+            let mut next_trace = trace.filter(|_| sub == 0);
             while done < self.steps {
                 // Steps up to the next observation or trace point, then those.
-                let mut run = (self.every - done % self.every).min(self.steps - done);
-                if let Some(t) = trace.filter(|_| sub == 0) {
-                    run = run.min(t - done % t);
-                }
-                for _ in 0..run {
+                let stop = next_obs
+                    .min(next_trace.unwrap_or(usize::MAX))
+                    .min(self.steps);
+                for _ in done..stop {
                     let z = to_vector::<S, W>(self.normal.sample_lanes(&mut rng));
                     x = self
                         .sde
                         .euler_maruyama_simd(simd, &x, z, self.dt, self.sqrt_dt);
                 }
-                done += run;
+                done = stop;
                 let phi = to_lanes::<S, W>(x[0]);
-                if done % self.every == 0 {
-                    let inside = phi[..live].iter().all(|p| p.abs() <= PI);
+                if done == next_obs {
+                    next_obs += self.every;
+                    let t_s = done as f64 * self.dt;
+                    // Lanes past the live ones repeat live paths, so the largest |φ| over all
+                    // lanes is that of the live ones (used only when every one is inside).
+                    let inside = phi[..live]
+                        .iter()
+                        .fold(true, |all, p| all & (p.abs() <= PI));
+                    let peak = simd.reduce_max_f64s(simd.abs_f64s(x[0]));
                     match &mut vectors {
                         Some(g) if inside => {
-                            g.push(simd, x[0], x[1], x[2]);
-                            let t_s = done as f64 * self.dt;
-                            for l in 0..live {
-                                self.observers[sub + l].observe_counts(phi[l], t_s);
+                            let bins = to_lanes::<S, W>(g.push(simd, x[0], x[1], x[2]));
+                            let observers = &mut self.observers[sub..sub + live];
+                            for (o, bin) in observers.iter_mut().zip(bins) {
+                                o.histogram.add_bin(bin);
+                            }
+                            if beyond_any || peak > lowest {
+                                beyond_any = false;
+                                for (o, p) in observers.iter_mut().zip(phi) {
+                                    beyond_any |= o.observe_thresholds(p, t_s);
+                                }
                             }
                         }
                         _ => {
                             if let Some(g) = vectors.take() {
                                 g.hand_over(&mut self.observers[sub..sub + live]);
                             }
-                            let t_s = done as f64 * self.dt;
                             let rate = to_lanes::<S, W>(x[1]);
                             let y = to_lanes::<S, W>(x[2]);
                             for l in 0..live {
@@ -445,8 +470,9 @@ impl LockstepPaths<'_, '_, '_> {
                         }
                     }
                 }
-                if sub == 0 {
-                    self.observers[0].trace(done, phi[0]);
+                if Some(done) == next_trace {
+                    next_trace = trace.map(|t| done + t);
+                    self.observers[0].trace(phi[0]);
                 }
             }
             if let Some(g) = vectors {
@@ -456,11 +482,13 @@ impl LockstepPaths<'_, '_, '_> {
     }
 }
 
-/// The moments of X1, X2, X3 and the sums of X1ᵏ (k = 0…6) of the paths in one vector of
-/// `S`, accumulated lane-wise with the operations of [`PathObserver::observe`] in its order.
+/// The moments of X1, X2, X3, the sums of X1ᵏ (k = 0…6) and the largest |X1| of the paths in
+/// one vector of `S`, accumulated lane-wise with the operations of [`PathObserver::observe`]
+/// in its order.
 struct GroupMoments<S: pulp::Simd> {
     moments: [RunningMomentsLanes<S>; 3],
     roll_powers: [S::f64s; 7],
+    peak_abs_roll: S::f64s,
 }
 
 impl<S: pulp::Simd> GroupMoments<S> {
@@ -468,11 +496,15 @@ impl<S: pulp::Simd> GroupMoments<S> {
         Self {
             moments: [RunningMomentsLanes::new(simd); 3],
             roll_powers: [simd.splat_f64s(0.0); 7],
+            peak_abs_roll: simd.splat_f64s(0.0),
         }
     }
 
+    /// Adds one observation of roll `phi` (rad, every lane finite), its rate and the
+    /// effective elevation `y`, and returns each lane's [`RollHistogram::bin_of`] φ.
     #[inline(always)]
-    fn push(&mut self, simd: S, phi: S::f64s, rate: S::f64s, y: S::f64s) {
+    fn push(&mut self, simd: S, phi: S::f64s, rate: S::f64s, y: S::f64s) -> S::f64s {
+        self.peak_abs_roll = simd.max_f64s(self.peak_abs_roll, simd.abs_f64s(phi));
         self.moments[0].push(simd, phi);
         self.moments[1].push(simd, rate);
         self.moments[2].push(simd, y);
@@ -481,11 +513,20 @@ impl<S: pulp::Simd> GroupMoments<S> {
             *s = simd.add_f64s(*s, v);
             v = simd.mul_f64s(v, phi);
         }
+        let (degrees_per_rad, span_deg, bin_deg) = RollHistogram::BIN_MAP;
+        let degrees = simd.mul_f64s(phi, simd.splat_f64s(degrees_per_rad));
+        simd.div_f64s(
+            simd.add_f64s(degrees, simd.splat_f64s(span_deg)),
+            simd.splat_f64s(bin_deg),
+        )
     }
 
     /// Gives lane l's accumulators to `observers[l]`, which has observed nothing of them yet.
     fn hand_over(&self, observers: &mut [PathObserver<'_>]) {
+        let peaks =
+            pulp::bytemuck::cast_slice::<S::f64s, f64>(std::slice::from_ref(&self.peak_abs_roll));
         for (l, o) in observers.iter_mut().enumerate() {
+            o.path.max_abs_roll_rad = peaks[l];
             o.path.moments = std::array::from_fn(|k| self.moments[k].lane(l));
             o.path.roll_powers = std::array::from_fn(|k| {
                 pulp::bytemuck::cast_slice::<S::f64s, f64>(std::slice::from_ref(
@@ -550,17 +591,17 @@ impl<'a> PathObserver<'a> {
             *s += v;
             v *= phi;
         }
-        self.observe_counts(phi, t_s);
-    }
-
-    /// The histogram, the largest roll and the threshold entries of an observation of roll
-    /// `phi` inside |φ| ≤ π at `t_s` (the part of [`PathObserver::observe`] that is not
-    /// vectorised).
-    #[inline]
-    fn observe_counts(&mut self, phi: f64, t_s: f64) {
-        let p = &mut self.path;
         self.histogram.add(phi);
         p.max_abs_roll_rad = p.max_abs_roll_rad.max(phi.abs());
+        self.observe_thresholds(phi, t_s);
+    }
+
+    /// The threshold entries of an observation of roll `phi` (rad) at `t_s`; whether φ is
+    /// beyond any threshold.
+    #[inline]
+    fn observe_thresholds(&mut self, phi: f64, t_s: f64) -> bool {
+        let p = &mut self.path;
+        let mut beyond_any = false;
         for (j, c) in self.spec.thresholds_rad.iter().enumerate() {
             let o = phi.abs() > *c;
             if o && !self.outside[j] {
@@ -568,16 +609,15 @@ impl<'a> PathObserver<'a> {
                 p.first_entry_s[j].get_or_insert(t_s);
             }
             self.outside[j] = o;
+            beyond_any |= o;
         }
+        beyond_any
     }
 
-    /// Keeps the roll after `done` steps when the trace is due.
+    /// Keeps the roll `phi` (rad) at a trace point, if the path has not left |φ| ≤ π.
     #[inline]
-    fn trace(&mut self, done: usize, phi: f64) {
-        if let Some(t) = self.trace_every
-            && done.is_multiple_of(t)
-            && self.blown_at_s.is_none()
-        {
+    fn trace(&mut self, phi: f64) {
+        if self.blown_at_s.is_none() {
             self.path.trace.push(phi);
         }
     }

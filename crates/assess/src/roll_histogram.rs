@@ -25,7 +25,24 @@ impl Default for RollHistogram {
 impl RollHistogram {
     /// Counts one roll angle in radians.
     pub fn add(&mut self, roll_rad: f64) {
-        let bin = (roll_rad.to_degrees() + SPAN_DEG) / BIN_DEG;
+        self.add_bin(Self::bin_of(roll_rad));
+    }
+
+    /// (°/rad, SPAN_DEG, BIN_DEG): the bin of roll φ is (φ · °/rad + SPAN_DEG) / BIN_DEG, in
+    /// that order of operations (what [`f64::to_degrees`] multiplies by), for callers that
+    /// compute it in SIMD lanes.
+    pub(crate) const BIN_MAP: (f64, f64, f64) = (180.0 / std::f64::consts::PI, SPAN_DEG, BIN_DEG);
+
+    /// The fractional bin of roll `roll_rad` (rad): below 0 or from the bin count on, it is
+    /// outside the span.
+    pub(crate) fn bin_of(roll_rad: f64) -> f64 {
+        let (degrees_per_rad, span_deg, bin_deg) = Self::BIN_MAP;
+        (roll_rad * degrees_per_rad + span_deg) / bin_deg
+    }
+
+    /// Counts one roll angle given by its fractional [`RollHistogram::bin_of`].
+    #[inline]
+    pub(crate) fn add_bin(&mut self, bin: f64) {
         if bin >= 0.0 && (bin as usize) < self.counts.len() {
             self.counts[bin as usize] += 1;
         } else {
