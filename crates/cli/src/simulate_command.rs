@@ -10,10 +10,7 @@ use pararoll_filter::LinearFilter;
 use pararoll_integrate::{
     OdeSystem, PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat, rk4_step,
 };
-use pararoll_ship::{
-    DampedMathieu, DrivenRoll, GmVariation, ParametricPendulum, Restoring, RollFilterSde,
-    RollModel, SpringDoublePendulum, SpringPendulum,
-};
+use pararoll_ship::{DrivenRoll, RollFilterSde, RollModel};
 use serde::Serialize;
 
 use crate::simulate_config::{ExcitationConfig, ModelConfig, OutputKind, SimulateConfig};
@@ -266,63 +263,33 @@ fn simulate(
 ) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
     let tracker = || Tracker::for_config(cfg);
     Ok(match &cfg.model {
-        ModelConfig::Mathieu {
-            b,
-            c,
-            d,
-            omega,
-            initial,
-        } => {
-            let m = DampedMathieu::new(*b, *c, *d, *omega)?;
+        ModelConfig::Mathieu(t) => {
+            let m = t.model;
             let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
-            let r = run_ode(&sys, *initial, cfg, 0, tracker());
+            let r = run_ode(&sys, t.cli.initial, cfg, 0, tracker());
             (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
         }
-        ModelConfig::ParametricPendulum {
-            b,
-            omega0,
-            h,
-            omega,
-            initial,
-        } => {
-            let p = ParametricPendulum::new(*b, *omega0, *h, *omega)?;
-            let r = run_ode(&p, *initial, cfg, 0, tracker());
+        ModelConfig::ParametricPendulum(t) => {
+            let r = run_ode(&t.model, t.cli.initial, cfg, 0, tracker());
             (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
         }
-        ModelConfig::SpringPendulum { .. } | ModelConfig::SpringDoublePendulum { .. } => {
+        ModelConfig::SpringPendulum(_) | ModelConfig::SpringDoublePendulum(_) => {
             simulate_spring_pendulum(cfg)?
         }
-        ModelConfig::Roll {
-            beta1,
-            beta3,
-            omega0,
-            gm_m,
-            gamma,
-            rho,
-            initial,
-            excitation,
-        } => {
-            let model = RollModel::new(
-                *beta1,
-                *beta3,
-                *omega0,
-                *gm_m,
-                Restoring::OddPolynomial(*gamma),
-                GmVariation::Polynomial(rho.clone()),
-            )?;
-            match excitation {
+        ModelConfig::Roll(t) => {
+            let (model, initial) = (&t.model, t.cli.initial);
+            match &t.cli.excitation {
                 ExcitationConfig::Regular { amplitude_m, omega } => {
                     let (a, w) = (*amplitude_m, *omega);
                     let sys = DrivenRoll {
-                        model: &model,
+                        model,
                         excitation: move |t: f64| a * (w * t).cos(),
                     };
-                    let r = run_ode(&sys, *initial, cfg, 0, tracker());
+                    let r = run_ode(&sys, initial, cfg, 0, tracker());
                     (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
                 }
-                ExcitationConfig::Filter { alpha, k } => {
-                    let filter = LinearFilter::new(alpha.clone(), *k)?;
-                    simulate_roll_filter(cfg, shard, &model, &filter, *initial)?
+                ExcitationConfig::Filter(filter) => {
+                    simulate_roll_filter(cfg, shard, model, filter, initial)?
                 }
             }
         }
@@ -335,53 +302,15 @@ fn simulate_spring_pendulum(
 ) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
     let tracker = Tracker::for_config(cfg);
     Ok(match &cfg.model {
-        ModelConfig::SpringPendulum {
-            mass_kg,
-            pendulum_mass_kg,
-            length_m,
-            stiffness_n_m,
-            heave_damping,
-            roll_damping,
-            amplitude_m,
-            omega,
-            initial,
-        } => {
-            let sp = SpringPendulum {
-                mass_m_kg: *mass_kg,
-                pendulum_mass_kg: *pendulum_mass_kg,
-                length_m: *length_m,
-                stiffness_n_m: *stiffness_n_m,
-                heave_damping: *heave_damping,
-                roll_damping: *roll_damping,
-                amplitude_m: *amplitude_m,
-                omega: *omega,
-            }
-            .validated()?;
-            let r = run_ode(&sp, *initial, cfg, 2, tracker);
+        ModelConfig::SpringPendulum(t) => {
+            let r = run_ode(&t.model, t.cli.initial, cfg, 2, tracker);
             (
                 vec!["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"],
                 deterministic(cfg, r)?,
             )
         }
-        ModelConfig::SpringDoublePendulum {
-            mass_kg,
-            stiffness_n_m,
-            heave_damping,
-            pendulum_mass_kg,
-            length_m,
-            pendulum_damping,
-            initial,
-        } => {
-            let sdp = SpringDoublePendulum {
-                mass_kg: *mass_kg,
-                stiffness_n_m: *stiffness_n_m,
-                heave_damping: *heave_damping,
-                pendulum_mass_kg: *pendulum_mass_kg,
-                length_m: *length_m,
-                pendulum_damping: *pendulum_damping,
-            }
-            .validated()?;
-            let r = run_ode(&sdp, *initial, cfg, 2, tracker);
+        ModelConfig::SpringDoublePendulum(t) => {
+            let r = run_ode(&t.model, t.cli.initial, cfg, 2, tracker);
             (
                 vec![
                     "z_m",
@@ -521,11 +450,8 @@ fn roll_filter_rows(
 /// `--shard` needs summary output of an ensemble (a roll model with a filter excitation).
 fn check_shard(cfg: &SimulateConfig, shard: Option<(usize, usize)>) -> anyhow::Result<()> {
     let ensemble = matches!(
-        cfg.model,
-        ModelConfig::Roll {
-            excitation: ExcitationConfig::Filter { .. },
-            ..
-        }
+        &cfg.model,
+        ModelConfig::Roll(t) if matches!(t.cli.excitation, ExcitationConfig::Filter(_))
     );
     if shard.is_some() && (cfg.output != OutputKind::Summary || !ensemble) {
         bail!(

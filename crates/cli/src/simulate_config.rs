@@ -1,6 +1,11 @@
 //! The TOML input of `pararoll simulate` (documented in docs/simulate.md).
 
-use serde::Deserialize;
+use pararoll_filter::LinearFilter;
+use pararoll_ship::{
+    DampedMathieu, ParametricPendulum, RollModel, SpringDoublePendulum, SpringPendulum,
+};
+use serde::de::{DeserializeOwned, Error as _};
+use serde::{Deserialize, Deserializer};
 
 /// A whole simulation request.
 #[derive(Debug, Clone, Deserialize)]
@@ -48,93 +53,81 @@ pub enum OutputKind {
     Summary,
 }
 
-/// The model and its parameters (`[model]` table with `kind = "…"`).
+/// The model and its parameters (`[model]` table with `kind = "…"`): the keys of the library's
+/// model, deserialised and validated by it (`pararoll-ship`'s `serde` feature), plus the
+/// start state and, for roll, the excitation.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum ModelConfig {
-    /// p1 eq 1.3.
-    Mathieu {
-        /// Damping b, 1/s.
-        b: f64,
-        /// Restoring c, 1/s².
-        c: f64,
-        /// Modulation d, 1/s².
-        d: f64,
-        /// Modulation frequency, rad/s.
-        omega: f64,
-        /// Initial (φ rad, φ̇ rad/s).
-        initial: [f64; 2],
-    },
-    /// p1 eqs 1.1–1.2 per unit inertia.
-    ParametricPendulum {
-        /// b = B/(I + A), 1/s.
-        b: f64,
-        /// ω0, rad/s.
-        omega0: f64,
-        /// GM_a/GM_m.
-        h: f64,
-        /// Encounter frequency, rad/s.
-        omega: f64,
-        /// Initial (φ rad, φ̇ rad/s).
-        initial: [f64; 2],
-    },
-    /// p2 eqs 18–21.
-    Roll {
-        /// Linear damping β1, 1/s.
-        beta1: f64,
-        /// Cubic damping β3, s/rad².
-        beta3: f64,
-        /// Natural roll frequency, rad/s.
-        omega0: f64,
-        /// Calm-water GM, m.
-        gm_m: f64,
-        /// γ1, γ3, γ5, γ7, γ9 of GZ/GM.
-        gamma: [f64; 5],
-        /// ρ1, ρ2, … of ΔGM(y), m/mⁿ.
-        rho: Vec<f64>,
-        /// Initial (φ rad, φ̇ rad/s).
-        initial: [f64; 2],
-        /// What drives y.
-        excitation: ExcitationConfig,
-    },
-    /// p1 eq 1.5.
-    SpringPendulum {
-        /// M, kg.
-        mass_kg: f64,
-        /// m, kg.
-        pendulum_mass_kg: f64,
-        /// l, m.
-        length_m: f64,
-        /// k, N/m.
-        stiffness_n_m: f64,
-        /// b, N·s/m.
-        heave_damping: f64,
-        /// c, N·m·s.
-        roll_damping: f64,
-        /// Floor amplitude α, m.
-        amplitude_m: f64,
-        /// Forcing frequency, rad/s.
-        omega: f64,
-        /// Initial (z, ż, φ, φ̇).
-        initial: [f64; 4],
-    },
-    /// p1 eq 1.12.
-    SpringDoublePendulum {
-        /// M, kg.
-        mass_kg: f64,
-        /// k, N/m.
-        stiffness_n_m: f64,
-        /// b, N·s/m.
-        heave_damping: f64,
-        /// m1 (roll), m2 (pitch), kg.
-        pendulum_mass_kg: [f64; 2],
-        /// l1, l2, m.
-        length_m: [f64; 2],
-        /// c1, c2.
-        pendulum_damping: [f64; 2],
-        /// Initial (z, ż, φ1, φ̇1, φ2, φ̇2).
-        initial: [f64; 6],
-    },
+    /// p1 eq 1.3: `b`, `c`, `d`, `omega`, and `initial` (φ rad, φ̇ rad/s).
+    Mathieu(ModelTable<DampedMathieu, Start<[f64; 2]>>),
+    /// p1 eqs 1.1–1.2 per unit inertia: `b`, `omega0`, `h`, `omega`, and `initial`.
+    ParametricPendulum(ModelTable<ParametricPendulum, Start<[f64; 2]>>),
+    /// p2 eqs 18–21: `beta1`, `beta3`, `omega0`, `gm_m`, `gamma` (or `restoring_table`),
+    /// `rho` (or `gm_table`), `initial`, and `[model.excitation]`.
+    Roll(Box<ModelTable<RollModel, RollKeys>>),
+    /// p1 eq 1.5, and `initial` (z, ż, φ, φ̇).
+    SpringPendulum(ModelTable<SpringPendulum, Start<[f64; 4]>>),
+    /// p1 eq 1.12, and `initial` (z, ż, φ1, φ̇1, φ2, φ̇2).
+    SpringDoublePendulum(ModelTable<SpringDoublePendulum, Start<[f64; 6]>>),
+}
+
+/// One `[model]` table split in two: the library model `T` (its own keys, unknown ones refused
+/// by it) and the CLI's keys `X` (named by [`CliKeys::KEYS`]).
+#[derive(Debug, Clone)]
+pub struct ModelTable<T, X> {
+    /// The validated model.
+    pub model: T,
+    /// The start state and anything else the CLI adds.
+    pub cli: X,
+}
+
+/// The keys of a `[model]` table that belong to the CLI, not to the library's model.
+pub trait CliKeys: DeserializeOwned {
+    /// Their names.
+    const KEYS: &'static [&'static str];
+}
+
+impl<'de, T: DeserializeOwned, X: CliKeys> Deserialize<'de> for ModelTable<T, X> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mut model = toml::Table::deserialize(d)?;
+        let mut cli = toml::Table::new();
+        for key in X::KEYS {
+            if let Some(v) = model.remove(*key) {
+                cli.insert((*key).to_owned(), v);
+            }
+        }
+        Ok(Self {
+            cli: X::deserialize(toml::Value::Table(cli)).map_err(D::Error::custom)?,
+            model: T::deserialize(toml::Value::Table(model)).map_err(D::Error::custom)?,
+        })
+    }
+}
+
+/// The start state of an ODE model.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Start<A> {
+    /// The initial state, in the model's state order and units.
+    pub initial: A,
+}
+
+impl<A: DeserializeOwned> CliKeys for Start<A> {
+    const KEYS: &'static [&'static str] = &["initial"];
+}
+
+/// The roll model's start and excitation.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollKeys {
+    /// Initial (φ rad, φ̇ rad/s).
+    pub initial: [f64; 2],
+    /// What drives y.
+    pub excitation: ExcitationConfig,
+}
+
+impl CliKeys for RollKeys {
+    const KEYS: &'static [&'static str] = &["initial", "excitation"];
 }
 
 /// The excitation y(t) of the roll model (`[model.excitation]` with `kind = "…"`).
@@ -148,11 +141,7 @@ pub enum ExcitationConfig {
         /// Frequency, rad/s.
         omega: f64,
     },
-    /// y = the output of a linear filter (p2 eq 20): the 8-state Itô system by Euler–Maruyama.
-    Filter {
-        /// α_1…α_n.
-        alpha: Vec<f64>,
-        /// Gain k.
-        k: f64,
-    },
+    /// y = the output of a linear filter (p2 eq 20), `alpha` (α_1…α_n) and `k`, checked by
+    /// `pararoll-filter` (stable, even order): the 8-state Itô system by Euler–Maruyama.
+    Filter(LinearFilter),
 }

@@ -65,6 +65,16 @@ fn bad_files_name_the_problem() {
             "duration_s = 10\ndt_s = 0.1\n[model]\nkind = \"mathieu\"\nb = 0\nc = 1\nd = 0\nomega = -1\ninitial = [1, 0]\n",
             "omega",
         ),
+        (
+            "gm.toml",
+            "duration_s = 10\ndt_s = 0.1\n[model]\nkind = \"roll\"\nbeta1 = 0\nbeta3 = 0\nomega0 = 0.25\ngm_m = 0\ngamma = [1, 0, 0, 0, 0]\nrho = [0.3]\ninitial = [0.1, 0]\n[model.excitation]\nkind = \"regular\"\namplitude_m = 1\nomega = 0.5\n",
+            "gm_m",
+        ),
+        (
+            "unstable.toml",
+            "duration_s = 10\ndt_s = 0.1\n[model]\nkind = \"roll\"\nbeta1 = 0\nbeta3 = 0\nomega0 = 0.25\ngm_m = 2\ngamma = [1, 0, 0, 0, 0]\nrho = [0.3]\ninitial = [0.1, 0]\n[model.excitation]\nkind = \"filter\"\nalpha = [-1, 1]\nk = 1\n",
+            "unstable",
+        ),
     ];
     for (name, body, needle) in cases {
         let path = dir.join(format!("pararoll-{}-{name}", std::process::id()));
@@ -151,4 +161,49 @@ fn the_summary_is_the_csv_paths() {
         assert_eq!(r["first_exceedance_s"].as_f64(), first, "realisation {i}");
     }
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Each `[model]` kind reads through its library model's serde form (the spring-pendulums and
+/// the tabulated roll model have no shipped example), and its rows have the model's states.
+#[test]
+fn every_model_kind_runs_from_its_table() {
+    let head = "duration_s = 2\ndt_s = 0.01\nrecord_every = 100\n[model]\n";
+    let cases = [
+        (
+            "spring-pendulum",
+            "kind = \"spring-pendulum\"\nmass_kg = 10\npendulum_mass_kg = 1\nlength_m = 0.5\nstiffness_n_m = 400\nheave_damping = 0.1\nroll_damping = 0.01\namplitude_m = 0.01\nomega = 6\ninitial = [0, 0, 0.1, 0]\n",
+            4,
+        ),
+        (
+            "spring-double-pendulum",
+            "kind = \"spring-double-pendulum\"\nmass_kg = 10\nstiffness_n_m = 400\nheave_damping = 0\npendulum_mass_kg = [1, 1]\nlength_m = [0.5, 0.4]\npendulum_damping = [0.01, 0.01]\ninitial = [0.01, 0, 0.1, 0, 0.1, 0]\n",
+            6,
+        ),
+        (
+            "table-roll",
+            "kind = \"roll\"\nbeta1 = 0.01\nbeta3 = 0\nomega0 = 0.25\ngm_m = 2\nrestoring_table = { phi_rad = [0, 0.5, 1], gz_over_gm = [0, 0.45, 0.6] }\ngm_table = { y_m = [-2, 2], delta_gm_m = [0.5, -0.5] }\ninitial = [0.1, 0]\n[model.excitation]\nkind = \"regular\"\namplitude_m = 1\nomega = 0.5\n",
+            2,
+        ),
+    ];
+    let dir = std::env::temp_dir();
+    for (name, model, states) in cases {
+        let path = dir.join(format!("pararoll-{}-kind-{name}.toml", std::process::id()));
+        std::fs::write(&path, format!("{head}{model}")).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(["simulate", "--config"])
+            .arg(&path)
+            .output()
+            .unwrap();
+        let _ = std::fs::remove_file(&path);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8(out.stdout).unwrap();
+        let header = text.lines().next().unwrap();
+        assert_eq!(header.split(',').count(), 2 + states, "{name}: {header}");
+        // 200 steps, every 100th kept, plus the start.
+        assert_eq!(text.lines().count(), 1 + 3, "{name}");
+    }
 }

@@ -11,6 +11,11 @@ use pararoll_numeric::solve_lyapunov;
 
 /// How the squared errors of the fit are weighted across the band.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 #[non_exhaustive]
 pub enum Weighting {
     /// Every grid point counts the same (default).
@@ -47,6 +52,35 @@ impl FitOptions {
             weighting: Weighting::Uniform,
             match_variance: false,
         }
+    }
+
+    /// Checks the options on their own (the target is checked by [`fit_filter`]).
+    ///
+    /// # Errors
+    /// [`FilterError::InvalidOrder`] for an order that is 0 or odd,
+    /// [`FilterError::OutOfRange`] for fewer than 4 × order grid points, and
+    /// [`FilterError::InvalidBand`] for a band that is not 0 ≤ lower < upper, both finite.
+    pub fn validate(&self) -> Result<(), FilterError> {
+        let n = self.order;
+        if n == 0 || n % 2 == 1 {
+            return Err(FilterError::InvalidOrder { order: n });
+        }
+        if self.points < 4 * n {
+            return Err(FilterError::OutOfRange {
+                name: "points",
+                value: self.points as f64,
+                allowed: "at least 4 x order grid points",
+            });
+        }
+        if let Some((lo, hi)) = self.band_rad_s
+            && !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo)
+        {
+            return Err(FilterError::InvalidBand {
+                lower_rad_s: lo,
+                upper_rad_s: hi,
+            });
+        }
+        Ok(())
     }
 }
 
@@ -86,17 +120,7 @@ impl Grid {
         target: &S,
         options: &FitOptions,
     ) -> Result<(Self, (f64, f64)), FilterError> {
-        let n = options.order;
-        if n == 0 || n % 2 == 1 {
-            return Err(FilterError::InvalidOrder { order: n });
-        }
-        if options.points < 4 * n {
-            return Err(FilterError::OutOfRange {
-                name: "points",
-                value: options.points as f64,
-                allowed: "at least 4 x order grid points",
-            });
-        }
+        options.validate()?;
         let energy = CumulativeEnergy::new(target).map_err(|e| match e {
             pararoll_spectra::SpectrumError::ZeroVariance => FilterError::ZeroVarianceTarget {
                 lower_rad_s: 0.0,
@@ -105,15 +129,7 @@ impl Grid {
             other => other.into(),
         })?;
         let (lo, hi) = match options.band_rad_s {
-            Some((lo, hi)) => {
-                if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
-                    return Err(FilterError::InvalidBand {
-                        lower_rad_s: lo,
-                        upper_rad_s: hi,
-                    });
-                }
-                (lo, hi)
-            }
+            Some(band) => band,
             None => (energy.quantile(1e-3)?, energy.quantile(1.0 - 1e-3)?),
         };
         let omega: Vec<f64> = (0..options.points)
@@ -146,7 +162,7 @@ impl Grid {
                 weight,
                 norm,
                 target_variance: energy.variance_m2(),
-                order: n,
+                order: options.order,
                 match_variance: options.match_variance,
             },
             (lo, hi),

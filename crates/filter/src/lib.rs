@@ -16,6 +16,9 @@
 //!   [`fit_objective`] to score any filter the same way.
 //! - [`poles_of`]: the roots of a denominator as [`Pole`]s (the linear algebra itself,
 //!   Lyapunov and polynomial roots, is `pararoll-numeric`'s).
+//! - With the `serde` feature, [`LinearFilter`] (de)serialises as `alpha` and `k`, checked
+//!   by [`LinearFilter::new`] on the way in, and [`FitOptions`] as a table defaulting to
+//!   [`FitOptions::new`].
 //!
 //! ## Example
 //!
@@ -38,6 +41,8 @@ mod fit;
 mod linear_filter;
 mod poles;
 mod quadratic_factors;
+#[cfg(feature = "serde")]
+mod serde_forms;
 mod simulation;
 mod stationary_sampler;
 

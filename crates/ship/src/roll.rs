@@ -91,7 +91,7 @@ pub struct RollModel {
     pub(crate) omega0: f64,
     pub(crate) gm_m: f64,
     pub(crate) restoring: Restoring,
-    gm_variation: GmVariation,
+    pub(crate) gm_variation: GmVariation,
     /// ρ_1…ρ_16 zero-padded, when the GM polynomial has at most 16 coefficients.
     pub(crate) gm_fast: Option<[f64; 16]>,
 }
