@@ -446,10 +446,13 @@ impl LockstepPaths<'_, '_, '_> {
                     let peak = simd.reduce_max_f64s(simd.abs_f64s(x[0]));
                     match &mut vectors {
                         Some(g) if inside => {
-                            let bins = to_lanes::<S, W>(g.push(simd, x[0], x[1], x[2]));
+                            let map = self.observers[0].histogram.position_map();
+                            let (degrees, position) = g.push(simd, [x[0], x[1], x[2]], map);
+                            let (degrees, position) =
+                                (to_lanes::<S, W>(degrees), to_lanes::<S, W>(position));
                             let observers = &mut self.observers[sub..sub + live];
-                            for (o, bin) in observers.iter_mut().zip(bins) {
-                                o.histogram.add_bin(bin);
+                            for (l, o) in observers.iter_mut().enumerate() {
+                                o.histogram.add_degrees_at(degrees[l], position[l]);
                             }
                             if beyond_any || peak > lowest {
                                 beyond_any = false;
@@ -501,9 +504,15 @@ impl<S: pulp::Simd> GroupMoments<S> {
     }
 
     /// Adds one observation of roll `phi` (rad, every lane finite), its rate and the
-    /// effective elevation `y`, and returns each lane's [`RollHistogram::bin_of`] φ.
+    /// effective elevation `y`, and returns each lane's roll in degrees and histogram position
+    /// by `map` ([`RollHistogram::position_map`]).
     #[inline(always)]
-    fn push(&mut self, simd: S, phi: S::f64s, rate: S::f64s, y: S::f64s) -> S::f64s {
+    fn push(
+        &mut self,
+        simd: S,
+        [phi, rate, y]: [S::f64s; 3],
+        map: (f64, f64, f64),
+    ) -> (S::f64s, S::f64s) {
         self.peak_abs_roll = simd.max_f64s(self.peak_abs_roll, simd.abs_f64s(phi));
         self.moments[0].push(simd, phi);
         self.moments[1].push(simd, rate);
@@ -513,12 +522,13 @@ impl<S: pulp::Simd> GroupMoments<S> {
             *s = simd.add_f64s(*s, v);
             v = simd.mul_f64s(v, phi);
         }
-        let (degrees_per_rad, span_deg, bin_deg) = RollHistogram::BIN_MAP;
+        let (degrees_per_rad, lower_deg, width_deg) = map;
         let degrees = simd.mul_f64s(phi, simd.splat_f64s(degrees_per_rad));
-        simd.div_f64s(
-            simd.add_f64s(degrees, simd.splat_f64s(span_deg)),
-            simd.splat_f64s(bin_deg),
-        )
+        let position = simd.div_f64s(
+            simd.sub_f64s(degrees, simd.splat_f64s(lower_deg)),
+            simd.splat_f64s(width_deg),
+        );
+        (degrees, position)
     }
 
     /// Gives lane l's accumulators to `observers[l]`, which has observed nothing of them yet.

@@ -1,23 +1,26 @@
 //! A fixed-bin histogram of roll angle (0.1° bins over ±60°) that merges exactly, for the roll
 //! PDFs drawn by `pararoll assess` and by the reproduction (p2 Fig 13).
 
+use pararoll_numeric::StreamingHistogram;
+
 /// Width of one histogram bin, degrees.
 const BIN_DEG: f64 = 0.1;
 /// The histogram covers roll in [−SPAN_DEG, SPAN_DEG]; samples beyond are counted apart.
 const SPAN_DEG: f64 = 60.0;
 
-/// Counts of sampled roll angles in fixed 0.1° bins over ±60°, plus those outside.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Counts of sampled roll angles in fixed 0.1° bins over ±60°, plus those outside: numeric's
+/// [`StreamingHistogram`] over roll in degrees.
+#[derive(Debug, Clone, PartialEq)]
 pub struct RollHistogram {
-    counts: Vec<u64>,
-    outside: u64,
+    counts: StreamingHistogram,
 }
 
 impl Default for RollHistogram {
     fn default() -> Self {
+        let bins = (2.0 * SPAN_DEG / BIN_DEG).round() as usize;
         Self {
-            counts: vec![0; (2.0 * SPAN_DEG / BIN_DEG).round() as usize],
-            outside: 0,
+            counts: StreamingHistogram::new(-SPAN_DEG, SPAN_DEG, bins)
+                .expect("a fixed, valid span"),
         }
     }
 }
@@ -25,47 +28,39 @@ impl Default for RollHistogram {
 impl RollHistogram {
     /// Counts one roll angle in radians.
     pub fn add(&mut self, roll_rad: f64) {
-        self.add_bin(Self::bin_of(roll_rad));
+        self.counts.push(roll_rad.to_degrees());
     }
 
-    /// (°/rad, SPAN_DEG, BIN_DEG): the bin of roll φ is (φ · °/rad + SPAN_DEG) / BIN_DEG, in
-    /// that order of operations (what [`f64::to_degrees`] multiplies by), for callers that
-    /// compute it in SIMD lanes.
-    pub(crate) const BIN_MAP: (f64, f64, f64) = (180.0 / std::f64::consts::PI, SPAN_DEG, BIN_DEG);
-
-    /// The fractional bin of roll `roll_rad` (rad): below 0 or from the bin count on, it is
-    /// outside the span.
-    pub(crate) fn bin_of(roll_rad: f64) -> f64 {
-        let (degrees_per_rad, span_deg, bin_deg) = Self::BIN_MAP;
-        (roll_rad * degrees_per_rad + span_deg) / bin_deg
+    /// (°/rad, lower end in degrees, bin width in degrees): a roll φ (rad) is d = φ · °/rad
+    /// degrees (what [`f64::to_degrees`] multiplies by) at position (d − lower)/width, for
+    /// callers that compute both in SIMD lanes and hand them to
+    /// [`RollHistogram::add_degrees_at`].
+    pub(crate) fn position_map(&self) -> (f64, f64, f64) {
+        let (lower, width) = self.counts.lower_and_width();
+        (180.0 / std::f64::consts::PI, lower, width)
     }
 
-    /// Counts one roll angle given by its fractional [`RollHistogram::bin_of`].
+    /// Counts roll `degrees` at its `position` computed by the map of
+    /// [`RollHistogram::position_map`]: the same as [`RollHistogram::add`].
     #[inline]
-    pub(crate) fn add_bin(&mut self, bin: f64) {
-        if bin >= 0.0 && (bin as usize) < self.counts.len() {
-            self.counts[bin as usize] += 1;
-        } else {
-            self.outside += 1;
-        }
+    pub(crate) fn add_degrees_at(&mut self, degrees: f64, position: f64) {
+        self.counts.push_at(degrees, position);
     }
 
     /// Adds another histogram's counts (realisations are merged in index order).
     pub fn merge(&mut self, other: &Self) {
-        for (a, b) in self.counts.iter_mut().zip(&other.counts) {
-            *a += b;
-        }
-        self.outside += other.outside;
+        self.counts.merge(&other.counts);
     }
 
     /// Number of samples beyond ±60°.
     pub fn outside(&self) -> u64 {
-        self.outside
+        let (below, above) = self.counts.outside();
+        below + above
     }
 
     /// Total number of samples, inside and outside the span.
     pub fn total(&self) -> u64 {
-        self.counts.iter().sum::<u64>() + self.outside
+        self.counts.total()
     }
 
     /// Density in 1/deg over ±`half_width_deg`, regrouped into about `bars` bars: (centre in
@@ -80,12 +75,13 @@ impl RollHistogram {
             .round()
             .max(1.0) as usize;
         let first = ((SPAN_DEG - half) / BIN_DEG).floor() as usize;
-        let last = (((SPAN_DEG + half) / BIN_DEG).ceil() as usize).min(self.counts.len());
+        let counts = self.counts.counts();
+        let last = (((SPAN_DEG + half) / BIN_DEG).ceil() as usize).min(counts.len());
         (first..last)
             .step_by(group)
             .map(|start| {
                 let end = (start + group).min(last);
-                let count: u64 = self.counts[start..end].iter().sum();
+                let count: u64 = counts[start..end].iter().sum();
                 let width = (end - start) as f64 * BIN_DEG;
                 let centre = -SPAN_DEG + (start + end) as f64 * 0.5 * BIN_DEG;
                 (centre, count as f64 / (total * width))

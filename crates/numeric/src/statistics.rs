@@ -105,10 +105,14 @@ impl RunningMoments {
     }
 }
 
-/// A histogram on fixed, equal bins over [lower, upper]; samples outside are counted apart.
+/// A histogram on fixed, equal bins over [lower, upper] that merges exactly; samples outside
+/// are counted apart (below, and above; NaN counts as above). A sample at `upper` belongs to
+/// the last bin. The one histogram of the workspace: the roll histogram of the ensembles and
+/// the sample densities of the reproduction are built on it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StreamingHistogram {
     lower: f64,
+    upper: f64,
     width: f64,
     counts: Vec<u64>,
     below: u64,
@@ -120,6 +124,7 @@ impl StreamingHistogram {
     pub fn new(lower: f64, upper: f64, bins: usize) -> Option<Self> {
         (bins > 0 && lower.is_finite() && upper.is_finite() && upper > lower).then(|| Self {
             lower,
+            upper,
             width: (upper - lower) / bins as f64,
             counts: vec![0; bins],
             below: 0,
@@ -130,18 +135,45 @@ impl StreamingHistogram {
     /// Adds one sample.
     #[inline]
     pub fn push(&mut self, x: f64) {
-        let k = (x - self.lower) / self.width;
-        if k < 0.0 {
+        self.push_at(x, self.position(x));
+    }
+
+    /// The fractional bin (x − lower)/width of `x`, in that order of operations: a caller that
+    /// computes it in SIMD lanes with the same two operations gets the same bin.
+    #[inline]
+    pub fn position(&self, x: f64) -> f64 {
+        (x - self.lower) / self.width
+    }
+
+    /// Adds sample `x` whose [`StreamingHistogram::position`] is `position` (computed by the
+    /// caller, e.g. in SIMD lanes): the same as [`StreamingHistogram::push`] of `x`.
+    #[inline]
+    pub fn push_at(&mut self, x: f64, position: f64) {
+        if x < self.lower {
             self.below += 1;
-        } else if k >= self.counts.len() as f64 {
-            if k == self.counts.len() as f64 {
-                *self.counts.last_mut().expect("bins > 0") += 1;
-            } else {
-                self.above += 1;
-            }
+        } else if x <= self.upper {
+            let last = self.counts.len() - 1;
+            self.counts[(position as usize).min(last)] += 1;
         } else {
-            self.counts[k as usize] += 1;
+            self.above += 1;
         }
+    }
+
+    /// The lower end of the range and the bin width, in the units of x.
+    pub fn lower_and_width(&self) -> (f64, f64) {
+        (self.lower, self.width)
+    }
+
+    /// Bin edges, bins + 1 values: lower + k · width.
+    pub fn edges(&self) -> Vec<f64> {
+        (0..=self.counts.len())
+            .map(|k| self.lower + k as f64 * self.width)
+            .collect()
+    }
+
+    /// Number of samples, inside and outside the range.
+    pub fn total(&self) -> u64 {
+        self.counts.iter().sum::<u64>() + self.below + self.above
     }
 
     /// Adds the counts of a histogram with the same bins.
@@ -160,7 +192,7 @@ impl StreamingHistogram {
 
     /// Density per unit of x in each bin, normalised over all samples (inside and outside).
     pub fn density(&self) -> Vec<f64> {
-        let total = (self.counts.iter().sum::<u64>() + self.below + self.above).max(1) as f64;
+        let total = self.total().max(1) as f64;
         self.counts
             .iter()
             .map(|&c| c as f64 / (total * self.width))
@@ -295,8 +327,18 @@ mod tests {
                     h.counts().iter().sum::<u64>() + below + above
                 };
                 prop_assert_eq!(total(&h), xs.len() as u64);
-                let inside = xs.iter().filter(|x| (-2.0..2.0).contains(*x)).count() as u64;
-                prop_assert!(h.counts().iter().sum::<u64>() >= inside.saturating_sub(1));
+                let inside = xs.iter().filter(|x| (-2.0..=2.0).contains(*x)).count() as u64;
+                prop_assert_eq!(h.counts().iter().sum::<u64>(), inside);
+                let below = xs.iter().filter(|x| **x < -2.0).count() as u64;
+                prop_assert_eq!(h.outside(), (below, xs.len() as u64 - inside - below));
+                // Each sample inside lands in the bin whose edges hold it (to rounding).
+                let edges = h.edges();
+                for &x in xs.iter().filter(|x| (-2.0..=2.0).contains(*x)) {
+                    let mut one = StreamingHistogram::new(-2.0, 2.0, 16).unwrap();
+                    one.push(x);
+                    let k = one.counts().iter().position(|&c| c == 1).unwrap();
+                    prop_assert!(edges[k] - 1e-12 <= x && x <= edges[k + 1] + 1e-12, "{x} in bin {k}");
+                }
                 h.merge(&g);
                 prop_assert_eq!(total(&h), (xs.len() + ys.len()) as u64);
             }

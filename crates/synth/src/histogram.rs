@@ -1,7 +1,8 @@
-//! Histogram estimate of a probability density.
+//! Histogram estimate of a probability density (the counts are `pararoll-numeric`'s
+//! [`StreamingHistogram`]).
 
 use crate::SynthError;
-use pararoll_numeric::count_at_least;
+use pararoll_numeric::{StreamingHistogram, count_at_least};
 
 /// A histogram density: bins of equal width over a range, normalised so that
 /// Σ density·width = 1 over the samples inside the range (units: 1/unit of x).
@@ -51,21 +52,20 @@ impl HistogramDensity {
                 allowed: "finite with lower < upper",
             });
         }
-        let width = (hi - lo) / bins as f64;
-        let mut counts = vec![0usize; bins];
-        let mut outside = 0;
-        for &x in samples {
-            if x < lo || x > hi {
-                outside += 1;
-            } else {
-                let k = (((x - lo) / width) as usize).min(bins - 1);
-                counts[k] += 1;
-            }
-        }
+        let mut h = StreamingHistogram::new(lo, hi, bins).ok_or(SynthError::OutOfRange {
+            name: "range",
+            value: hi - lo,
+            allowed: "finite with lower < upper",
+        })?;
+        samples.iter().for_each(|&x| h.push(x));
+        let (below, above) = h.outside();
+        let outside = (below + above) as usize;
         let inside = (samples.len() - outside).max(1) as f64;
+        let (_, width) = h.lower_and_width();
         Ok(Self {
-            edges: (0..=bins).map(|k| lo + k as f64 * width).collect(),
-            density: counts
+            edges: h.edges(),
+            density: h
+                .counts()
                 .iter()
                 .map(|&c| c as f64 / (inside * width))
                 .collect(),
