@@ -6,6 +6,7 @@ use std::collections::VecDeque;
 
 use nalgebra::DMatrix;
 use pararoll_integrate::{Rk4Scratch, rk4_step_dyn};
+use pararoll_numeric::{DifferenceStep, forward_difference_jacobian};
 
 use crate::solve::Diagnostics;
 use crate::{ClosedMomentSystem, ClosureError};
@@ -105,26 +106,15 @@ pub struct SteadyState {
 }
 
 impl ClosedMomentSystem {
-    /// The forward-difference Jacobian of the right-hand side at `m`.
+    /// The forward-difference Jacobian of the right-hand side at `m` (steps of
+    /// 10⁻⁷ (10⁻³ + |m_j|)).
     pub fn jacobian(&self, m: &[f64]) -> DMatrix<f64> {
-        let n = self.len();
         let mut ws = self.workspace();
-        let mut f = vec![0.0; n];
-        let mut fp = vec![0.0; n];
-        let mut x = m.to_vec();
-        self.rhs(&x, &mut f, &mut ws);
-        let mut jac = DMatrix::<f64>::zeros(n, n);
-        for j in 0..n {
-            let h = 1e-7 * (1e-3 + x[j].abs());
-            let keep = x[j];
-            x[j] = keep + h;
-            self.rhs(&x, &mut fp, &mut ws);
-            x[j] = keep;
-            for i in 0..n {
-                jac[(i, j)] = (fp[i] - f[i]) / h;
-            }
-        }
-        jac
+        let step = DifferenceStep::Scaled {
+            factor: 1e-7,
+            offset: 1e-3,
+        };
+        forward_difference_jacobian(&mut |x, out| self.rhs(x, out, &mut ws), m, step)
     }
 
     /// The largest real part of the eigenvalues of the Jacobian at `m`, 1/s (the growth rate

@@ -7,7 +7,7 @@ use pararoll_spectra::{CumulativeEnergy, Spectrum, peak_frequency};
 
 use crate::quadratic_factors::QuadraticFactors;
 use crate::{FilterError, LinearFilter};
-use pararoll_numeric::solve_lyapunov;
+use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, solve_lyapunov};
 
 /// How the squared errors of the fit are weighted across the band.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -377,59 +377,16 @@ fn nelder_mead(grid: &Grid, theta0: Vec<f64>) -> Result<(Vec<f64>, u64), FilterE
     Ok((theta, state.get_iter()))
 }
 
-/// Levenberg–Marquardt on the weighted residuals with a central-difference Jacobian.
-fn levenberg_marquardt(grid: &Grid, mut theta: Vec<f64>) -> (Vec<f64>, u64) {
-    let Some(mut r) = grid.residuals(&theta) else {
-        return (theta, 0);
+/// Levenberg–Marquardt (`pararoll-numeric`'s, at most 300 iterations, steps of 10⁻⁶ in the
+/// log-parameters) on the weighted residuals.
+fn levenberg_marquardt(grid: &Grid, theta: Vec<f64>) -> (Vec<f64>, u64) {
+    let lm = LevenbergMarquardt {
+        max_iterations: 300,
+        step: DifferenceStep::Absolute(1e-6),
     };
-    let mut cost = r.norm_squared();
-    let mut lambda = 1e-3;
-    let dim = theta.len();
-    let mut iterations = 0;
-    for _ in 0..300 {
-        iterations += 1;
-        let mut jac = DMatrix::<f64>::zeros(r.len(), dim);
-        for j in 0..dim {
-            let h = 1e-6;
-            let mut plus = theta.clone();
-            let mut minus = theta.clone();
-            plus[j] += h;
-            minus[j] -= h;
-            let (Some(rp), Some(rm)) = (grid.residuals(&plus), grid.residuals(&minus)) else {
-                return (theta, iterations);
-            };
-            jac.set_column(j, &((rp - rm) / (2.0 * h)));
-        }
-        let jtj = jac.transpose() * &jac;
-        let jtr = jac.transpose() * &r;
-        let mut improved = false;
-        while lambda < 1e12 {
-            let mut lhs = jtj.clone();
-            for i in 0..dim {
-                lhs[(i, i)] += lambda * jtj[(i, i)].max(1e-12);
-            }
-            let Some(step) = lhs.lu().solve(&(-&jtr)) else {
-                lambda *= 10.0;
-                continue;
-            };
-            let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, s)| t + s).collect();
-            if let Some(rt) = grid.residuals(&trial) {
-                let c = rt.norm_squared();
-                if c < cost {
-                    let gain = (cost - c) / cost.max(1e-300);
-                    theta = trial;
-                    r = rt;
-                    cost = c;
-                    lambda = (lambda / 3.0).max(1e-12);
-                    improved = gain > 1e-15;
-                    break;
-                }
-            }
-            lambda *= 4.0;
-        }
-        if !improved {
-            break;
-        }
-    }
-    (theta, iterations)
+    let fit = lm.minimise(
+        &mut |th| grid.residuals(th).map(|r| r.as_slice().to_vec()),
+        theta,
+    );
+    (fit.theta, fit.iterations as u64)
 }

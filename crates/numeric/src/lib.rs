@@ -13,6 +13,10 @@
 //! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
 //! [`polynomial_roots`] (companion-matrix eigenvalues).
 //!
+//! Fitting: finite-difference Jacobians ([`central_difference_jacobian`],
+//! [`forward_difference_jacobian`], with a [`DifferenceStep`] rule) and
+//! [`LevenbergMarquardt`] least squares on them.
+//!
 //! One validator set for scalar parameters ([`positive`], [`non_negative`], [`finite`],
 //! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
 //! type has an `OutOfRange { name, value, allowed }` variant and converts from it.
@@ -39,6 +43,8 @@
 
 mod constants;
 mod error;
+mod finite_difference;
+mod levenberg_marquardt;
 mod lyapunov;
 mod polynomial_roots;
 mod quadrature;
@@ -47,6 +53,10 @@ mod validate;
 
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
+pub use finite_difference::{
+    DifferenceStep, central_difference_jacobian, forward_difference_jacobian,
+};
+pub use levenberg_marquardt::{LeastSquaresFit, LevenbergMarquardt};
 pub use lyapunov::solve_lyapunov;
 pub use polynomial_roots::polynomial_roots;
 pub use quadrature::{

@@ -1,6 +1,6 @@
 //! Non-Gaussian PDF families of p2 eqs 25–26 fitted to moments by the objective of eqs 27–28.
 
-use pararoll_numeric::integrate_with_tolerance;
+use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, integrate_with_tolerance};
 
 use crate::RiskError;
 use crate::numeric::minimise;
@@ -273,57 +273,15 @@ impl FittedPdf {
     }
 }
 
-/// Levenberg–Marquardt on `r(θ)` with a central-difference Jacobian (at most 200 iterations).
-fn levenberg_marquardt(r: &dyn Fn(&[f64]) -> Option<Vec<f64>>, mut theta: Vec<f64>) -> Vec<f64> {
-    use nalgebra::{DMatrix, DVector};
-    let Some(mut res) = r(&theta) else {
-        return theta;
+/// Levenberg–Marquardt (`pararoll-numeric`'s) on `r(θ)`: at most 500 iterations, steps of
+/// 10⁻⁶ (1 + |θ_j|).
+fn levenberg_marquardt(r: &dyn Fn(&[f64]) -> Option<Vec<f64>>, theta: Vec<f64>) -> Vec<f64> {
+    let lm = LevenbergMarquardt {
+        max_iterations: 500,
+        step: DifferenceStep::Scaled {
+            factor: 1e-6,
+            offset: 1.0,
+        },
     };
-    let mut cost: f64 = res.iter().map(|v| v * v).sum();
-    let mut lambda = 1e-3;
-    for _ in 0..500 {
-        let n = theta.len();
-        let mut jac = DMatrix::<f64>::zeros(res.len(), n);
-        for j in 0..n {
-            let h = 1e-6 * (1.0 + theta[j].abs());
-            let (mut a, mut b) = (theta.clone(), theta.clone());
-            a[j] += h;
-            b[j] -= h;
-            let (Some(ra), Some(rb)) = (r(&a), r(&b)) else {
-                return theta;
-            };
-            for i in 0..res.len() {
-                jac[(i, j)] = (ra[i] - rb[i]) / (2.0 * h);
-            }
-        }
-        let rv = DVector::from_column_slice(&res);
-        let jtj = jac.transpose() * &jac;
-        let jtr = jac.transpose() * rv;
-        let mut improved = false;
-        while lambda < 1e10 {
-            let mut lhs = jtj.clone();
-            for i in 0..n {
-                lhs[(i, i)] += lambda * (jtj[(i, i)] + 1e-12);
-            }
-            if let Some(step) = lhs.lu().solve(&(-&jtr)) {
-                let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, s)| t + s).collect();
-                if let Some(rt) = r(&trial) {
-                    let c: f64 = rt.iter().map(|v| v * v).sum();
-                    if c < cost {
-                        improved = cost - c > 1e-16 * cost;
-                        theta = trial;
-                        res = rt;
-                        cost = c;
-                        lambda = (lambda / 3.0).max(1e-12);
-                        break;
-                    }
-                }
-            }
-            lambda *= 4.0;
-        }
-        if !improved {
-            break;
-        }
-    }
-    theta
+    lm.minimise(&mut |th| r(th), theta).theta
 }
