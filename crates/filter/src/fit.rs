@@ -1,13 +1,11 @@
 //! Fitting a filter to a target spectrum under the stability constraint (p2 §2, eqs 10–11).
 
-use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
-use argmin::solver::neldermead::NelderMead;
 use nalgebra::{DMatrix, DVector};
 use pararoll_spectra::{CumulativeEnergy, Spectrum, peak_frequency};
 
 use crate::quadratic_factors::QuadraticFactors;
 use crate::{FilterError, LinearFilter};
-use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, solve_lyapunov};
+use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, NelderMeadOptions, solve_lyapunov};
 
 /// How the squared errors of the fit are weighted across the band.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -255,19 +253,6 @@ fn unit_variance(alpha: &[f64], order: usize) -> Option<f64> {
 }
 
 /// The argmin adapter: the objective as a function of θ alone (k eliminated).
-struct ShapeProblem<'a> {
-    grid: &'a Grid,
-}
-
-impl CostFunction for ShapeProblem<'_> {
-    type Param = DVector<f64>;
-    type Output = f64;
-
-    fn cost(&self, theta: &Self::Param) -> Result<f64, ArgminError> {
-        Ok(self.grid.evaluate(theta.as_slice()).0)
-    }
-}
-
 /// Fits a filter of `options.order` to `target` (normally Grim's effective-wave spectrum,
 /// in encounter frequency when the ship moves).
 ///
@@ -354,27 +339,17 @@ pub fn fit_objective<S: Spectrum + ?Sized>(
     Ok(grid.cost_with(&g, filter.k() * filter.k()))
 }
 
+/// Nelder–Mead (`pararoll-numeric`'s) on the shape objective from `theta0`: simplex steps of
+/// 0.25 in the log-parameters, at most 4000 iterations.
 fn nelder_mead(grid: &Grid, theta0: Vec<f64>) -> Result<(Vec<f64>, u64), FilterError> {
-    let dim = theta0.len();
-    let start = DVector::from_vec(theta0);
-    let mut simplex = vec![start.clone()];
-    for i in 0..dim {
-        let mut p = start.clone();
-        p[i] += 0.25;
-        simplex.push(p);
-    }
-    let solver = NelderMead::new(simplex)
-        .with_sd_tolerance(1e-14)
+    let options = NelderMeadOptions {
+        steps: vec![0.25; theta0.len()],
+        sd_tolerance: 1e-14,
+        max_iterations: 4000,
+    };
+    let best = pararoll_numeric::nelder_mead(&|th| grid.evaluate(th).0, &theta0, &options)
         .map_err(|e| FilterError::Optimiser(e.to_string()))?;
-    let result = Executor::new(ShapeProblem { grid }, solver)
-        .configure(|state| state.max_iters(4000))
-        .run()
-        .map_err(|e| FilterError::Optimiser(e.to_string()))?;
-    let state = result.state();
-    let theta = state
-        .get_best_param()
-        .map_or_else(|| start.as_slice().to_vec(), |p| p.as_slice().to_vec());
-    Ok((theta, state.get_iter()))
+    Ok((best.theta, best.iterations))
 }
 
 /// Levenberg–Marquardt (`pararoll-numeric`'s, at most 300 iterations, steps of 10⁻⁶ in the

@@ -57,6 +57,12 @@ pub enum NumericError {
         /// Number of integrand evaluations spent.
         evaluations: usize,
     },
+    /// The optimiser could not run (e.g. a simplex of the wrong size), with its message.
+    #[error("the optimiser failed: {message}")]
+    Optimiser {
+        /// What the optimiser reported.
+        message: String,
+    },
 }
 
 impl From<crate::OutOfRange> for NumericError {

@@ -15,7 +15,8 @@
 //!
 //! Fitting: finite-difference Jacobians ([`central_difference_jacobian`],
 //! [`forward_difference_jacobian`], with a [`DifferenceStep`] rule) and
-//! [`LevenbergMarquardt`] least squares on them.
+//! [`LevenbergMarquardt`] least squares on them; with the `nelder-mead` feature, argmin's
+//! Nelder–Mead set up from a start and per-coordinate steps (`nelder_mead`).
 //!
 //! One validator set for scalar parameters ([`positive`], [`non_negative`], [`finite`],
 //! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
@@ -46,6 +47,8 @@ mod error;
 mod finite_difference;
 mod levenberg_marquardt;
 mod lyapunov;
+#[cfg(feature = "nelder-mead")]
+mod nelder_mead;
 mod polynomial_roots;
 mod quadrature;
 mod statistics;
@@ -58,6 +61,8 @@ pub use finite_difference::{
 };
 pub use levenberg_marquardt::{LeastSquaresFit, LevenbergMarquardt};
 pub use lyapunov::solve_lyapunov;
+#[cfg(feature = "nelder-mead")]
+pub use nelder_mead::{NelderMeadOptions, NelderMeadResult, nelder_mead};
 pub use polynomial_roots::polynomial_roots;
 pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,

@@ -1,50 +1,27 @@
-//! Small numerical helpers shared by the maximum-likelihood fits: an argmin Nelder–Mead
-//! adapter and a finite-difference Hessian.
+//! Small numerical helpers shared by the maximum-likelihood fits: Nelder–Mead with the risk
+//! layer's error and a finite-difference Hessian.
 
-use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
-use argmin::solver::neldermead::NelderMead;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
+use pararoll_numeric::{NelderMeadOptions, nelder_mead};
 
 use crate::RiskError;
 
-struct Objective<'a> {
-    f: &'a dyn Fn(&[f64]) -> f64,
-}
-
-impl CostFunction for Objective<'_> {
-    type Param = DVector<f64>;
-    type Output = f64;
-    fn cost(&self, p: &Self::Param) -> Result<f64, ArgminError> {
-        let v = (self.f)(p.as_slice());
-        Ok(if v.is_finite() { v } else { f64::INFINITY })
-    }
-}
-
-/// Minimises `f` from `start` with argmin's Nelder–Mead (initial simplex steps `steps`).
+/// Minimises `f` from `start` with Nelder–Mead (`pararoll-numeric`'s; initial simplex steps
+/// `steps`, at most `iters` iterations).
 pub(crate) fn minimise(
     f: &dyn Fn(&[f64]) -> f64,
     start: &[f64],
     steps: &[f64],
     iters: u64,
 ) -> Result<Vec<f64>, RiskError> {
-    let s = DVector::from_column_slice(start);
-    let mut simplex = vec![s.clone()];
-    for (i, h) in steps.iter().enumerate() {
-        let mut p = s.clone();
-        p[i] += h;
-        simplex.push(p);
-    }
-    let solver = NelderMead::new(simplex)
-        .with_sd_tolerance(1e-12)
-        .map_err(|e| RiskError::Fit(e.to_string()))?;
-    let res = Executor::new(Objective { f }, solver)
-        .configure(|st| st.max_iters(iters))
-        .run()
-        .map_err(|e| RiskError::Fit(e.to_string()))?;
-    Ok(res
-        .state()
-        .get_best_param()
-        .map_or_else(|| start.to_vec(), |p| p.as_slice().to_vec()))
+    let options = NelderMeadOptions {
+        steps: steps.to_vec(),
+        sd_tolerance: 1e-12,
+        max_iterations: iters,
+    };
+    nelder_mead(f, start, &options)
+        .map(|best| best.theta)
+        .map_err(|e| RiskError::Fit(e.to_string()))
 }
 
 /// Central-difference Hessian of `f` at `x`.
