@@ -4,10 +4,7 @@
 
 use std::sync::Arc;
 
-use pararoll_spectra::{
-    EncounterSpectrum, GrimEffectiveWave, Ittc, JONSWAP_MEAN_GAMMA, Jonswap, JonswapNormalisation,
-    PiersonMoskowitz, Spectrum,
-};
+use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, SeaSpectrum, Spectrum};
 
 use crate::AssessError;
 use crate::spec::SeaStateSpec;
@@ -31,40 +28,35 @@ impl SeaStateSpec {
         };
         let needs =
             |what: &str| AssessError::Config(format!("kind = \"{}\" needs {what}", self.kind));
-        Ok(match self.kind.as_str() {
+        let sea = match self.kind.as_str() {
             "pm" => {
                 not_here(&[("t01", self.t01.is_some()), ("gamma", self.gamma.is_some())])?;
-                let (Some(hs), Some(tp)) = (self.hs, self.tp) else {
+                let (Some(hs_m), Some(tp_s)) = (self.hs, self.tp) else {
                     return Err(needs("hs and tp"));
                 };
-                Arc::new(PiersonMoskowitz::from_hs_tp(hs, tp)?)
+                SeaSpectrum::PiersonMoskowitz { hs_m, tp_s }
             }
             "jonswap" => {
                 not_here(&[("t01", self.t01.is_some())])?;
                 let (Some(hs), Some(tp)) = (self.hs, self.tp) else {
                     return Err(needs("hs and tp"));
                 };
-                let gamma = self.gamma.unwrap_or(JONSWAP_MEAN_GAMMA);
-                Arc::new(Jonswap::from_hs_tp(
-                    hs,
-                    tp,
-                    gamma,
-                    JonswapNormalisation::Standard,
-                )?)
+                SeaSpectrum::jonswap(hs, tp, self.gamma, false)
             }
             "ittc" => {
                 not_here(&[("tp", self.tp.is_some()), ("gamma", self.gamma.is_some())])?;
-                let (Some(hs), Some(t01)) = (self.hs, self.t01) else {
+                let (Some(h13_m), Some(t01_s)) = (self.hs, self.t01) else {
                     return Err(needs("hs (H1/3) and t01"));
                 };
-                Arc::new(Ittc::new(hs, t01)?)
+                SeaSpectrum::Ittc { h13_m, t01_s }
             }
             other => {
                 return Err(AssessError::Config(format!(
                     "kind = \"{other}\": allowed \"pm\", \"jonswap\" or \"ittc\""
                 )));
             }
-        })
+        };
+        Ok(sea.build()?)
     }
 
     /// What the ship meets: Grim's effective wave over `lpp_m` (p2 eqs 2–3) in encounter

@@ -4,10 +4,7 @@ use std::sync::Arc;
 
 use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
-use pararoll_spectra::{
-    EncounterSpectrum, GrimEffectiveWave, Ittc, JONSWAP_MEAN_GAMMA, Jonswap, JonswapNormalisation,
-    PiersonMoskowitz, Spectrum,
-};
+use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, SeaSpectrum, Spectrum};
 
 /// The spectrum families the command line offers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -96,7 +93,7 @@ impl SpectrumArgs {
             }
             Ok(())
         };
-        Ok(match kind {
+        let sea = match kind {
             SpectrumKind::Pm => {
                 unused(&[
                     ("t01", self.t01.is_some()),
@@ -105,26 +102,20 @@ impl SpectrumArgs {
                     ("exact-hs", self.exact_hs),
                 ])?;
                 match (self.u10, self.hs, self.tp) {
-                    (Some(u10), None, None) => Arc::new(PiersonMoskowitz::from_wind(u10)?),
-                    (None, Some(hs), Some(tp)) => Arc::new(PiersonMoskowitz::from_hs_tp(hs, tp)?),
+                    (Some(u10_m_s), None, None) => SeaSpectrum::PiersonMoskowitzWind { u10_m_s },
+                    (None, Some(hs_m), Some(tp_s)) => SeaSpectrum::PiersonMoskowitz { hs_m, tp_s },
                     _ => bail!("--kind pm needs either --u10, or --hs and --tp"),
                 }
             }
             SpectrumKind::Jonswap => {
                 unused(&[("t01", self.t01.is_some())])?;
                 match (self.u10, self.fetch, self.hs, self.tp) {
-                    (Some(u10), Some(fetch), None, None) => {
+                    (Some(u10_m_s), Some(fetch_m), None, None) => {
                         unused(&[("gamma", self.gamma.is_some()), ("exact-hs", self.exact_hs)])?;
-                        Arc::new(Jonswap::from_fetch(u10, fetch)?)
+                        SeaSpectrum::JonswapFetch { u10_m_s, fetch_m }
                     }
                     (None, None, Some(hs), Some(tp)) => {
-                        let normalisation = if self.exact_hs {
-                            JonswapNormalisation::Exact
-                        } else {
-                            JonswapNormalisation::Standard
-                        };
-                        let gamma = self.gamma.unwrap_or(JONSWAP_MEAN_GAMMA);
-                        Arc::new(Jonswap::from_hs_tp(hs, tp, gamma, normalisation)?)
+                        SeaSpectrum::jonswap(hs, tp, self.gamma, self.exact_hs)
                     }
                     _ => bail!("--kind jonswap needs either --u10 and --fetch, or --hs and --tp"),
                 }
@@ -138,10 +129,11 @@ impl SpectrumArgs {
                     ("exact-hs", self.exact_hs),
                 ])?;
                 match (self.hs, self.t01) {
-                    (Some(h), Some(t01)) => Arc::new(Ittc::new(h, t01)?),
+                    (Some(h13_m), Some(t01_s)) => SeaSpectrum::Ittc { h13_m, t01_s },
                     _ => bail!("--kind ittc needs --hs (H1/3) and --t01"),
                 }
             }
-        })
+        };
+        Ok(sea.build()?)
     }
 }

@@ -14,6 +14,11 @@ pub const JONSWAP_STANDARD_MAX_GAMMA: f64 = 10.0;
 
 /// How the (Hs, Tp, γ) form sets its level.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum JonswapNormalisation {
     /// The factor (1 − 0.287 ln γ) of offshore standards (DNV-RP-C205 style). Over γ in
     /// [1, 7] its Hs is off by at most 0.9 %: −0.16 % at γ = 1.5, +0.14 % at γ = 4, −0.88 % at

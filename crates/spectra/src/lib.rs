@@ -15,7 +15,8 @@
 //! ## Contents
 //! - The [`Spectrum`] trait and its integration hints [`SpectralShape`].
 //! - Sea spectra: [`PiersonMoskowitz`] (p1 eq 1.21), [`Jonswap`] (p1 eq 1.22), [`Ittc`]
-//!   (p2 eq 1), [`SpectrumSum`], [`TabulatedSpectrum`].
+//!   (p2 eq 1), [`SpectrumSum`], [`TabulatedSpectrum`]; [`SeaSpectrum`] names a family and
+//!   its parameters (a `kind`-tagged table with the `serde` feature) and builds it.
 //! - Transforms: [`GrimEffectiveWave`] (p2 eqs 2–3), [`EncounterSpectrum`] and
 //!   [`encounter_frequency`] (p2 eqs 4–6, every branch in following seas).
 //! - Statistics: [`SpectralMoments`] (m0…m4, Hs, T01, Tz, Tp, bandwidth), [`peak_frequency`],
@@ -48,6 +49,7 @@ mod ittc;
 mod jonswap;
 mod moments;
 mod pierson_moskowitz;
+mod sea_spectrum;
 mod spectrum;
 mod sum;
 mod tabulated;
@@ -66,6 +68,7 @@ pub use jonswap::{
 };
 pub use moments::{SpectralMoments, peak_frequency};
 pub use pierson_moskowitz::{PM_ALPHA, PM_EXPONENT_COEFFICIENT, PiersonMoskowitz, U19_5_OVER_U10};
+pub use sea_spectrum::SeaSpectrum;
 pub use spectrum::{SpectralShape, Spectrum};
 pub use sum::SpectrumSum;
 pub use tabulated::TabulatedSpectrum;
