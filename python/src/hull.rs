@@ -6,7 +6,8 @@ use std::path::PathBuf;
 
 use numpy::{PyArray1, PyReadonlyArray1};
 use pararoll_hull::{
-    Axis, HullGeometry, MeshOptions, Perpendiculars, RegularWave, RestoringSampling,
+    Axis, HullGeometry, Loading, MeshOptions, Perpendiculars, RegularWave, RestoringSampling,
+    Stability,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -63,9 +64,14 @@ impl LoadedHull {
             origin_m: mesh_origin_m,
         };
         let perp = Perpendiculars::new(ap_x_m, lpp_m).map_err(hull_error)?;
-        if kg_m.is_some() == gm_m.is_some() {
+        let Some(stability) = Stability::from_kg_or_gm(kg_m, gm_m) else {
             return Err(value_error("kg_m, gm_m: give exactly one"));
-        }
+        };
+        let loading = Loading {
+            draught_m,
+            stability,
+            rho_kg_m3,
+        };
         let loaded = py.detach(move || {
             let hull = HullGeometry::read(
                 offsets.as_deref(),
@@ -73,18 +79,7 @@ impl LoadedHull {
                 &options,
                 "offsets, mesh",
             )?;
-            match (kg_m, gm_m) {
-                (Some(kg), _) => {
-                    pararoll_hull::LoadedHull::new(hull, perp, draught_m, kg, rho_kg_m3)
-                }
-                (_, gm) => pararoll_hull::LoadedHull::with_gm(
-                    hull,
-                    perp,
-                    draught_m,
-                    gm.unwrap_or(f64::NAN),
-                    rho_kg_m3,
-                ),
-            }
+            loading.load(hull, perp)
         });
         Ok(Self {
             inner: loaded.map_err(hull_error)?,

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use pararoll_hull::{
-    Axis, HullGeometry, LoadedHull, MeshOptions, Perpendiculars, RestoringSampling,
+    Axis, HullGeometry, Loading, MeshOptions, Perpendiculars, RestoringSampling, Stability,
     fit_odd_polynomial, fit_polynomial_without_constant,
 };
 use serde::Serialize;
@@ -84,11 +84,15 @@ fn from_hull(
     };
     let perp = Perpendiculars::new(ship.aft_perpendicular_x_m.unwrap_or(0.0), lpp)
         .map_err(|e| at("ship.lpp_m, ship.aft_perpendicular_x_m")(e.into()))?;
-    let loaded = match (ship.gm_m, ship.kg_m) {
-        (Some(gm), None) => LoadedHull::with_gm(hull, perp, draught, gm, RHO_SEA_KG_M3),
-        (None, Some(kg)) => LoadedHull::new(hull, perp, draught, kg, RHO_SEA_KG_M3),
-        _ => return config("ship.gm_m, ship.kg_m: give exactly one with a hull".into()),
-    }?;
+    let Some(stability) = Stability::from_kg_or_gm(ship.kg_m, ship.gm_m) else {
+        return config("ship.gm_m, ship.kg_m: give exactly one with a hull".into());
+    };
+    let loading = Loading {
+        draught_m: draught,
+        stability,
+        rho_kg_m3: RHO_SEA_KG_M3,
+    };
+    let loaded = loading.load(hull, perp)?;
     let gm = loaded.particulars().gm_m;
     if !(gm > 0.0) {
         return config(format!(

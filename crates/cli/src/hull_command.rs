@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use pararoll_hull::{
-    C11Particulars, HullGeometry, LoadedHull, Perpendiculars, RegularWave, c11_standin,
+    C11Particulars, HullGeometry, LoadedHull, Perpendiculars, RegularWave, Stability, c11_standin,
     fit_odd_polynomial, fit_polynomial_without_constant,
 };
 
@@ -107,11 +107,15 @@ impl Loading {
             "--offsets, --mesh",
         )?;
         let perp = Perpendiculars::new(self.ap_x_m, self.lpp_m).context("--lpp-m, --ap-x-m")?;
-        Ok(match (self.kg, self.gm) {
-            (Some(kg), None) => LoadedHull::new(hull, perp, self.draught, kg, self.rho)?,
-            (None, Some(gm)) => LoadedHull::with_gm(hull, perp, self.draught, gm, self.rho)?,
-            _ => bail!("--kg, --gm: give exactly one"),
-        })
+        let Some(stability) = Stability::from_kg_or_gm(self.kg, self.gm) else {
+            bail!("--kg, --gm: give exactly one");
+        };
+        let loading = pararoll_hull::Loading {
+            draught_m: self.draught,
+            stability,
+            rho_kg_m3: self.rho,
+        };
+        Ok(loading.load(hull, perp)?)
     }
 }
 

@@ -45,6 +45,7 @@ mod hull_file;
 mod hull_geometry;
 mod hydrostatics;
 mod loaded_hull;
+mod loading;
 mod mesh;
 mod mesh_hydrostatics;
 mod offsets;
@@ -60,6 +61,7 @@ pub use fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
 pub use loaded_hull::{GM_PROBE_HEEL_DEG, LoadedHull, Perpendiculars, RegularWave};
+pub use loading::{Loading, Stability};
 pub use mesh::{HullMesh, MeshOptions};
 pub use offsets::{HullOffsets, Station};
 pub use restoring_fit::{RestoringFit, RestoringSampling};
