@@ -121,106 +121,120 @@ impl FilterCommand {
     /// Runs the verb, writing to `out`.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         match self.verb {
-            FilterVerb::Fit(args) => {
-                let target = args.spectrum.build()?;
-                let mut options = FitOptions::new(args.order);
-                options.band_rad_s = args.band.as_deref().map(parse_band).transpose()?;
-                options.match_variance = args.match_variance;
-                let fit = fit_filter(&target, options)?;
-                let f = &fit.filter;
-                let report = FitReport {
-                    order: f.order(),
-                    alpha: f.alpha().to_vec(),
-                    k: f.k(),
-                    poles: f
-                        .poles()
-                        .iter()
-                        .map(|p| PoleReport {
-                            re: p.re,
-                            im: p.im,
-                            natural_frequency_rad_s: p.natural_frequency_rad_s(),
-                            damping_ratio: p.damping_ratio(),
-                        })
-                        .collect(),
-                    objective: fit.objective,
-                    relative_l2_error: fit.relative_l2_error,
-                    variance_error: fit.variance_error,
-                    variance_m2: f.output_variance_m2()?,
-                    band_rad_s: fit.band_rad_s,
-                    iterations: fit.iterations,
-                    starts: fit.starts,
-                };
-                serde_json::to_writer_pretty(&mut *out, &report)?;
-                writeln!(out)?;
-            }
-            FilterVerb::Simulate(args) => {
-                let text = std::fs::read_to_string(&args.coefficients)
-                    .with_context(|| format!("reading {}", args.coefficients.display()))?;
-                let c: Coefficients = serde_json::from_str(&text).with_context(|| {
-                    format!(
-                        "{}: expected a JSON object with `alpha` (array) and `k`",
-                        args.coefficients.display()
-                    )
-                })?;
-                let filter = LinearFilter::new(c.alpha, c.k)?;
-                if !(args.duration.is_finite() && args.duration > 0.0) {
-                    bail!("--duration {} s must be finite and > 0", args.duration);
-                }
-                if !(args.dt.is_finite() && args.dt > 0.0) {
-                    bail!("--dt {} s must be finite and > 0", args.dt);
-                }
-                let samples = (args.duration / args.dt).floor();
-                if samples > pararoll_filter::MAX_SAMPLES as f64 {
-                    bail!(
-                        "--duration {} s at --dt {} s is {samples:.3e} samples: allowed at most {:.0e} (a longer --dt, or several runs with other --seed)",
-                        args.duration,
-                        args.dt,
-                        pararoll_filter::MAX_SAMPLES as f64
-                    );
-                }
-                let samples = samples as usize;
-                let mut rng = Xoshiro256PlusPlus::seed_from_u64(args.seed);
-                let x = match args.scheme {
-                    Scheme::Exact => filter.exact_discretisation(args.dt)?.simulate(
-                        &filter,
-                        samples,
-                        Start::Stationary,
-                        &mut rng,
-                    )?,
-                    Scheme::EulerMaruyama => {
-                        if !(args.em_step.is_finite() && args.em_step > 0.0) {
-                            bail!("--em-step {} s: allowed finite and > 0", args.em_step);
-                        }
-                        let every = (args.dt / args.em_step).round().max(1.0) as usize;
-                        if ((every as f64 * args.em_step) / args.dt - 1.0).abs() > 1e-9 {
-                            bail!("--dt must be a whole multiple of --em-step");
-                        }
-                        let Some(steps) = samples.checked_mul(every).filter(|s| *s as f64 <= 1e11)
-                        else {
-                            bail!(
-                                "--duration {} s at --em-step {} s is {:.3e} steps: allowed at most 1e11 (a longer --em-step or a shorter --duration)",
-                                args.duration,
-                                args.em_step,
-                                samples as f64 * every as f64
-                            );
-                        };
-                        filter.simulate_euler_maruyama(
-                            Recording {
-                                dt_s: args.em_step,
-                                steps,
-                                record_every: every,
-                            },
-                            Start::Stationary,
-                            &mut rng,
-                        )?
-                    }
-                };
-                writeln!(out, "t_s,x1")?;
-                for (j, v) in x.iter().enumerate() {
-                    writeln!(out, "{},{}", (j + 1) as f64 * args.dt, v)?;
-                }
-            }
+            FilterVerb::Fit(args) => args.run(out),
+            FilterVerb::Simulate(args) => args.run(out),
+        }
+    }
+}
+
+impl FitArgs {
+    /// Fits the filter and prints the report as JSON.
+    fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let target = self.spectrum.build()?;
+        let mut options = FitOptions::new(self.order);
+        options.band_rad_s = self.band.as_deref().map(parse_band).transpose()?;
+        options.match_variance = self.match_variance;
+        let fit = fit_filter(&target, options)?;
+        let f = &fit.filter;
+        let report = FitReport {
+            order: f.order(),
+            alpha: f.alpha().to_vec(),
+            k: f.k(),
+            poles: f
+                .poles()
+                .iter()
+                .map(|p| PoleReport {
+                    re: p.re,
+                    im: p.im,
+                    natural_frequency_rad_s: p.natural_frequency_rad_s(),
+                    damping_ratio: p.damping_ratio(),
+                })
+                .collect(),
+            objective: fit.objective,
+            relative_l2_error: fit.relative_l2_error,
+            variance_error: fit.variance_error,
+            variance_m2: f.output_variance_m2()?,
+            band_rad_s: fit.band_rad_s,
+            iterations: fit.iterations,
+            starts: fit.starts,
+        };
+        serde_json::to_writer_pretty(&mut *out, &report)?;
+        writeln!(out)?;
+        Ok(())
+    }
+}
+
+impl SimulateArgs {
+    /// Simulates the filter in the coefficients file and prints `t_s,x1` rows.
+    fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let text = std::fs::read_to_string(&self.coefficients)
+            .with_context(|| format!("reading {}", self.coefficients.display()))?;
+        let c: Coefficients = serde_json::from_str(&text).with_context(|| {
+            format!(
+                "{}: expected a JSON object with `alpha` (array) and `k`",
+                self.coefficients.display()
+            )
+        })?;
+        let filter = LinearFilter::new(c.alpha, c.k)?;
+        if !(self.duration.is_finite() && self.duration > 0.0) {
+            bail!("--duration {} s must be finite and > 0", self.duration);
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            bail!("--dt {} s must be finite and > 0", self.dt);
+        }
+        let samples = (self.duration / self.dt).floor();
+        if samples > pararoll_filter::MAX_SAMPLES as f64 {
+            bail!(
+                "--duration {} s at --dt {} s is {samples:.3e} samples: allowed at most {:.0e} (a longer --dt, or several runs with other --seed)",
+                self.duration,
+                self.dt,
+                pararoll_filter::MAX_SAMPLES as f64
+            );
+        }
+        let x = self.record(&filter, samples as usize)?;
+        writeln!(out, "t_s,x1")?;
+        for (j, v) in x.iter().enumerate() {
+            writeln!(out, "{},{}", (j + 1) as f64 * self.dt, v)?;
         }
         Ok(())
+    }
+
+    /// `samples` outputs every `--dt` s from the stationary state, by the chosen scheme.
+    fn record(&self, filter: &LinearFilter, samples: usize) -> anyhow::Result<Vec<f64>> {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(self.seed);
+        Ok(match self.scheme {
+            Scheme::Exact => filter.exact_discretisation(self.dt)?.simulate(
+                filter,
+                samples,
+                Start::Stationary,
+                &mut rng,
+            )?,
+            Scheme::EulerMaruyama => {
+                if !(self.em_step.is_finite() && self.em_step > 0.0) {
+                    bail!("--em-step {} s: allowed finite and > 0", self.em_step);
+                }
+                let every = (self.dt / self.em_step).round().max(1.0) as usize;
+                if ((every as f64 * self.em_step) / self.dt - 1.0).abs() > 1e-9 {
+                    bail!("--dt must be a whole multiple of --em-step");
+                }
+                let Some(steps) = samples.checked_mul(every).filter(|s| *s as f64 <= 1e11) else {
+                    bail!(
+                        "--duration {} s at --em-step {} s is {:.3e} steps: allowed at most 1e11 (a longer --em-step or a shorter --duration)",
+                        self.duration,
+                        self.em_step,
+                        samples as f64 * every as f64
+                    );
+                };
+                filter.simulate_euler_maruyama(
+                    Recording {
+                        dt_s: self.em_step,
+                        steps,
+                        record_every: every,
+                    },
+                    Start::Stationary,
+                    &mut rng,
+                )?
+            }
+        })
     }
 }

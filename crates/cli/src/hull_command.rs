@@ -124,51 +124,12 @@ enum HullVerb {
     /// Upright particulars at a level draught: JSON.
     Particulars(Loading),
     /// GZ curve with free sinkage and trim: CSV `heel_deg,gz_m` (or JSON with the odd 9th-order fit).
-    Gz {
-        #[command(flatten)]
-        loading: Loading,
-        /// Largest heel, degrees.
-        #[arg(long, default_value_t = 80.0)]
-        to_deg: f64,
-        /// Heel step, degrees.
-        #[arg(long, default_value_t = 2.0)]
-        step_deg: f64,
-        /// JSON with the curve and the fit γ1…γ9 of GZ/GM.
-        #[arg(long)]
-        json: bool,
-    },
+    Gz(GzArgs),
     /// GM against crest position in a regular wave, and ΔGM against effective elevation
     /// amidships with its 12th-order fit: JSON.
-    GmWave {
-        #[command(flatten)]
-        loading: Loading,
-        /// Wave height H, m.
-        #[arg(long)]
-        height: f64,
-        /// Wave length λ, m [default: the hull length].
-        #[arg(long)]
-        lambda: Option<f64>,
-        /// Order of the ΔGM polynomial.
-        #[arg(long, default_value_t = 12)]
-        order: usize,
-    },
+    GmWave(GmWaveArgs),
     /// Cut transverse sections from a mesh and write them as an offsets CSV.
-    Slice {
-        /// Closed hull surface as STL, ASCII or binary, optionally gzip-compressed.
-        #[arg(long, value_name = "FILE")]
-        mesh: PathBuf,
-        #[command(flatten)]
-        mesh_args: MeshArgs,
-        /// Number of stations, evenly spaced over the mesh's length.
-        #[arg(long, default_value_t = 121)]
-        stations: usize,
-        /// Points per station, evenly spaced from the section's keel to its top.
-        #[arg(long, default_value_t = 60)]
-        points: usize,
-        /// Output offsets CSV.
-        #[arg(long, value_name = "FILE")]
-        write: PathBuf,
-    },
+    Slice(SliceArgs),
     /// Write the offsets of the synthetic C11 stand-in (p2 Table 3 particulars) as CSV.
     /// Unrepresentative: its GM rises on a crest, so it cannot roll parametrically.
     C11Standin {
@@ -176,6 +137,57 @@ enum HullVerb {
         #[arg(long, value_name = "FILE")]
         write: PathBuf,
     },
+}
+
+/// `pararoll hull gz`.
+#[derive(Debug, Args)]
+struct GzArgs {
+    #[command(flatten)]
+    loading: Loading,
+    /// Largest heel, degrees.
+    #[arg(long, default_value_t = 80.0)]
+    to_deg: f64,
+    /// Heel step, degrees.
+    #[arg(long, default_value_t = 2.0)]
+    step_deg: f64,
+    /// JSON with the curve and the fit γ1…γ9 of GZ/GM.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `pararoll hull gm-wave`.
+#[derive(Debug, Args)]
+struct GmWaveArgs {
+    #[command(flatten)]
+    loading: Loading,
+    /// Wave height H, m.
+    #[arg(long)]
+    height: f64,
+    /// Wave length λ, m [default: the hull length].
+    #[arg(long)]
+    lambda: Option<f64>,
+    /// Order of the ΔGM polynomial.
+    #[arg(long, default_value_t = 12)]
+    order: usize,
+}
+
+/// `pararoll hull slice`.
+#[derive(Debug, Args)]
+struct SliceArgs {
+    /// Closed hull surface as STL, ASCII or binary, optionally gzip-compressed.
+    #[arg(long, value_name = "FILE")]
+    mesh: PathBuf,
+    #[command(flatten)]
+    mesh_args: MeshArgs,
+    /// Number of stations, evenly spaced over the mesh's length.
+    #[arg(long, default_value_t = 121)]
+    stations: usize,
+    /// Points per station, evenly spaced from the section's keel to its top.
+    #[arg(long, default_value_t = 60)]
+    points: usize,
+    /// Output offsets CSV.
+    #[arg(long, value_name = "FILE")]
+    write: PathBuf,
 }
 
 /// Most heel angles one GZ curve may have (a 0.01° step over 0–100°).
@@ -200,147 +212,166 @@ impl HullCommand {
     /// Runs the verb, writing to `out`.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
         match self.verb {
-            HullVerb::Particulars(l) => {
-                let ship = l.load()?;
-                let p = ship.particulars();
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &json!({
-                        "draught_m": p.draught_m, "volume_m3": p.volume_m3, "displacement_kg": p.displacement_kg,
-                        "lcb_m": p.lcb_m, "lcb_from_ap_m": p.lcb_from_ap_m, "lpp_m": p.lpp_m, "geometry": ship.hull().kind(), "kb_m": p.kb_m, "waterplane_area_m2": p.waterplane_area_m2,
-                        "waterplane_inertia_m4": p.waterplane_inertia_m4, "bm_m": p.bm_m, "km_m": p.km_m,
-                        "gm_m": p.gm_m, "cb": p.cb, "beam_m": p.beam_m,
-                    }),
-                )?;
-                writeln!(out)?;
-            }
-            HullVerb::Gz {
-                loading,
-                to_deg,
-                step_deg,
-                json,
-            } => {
-                let ship = loading.load()?;
-                let heels_deg = steps(to_deg, step_deg)?;
-                let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-                let gz = ship.gz_curve(&heels, None)?;
-                if json {
-                    let gm = ship.particulars().gm_m;
-                    let ratio: Vec<f64> = gz.iter().map(|g| g / gm).collect();
-                    let fit = fit_odd_polynomial(&heels, &ratio, 5)?;
-                    serde_json::to_writer_pretty(
-                        &mut *out,
-                        &json!({
-                            "heel_deg": heels_deg, "gz_m": gz, "gm_m": gm,
-                            "fit": { "gamma": fit.coefficients, "of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad", "rms_residual": fit.rms_residual, "max_residual": fit.max_residual },
-                        }),
-                    )?;
-                    writeln!(out)?;
-                } else {
-                    writeln!(out, "heel_deg,gz_m")?;
-                    for (h, g) in heels_deg.iter().zip(&gz) {
-                        writeln!(out, "{h},{g}")?;
-                    }
-                }
-            }
-            HullVerb::GmWave {
-                loading,
-                height,
-                lambda,
-                order,
-            } => {
-                if !(1..=24).contains(&order) {
-                    bail!(
-                        "--order {order}: allowed 1 to 24 (the highest power of the ΔGM polynomial)"
-                    );
-                }
-                let ship = loading.load()?;
-                if !(height.is_finite() && height > 0.0) {
-                    bail!("--height {height} m must be finite and > 0");
-                }
-                let lambda = lambda.unwrap_or_else(|| ship.perpendiculars().lpp_m());
-                let x0 = ship.perpendiculars().aft_x_m();
-                let crest: Vec<f64> = (0..=40)
-                    .map(|i| x0 + lambda * f64::from(i) / 40.0)
-                    .collect();
-                let gm: Vec<f64> = crest
-                    .iter()
-                    .map(|&c| {
-                        ship.gm_m(Some(&RegularWave {
-                            length_m: lambda,
-                            height_m: height,
-                            crest_x_m: c,
-                        }))
-                    })
-                    .collect::<Result<_, _>>()?;
-                let a_max = 0.5 * height;
-                let elevations: Vec<f64> = (0..=40)
-                    .map(|i| -a_max + 2.0 * a_max * f64::from(i) / 40.0)
-                    .collect();
-                let dgm = ship.delta_gm_curve(&elevations, lambda)?;
-                let (a, d): (Vec<f64>, Vec<f64>) = dgm.into_iter().unzip();
-                let fit = fit_polynomial_without_constant(&a, &d, order)?;
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &json!({
-                        "wave_length_m": lambda, "wave_height_m": height, "gm_calm_m": ship.gm_m(None)?,
-                        "crest_x_m": crest, "gm_m": gm,
-                        "elevation_m": a, "delta_gm_m": d,
-                        "fit": { "rho": fit.coefficients, "of": "delta GM = sum rho_n y^n, n = 1..order, y the effective elevation amidships (trough positive)", "rms_residual_m": fit.rms_residual, "max_residual_m": fit.max_residual },
-                    }),
-                )?;
-                writeln!(out)?;
-            }
-            HullVerb::Slice {
-                mesh,
-                mesh_args,
-                stations,
-                points,
-                write,
-            } => {
-                let geometry = pararoll_hull::HullGeometry::read(
-                    None,
-                    Some(&mesh),
-                    &mesh_args.options()?,
-                    "--mesh",
-                )?;
-                let HullGeometry::Mesh(m) = geometry else {
-                    bail!("--mesh: expected a mesh");
-                };
-                let offsets = m.to_offsets(stations, points)?;
-                let source = format!(
-                    "sliced by `pararoll hull slice` from {} ({} facets), {stations} stations x {points} points",
-                    mesh.display(),
-                    m.facet_count()
-                );
-                write_atomically(&write, &offsets.to_csv_with_comments(&[&source]))?;
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &json!({
-                        "written": write.display().to_string(), "stations": offsets.stations().len(),
-                        "points_per_station": points, "facets": m.facet_count(),
-                        "enclosed_volume_m3": m.enclosed_volume_m3(),
-                    }),
-                )?;
-                writeln!(out)?;
-            }
-            HullVerb::C11Standin { write } => {
-                let ship = c11_standin(&C11Particulars::TABLE3)?;
-                write_atomically(&write, &ship.hull().to_csv())?;
-                let p = ship.particulars();
-                serde_json::to_writer_pretty(
-                    &mut *out,
-                    &json!({
-                        "written": write.display().to_string(), "draught_m": p.draught_m, "kg_m": ship.kg_m(),
-                        "gm_m": p.gm_m, "cb": p.cb, "displacement_kg": p.displacement_kg,
-                        "note": "a synthetic stand-in built from the C11's published particulars (p2 Table 3), not the C11 hull; unrepresentative: GM rises on a crest",
-                    }),
-                )?;
-                writeln!(out)?;
+            HullVerb::Particulars(l) => particulars(&l, out),
+            HullVerb::Gz(args) => args.run(out),
+            HullVerb::GmWave(args) => args.run(out),
+            HullVerb::Slice(args) => args.run(out),
+            HullVerb::C11Standin { write } => c11_standin_offsets(&write, out),
+        }
+    }
+}
+
+/// `pararoll hull particulars`: the calm-water particulars as JSON.
+fn particulars(l: &Loading, out: &mut dyn Write) -> anyhow::Result<()> {
+    let ship = l.load()?;
+    let p = ship.particulars();
+    serde_json::to_writer_pretty(
+        &mut *out,
+        &json!({
+            "draught_m": p.draught_m, "volume_m3": p.volume_m3, "displacement_kg": p.displacement_kg,
+            "lcb_m": p.lcb_m, "lcb_from_ap_m": p.lcb_from_ap_m, "lpp_m": p.lpp_m, "geometry": ship.hull().kind(), "kb_m": p.kb_m, "waterplane_area_m2": p.waterplane_area_m2,
+            "waterplane_inertia_m4": p.waterplane_inertia_m4, "bm_m": p.bm_m, "km_m": p.km_m,
+            "gm_m": p.gm_m, "cb": p.cb, "beam_m": p.beam_m,
+        }),
+    )?;
+    writeln!(out)?;
+    Ok(())
+}
+
+impl GzArgs {
+    fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let GzArgs {
+            loading,
+            to_deg,
+            step_deg,
+            json,
+        } = self;
+        let ship = loading.load()?;
+        let heels_deg = steps(to_deg, step_deg)?;
+        let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
+        let gz = ship.gz_curve(&heels, None)?;
+        if json {
+            let gm = ship.particulars().gm_m;
+            let ratio: Vec<f64> = gz.iter().map(|g| g / gm).collect();
+            let fit = fit_odd_polynomial(&heels, &ratio, 5)?;
+            serde_json::to_writer_pretty(
+                &mut *out,
+                &json!({
+                    "heel_deg": heels_deg, "gz_m": gz, "gm_m": gm,
+                    "fit": { "gamma": fit.coefficients, "of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad", "rms_residual": fit.rms_residual, "max_residual": fit.max_residual },
+                }),
+            )?;
+            writeln!(out)?;
+        } else {
+            writeln!(out, "heel_deg,gz_m")?;
+            for (h, g) in heels_deg.iter().zip(&gz) {
+                writeln!(out, "{h},{g}")?;
             }
         }
         Ok(())
     }
+}
+
+impl GmWaveArgs {
+    fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let GmWaveArgs {
+            loading,
+            height,
+            lambda,
+            order,
+        } = self;
+        if !(1..=24).contains(&order) {
+            bail!("--order {order}: allowed 1 to 24 (the highest power of the ΔGM polynomial)");
+        }
+        let ship = loading.load()?;
+        if !(height.is_finite() && height > 0.0) {
+            bail!("--height {height} m must be finite and > 0");
+        }
+        let lambda = lambda.unwrap_or_else(|| ship.perpendiculars().lpp_m());
+        let x0 = ship.perpendiculars().aft_x_m();
+        let crest: Vec<f64> = (0..=40)
+            .map(|i| x0 + lambda * f64::from(i) / 40.0)
+            .collect();
+        let gm: Vec<f64> = crest
+            .iter()
+            .map(|&c| {
+                ship.gm_m(Some(&RegularWave {
+                    length_m: lambda,
+                    height_m: height,
+                    crest_x_m: c,
+                }))
+            })
+            .collect::<Result<_, _>>()?;
+        let a_max = 0.5 * height;
+        let elevations: Vec<f64> = (0..=40)
+            .map(|i| -a_max + 2.0 * a_max * f64::from(i) / 40.0)
+            .collect();
+        let dgm = ship.delta_gm_curve(&elevations, lambda)?;
+        let (a, d): (Vec<f64>, Vec<f64>) = dgm.into_iter().unzip();
+        let fit = fit_polynomial_without_constant(&a, &d, order)?;
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &json!({
+                "wave_length_m": lambda, "wave_height_m": height, "gm_calm_m": ship.gm_m(None)?,
+                "crest_x_m": crest, "gm_m": gm,
+                "elevation_m": a, "delta_gm_m": d,
+                "fit": { "rho": fit.coefficients, "of": "delta GM = sum rho_n y^n, n = 1..order, y the effective elevation amidships (trough positive)", "rms_residual_m": fit.rms_residual, "max_residual_m": fit.max_residual },
+            }),
+        )?;
+        writeln!(out)?;
+        Ok(())
+    }
+}
+
+impl SliceArgs {
+    fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
+        let SliceArgs {
+            mesh,
+            mesh_args,
+            stations,
+            points,
+            write,
+        } = self;
+        let geometry =
+            pararoll_hull::HullGeometry::read(None, Some(&mesh), &mesh_args.options()?, "--mesh")?;
+        let HullGeometry::Mesh(m) = geometry else {
+            bail!("--mesh: expected a mesh");
+        };
+        let offsets = m.to_offsets(stations, points)?;
+        let source = format!(
+            "sliced by `pararoll hull slice` from {} ({} facets), {stations} stations x {points} points",
+            mesh.display(),
+            m.facet_count()
+        );
+        write_atomically(&write, &offsets.to_csv_with_comments(&[&source]))?;
+        serde_json::to_writer_pretty(
+            &mut *out,
+            &json!({
+                "written": write.display().to_string(), "stations": offsets.stations().len(),
+                "points_per_station": points, "facets": m.facet_count(),
+                "enclosed_volume_m3": m.enclosed_volume_m3(),
+            }),
+        )?;
+        writeln!(out)?;
+        Ok(())
+    }
+}
+
+/// `pararoll hull c11-standin`: writes the stand-in's offsets and prints its particulars.
+fn c11_standin_offsets(write: &std::path::Path, out: &mut dyn Write) -> anyhow::Result<()> {
+    let ship = c11_standin(&C11Particulars::TABLE3)?;
+    write_atomically(write, &ship.hull().to_csv())?;
+    let p = ship.particulars();
+    serde_json::to_writer_pretty(
+        &mut *out,
+        &json!({
+            "written": write.display().to_string(), "draught_m": p.draught_m, "kg_m": ship.kg_m(),
+            "gm_m": p.gm_m, "cb": p.cb, "displacement_kg": p.displacement_kg,
+            "note": "a synthetic stand-in built from the C11's published particulars (p2 Table 3), not the C11 hull; unrepresentative: GM rises on a crest",
+        }),
+    )?;
+    writeln!(out)?;
+    Ok(())
 }
 
 /// Writes `text` to a sibling temporary file and renames it over `path`, so a failure never

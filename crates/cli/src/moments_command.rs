@@ -89,7 +89,7 @@ fn default_tolerance() -> f64 {
 }
 
 /// `[start]`: the initial moments.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields, tag = "kind", rename_all = "snake_case")]
 enum StartConfig {
     /// The moments of a Gaussian: `means` and `covariance` (default zeros).
@@ -160,58 +160,13 @@ impl MomentsCommand {
             .with_context(|| format!("reading {}", config.display()))?;
         let (cfg, sde) = parse_config(&text)
             .with_context(|| format!("{}: invalid moments file", config.display()))?;
-        let roll_filter = cfg.roll_filter.clone();
         let start = Instant::now();
         let sys = ClosedMomentSystem::new(&sde, self.closure)?;
         let n = sde.dimension();
         let mut notes: Vec<String> = Vec::new();
-        if let Some(v) = cfg.initial_moment {
-            if cfg.start.is_some() {
-                bail!("initial_moment, [start]: give at most one");
-            }
-            let note = format!(
-                "initial_moment = {v}: setting every moment to one value (p2's start) is not the moments of any distribution and sends closures of order >= 3 astray; the consistent start is used instead. For p2's start write [start] kind = \"all_moments\", value = {v}"
-            );
-            eprintln!("warning: {note}");
-            notes.push(note);
-        }
-        let start_kind = match cfg.start {
-            Some(s) => s,
-            None if roll_filter.is_some() => StartConfig::Consistent {
-                roll_variance_rad2: default_roll_variance(),
-                even_perturbation: 0.0,
-            },
-            None => StartConfig::Gaussian {
-                means: None,
-                covariance: None,
-            },
-        };
-        let (initial, upright) = initial_moments(&sys, n, &start_kind, roll_filter.as_ref())?;
-        // The integration window in the file's words, before the solver names its own.
-        for (name, value, ok) in [
-            ("dt_s", cfg.dt_s, cfg.dt_s > 0.0),
-            ("duration_s", cfg.duration_s, cfg.duration_s >= cfg.dt_s),
-            (
-                "window_s",
-                cfg.window_s,
-                cfg.window_s > 0.0 && cfg.window_s <= cfg.duration_s,
-            ),
-            ("tolerance", cfg.tolerance, cfg.tolerance > 0.0),
-        ] {
-            if !(value.is_finite() && ok) {
-                bail!(
-                    "{}: {name} = {value}: allowed finite with 0 < dt_s <= duration_s (s), 0 < window_s <= duration_s (s), tolerance > 0",
-                    config.display()
-                );
-            }
-        }
-        if cfg.duration_s / cfg.dt_s > 1e8 {
-            bail!(
-                "{}: duration_s / dt_s = {:.3e} RK4 steps: allowed at most 1e8",
-                config.display(),
-                cfg.duration_s / cfg.dt_s
-            );
-        }
+        let start_kind = start_of(&cfg, &mut notes)?;
+        let (initial, upright) = initial_moments(&sys, n, &start_kind, cfg.roll_filter.as_ref())?;
+        check_window(&cfg).with_context(|| config.display().to_string())?;
         let options = SteadyStateOptions {
             dt_s: cfg.dt_s,
             window_s: cfg.window_s,
@@ -220,64 +175,16 @@ impl MomentsCommand {
             extra_starts: upright.into_iter().collect(),
             record_every: 0,
         };
-        let moment_json = |state: &[f64]| {
-            let mut first = Vec::new();
-            let mut second = Vec::new();
-            for i in 0..n {
-                let mut e = vec![0u8; n];
-                e[i] = 1;
-                first.push(sys.position(&e).map(|p| state[p]));
-                e[i] = 2;
-                second.push(sys.position(&e).map(|p| state[p]));
-            }
-            (first, second)
-        };
         let _ = self.json;
-        let result = match self.steady {
-            Steady::Average => {
-                let tr = sys.transient(&initial, cfg.dt_s, cfg.duration_s, 1)?;
-                let (average, oscillation) =
-                    tr.average_from((cfg.duration_s - cfg.window_s).max(0.0));
-                let (first, second) = moment_json(&average);
-                let d = sys.diagnose(&average);
-                json!({
-                    "steady": "average", "window_peak_to_peak": oscillation,
-                    "mean": first, "second_moment": second,
-                    "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
-                })
-            }
-            Steady::Stable => {
-                let s = sys.steady_state(&initial, &options)?;
-                let (first, second) = moment_json(&s.moments);
-                let d = sys.diagnose(&s.moments);
-                let roots: Vec<serde_json::Value> = s
-                    .roots
-                    .iter()
-                    .map(|r| {
-                        let (m1, m2) = moment_json(&r.moments);
-                        json!({
-                            "from": format!("{:?}", r.start).to_lowercase(), "stable": r.stable,
-                            "largest_growth_rate_per_s": r.largest_growth_rate_per_s,
-                            "newton_iterations": r.newton_iterations, "mean": m1, "second_moment": m2,
-                        })
-                    })
-                    .collect();
-                json!({
-                    "steady": match s.source { SteadySource::Root(_) => "stable root", SteadySource::StationaryTransient => "stationary transient" },
-                    "transient_end_s": s.transient_end_s, "stationary": s.stationary,
-                    "window_peak_to_peak": s.window_peak_to_peak,
-                    "mean": first, "second_moment": second, "roots": roots, "notes": s.notes,
-                    "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
-                })
-            }
+        let mut result = match self.steady {
+            Steady::Average => average_json(&sys, n, &initial, &cfg)?,
+            Steady::Stable => stable_json(&sys, n, &initial, &options)?,
         };
-        let mut result = result;
         if !notes.is_empty() {
-            let mut all = notes;
             if let Some(serde_json::Value::Array(more)) = result.get("notes") {
-                all.extend(more.iter().filter_map(|v| v.as_str().map(str::to_owned)));
+                notes.extend(more.iter().filter_map(|v| v.as_str().map(str::to_owned)));
             }
-            result["notes"] = json!(all);
+            result["notes"] = json!(notes);
         }
         result["closure_order"] = json!(self.closure);
         result["equations"] = json!(sys.len());
@@ -296,6 +203,126 @@ impl MomentsCommand {
         writeln!(out)?;
         Ok(())
     }
+}
+
+/// The start the file asks for, or the default (the consistent start for a roll + filter
+/// system, Gaussian otherwise); a note when p2's single `initial_moment` is replaced.
+fn start_of(cfg: &MomentsConfig, notes: &mut Vec<String>) -> anyhow::Result<StartConfig> {
+    if let Some(v) = cfg.initial_moment {
+        if cfg.start.is_some() {
+            bail!("initial_moment, [start]: give at most one");
+        }
+        let note = format!(
+            "initial_moment = {v}: setting every moment to one value (p2's start) is not the moments of any distribution and sends closures of order >= 3 astray; the consistent start is used instead. For p2's start write [start] kind = \"all_moments\", value = {v}"
+        );
+        eprintln!("warning: {note}");
+        notes.push(note);
+    }
+    Ok(match cfg.start.clone() {
+        Some(s) => s,
+        None if cfg.roll_filter.is_some() => StartConfig::Consistent {
+            roll_variance_rad2: default_roll_variance(),
+            even_perturbation: 0.0,
+        },
+        None => StartConfig::Gaussian {
+            means: None,
+            covariance: None,
+        },
+    })
+}
+
+/// The integration window in the file's words, before the solver names its own.
+fn check_window(cfg: &MomentsConfig) -> anyhow::Result<()> {
+    for (name, value, ok) in [
+        ("dt_s", cfg.dt_s, cfg.dt_s > 0.0),
+        ("duration_s", cfg.duration_s, cfg.duration_s >= cfg.dt_s),
+        (
+            "window_s",
+            cfg.window_s,
+            cfg.window_s > 0.0 && cfg.window_s <= cfg.duration_s,
+        ),
+        ("tolerance", cfg.tolerance, cfg.tolerance > 0.0),
+    ] {
+        if !(value.is_finite() && ok) {
+            bail!(
+                "{name} = {value}: allowed finite with 0 < dt_s <= duration_s (s), 0 < window_s <= duration_s (s), tolerance > 0"
+            );
+        }
+    }
+    if cfg.duration_s / cfg.dt_s > 1e8 {
+        bail!(
+            "duration_s / dt_s = {:.3e} RK4 steps: allowed at most 1e8",
+            cfg.duration_s / cfg.dt_s
+        );
+    }
+    Ok(())
+}
+
+/// The first moments E[x_i] and second moments E[x_i²] in `state` (`None` where the closure
+/// does not keep one).
+fn moment_lists(
+    sys: &ClosedMomentSystem,
+    n: usize,
+    state: &[f64],
+) -> (Vec<Option<f64>>, Vec<Option<f64>>) {
+    let (mut first, mut second) = (Vec::new(), Vec::new());
+    for i in 0..n {
+        let mut e = vec![0u8; n];
+        e[i] = 1;
+        first.push(sys.position(&e).map(|p| state[p]));
+        e[i] = 2;
+        second.push(sys.position(&e).map(|p| state[p]));
+    }
+    (first, second)
+}
+
+/// `--steady average`: the moments averaged over the last window of the transient.
+fn average_json(
+    sys: &ClosedMomentSystem,
+    n: usize,
+    initial: &[f64],
+    cfg: &MomentsConfig,
+) -> anyhow::Result<serde_json::Value> {
+    let tr = sys.transient(initial, cfg.dt_s, cfg.duration_s, 1)?;
+    let (average, oscillation) = tr.average_from((cfg.duration_s - cfg.window_s).max(0.0));
+    let (first, second) = moment_lists(sys, n, &average);
+    let d = sys.diagnose(&average);
+    Ok(json!({
+        "steady": "average", "window_peak_to_peak": oscillation,
+        "mean": first, "second_moment": second,
+        "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
+    }))
+}
+
+/// `--steady stable`: the stable steady state with every root tried.
+fn stable_json(
+    sys: &ClosedMomentSystem,
+    n: usize,
+    initial: &[f64],
+    options: &SteadyStateOptions,
+) -> anyhow::Result<serde_json::Value> {
+    let s = sys.steady_state(initial, options)?;
+    let (first, second) = moment_lists(sys, n, &s.moments);
+    let d = sys.diagnose(&s.moments);
+    let roots: Vec<serde_json::Value> = s
+        .roots
+        .iter()
+        .map(|r| {
+            let (m1, m2) = moment_lists(sys, n, &r.moments);
+            json!({
+                "from": format!("{:?}", r.start).to_lowercase(), "stable": r.stable,
+                "largest_growth_rate_per_s": r.largest_growth_rate_per_s,
+                "newton_iterations": r.newton_iterations, "mean": m1, "second_moment": m2,
+            })
+        })
+        .collect();
+    Ok(json!({
+        "steady": match s.source { SteadySource::Root(_) => "stable root", SteadySource::StationaryTransient => "stationary transient" },
+        "transient_end_s": s.transient_end_s, "stationary": s.stationary,
+        "window_peak_to_peak": s.window_peak_to_peak,
+        "mean": first, "second_moment": second, "roots": roots, "notes": s.notes,
+        "negative_variances": d.negative_variances, "covariance_not_psd": d.covariance_not_psd,
+    }))
 }
 
 /// The `[sde]` table as a polynomial SDE.
