@@ -98,6 +98,7 @@ pub fn roll_ensemble<'py>(
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
         simd: pararoll_assess::SimdLevel::Best,
+        observables: pararoll_assess::Observables::All,
     };
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();

@@ -57,7 +57,7 @@ pub use assessment_result::{
 pub use error::AssessError;
 pub use pararoll_integrate::SimdLevel;
 pub use roll_ensemble::{
-    FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, P2_DT_S, RollEnsemble,
+    FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, Observables, P2_DT_S, RollEnsemble,
     RollEnsembleResult, RollPath,
 };
 pub use roll_histogram::RollHistogram;

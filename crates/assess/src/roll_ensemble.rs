@@ -36,6 +36,20 @@ pub enum FilterStart {
     AtRest,
 }
 
+/// Which statistics the observations of a [`RollEnsemble`] keep. The roll's moments, its
+/// largest value, the threshold entries and the trace are always kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Observables {
+    /// Everything: also the moments of X2 (roll rate) and X3 (effective elevation), the roll
+    /// powers Σ X1ᵏ and the pooled roll histogram (the default).
+    #[default]
+    All,
+    /// Only what is always kept: the moments of X2 and X3 stay empty, the roll powers zero and
+    /// the histogram empty. For a caller that needs only the roll statistics (`pararoll
+    /// simulate`'s summary): the rest is most of the cost when every step is observed.
+    RollOnly,
+}
+
 /// An ensemble of roll + filter paths: the filter starts as `filter_start` says (by default
 /// from its stationary distribution), roll at `initial_roll_rad` with rate
 /// `initial_roll_rate_rad_s` (p2 §4.2: 5° and 0); the state is observed every `record_every`
@@ -64,6 +78,8 @@ pub struct RollEnsemble {
     pub trace_every: Option<usize>,
     /// SIMD instructions to step with; the result is the same bits at every level.
     pub simd: SimdLevel,
+    /// Which statistics the observations keep (default all).
+    pub observables: Observables,
 }
 
 impl RollEnsemble {
@@ -81,6 +97,7 @@ impl RollEnsemble {
             thresholds_rad: Vec::new(),
             trace_every: None,
             simd: SimdLevel::Best,
+            observables: Observables::All,
         }
     }
 }
@@ -372,12 +389,21 @@ impl pulp::WithSimd for LockstepPaths<'_, '_, '_> {
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) {
-        match S::F64_LANES {
-            8 => self.run::<S, 8>(simd),
-            4 => self.run::<S, 4>(simd),
-            2 => self.run::<S, 2>(simd),
-            1 => self.run::<S, 1>(simd),
-            _ => self.run::<pulp::Scalar, 1>(pulp::Scalar),
+        // The observables as a constant of each instance, so that the stepping loop of
+        // either has no branch on them (a branch there was measured to cost 2 ns per
+        // path-step at one observation per step).
+        let all = self.observers[0].spec.observables == Observables::All;
+        match (S::F64_LANES, all) {
+            (8, true) => self.run::<S, 8, true>(simd),
+            (8, false) => self.run::<S, 8, false>(simd),
+            (4, true) => self.run::<S, 4, true>(simd),
+            (4, false) => self.run::<S, 4, false>(simd),
+            (2, true) => self.run::<S, 2, true>(simd),
+            (2, false) => self.run::<S, 2, false>(simd),
+            (1, true) => self.run::<S, 1, true>(simd),
+            (1, false) => self.run::<S, 1, false>(simd),
+            (_, true) => self.run::<pulp::Scalar, 1, true>(pulp::Scalar),
+            (_, false) => self.run::<pulp::Scalar, 1, false>(pulp::Scalar),
         }
     }
 }
@@ -401,7 +427,7 @@ impl LockstepPaths<'_, '_, '_> {
     /// The group in sub-groups of W paths, W the f64 lanes of `S` (the caller's match makes
     /// them equal, so the casts between `[f64; W]` and `S::f64s` hold).
     #[inline(always)]
-    fn run<S: pulp::Simd, const W: usize>(self, simd: S) {
+    fn run<S: pulp::Simd, const W: usize, const ALL: bool>(self, simd: S) {
         let trace = self.observers[0].trace_every;
         for sub in (0..self.observers.len()).step_by(W) {
             let mut rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
@@ -448,13 +474,17 @@ impl LockstepPaths<'_, '_, '_> {
                     let peak = simd.reduce_max_f64s(simd.abs_f64s(x[0]));
                     match &mut vectors {
                         Some(g) if inside => {
-                            let map = self.observers[0].histogram.position_map();
-                            let (degrees, position) = g.push(simd, [x[0], x[1], x[2]], map);
-                            let (degrees, position) =
-                                (to_lanes::<S, W>(degrees), to_lanes::<S, W>(position));
+                            g.push(simd, [x[0], x[1], x[2]], ALL);
                             let observers = &mut self.observers[sub..sub + live];
-                            for (l, o) in observers.iter_mut().enumerate() {
-                                o.histogram.add_degrees_at(degrees[l], position[l]);
+                            if ALL {
+                                let map = observers[0].histogram.position_map();
+                                let (degrees, position) =
+                                    GroupMoments::histogram_positions(simd, x[0], map);
+                                let (degrees, position) =
+                                    (to_lanes::<S, W>(degrees), to_lanes::<S, W>(position));
+                                for (l, o) in observers.iter_mut().enumerate() {
+                                    o.histogram.add_degrees_at(degrees[l], position[l]);
+                                }
                             }
                             if beyond_any || peak > lowest {
                                 beyond_any = false;
@@ -505,24 +535,26 @@ impl<S: pulp::Simd> GroupMoments<S> {
     }
 
     /// Adds one observation of roll `phi` (rad, every lane finite), its rate and the
-    /// effective elevation `y`, and returns each lane's roll in degrees and histogram position
-    /// by `map` ([`RollHistogram::position_map`]).
+    /// effective elevation `y`; the moments of the last two and the roll powers with `all`.
     #[inline(always)]
-    fn push(
-        &mut self,
-        simd: S,
-        [phi, rate, y]: [S::f64s; 3],
-        map: (f64, f64, f64),
-    ) -> (S::f64s, S::f64s) {
+    fn push(&mut self, simd: S, [phi, rate, y]: [S::f64s; 3], all: bool) {
         self.peak_abs_roll = simd.max_f64s(self.peak_abs_roll, simd.abs_f64s(phi));
         self.moments[0].push(simd, phi);
-        self.moments[1].push(simd, rate);
-        self.moments[2].push(simd, y);
-        let mut v = simd.splat_f64s(1.0);
-        for s in &mut self.roll_powers {
-            *s = simd.add_f64s(*s, v);
-            v = simd.mul_f64s(v, phi);
+        if all {
+            self.moments[1].push(simd, rate);
+            self.moments[2].push(simd, y);
+            let mut v = simd.splat_f64s(1.0);
+            for s in &mut self.roll_powers {
+                *s = simd.add_f64s(*s, v);
+                v = simd.mul_f64s(v, phi);
+            }
         }
+    }
+
+    /// Each lane's roll `phi` (rad) in degrees and its histogram position by `map`
+    /// ([`RollHistogram::position_map`]).
+    #[inline(always)]
+    fn histogram_positions(simd: S, phi: S::f64s, map: (f64, f64, f64)) -> (S::f64s, S::f64s) {
         let (degrees_per_rad, lower_deg, width_deg) = map;
         let degrees = simd.mul_f64s(phi, simd.splat_f64s(degrees_per_rad));
         let position = simd.div_f64s(
@@ -594,15 +626,18 @@ impl<'a> PathObserver<'a> {
             return;
         }
         let p = &mut self.path;
+        let all = self.spec.observables == Observables::All;
         p.moments[0].push(phi);
-        p.moments[1].push(rate);
-        p.moments[2].push(y);
-        let mut v = 1.0;
-        for s in &mut p.roll_powers {
-            *s += v;
-            v *= phi;
+        if all {
+            p.moments[1].push(rate);
+            p.moments[2].push(y);
+            let mut v = 1.0;
+            for s in &mut p.roll_powers {
+                *s += v;
+                v *= phi;
+            }
+            self.histogram.add(phi);
         }
-        self.histogram.add(phi);
         p.max_abs_roll_rad = p.max_abs_roll_rad.max(phi.abs());
         self.observe_thresholds(phi, t_s);
     }

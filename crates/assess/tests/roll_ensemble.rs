@@ -3,7 +3,7 @@
 //! same way. Bit-identical, for a group that is not full, for 1 and 2 threads, with a trace
 //! whose spacing is not the observations'.
 
-use pararoll_assess::{FilterStart, RollEnsemble, RollHistogram, SimdLevel};
+use pararoll_assess::{FilterStart, Observables, RollEnsemble, RollHistogram, SimdLevel};
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
@@ -173,4 +173,38 @@ fn a_start_from_rest_and_a_shard_are_the_paths_alone() {
     let expected: Vec<_> = full.paths.iter().skip(2).step_by(3).cloned().collect();
     assert_eq!(shard.paths, expected);
     assert!(spec.run_shard(3, 3, &m, &f, None).is_err());
+}
+
+/// Keeping only the roll statistics changes none of them: the roll's moments, largest value,
+/// threshold entries and trace are the full run's bit for bit, and the rest stays empty.
+#[test]
+fn roll_only_observation_keeps_the_roll_statistics_unchanged() {
+    let full = RollEnsemble {
+        thresholds_rad: vec![3f64.to_radians()],
+        trace_every: Some(50),
+        record_every: 1,
+        ..RollEnsemble::p2(11, 20.0, 9)
+    };
+    let lean = RollEnsemble {
+        observables: Observables::RollOnly,
+        ..full.clone()
+    };
+    let (a, b) = (
+        full.run(&model(), &filter(), None).unwrap(),
+        lean.run(&model(), &filter(), None).unwrap(),
+    );
+    for (p, q) in a.paths.iter().zip(&b.paths) {
+        assert_eq!(p.moments[0], q.moments[0]);
+        assert_eq!(p.max_abs_roll_rad.to_bits(), q.max_abs_roll_rad.to_bits());
+        assert_eq!(
+            (&p.entries, &p.first_entry_s),
+            (&q.entries, &q.first_entry_s)
+        );
+        assert_eq!(p.trace, q.trace);
+        assert_eq!((q.moments[1].count(), q.moments[2].count()), (0, 0));
+        assert_eq!(q.roll_powers, [0.0; 7]);
+        assert!(p.moments[1].count() > 0 && p.roll_powers[0] > 0.0);
+    }
+    assert_eq!(b.histogram.total(), 0);
+    assert!(a.histogram.total() > 0);
 }

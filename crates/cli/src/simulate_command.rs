@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use clap::Args;
-use pararoll_assess::{AssessError, FilterStart, RollEnsemble, SimdLevel};
+use pararoll_assess::{AssessError, FilterStart, Observables, RollEnsemble, SimdLevel};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{
     OdeSystem, PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat, rk4_step,
@@ -386,6 +386,8 @@ fn roll_filter_summary(
         thresholds_rad: vec![cfg.threshold_deg.to_radians()],
         trace_every: None,
         simd: SimdLevel::Best,
+        // The summary reports the roll's moments, largest value and first exceedance only.
+        observables: Observables::RollOnly,
     };
     let bar = crate::progress::bar(cfg.realisations, "realisations");
     let tell = |done: usize, _: usize| bar.set_position(done as u64);
