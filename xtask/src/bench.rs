@@ -148,7 +148,9 @@ fn ensemble_path_steps_per_s(
         .num_threads(threads)
         .build()?;
     let mut failed = None;
-    let t = best_of(5, || {
+    // Best of 9 (about 0.4 s of ensembles): on this shared VM a stretch of a few tenths of a
+    // second can run 20 % slow, which best of 5 did not always get past.
+    let t = best_of(9, || {
         pool.install(|| {
             if let Err(e) = spec.run(&model, &filter, None) {
                 failed = Some(e);
