@@ -150,7 +150,8 @@ def test_assess_equals_the_cli(cli, tmp_path):
     ours = pararoll.assess(SMALL_ASSESSMENT)
     theirs = cli("assess", "--config", str(config))
     for r in (ours, theirs):
-        r.pop("elapsed_s")
+        for timing in ("elapsed_s", "monte_carlo_s"):
+            r.pop(timing)
     assert ours == theirs
     assert ours["sea_states"][0]["closure"]["stable_root"]
 

@@ -80,6 +80,7 @@ impl Assessment {
             .collect();
         let prepared: Vec<Prepared> = prepared.into_iter().collect::<Result<_, _>>()?;
         let mut simulated = Vec::with_capacity(states.len());
+        let monte_carlo_started = Instant::now();
         for (index, p) in prepared.iter().enumerate() {
             let done = index * a.realisations;
             let tell = |d: usize, _: usize| {
@@ -92,6 +93,7 @@ impl Assessment {
                 .map_err(in_sea_state(index))?;
             simulated.push(mc);
         }
+        let monte_carlo_s = monte_carlo_started.elapsed().as_secs_f64();
         let sea_states: Vec<Result<SeaStateResult, AssessError>> = states
             .par_iter()
             .zip(prepared)
@@ -135,6 +137,8 @@ impl Assessment {
             sea_states,
             operational,
             elapsed_s: started.elapsed().as_secs_f64(),
+            monte_carlo_s,
+            monte_carlo_path_steps: path_steps,
         })
     }
 

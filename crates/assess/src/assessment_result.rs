@@ -20,6 +20,11 @@ pub struct AssessmentResult {
     pub operational: Vec<OperationalRisk>,
     /// Wall time of the run, s.
     pub elapsed_s: f64,
+    /// Wall time of the Monte Carlo phase alone (all sea states' ensembles), s; the rest of
+    /// `elapsed_s` is the filter fits, closures, PDF fits and rates.
+    pub monte_carlo_s: f64,
+    /// Path-steps the Monte Carlo took (sea states × realisations × duration / dt).
+    pub monte_carlo_path_steps: f64,
 }
 
 /// The ship's roll-model parameters and where the restoring came from.
