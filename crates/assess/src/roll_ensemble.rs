@@ -390,7 +390,7 @@ impl pulp::WithSimd for LockstepPaths<'_, '_, '_> {
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) {
         // The observables as a constant of each instance, so that the stepping loop of
-        // either has no branch on them (a branch there was measured to cost 2 ns per
+        // either has no branch on them (a branch there was measured to cost 1.6 ns per
         // path-step at one observation per step).
         let all = self.observers[0].spec.observables == Observables::All;
         match (S::F64_LANES, all) {
