@@ -6,33 +6,34 @@ fn root() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// `pararoll simulate --config <config>`, run to the end.
+fn simulate(config: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["simulate", "--config"])
+        .arg(config)
+        .output()
+        .unwrap()
+}
+
+/// The stdout of a run that must succeed (its stderr in the failure message, after `what`).
+fn stdout_of_success(out: std::process::Output, what: &str) -> String {
+    assert!(
+        out.status.success(),
+        "{what}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
 #[test]
 fn shipped_examples_run() {
-    let pendulum = Command::new(env!("CARGO_BIN_EXE_pararoll"))
-        .args(["simulate", "--config"])
-        .arg(root().join("examples/simulate_pendulum.toml"))
-        .output()
-        .unwrap();
-    assert!(
-        pendulum.status.success(),
-        "{}",
-        String::from_utf8_lossy(&pendulum.stderr)
-    );
-    let text = String::from_utf8(pendulum.stdout).unwrap();
+    let pendulum = simulate(&root().join("examples/simulate_pendulum.toml"));
+    let text = stdout_of_success(pendulum, "pendulum");
     assert!(text.starts_with("realisation,t_s,phi_rad,phi_dot_rad_s\n"));
     // 600 s / 0.05 s = 12 000 steps, every 10th kept, plus the start.
     assert_eq!(text.lines().count(), 1 + 1201);
-    let roll = Command::new(env!("CARGO_BIN_EXE_pararoll"))
-        .args(["simulate", "--config"])
-        .arg(root().join("examples/simulate_roll_filter.toml"))
-        .output()
-        .unwrap();
-    assert!(
-        roll.status.success(),
-        "{}",
-        String::from_utf8_lossy(&roll.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&roll.stdout).unwrap();
+    let roll = simulate(&root().join("examples/simulate_roll_filter.toml"));
+    let v: serde_json::Value = serde_json::from_str(&stdout_of_success(roll, "roll")).unwrap();
     let r = v["realisations"].as_array().unwrap();
     assert_eq!(r.len(), 4);
     assert!(
@@ -79,11 +80,7 @@ fn bad_files_name_the_problem() {
     for (name, body, needle) in cases {
         let path = dir.join(format!("pararoll-{}-{name}", std::process::id()));
         std::fs::write(&path, body).unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
-            .args(["simulate", "--config"])
-            .arg(&path)
-            .output()
-            .unwrap();
+        let out = simulate(&path);
         assert!(!out.status.success(), "{name}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains(needle), "{name}: {err}");
@@ -109,17 +106,7 @@ fn the_summary_is_the_csv_paths() {
             short.replace("output = \"summary\"", &format!("output = \"{output}\"")),
         )
         .unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
-            .args(["simulate", "--config"])
-            .arg(&path)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap()
+        stdout_of_success(simulate(&path), output)
     };
     let summary: serde_json::Value = serde_json::from_str(&run("summary")).unwrap();
     let csv = run("csv");
@@ -189,18 +176,9 @@ fn every_model_kind_runs_from_its_table() {
     for (name, model, states) in cases {
         let path = dir.join(format!("pararoll-{}-kind-{name}.toml", std::process::id()));
         std::fs::write(&path, format!("{head}{model}")).unwrap();
-        let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
-            .args(["simulate", "--config"])
-            .arg(&path)
-            .output()
-            .unwrap();
+        let out = simulate(&path);
         let _ = std::fs::remove_file(&path);
-        assert!(
-            out.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let text = String::from_utf8(out.stdout).unwrap();
+        let text = stdout_of_success(out, name);
         let header = text.lines().next().unwrap();
         assert_eq!(header.split(',').count(), 2 + states, "{name}: {header}");
         // 200 steps, every 100th kept, plus the start.

@@ -20,7 +20,7 @@ pub struct LevenbergMarquardt {
 pub struct LeastSquaresFit {
     /// The parameters at the lowest cost found (the start if nothing improved on it).
     pub theta: Vec<f64>,
-    /// Σ r_i² there.
+    /// Σ r_i² there; +∞ when the start itself is not admissible (no residuals).
     pub cost: f64,
     /// Outer iterations done.
     pub iterations: usize,
