@@ -88,8 +88,13 @@ def main():
         ax[1].plot(restoring["elevation_m"], restoring["delta_gm_m"])
         ax[1].set(xlabel="effective elevation amidships (m)", ylabel="Delta GM (m)", title="GM in waves")
         x = mc["histogram_deg"]
+        density = mc["histogram_density_per_deg"]
+        # Bars below the floor (empty or nearly so) are left out, not clamped to it: the line
+        # breaks there instead of dropping into vertical walls at the floor.
+        floor = 1e-6
         keep = np.abs(x) < 30
-        ax[2].semilogy(x[keep], np.maximum(mc["histogram_density_per_deg"][keep], 1e-6), label="Monte Carlo")
+        shown = np.where(density[keep] >= floor, density[keep], np.nan)
+        ax[2].semilogy(x[keep], shown, label="Monte Carlo")
         ax[2].set(xlabel="roll (deg)", ylabel="PDF (1/deg)", title="roll")
         fig.tight_layout()
         path = args.out / "parametric_roll.png"

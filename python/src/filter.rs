@@ -2,14 +2,32 @@
 //! filter fitted to a spectrum under the stability constraint (p2 eqs 7–11), its poles and its
 //! exact stationary variance (Lyapunov).
 
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::PyArray1;
 use pararoll_filter::{FitOptions, LinearFilter};
 use pyo3::prelude::*;
 
+use crate::arguments::{MAX_POINTS, floats};
 use crate::errors::value_error;
 use crate::spectrum::Spectrum;
 
-/// A continuous linear filter with denominator α and gain k (p2 eqs 7–10).
+/// A continuous linear filter with denominator α and gain k (p2 eqs 7–10), driven by white
+/// noise; its output stands in for the wave elevation.
+///
+/// Made by ``fit_filter`` or given directly.
+///
+/// Parameters
+/// ----------
+/// alpha : array_like
+///     Denominator coefficients α0 … α_{n−1} of s^n + α_{n−1} s^{n−1} + … + α0 (n even).
+/// k : float
+///     Gain k (the numerator is k√π s^{n/2}).
+///
+/// Attributes
+/// ----------
+/// relative_l2_error : float or None
+///     Relative L2 error of the fit on its band (None for a filter given directly).
+/// variance_error : float or None
+///     (Var_filter − Var_target)/Var_target (None for a filter given directly).
 #[pyclass(module = "pararoll", frozen)]
 #[derive(Debug, Clone)]
 pub struct Filter {
@@ -24,9 +42,10 @@ pub struct Filter {
 
 #[pymethods]
 impl Filter {
-    /// A filter from its denominator coefficients `alpha` (α0…α_{n−1}) and gain `k`.
     #[new]
-    fn new(alpha: Vec<f64>, k: f64) -> PyResult<Self> {
+    #[pyo3(text_signature = "(alpha, k)")]
+    fn new(alpha: &Bound<'_, PyAny>, k: f64) -> PyResult<Self> {
+        let alpha = floats(alpha, "alpha", MAX_POINTS)?;
         Ok(Self {
             inner: LinearFilter::new(alpha, k).map_err(value_error)?,
             relative_l2_error: None,
@@ -62,24 +81,38 @@ impl Filter {
             .collect()
     }
 
-    /// Exact stationary variance of the output, m², from the Lyapunov equation.
+    /// Exact stationary variance of the output, from the Lyapunov equation.
+    ///
+    /// Returns
+    /// -------
+    /// float
+    ///     Variance, m².
+    #[pyo3(text_signature = "($self)")]
     fn stationary_variance_m2(&self) -> PyResult<f64> {
         self.inner.output_variance_m2().map_err(value_error)
     }
 
-    /// The filter's output spectrum S(ω), m²·s/rad, at `omega_rad_s`.
+    /// The filter's output spectrum S(ω).
+    ///
+    /// Parameters
+    /// ----------
+    /// omega_rad_s : array_like
+    ///     Frequencies ω, rad/s (finite; a scalar is one frequency; at most ``MAX_POINTS``).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     S(ω), m²·s/rad, 1-D float64.
+    #[pyo3(text_signature = "($self, omega_rad_s)")]
     fn density<'py>(
         &self,
         py: Python<'py>,
-        omega_rad_s: PyReadonlyArray1<'_, f64>,
-    ) -> Bound<'py, PyArray1<f64>> {
+        omega_rad_s: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         use pararoll_spectra::Spectrum as _;
-        let out: Vec<f64> = omega_rad_s
-            .as_array()
-            .iter()
-            .map(|&w| self.inner.density(w))
-            .collect();
-        PyArray1::from_vec(py, out)
+        let w = floats(omega_rad_s, "omega_rad_s", MAX_POINTS)?;
+        let out: Vec<f64> = w.iter().map(|&w| self.inner.density(w)).collect();
+        Ok(PyArray1::from_vec(py, out))
     }
 
     fn __repr__(&self) -> String {
@@ -112,10 +145,22 @@ mod num_complex_pair {
     }
 }
 
-/// Fits a stable filter of even `order` (6 in p2) to `spectrum` by weighted least squares on
-/// the spectrum's band (p2 eqs 7–11).
+/// Fits a stable linear filter to a spectrum by weighted least squares on the spectrum's band
+/// (p2 eqs 7–11).
+///
+/// Parameters
+/// ----------
+/// spectrum : Spectrum
+///     The target, usually the effective wave in encounter frequency.
+/// order : int, default 6
+///     Even filter order n (6 in p2).
+///
+/// Returns
+/// -------
+/// Filter
+///     The fitted filter, with ``relative_l2_error`` and ``variance_error``.
 #[pyfunction]
-#[pyo3(signature = (spectrum, order = 6))]
+#[pyo3(signature = (spectrum, order = 6), text_signature = "(spectrum, order=6)")]
 pub fn fit_filter(py: Python<'_>, spectrum: &Spectrum, order: usize) -> PyResult<Filter> {
     let target = spectrum.inner.clone();
     let fit = py

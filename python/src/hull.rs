@@ -4,35 +4,219 @@
 
 use std::path::PathBuf;
 
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::PyArray1;
 use pararoll_hull::{
-    Axis, HullGeometry, Loading, MeshOptions, Perpendiculars, RegularWave, RestoringSampling,
-    Stability,
+    Axis, DtcParticulars, HullGeometry, Loading, MeshOptions, Perpendiculars, RegularWave,
+    RestoringSampling, Stability,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::arguments::{MAX_HULL_POINTS, finite, floats, floats_n, non_negative, positive};
 use crate::errors::{hull_error, value_error};
-use crate::spectrum::values;
 
-/// A hull in sea water at a draught, with its centre of gravity.
+/// `x`, `-y`, … as `MeshOptions::axes` reads them.
+fn axis_text(a: Axis) -> &'static str {
+    match a {
+        Axis::X => "x",
+        Axis::Y => "y",
+        Axis::Z => "z",
+        Axis::NegX => "-x",
+        Axis::NegY => "-y",
+        Axis::NegZ => "-z",
+    }
+}
+
+/// A regular wave for the hull's curves, its length and height checked.
+fn regular_wave(length_m: f64, height_m: f64, crest_x_m: f64) -> PyResult<RegularWave> {
+    Ok(RegularWave {
+        length_m: positive("wave_length_m", length_m)?,
+        height_m: non_negative("wave_height_m", height_m)?,
+        crest_x_m: finite("crest_x_m", crest_x_m)?,
+    })
+}
+
+/// How a published hull's mesh file is read at full scale, with its particulars: the frame
+/// and scale to pass to ``LoadedHull`` (``mesh_kwargs()``) and the perpendiculars and design
+/// draught that go with them. ``pararoll.DTC`` is the Duisburg Test Case
+/// (``data/dtc/DTC-scaled.stl.gz``, el Moctar, Shigunov & Zorn 2012).
+///
+/// Attributes
+/// ----------
+/// name : str
+///     The hull's name.
+/// mesh_axes : str
+///     Which file axis becomes the hull's x (forward), y (to port) and z (up), e.g. "x,y,z".
+/// mesh_scale : tuple of float
+///     Scale of each hull axis, file units → m.
+/// mesh_origin_m : tuple of float
+///     Hull-frame point (after scaling), m, that becomes the origin.
+/// lpp_m : float
+///     Length between perpendiculars, m.
+/// ap_x_m : float
+///     x of the aft perpendicular, m.
+/// beam_m : float
+///     Beam, m.
+/// draught_m : float
+///     Design draught, m.
+/// volume_m3 : float
+///     Displaced volume at the design draught, m³ (published).
+/// cb : float
+///     Block coefficient ∇/(Lpp B T) (published).
+#[pyclass(module = "pararoll", frozen, get_all)]
+#[derive(Debug, Clone)]
+pub struct MeshPreset {
+    name: String,
+    mesh_axes: String,
+    mesh_scale: (f64, f64, f64),
+    mesh_origin_m: (f64, f64, f64),
+    lpp_m: f64,
+    ap_x_m: f64,
+    beam_m: f64,
+    draught_m: f64,
+    volume_m3: f64,
+    cb: f64,
+}
+
+impl MeshPreset {
+    /// The DTC's published particulars and the frame of its mesh (hull crate).
+    pub fn dtc() -> Self {
+        let p = DtcParticulars::PUBLISHED;
+        let o = p.mesh_options();
+        let perp = p.perpendiculars();
+        Self {
+            name: "DTC".into(),
+            mesh_axes: o.axes.map(axis_text).join(","),
+            mesh_scale: o.scale.into(),
+            mesh_origin_m: o.origin_m.into(),
+            lpp_m: p.lpp_m,
+            ap_x_m: perp.aft_x_m(),
+            beam_m: p.beam_m,
+            draught_m: p.draught_m,
+            volume_m3: p.volume_m3,
+            cb: p.cb,
+        }
+    }
+}
+
+#[pymethods]
+impl MeshPreset {
+    /// The keyword arguments of ``LoadedHull`` that read the mesh in this frame.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     ``mesh_axes``, ``mesh_scale`` (3 factors) and ``mesh_origin_m`` (m).
+    #[pyo3(text_signature = "($self)")]
+    fn mesh_kwargs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("mesh_axes", &self.mesh_axes)?;
+        d.set_item("mesh_scale", self.mesh_scale)?;
+        d.set_item("mesh_origin_m", self.mesh_origin_m)?;
+        Ok(d)
+    }
+
+    /// A sister hull from the same lines stretched affinely (x by Lpp, y by beam, z by
+    /// draught), as the reproduction builds p2's C11-class ship from the DTC. Coefficients of
+    /// form (Cb) are kept; the volume scales with the three ratios.
+    ///
+    /// Parameters
+    /// ----------
+    /// lpp_m : float
+    ///     Target length between perpendiculars, m (> 0).
+    /// beam_m : float
+    ///     Target beam, m (> 0).
+    /// draught_m : float
+    ///     Target design draught, m (> 0).
+    ///
+    /// Returns
+    /// -------
+    /// MeshPreset
+    ///     The stretched preset (per-axis ``mesh_scale``).
+    #[pyo3(text_signature = "($self, lpp_m, beam_m, draught_m)")]
+    fn scaled_to(&self, lpp_m: f64, beam_m: f64, draught_m: f64) -> PyResult<Self> {
+        let rx = positive("lpp_m", lpp_m)? / self.lpp_m;
+        let ry = positive("beam_m", beam_m)? / self.beam_m;
+        let rz = positive("draught_m", draught_m)? / self.draught_m;
+        let (sx, sy, sz) = self.mesh_scale;
+        let (ox, oy, oz) = self.mesh_origin_m;
+        Ok(Self {
+            name: format!("{} scaled to {lpp_m} × {beam_m} × {draught_m} m", self.name),
+            mesh_axes: self.mesh_axes.clone(),
+            mesh_scale: (sx * rx, sy * ry, sz * rz),
+            mesh_origin_m: (ox * rx, oy * ry, oz * rz),
+            lpp_m,
+            ap_x_m: self.ap_x_m * rx,
+            beam_m,
+            draught_m,
+            volume_m3: self.volume_m3 * rx * ry * rz,
+            cb: self.cb,
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "MeshPreset(name={:?}, mesh_axes={:?}, mesh_scale={:?}, mesh_origin_m={:?}, lpp_m={}, ap_x_m={}, beam_m={}, draught_m={})",
+            self.name,
+            self.mesh_axes,
+            self.mesh_scale,
+            self.mesh_origin_m,
+            self.lpp_m,
+            self.ap_x_m,
+            self.beam_m,
+            self.draught_m
+        )
+    }
+}
+
+/// A hull in sea water at a draught, with its centre of gravity (hull crate): offsets (CSV of
+/// ``x_m, z_m, half_breadth_m``, docs/hull.md) or a closed mesh (STL, ASCII or binary,
+/// optionally gzip), loaded with free sinkage and trim.
+///
+/// Parameters
+/// ----------
+/// lpp_m : float
+///     Length between perpendiculars, m (> 0).
+/// draught_m : float
+///     Draught at the design trim, m (> 0).
+/// offsets : str or os.PathLike, optional
+///     Offsets CSV; give exactly one of `offsets` and `mesh`.
+/// mesh : str or os.PathLike, optional
+///     STL mesh (``.stl`` or ``.stl.gz``).
+/// kg_m : float, optional
+///     Height of the centre of gravity above the keel, m; give exactly one of `kg_m` and
+///     `gm_m`.
+/// gm_m : float, optional
+///     Calm-water metacentric height, m (KG follows from it).
+/// ap_x_m : float, default 0.0
+///     x of the aft perpendicular in the hull frame, m.
+/// mesh_axes : str, default "x,y,z"
+///     Which file axis becomes the hull's x (forward), y and z (up), e.g. "x,-y,z".
+/// mesh_scale : float or array_like, default 1.0
+///     File units → m: one factor for all three axes, or three (x, y, z).
+/// mesh_origin_m : array_like, default (0.0, 0.0, 0.0)
+///     Hull-frame point (after scaling), m, that becomes the origin.
+/// rho_kg_m3 : float, default 1025.0
+///     Water density, kg/m³.
+///
+/// See Also
+/// --------
+/// LoadedHull.from_preset : a published hull (``pararoll.DTC``) with its frame and scale.
 #[pyclass(module = "pararoll", frozen)]
 #[derive(Debug)]
 pub struct LoadedHull {
-    inner: pararoll_hull::LoadedHull<HullGeometry>,
+    pub inner: pararoll_hull::LoadedHull<HullGeometry>,
+    /// The file it was read from, for the repr.
+    source: PathBuf,
 }
 
 #[pymethods]
 impl LoadedHull {
-    /// Reads `offsets` (CSV of x_m, z_m, half_breadth_m, docs/hull.md) or `mesh` (STL, ASCII
-    /// or binary, optionally gzip; `mesh_axes` such as "x,-y,z", `mesh_scale` file units → m,
-    /// one factor or three, `mesh_origin_m`), and loads it: draught `draught_m` (m), and either
-    /// `kg_m` or `gm_m` (m); perpendiculars from `ap_x_m` over `lpp_m` (m); sea water
-    /// `rho_kg_m3`.
     #[new]
     #[pyo3(signature = (*, lpp_m, draught_m, offsets = None, mesh = None, kg_m = None, gm_m = None,
-        ap_x_m = 0.0, mesh_axes = "x,y,z", mesh_scale = vec![1.0], mesh_origin_m = [0.0; 3],
-        rho_kg_m3 = 1025.0))]
+        ap_x_m = 0.0, mesh_axes = "x,y,z", mesh_scale = None, mesh_origin_m = None,
+        rho_kg_m3 = 1025.0),
+        text_signature = "(*, lpp_m, draught_m, offsets=None, mesh=None, kg_m=None, gm_m=None, ap_x_m=0.0, mesh_axes='x,y,z', mesh_scale=1.0, mesh_origin_m=(0.0, 0.0, 0.0), rho_kg_m3=1025.0)")]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -44,24 +228,31 @@ impl LoadedHull {
         gm_m: Option<f64>,
         ap_x_m: f64,
         mesh_axes: &str,
-        mesh_scale: Vec<f64>,
-        mesh_origin_m: [f64; 3],
+        mesh_scale: Option<&Bound<'_, PyAny>>,
+        mesh_origin_m: Option<&Bound<'_, PyAny>>,
         rho_kg_m3: f64,
     ) -> PyResult<Self> {
-        let scale = match mesh_scale[..] {
-            [s] => [s; 3],
-            [x, y, z] => [x, y, z],
-            _ => {
-                return Err(value_error(format!(
-                    "mesh_scale has {} values: allowed one factor or three (x, y, z)",
-                    mesh_scale.len()
-                )));
-            }
+        let scale = match mesh_scale {
+            None => [1.0; 3],
+            Some(x) => match floats(x, "mesh_scale", 3)?[..] {
+                [s] => [s; 3],
+                [x, y, z] => [x, y, z],
+                ref other => {
+                    return Err(value_error(format!(
+                        "mesh_scale: {} values: allowed one factor (all three axes) or three (x, y, z)",
+                        other.len()
+                    )));
+                }
+            },
+        };
+        let origin_m = match mesh_origin_m {
+            None => [0.0; 3],
+            Some(x) => floats_n::<3>(x, "mesh_origin_m", "x, y, z in m")?,
         };
         let options = MeshOptions {
             axes: Axis::parse_triple(mesh_axes).map_err(hull_error)?,
             scale,
-            origin_m: mesh_origin_m,
+            origin_m,
         };
         let perp = Perpendiculars::new(ap_x_m, lpp_m).map_err(hull_error)?;
         let Some(stability) = Stability::from_kg_or_gm(kg_m, gm_m) else {
@@ -72,6 +263,7 @@ impl LoadedHull {
             stability,
             rho_kg_m3,
         };
+        let source = offsets.clone().or_else(|| mesh.clone()).unwrap_or_default();
         let loaded = py.detach(move || {
             let hull = HullGeometry::read(
                 offsets.as_deref(),
@@ -83,11 +275,82 @@ impl LoadedHull {
         });
         Ok(Self {
             inner: loaded.map_err(hull_error)?,
+            source,
         })
     }
 
-    /// Calm-water particulars: draught, volume, displacement, LCB, KB, waterplane area and
-    /// inertia, BM, KM, KG, GM, Cb, Lpp, beam (SI units, names with their units).
+    /// A published hull's mesh read in its frame and scale (``pararoll.DTC``), with its
+    /// perpendiculars and, unless given, its design draught.
+    ///
+    /// Parameters
+    /// ----------
+    /// preset : MeshPreset
+    ///     The frame, scale and particulars, e.g. ``pararoll.DTC`` or
+    ///     ``pararoll.DTC.scaled_to(262.0, 40.0, 11.5)``.
+    /// mesh : str or os.PathLike
+    ///     The preset's mesh file (the DTC's is ``data/dtc/DTC-scaled.stl.gz``).
+    /// kg_m : float, optional
+    ///     Height of the centre of gravity, m; give exactly one of `kg_m` and `gm_m`.
+    /// gm_m : float, optional
+    ///     Calm-water metacentric height, m.
+    /// draught_m : float, optional
+    ///     Draught, m; default the preset's design draught.
+    /// rho_kg_m3 : float, default 1025.0
+    ///     Water density, kg/m³.
+    ///
+    /// Returns
+    /// -------
+    /// LoadedHull
+    ///     The loaded hull.
+    #[staticmethod]
+    #[pyo3(signature = (preset, mesh, *, kg_m = None, gm_m = None, draught_m = None, rho_kg_m3 = 1025.0),
+        text_signature = "(preset, mesh, *, kg_m=None, gm_m=None, draught_m=None, rho_kg_m3=1025.0)")]
+    fn from_preset(
+        py: Python<'_>,
+        preset: &MeshPreset,
+        mesh: PathBuf,
+        kg_m: Option<f64>,
+        gm_m: Option<f64>,
+        draught_m: Option<f64>,
+        rho_kg_m3: f64,
+    ) -> PyResult<Self> {
+        let (sx, sy, sz) = preset.mesh_scale;
+        let (ox, oy, oz) = preset.mesh_origin_m;
+        let options = MeshOptions {
+            axes: Axis::parse_triple(&preset.mesh_axes).map_err(hull_error)?,
+            scale: [sx, sy, sz],
+            origin_m: [ox, oy, oz],
+        };
+        let perp = Perpendiculars::new(preset.ap_x_m, preset.lpp_m).map_err(hull_error)?;
+        let Some(stability) = Stability::from_kg_or_gm(kg_m, gm_m) else {
+            return Err(value_error("kg_m, gm_m: give exactly one"));
+        };
+        let loading = Loading {
+            draught_m: draught_m.unwrap_or(preset.draught_m),
+            stability,
+            rho_kg_m3,
+        };
+        let source = mesh.clone();
+        let loaded = py.detach(move || {
+            let hull = HullGeometry::read(None, Some(&mesh), &options, "mesh")?;
+            loading.load(hull, perp)
+        });
+        Ok(Self {
+            inner: loaded.map_err(hull_error)?,
+            source,
+        })
+    }
+
+    /// Calm-water particulars.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     ``draught_m`` (m), ``volume_m3`` (m³), ``displacement_kg`` (kg), ``lcb_m`` (LCB,
+    ///     hull x, m), ``lcb_from_ap_m`` (m), ``kb_m`` (m), ``waterplane_area_m2`` (m²),
+    ///     ``waterplane_inertia_m4`` (m⁴), ``bm_m``, ``km_m``, ``kg_m``, ``gm_m`` (m), ``cb``
+    ///     (-), ``lpp_m`` and ``beam_m`` (m).
+    #[pyo3(text_signature = "($self)")]
     fn particulars<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let p = self.inner.particulars();
         let d = PyDict::new(py);
@@ -113,66 +376,120 @@ impl LoadedHull {
         Ok(d)
     }
 
-    /// GZ (m) at heel angles `heel_deg` (deg), with free sinkage and trim, in calm water or in
-    /// a regular wave of length `wave_length_m`, height `wave_height_m` with its crest at
-    /// `crest_x_m` (hull x, m).
-    #[pyo3(signature = (heel_deg, wave_length_m = None, wave_height_m = 0.0, crest_x_m = 0.0))]
+    /// The righting arm GZ with free sinkage and trim, in calm water or in a regular wave.
+    ///
+    /// Parameters
+    /// ----------
+    /// heel_deg : array_like
+    ///     Heel angles, degrees, in [-180, 180] (a scalar is one angle; at most
+    ///     ``MAX_HULL_POINTS``).
+    /// wave_length_m : float, optional
+    ///     Length λ of a regular wave, m (> 0); None for calm water.
+    /// wave_height_m : float, default 0.0
+    ///     Its height H, crest to trough, m (≥ 0).
+    /// crest_x_m : float, default 0.0
+    ///     Hull x of a crest, m.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     GZ, m, one per heel.
+    #[pyo3(signature = (heel_deg, wave_length_m = None, wave_height_m = 0.0, crest_x_m = 0.0),
+        text_signature = "($self, heel_deg, wave_length_m=None, wave_height_m=0.0, crest_x_m=0.0)")]
     fn gz_curve<'py>(
         &self,
         py: Python<'py>,
-        heel_deg: PyReadonlyArray1<'_, f64>,
+        heel_deg: &Bound<'py, PyAny>,
         wave_length_m: Option<f64>,
         wave_height_m: f64,
         crest_x_m: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let heels: Vec<f64> = values(&heel_deg).iter().map(|d| d.to_radians()).collect();
-        let wave = wave_length_m.map(|length_m| RegularWave {
-            length_m,
-            height_m: wave_height_m,
-            crest_x_m,
-        });
+        let heels = floats(heel_deg, "heel_deg", MAX_HULL_POINTS)?;
+        if let Some((i, h)) = heels.iter().enumerate().find(|(_, h)| h.abs() > 180.0) {
+            return Err(value_error(format!(
+                "heel_deg[{i}] = {h:?}: allowed [-180, 180] degrees"
+            )));
+        }
+        let heels: Vec<f64> = heels.iter().map(|d| d.to_radians()).collect();
+        let wave = match wave_length_m {
+            Some(length_m) => Some(regular_wave(length_m, wave_height_m, crest_x_m)?),
+            None => {
+                non_negative("wave_height_m", wave_height_m)?;
+                finite("crest_x_m", crest_x_m)?;
+                if wave_height_m > 0.0 {
+                    return Err(value_error(
+                        "wave_height_m > 0 needs wave_length_m (None is calm water)",
+                    ));
+                }
+                None
+            }
+        };
         let gz = py
             .detach(|| self.inner.gz_curve(&heels, wave.as_ref()))
             .map_err(hull_error)?;
         Ok(PyArray1::from_vec(py, gz))
     }
 
-    /// GM (m) in a regular wave of length `wave_length_m` (m) and height `wave_height_m` (m)
-    /// for each crest position in `crest_x_m` (hull x, m): the GM-in-waves curve.
+    /// GM in a regular wave for each crest position: the GM-in-waves curve (Froude–Krylov).
+    ///
+    /// Parameters
+    /// ----------
+    /// wave_length_m : float
+    ///     Wave length λ, m (> 0).
+    /// wave_height_m : float
+    ///     Wave height H, crest to trough, m (≥ 0).
+    /// crest_x_m : array_like
+    ///     Hull x of the crest, m, one per GM (at most ``MAX_HULL_POINTS``).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     GM, m, one per crest position.
+    #[pyo3(text_signature = "($self, wave_length_m, wave_height_m, crest_x_m)")]
     fn gm_in_wave<'py>(
         &self,
         py: Python<'py>,
         wave_length_m: f64,
         wave_height_m: f64,
-        crest_x_m: PyReadonlyArray1<'_, f64>,
+        crest_x_m: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let crests = values(&crest_x_m);
+        let crests = floats(crest_x_m, "crest_x_m", MAX_HULL_POINTS)?;
+        let wave = regular_wave(wave_length_m, wave_height_m, 0.0)?;
         let gm = py
             .detach(|| {
                 crests
                     .iter()
-                    .map(|&crest_x_m| {
-                        self.inner.gm_m(Some(&RegularWave {
-                            length_m: wave_length_m,
-                            height_m: wave_height_m,
-                            crest_x_m,
-                        }))
-                    })
+                    .map(|&crest_x_m| self.inner.gm_m(Some(&RegularWave { crest_x_m, ..wave })))
                     .collect::<Result<Vec<f64>, _>>()
             })
             .map_err(hull_error)?;
         Ok(PyArray1::from_vec(py, gm))
     }
 
-    /// ΔGM (m) against the effective-wave elevation amidships `elevation_m` (m; > 0 a trough
-    /// amidships, < 0 a crest) for waves of length `wave_length_m` (p2 Fig 4).
+    /// ΔGM against the effective-wave elevation amidships (p2 Fig 4): for elevation a > 0 a
+    /// wave of height 2a with a trough amidships, for a < 0 a crest amidships.
+    ///
+    /// Parameters
+    /// ----------
+    /// elevation_m : array_like
+    ///     Effective elevation amidships a, m (> 0 trough, < 0 crest; at most
+    ///     ``MAX_HULL_POINTS``).
+    /// wave_length_m : float
+    ///     Wave length λ, m (> 0; p2 uses Lpp).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     ΔGM = GM(wave) − GM(calm), m, one per elevation.
+    #[pyo3(text_signature = "($self, elevation_m, wave_length_m)")]
     fn delta_gm_curve<'py>(
         &self,
         py: Python<'py>,
-        elevation_m: PyReadonlyArray1<'_, f64>,
+        elevation_m: &Bound<'py, PyAny>,
         wave_length_m: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let z = values(&elevation_m);
+        let z = floats(elevation_m, "elevation_m", MAX_HULL_POINTS)?;
+        positive("wave_length_m", wave_length_m)?;
         let curve = py
             .detach(|| self.inner.delta_gm_curve(&z, wave_length_m))
             .map_err(hull_error)?;
@@ -184,10 +501,20 @@ impl LoadedHull {
 
     /// The roll model's restoring fitted from this hull the way p2 does (p2 eqs 18–19): γ of
     /// GZ/GM from 0° to 80° heel and ρ of ΔGM from −6 m to 6 m of effective elevation in
-    /// waves of length Lpp, with `rho_order`
-    /// terms. Returns a dict with `gm_m`, `gamma` (5), `rho`, the sampled `heel_rad`, `gz_m`,
-    /// `elevation_m` and `delta_gm_m`.
-    #[pyo3(signature = (rho_order = 12))]
+    /// waves of length Lpp.
+    ///
+    /// Parameters
+    /// ----------
+    /// rho_order : int, default 12
+    ///     Number of terms ρ1 … ρN of the ΔGM polynomial.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     ``gm_m`` (calm GM, m), ``gamma`` (γ1, γ3, γ5, γ7, γ9 of GZ/GM, φ in rad), ``rho``
+    ///     (ρ1 … ρN, m per m^k), and the samples fitted: ``heel_rad`` (rad), ``gz_m`` (m),
+    ///     ``elevation_m`` (m) and ``delta_gm_m`` (m).
+    #[pyo3(signature = (rho_order = 12), text_signature = "($self, rho_order=12)")]
     fn restoring_fit<'py>(
         &self,
         py: Python<'py>,
@@ -217,9 +544,29 @@ impl LoadedHull {
         Ok(d)
     }
 
-    /// "sections" or "mesh".
+    /// "sections" (offsets) or "mesh".
     #[getter]
     fn kind(&self) -> &'static str {
         self.inner.hull().kind()
+    }
+
+    /// Length between perpendiculars, m.
+    #[getter]
+    fn lpp_m(&self) -> f64 {
+        self.inner.perpendiculars().lpp_m()
+    }
+
+    fn __repr__(&self) -> String {
+        let p = self.inner.particulars();
+        format!(
+            "LoadedHull(kind={:?}, source={:?}, lpp_m={}, draught_m={}, kg_m={:.4}, gm_m={:.4}, displacement_kg={:.6e})",
+            self.inner.hull().kind(),
+            self.source.display().to_string(),
+            p.lpp_m,
+            p.draught_m,
+            self.inner.kg_m(),
+            p.gm_m,
+            p.displacement_kg
+        )
     }
 }

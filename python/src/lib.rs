@@ -5,6 +5,7 @@
 
 use pyo3::prelude::*;
 
+mod arguments;
 mod assessment;
 mod errors;
 mod filter;
@@ -17,10 +18,15 @@ mod spectrum;
 #[pymodule]
 fn _pararoll(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("MAX_POINTS", arguments::MAX_POINTS)?;
+    m.add("MAX_HULL_POINTS", arguments::MAX_HULL_POINTS)?;
+    m.add("MAX_THRESHOLDS", arguments::MAX_THRESHOLDS)?;
     m.add_class::<spectrum::Spectrum>()?;
     m.add_class::<filter::Filter>()?;
     m.add_function(wrap_pyfunction!(filter::fit_filter, m)?)?;
     m.add_class::<hull::LoadedHull>()?;
+    m.add_class::<hull::MeshPreset>()?;
+    m.add("DTC", hull::MeshPreset::dtc())?;
     m.add_class::<roll::RollShip>()?;
     m.add_function(wrap_pyfunction!(roll::roll_ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(roll::closure_steady_state, m)?)?;

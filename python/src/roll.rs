@@ -6,13 +6,39 @@
 use numpy::PyArray1;
 use pararoll_assess::RollEnsemble;
 use pararoll_closure::{SteadySource, SteadyStateOptions, moment_name};
+use pararoll_hull::RestoringSampling;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::errors::{assess_error, value_error};
+use crate::arguments::{MAX_POINTS, MAX_THRESHOLDS, floats, floats_n};
+use crate::errors::{assess_error, hull_error, value_error};
 use crate::filter::Filter;
+use crate::hull::LoadedHull;
 
-/// What the roll model needs of a ship (p2 eqs 18–19).
+/// What the roll model needs of a ship (p2 eqs 18–19): the roll equation
+/// φ̈ + 2β1 φ̇ + β3 φ̇³ + ω0² (1 + ΔGM(ζ)/GM) GZ(φ)/GM = 0 with GZ/GM an odd polynomial in φ
+/// (γ) and ΔGM a polynomial in the effective elevation ζ (ρ).
+///
+/// Parameters
+/// ----------
+/// lpp_m : float
+///     Length between perpendiculars, m (0 to 1000).
+/// gm_m : float
+///     Calm-water metacentric height, m (0 to 100).
+/// roll_period_s : float
+///     Natural roll period T, s (0 to 600); ω0 = 2π/T.
+/// beta1_per_s : float
+///     Linear roll damping β1, 1/s (≥ 0).
+/// beta3_s_per_rad2 : float
+///     Cubic roll damping β3, s/rad² (≥ 0).
+/// gamma : array_like
+///     γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad), 5 values.
+/// rho : array_like
+///     ρ1, ρ2, … of ΔGM, m per m^k (at least one).
+///
+/// See Also
+/// --------
+/// RollShip.from_hull : γ, ρ and GM fitted from a ``LoadedHull``.
 #[pyclass(module = "pararoll", frozen)]
 #[derive(Debug, Clone)]
 pub struct RollShip {
@@ -21,20 +47,20 @@ pub struct RollShip {
 
 #[pymethods]
 impl RollShip {
-    /// Lpp `lpp_m` (m), calm GM `gm_m` (m), natural roll period `roll_period_s` (s), damping
-    /// `beta1_per_s` (1/s) and `beta3_s_per_rad2` (s/rad²), GZ/GM coefficients `gamma`
-    /// (γ1, γ3, γ5, γ7, γ9; φ in rad) and ΔGM coefficients `rho` (ρ1, ρ2, …; m per m^k).
     #[new]
-    #[pyo3(signature = (*, lpp_m, gm_m, roll_period_s, beta1_per_s, beta3_s_per_rad2, gamma, rho))]
+    #[pyo3(signature = (*, lpp_m, gm_m, roll_period_s, beta1_per_s, beta3_s_per_rad2, gamma, rho),
+        text_signature = "(*, lpp_m, gm_m, roll_period_s, beta1_per_s, beta3_s_per_rad2, gamma, rho)")]
     fn new(
         lpp_m: f64,
         gm_m: f64,
         roll_period_s: f64,
         beta1_per_s: f64,
         beta3_s_per_rad2: f64,
-        gamma: [f64; 5],
-        rho: Vec<f64>,
+        gamma: &Bound<'_, PyAny>,
+        rho: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
+        let gamma = floats_n::<5>(gamma, "gamma", "γ1, γ3, γ5, γ7, γ9")?;
+        let rho = floats(rho, "rho", MAX_POINTS)?;
         let inner = pararoll_assess::RollShip {
             lpp_m,
             gm_m,
@@ -46,6 +72,108 @@ impl RollShip {
         };
         inner.validate().map_err(value_error)?;
         Ok(Self { inner })
+    }
+
+    /// The roll ship of a hull: GM, γ and ρ fitted from its GZ curve and ΔGM curve the way p2
+    /// does and ``pararoll.assess`` does for a ship given by offsets or a mesh (p2 eqs 18–19:
+    /// γ from 0° to 80° heel, ρ from −6 m to 6 m of effective elevation in waves of length
+    /// Lpp), with the roll period and damping, which a hull does not give.
+    ///
+    /// Parameters
+    /// ----------
+    /// hull : LoadedHull
+    ///     The loaded hull (its Lpp and calm GM are used; GM must be > 0).
+    /// roll_period_s : float
+    ///     Natural roll period T, s (0 to 600).
+    /// beta1_per_s : float
+    ///     Linear roll damping β1, 1/s (≥ 0).
+    /// beta3_s_per_rad2 : float
+    ///     Cubic roll damping β3, s/rad² (≥ 0).
+    /// rho_order : int, default 12
+    ///     Number of terms of the ΔGM polynomial (assess uses 12).
+    ///
+    /// Returns
+    /// -------
+    /// RollShip
+    ///     The ship with ``lpp_m``, ``gm_m``, ``gamma`` and ``rho`` from the hull.
+    #[staticmethod]
+    #[pyo3(signature = (hull, roll_period_s, beta1_per_s, beta3_s_per_rad2, *, rho_order = 12),
+        text_signature = "(hull, roll_period_s, beta1_per_s, beta3_s_per_rad2, *, rho_order=12)")]
+    fn from_hull(
+        py: Python<'_>,
+        hull: &LoadedHull,
+        roll_period_s: f64,
+        beta1_per_s: f64,
+        beta3_s_per_rad2: f64,
+        rho_order: usize,
+    ) -> PyResult<Self> {
+        let lpp_m = hull.inner.perpendiculars().lpp_m();
+        let gm_m = hull.inner.particulars().gm_m;
+        if !(gm_m > 0.0) {
+            return Err(value_error(format!(
+                "hull: GM = {gm_m:.3} m: allowed a positive GM (an upright ship)"
+            )));
+        }
+        let sampling = RestoringSampling {
+            rho_order,
+            ..RestoringSampling::p2(lpp_m)
+        };
+        let fit = py
+            .detach(|| hull.inner.restoring_fit(&sampling))
+            .map_err(hull_error)?;
+        let inner = pararoll_assess::RollShip {
+            lpp_m,
+            gm_m: fit.gm_m,
+            roll_period_s,
+            beta1_per_s,
+            beta3_s_per_rad2,
+            gamma: fit.gamma(),
+            rho: fit.rho_fit.coefficients,
+        };
+        inner.validate().map_err(value_error)?;
+        Ok(Self { inner })
+    }
+
+    /// Length between perpendiculars, m.
+    #[getter]
+    fn lpp_m(&self) -> f64 {
+        self.inner.lpp_m
+    }
+
+    /// Calm-water metacentric height, m.
+    #[getter]
+    fn gm_m(&self) -> f64 {
+        self.inner.gm_m
+    }
+
+    /// Natural roll period, s.
+    #[getter]
+    fn roll_period_s(&self) -> f64 {
+        self.inner.roll_period_s
+    }
+
+    /// Linear roll damping β1, 1/s.
+    #[getter]
+    fn beta1_per_s(&self) -> f64 {
+        self.inner.beta1_per_s
+    }
+
+    /// Cubic roll damping β3, s/rad².
+    #[getter]
+    fn beta3_s_per_rad2(&self) -> f64 {
+        self.inner.beta3_s_per_rad2
+    }
+
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad).
+    #[getter]
+    fn gamma(&self) -> Vec<f64> {
+        self.inner.gamma.to_vec()
+    }
+
+    /// ρ1, ρ2, … of ΔGM, m per m^k.
+    #[getter]
+    fn rho(&self) -> Vec<f64> {
+        self.inner.rho.clone()
     }
 
     /// Natural roll frequency 2π/T, rad/s.
@@ -63,16 +191,44 @@ impl RollShip {
     }
 }
 
-/// Monte Carlo of the roll + filter system (p2 eq 20) by Euler–Maruyama at `dt_s`, observed
-/// every `record_every` steps: `realisations` paths of `duration_s` from roll
-/// `initial_roll_deg` with the filter stationary, realisation i seeded by (seed, i);
-/// bit-identical for any thread count. Returns a dict: `raw_roll_moments` (E[φ^k], k = 1…6,
-/// rad^k), `e_x1_sq_rad2`, `kurtosis`, `entries` (into |φ| > c per threshold), `exposure_h`,
-/// `max_abs_roll_deg` per path, and the pooled histogram `histogram_deg` (bin centres, deg)
-/// with `histogram_density_per_deg`.
+/// Monte Carlo of the roll + filter system (p2 eq 20) by Euler–Maruyama: independent paths
+/// from a given roll with the filter stationary, realisation i seeded by (seed, i);
+/// bit-identical for any thread count. At most 2e11 path-steps.
+///
+/// Parameters
+/// ----------
+/// ship : RollShip
+///     The roll model.
+/// filter : Filter
+///     The wave filter (``fit_filter`` of the effective wave in encounter frequency).
+/// realisations : int, default 20
+///     Number of independent paths.
+/// duration_s : float, default 1800.0
+///     Length of each path, s.
+/// seed : int, default 0
+///     Seed of the ensemble.
+/// thresholds_deg : array_like, default ()
+///     Roll thresholds c, degrees in (0, 180): entries into |φ| > c are counted (at most
+///     ``MAX_THRESHOLDS``).
+/// dt_s : float, default 0.001
+///     Time step, s.
+/// record_every : int, default 20
+///     Observe every this many steps (moments, histogram, entries).
+/// initial_roll_deg : float, default 5.0
+///     Roll at t = 0, degrees (roll rate 0).
+///
+/// Returns
+/// -------
+/// dict
+///     ``raw_roll_moments`` (E[φ^k], k = 1…6, rad^k), ``e_x1_sq_rad2`` (E[φ²], rad²),
+///     ``kurtosis`` (-), ``thresholds_deg`` (deg), ``entries`` (count per threshold),
+///     ``exposure_h`` (h, all paths), ``max_abs_roll_deg`` (deg, per path), and the pooled
+///     histogram ``histogram_deg`` (bin centres, deg) with ``histogram_density_per_deg``
+///     (1/deg).
 #[pyfunction]
 #[pyo3(signature = (ship, filter, *, realisations = 20, duration_s = 1800.0, seed = 0,
-    thresholds_deg = vec![], dt_s = 0.001, record_every = 20, initial_roll_deg = 5.0))]
+    thresholds_deg = None, dt_s = 0.001, record_every = 20, initial_roll_deg = 5.0),
+    text_signature = "(ship, filter, *, realisations=20, duration_s=1800.0, seed=0, thresholds_deg=(), dt_s=0.001, record_every=20, initial_roll_deg=5.0)")]
 #[allow(clippy::too_many_arguments)]
 pub fn roll_ensemble<'py>(
     py: Python<'py>,
@@ -81,11 +237,15 @@ pub fn roll_ensemble<'py>(
     realisations: usize,
     duration_s: f64,
     seed: u64,
-    thresholds_deg: Vec<f64>,
+    thresholds_deg: Option<&Bound<'py, PyAny>>,
     dt_s: f64,
     record_every: usize,
     initial_roll_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let thresholds_deg = match thresholds_deg {
+        Some(t) => floats(t, "thresholds_deg", MAX_THRESHOLDS)?,
+        None => Vec::new(),
+    };
     let ensemble = RollEnsemble {
         realisations,
         seed,
@@ -132,14 +292,32 @@ pub fn roll_ensemble<'py>(
     Ok(d)
 }
 
-/// The steady moments of the roll + filter system at closure order `order` (p2 eqs 13–24,
-/// cumulants above `order` neglected) from the consistent start (roll Gaussian with
-/// variance (`start_roll_deg`)², the filter stationary), with the stability of every root.
-/// Returns a dict: `moments` (name → value, e.g. "E[X1^2]"), `e_x1_sq_rad2`, `stable_root`,
-/// `source`, `equations`, `roots` (each with `e_x1_sq_rad2`, `largest_growth_rate_per_s`,
-/// `stable`) and `notes`.
+/// The steady moments of the roll + filter system by cumulant-neglect closure (p2 eqs
+/// 13–24: cumulants above `order` neglected), from the consistent start (roll Gaussian with
+/// standard deviation `start_roll_deg`, the filter stationary), with the stability of every
+/// root.
+///
+/// Parameters
+/// ----------
+/// ship : RollShip
+///     The roll model.
+/// filter : Filter
+///     The wave filter.
+/// order : int, default 3
+///     Closure order K (2 Gaussian, 3 or 4 non-Gaussian).
+/// start_roll_deg : float, default 5.0
+///     Standard deviation of the starting roll, degrees.
+///
+/// Returns
+/// -------
+/// dict
+///     ``moments`` (name → value, e.g. "E[X1^2]" in rad², X1 the roll in rad),
+///     ``e_x1_sq_rad2`` (E[φ²], rad²), ``stable_root`` (bool), ``source`` ("stable root" or
+///     "stationary transient"), ``equations`` (int), ``roots`` (each with ``e_x1_sq_rad2``,
+///     ``largest_growth_rate_per_s`` in 1/s and ``stable``) and ``notes`` (str list).
 #[pyfunction]
-#[pyo3(signature = (ship, filter, order = 3, start_roll_deg = 5.0))]
+#[pyo3(signature = (ship, filter, order = 3, start_roll_deg = 5.0),
+    text_signature = "(ship, filter, order=3, start_roll_deg=5.0)")]
 pub fn closure_steady_state<'py>(
     py: Python<'py>,
     ship: &RollShip,

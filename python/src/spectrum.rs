@@ -1,28 +1,49 @@
 //! `pararoll.Spectrum`: a one-sided wave spectrum S(ω) in m²·s/rad (ω in rad/s) from the
 //! spectra crate, its transforms (Grim's effective wave, encounter frequency), moments and
 //! synthesis of a time series (synth crate).
+//!
+//! The transforms do not commute and are not idempotent: Grim's effective wave is defined on
+//! the sea's ω, so the order is `effective_wave` then `encounter`, each once. A spectrum
+//! remembers which it has had, and a second `effective_wave`, an `effective_wave` after
+//! `encounter` or a second `encounter` is refused unless `force=True`.
 
 use std::sync::Arc;
 
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::PyArray1;
 use pararoll_spectra::{
     EncounterSpectrum, GrimEffectiveWave, Ittc, Jonswap, JonswapNormalisation, PiersonMoskowitz,
     SpectralMoments, TabulatedSpectrum,
 };
-use pararoll_synth::{AmplitudeRule, Superposition};
+use pararoll_synth::{AmplitudeRule, MAX_RECORD_SAMPLES, MAX_RECORD_WORK, Superposition};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
+use crate::arguments::{MAX_POINTS, floats};
 use crate::errors::value_error;
 
 /// A one-sided wave spectrum S(ω), m²·s/rad, ω in rad/s.
+///
+/// Made by the static constructors (``pierson_moskowitz``, ``jonswap``, ``ittc``,
+/// ``tabulated``, ``from_hz``) and transformed by ``effective_wave`` and ``encounter``, in that
+/// order and each once (a wrong order or a repeat is refused unless ``force=True``).
+///
+/// Attributes
+/// ----------
+/// transforms : list of str
+///     The transforms applied to the sea spectrum so far, in order.
 #[pyclass(module = "pararoll", frozen)]
 #[derive(Clone)]
 pub struct Spectrum {
     pub inner: Arc<dyn pararoll_spectra::Spectrum>,
     name: String,
+    /// The transforms applied so far, as `effective_wave(...)`, `encounter(...)`.
+    transforms: Vec<String>,
+    /// Grim's effective wave has been applied.
+    effective: bool,
+    /// The spectrum is in encounter frequency.
+    encounter: bool,
 }
 
 impl std::fmt::Debug for Spectrum {
@@ -33,23 +54,54 @@ impl std::fmt::Debug for Spectrum {
 
 impl Spectrum {
     fn new(inner: Arc<dyn pararoll_spectra::Spectrum>, name: String) -> Self {
-        Self { inner, name }
+        Self {
+            inner,
+            name,
+            transforms: Vec::new(),
+            effective: false,
+            encounter: false,
+        }
+    }
+
+    /// This spectrum transformed into `inner`, named `name`, with `transform` recorded.
+    fn transformed(
+        &self,
+        inner: Arc<dyn pararoll_spectra::Spectrum>,
+        name: String,
+        transform: String,
+    ) -> Self {
+        let mut transforms = self.transforms.clone();
+        transforms.push(transform);
+        Self {
+            inner,
+            name,
+            transforms,
+            effective: self.effective,
+            encounter: self.encounter,
+        }
     }
 }
 
 /// A NumPy array of f64 handed back to Python.
 type Array<'py> = Bound<'py, PyArray1<f64>>;
 
-/// The values of an array argument, contiguous or not.
-pub fn values(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
-    a.as_array().iter().copied().collect()
-}
-
 #[pymethods]
 impl Spectrum {
-    /// Pierson–Moskowitz (p1 eq 1.21) with significant wave height `hs_m` (m) and peak period
-    /// `tp_s` (s).
+    /// Pierson–Moskowitz spectrum (p1 eq 1.21).
+    ///
+    /// Parameters
+    /// ----------
+    /// hs_m : float
+    ///     Significant wave height Hs, m (> 0).
+    /// tp_s : float
+    ///     Peak period Tp, s (> 0).
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     S(ω) in m²·s/rad.
     #[staticmethod]
+    #[pyo3(text_signature = "(hs_m, tp_s)")]
     fn pierson_moskowitz(hs_m: f64, tp_s: f64) -> PyResult<Self> {
         let s = PiersonMoskowitz::from_hs_tp(hs_m, tp_s).map_err(value_error)?;
         Ok(Self::new(
@@ -58,10 +110,28 @@ impl Spectrum {
         ))
     }
 
-    /// JONSWAP (p1 eq 1.22) with `hs_m` (m), `tp_s` (s) and peak enhancement `gamma`. With
-    /// `exact_hs` the spectrum is renormalised so that 4√m0 = Hs exactly.
+    /// JONSWAP spectrum (p1 eq 1.22).
+    ///
+    /// Parameters
+    /// ----------
+    /// hs_m : float
+    ///     Significant wave height Hs, m (> 0).
+    /// tp_s : float
+    ///     Peak period Tp, s (> 0).
+    /// gamma : float, default 3.3
+    ///     Peak enhancement factor γ (≥ 1). The default is the mean JONSWAP value; MHKiT's
+    ///     ``jonswap_spectrum`` instead derives γ from Tp/√Hs when none is given (DNV-RP-C205),
+    ///     so pass its γ to compare.
+    /// exact_hs : bool, default False
+    ///     Renormalise so that 4√m0 = Hs exactly.
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     S(ω) in m²·s/rad.
     #[staticmethod]
-    #[pyo3(signature = (hs_m, tp_s, gamma = 3.3, exact_hs = false))]
+    #[pyo3(signature = (hs_m, tp_s, gamma = 3.3, exact_hs = false),
+        text_signature = "(hs_m, tp_s, gamma=3.3, exact_hs=False)")]
     fn jonswap(hs_m: f64, tp_s: f64, gamma: f64, exact_hs: bool) -> PyResult<Self> {
         let n = if exact_hs {
             JonswapNormalisation::Exact
@@ -75,8 +145,21 @@ impl Spectrum {
         ))
     }
 
-    /// ITTC two-parameter spectrum (p2 eq 1) with H1/3 `h13_m` (m) and mean period `t01_s`.
+    /// ITTC two-parameter spectrum (p2 eq 1).
+    ///
+    /// Parameters
+    /// ----------
+    /// h13_m : float
+    ///     Significant wave height H1/3, m (> 0).
+    /// t01_s : float
+    ///     Mean period T01 = 2π m0/m1, s (> 0).
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     S(ω) in m²·s/rad.
     #[staticmethod]
+    #[pyo3(text_signature = "(h13_m, t01_s)")]
     fn ittc(h13_m: f64, t01_s: f64) -> PyResult<Self> {
         let s = Ittc::new(h13_m, t01_s).map_err(value_error)?;
         Ok(Self::new(
@@ -85,92 +168,214 @@ impl Spectrum {
         ))
     }
 
-    /// A tabulated spectrum: densities `density` (m²·s/rad) at increasing `omega_rad_s`,
-    /// linear between the points and zero outside.
+    /// A tabulated spectrum, linear between the points and zero outside them.
+    ///
+    /// Parameters
+    /// ----------
+    /// omega_rad_s : array_like
+    ///     Frequencies ω, rad/s, strictly increasing, ≥ 0 (at least 2, at most ``MAX_POINTS``).
+    /// density : array_like
+    ///     S(ω) at those frequencies, m²·s/rad (≥ 0), as many.
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     The table as a spectrum.
     #[staticmethod]
-    fn tabulated(
-        omega_rad_s: PyReadonlyArray1<'_, f64>,
-        density: PyReadonlyArray1<'_, f64>,
-    ) -> PyResult<Self> {
-        let s =
-            TabulatedSpectrum::new(values(&omega_rad_s), values(&density)).map_err(value_error)?;
+    #[pyo3(text_signature = "(omega_rad_s, density)")]
+    fn tabulated(omega_rad_s: &Bound<'_, PyAny>, density: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let w = floats(omega_rad_s, "omega_rad_s", MAX_POINTS)?;
+        let d = floats(density, "density", MAX_POINTS)?;
+        let s = TabulatedSpectrum::new(w, d).map_err(value_error)?;
         Ok(Self::new(Arc::new(s), "tabulated".into()))
     }
 
-    /// From MHKiT's convention: S(f) in m²/Hz at frequencies `f_hz` (Hz), converted to
+    /// A tabulated spectrum from MHKiT's convention, S(f) in m²/Hz, converted to
     /// S(ω) = S(f)/(2π) at ω = 2πf.
+    ///
+    /// Parameters
+    /// ----------
+    /// f_hz : array_like
+    ///     Frequencies f, Hz, strictly increasing, ≥ 0 (a pandas Index works).
+    /// s_m2_per_hz : array_like
+    ///     S(f), m²/Hz (≥ 0), as many (a pandas Series or one-column DataFrame works).
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     The table as a spectrum in ω.
     #[staticmethod]
-    fn from_hz(
-        f_hz: PyReadonlyArray1<'_, f64>,
-        s_m2_per_hz: PyReadonlyArray1<'_, f64>,
-    ) -> PyResult<Self> {
-        let s = TabulatedSpectrum::from_hz(&values(&f_hz), &values(&s_m2_per_hz))
-            .map_err(value_error)?;
+    #[pyo3(text_signature = "(f_hz, s_m2_per_hz)")]
+    fn from_hz(f_hz: &Bound<'_, PyAny>, s_m2_per_hz: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let f = floats(f_hz, "f_hz", MAX_POINTS)?;
+        let d = floats(s_m2_per_hz, "s_m2_per_hz", MAX_POINTS)?;
+        let s = TabulatedSpectrum::from_hz(&f, &d).map_err(value_error)?;
         Ok(Self::new(Arc::new(s), "tabulated (from Hz)".into()))
     }
 
-    /// S(ω) in m²·s/rad at `omega_rad_s`.
+    /// The spectral density S(ω).
+    ///
+    /// Parameters
+    /// ----------
+    /// omega_rad_s : array_like
+    ///     Frequencies ω, rad/s (finite; a scalar is one frequency; at most ``MAX_POINTS``).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     S(ω), m²·s/rad, 1-D float64.
+    #[pyo3(text_signature = "($self, omega_rad_s)")]
     fn density<'py>(
         &self,
         py: Python<'py>,
-        omega_rad_s: PyReadonlyArray1<'_, f64>,
-    ) -> Bound<'py, PyArray1<f64>> {
+        omega_rad_s: &Bound<'py, PyAny>,
+    ) -> PyResult<Array<'py>> {
+        let w = floats(omega_rad_s, "omega_rad_s", MAX_POINTS)?;
         let s = &self.inner;
-        let out: Vec<f64> = omega_rad_s
-            .as_array()
-            .iter()
-            .map(|&w| s.density(w))
-            .collect();
-        PyArray1::from_vec(py, out)
+        let out: Vec<f64> = w.iter().map(|&w| s.density(w)).collect();
+        Ok(PyArray1::from_vec(py, out))
     }
 
-    /// MHKiT's convention: S(f) = 2π S(2πf) in m²/Hz at `f_hz` (Hz).
-    fn density_hz<'py>(
-        &self,
-        py: Python<'py>,
-        f_hz: PyReadonlyArray1<'_, f64>,
-    ) -> Bound<'py, PyArray1<f64>> {
+    /// The density in MHKiT's convention, S(f) = 2π S(2πf).
+    ///
+    /// Parameters
+    /// ----------
+    /// f_hz : array_like
+    ///     Frequencies f, Hz (finite; a scalar is one frequency; at most ``MAX_POINTS``).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     S(f), m²/Hz, 1-D float64.
+    #[pyo3(text_signature = "($self, f_hz)")]
+    fn density_hz<'py>(&self, py: Python<'py>, f_hz: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+        let f = floats(f_hz, "f_hz", MAX_POINTS)?;
         let s = &self.inner;
-        let out: Vec<f64> = f_hz
-            .as_array()
+        let out: Vec<f64> = f
             .iter()
             .map(|&f| pararoll_spectra::density_per_hz(s.as_ref(), f))
             .collect();
-        PyArray1::from_vec(py, out)
+        Ok(PyArray1::from_vec(py, out))
     }
 
-    /// Grim's effective wave (p2 eqs 2–3) for a ship of length `lpp_m` (m) at heading
-    /// `heading_deg` from the wave direction (180 head seas, 0 following).
-    #[pyo3(signature = (lpp_m, heading_deg = 180.0))]
-    fn effective_wave(&self, lpp_m: f64, heading_deg: f64) -> PyResult<Self> {
+    /// Grim's effective wave (p2 eqs 2–3): the spectrum of the equivalent wave's elevation
+    /// amidships for a ship of length `lpp_m`.
+    ///
+    /// Apply it to the sea spectrum, before ``encounter``, and once: it is defined on the
+    /// sea's ω and does not commute with the encounter transform.
+    ///
+    /// Parameters
+    /// ----------
+    /// lpp_m : float
+    ///     Ship length Lpp, m (> 0).
+    /// heading_deg : float, default 180.0
+    ///     Heading from the wave direction, degrees (180 head seas, 0 following seas).
+    /// force : bool, default False
+    ///     Apply it even to a spectrum that is already an effective wave or in encounter
+    ///     frequency (otherwise refused, since the result is not the effective wave of the sea).
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     The effective wave's spectrum, m²·s/rad.
+    #[pyo3(signature = (lpp_m, heading_deg = 180.0, force = false),
+        text_signature = "($self, lpp_m, heading_deg=180.0, force=False)")]
+    fn effective_wave(&self, lpp_m: f64, heading_deg: f64, force: bool) -> PyResult<Self> {
+        if !force {
+            if self.encounter {
+                return Err(value_error(format!(
+                    "effective_wave: {} is already in encounter frequency; Grim's effective wave \
+                     is defined on the sea's frequency, so apply effective_wave first and then \
+                     encounter (p2 eqs 2-6), or pass force=True to apply it anyway",
+                    self.name
+                )));
+            }
+            if self.effective {
+                return Err(value_error(format!(
+                    "effective_wave: {} is already an effective wave; applying it twice filters \
+                     the waves twice (a lower variance); pass force=True to apply it anyway",
+                    self.name
+                )));
+            }
+        }
         let s = GrimEffectiveWave::new(self.inner.clone(), lpp_m, heading_deg.to_radians())
             .map_err(value_error)?;
-        Ok(Self::new(
+        let mut out = self.transformed(
             Arc::new(s),
             format!("effective wave of {} (L={lpp_m} m)", self.name),
-        ))
+            format!("effective_wave(lpp_m={lpp_m}, heading_deg={heading_deg})"),
+        );
+        out.effective = true;
+        Ok(out)
     }
 
-    /// The spectrum in encounter frequency (p2 eqs 4–6) at ship speed `speed_m_s` (m/s) and
-    /// heading `heading_deg` (180 head seas, 0 following; following seas fold ω).
-    #[pyo3(signature = (speed_m_s, heading_deg = 180.0))]
-    fn encounter(&self, speed_m_s: f64, heading_deg: f64) -> PyResult<Self> {
+    /// The spectrum in encounter frequency (p2 eqs 4–6) seen from a ship under way; following
+    /// seas fold ω.
+    ///
+    /// Apply it last (after ``effective_wave``) and once.
+    ///
+    /// Parameters
+    /// ----------
+    /// speed_m_s : float
+    ///     Ship speed U, m/s (≥ 0).
+    /// heading_deg : float, default 180.0
+    ///     Heading from the wave direction, degrees (180 head seas, 0 following seas).
+    /// force : bool, default False
+    ///     Apply it even to a spectrum that is already in encounter frequency.
+    ///
+    /// Returns
+    /// -------
+    /// Spectrum
+    ///     S_e(ωe), m²·s/rad, ωe in rad/s; the variance is kept.
+    #[pyo3(signature = (speed_m_s, heading_deg = 180.0, force = false),
+        text_signature = "($self, speed_m_s, heading_deg=180.0, force=False)")]
+    fn encounter(&self, speed_m_s: f64, heading_deg: f64, force: bool) -> PyResult<Self> {
+        if self.encounter && !force {
+            return Err(value_error(format!(
+                "encounter: {} is already in encounter frequency; pass force=True to apply \
+                 the transform again",
+                self.name
+            )));
+        }
         let s = EncounterSpectrum::new(self.inner.clone(), speed_m_s, heading_deg.to_radians())
             .map_err(value_error)?;
-        Ok(Self::new(
+        let mut out = self.transformed(
             Arc::new(s),
             format!("{} in encounter (U={speed_m_s} m/s)", self.name),
-        ))
+            format!("encounter(speed_m_s={speed_m_s}, heading_deg={heading_deg})"),
+        );
+        out.encounter = true;
+        Ok(out)
     }
 
-    /// The variance m0 = ∫ S dω, m² (one quadrature; cheaper and more robust than
-    /// [`moments`](Self::moments), whose higher moments may not exist).
+    /// The transforms applied to the sea spectrum, in order (e.g.
+    /// ``["effective_wave(lpp_m=262, heading_deg=180)", "encounter(speed_m_s=5, heading_deg=180)"]``).
+    #[getter]
+    fn transforms(&self) -> Vec<String> {
+        self.transforms.clone()
+    }
+
+    /// The variance m0 = ∫ S dω, by one quadrature (cheaper and more robust than
+    /// ``moments``, whose higher moments may not exist).
+    ///
+    /// Returns
+    /// -------
+    /// float
+    ///     m0, m².
+    #[pyo3(text_signature = "($self)")]
     fn variance_m2(&self) -> PyResult<f64> {
         SpectralMoments::moment(self.inner.as_ref(), 0, None).map_err(value_error)
     }
 
-    /// Spectral moments and periods: m0…m4 (m²·(rad/s)^k), Hs (m), T01, Tz, Tp (s) and the
-    /// bandwidth; m2…m4, Tz and bandwidth are None where the moment diverges.
+    /// Spectral moments and periods.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     ``m0`` … ``m4`` (m²·(rad/s)^k), ``hs_m`` (m), ``t01_s``, ``tz_s``, ``tp_s`` (s) and
+    ///     ``bandwidth`` (-); ``m2`` … ``m4``, ``tz_s`` and ``bandwidth`` are None where the
+    ///     moment diverges.
+    #[pyo3(text_signature = "($self)")]
     fn moments<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let m = SpectralMoments::of(self.inner.as_ref(), None).map_err(value_error)?;
         let d = PyDict::new(py);
@@ -187,11 +392,31 @@ impl Spectrum {
         Ok(d)
     }
 
-    /// A time series of the surface (or of whatever this spectrum describes), m, sampled every
-    /// `dt_s` from 0 to `duration_s`: the sum of `components` cosines at equal-energy frequencies
-    /// with fixed (p2 eq 12) or Rayleigh (p1 eq 1.24) amplitudes and random phases drawn from
-    /// `seed`. Returns (t_s, elevation_m).
-    #[pyo3(signature = (duration_s, dt_s, components = 1000, seed = 0, rayleigh = false))]
+    /// A time series of the surface (or of whatever this spectrum describes): the sum of
+    /// `components` cosines at equal-energy frequencies with fixed (p2 eq 12) or Rayleigh
+    /// (p1 eq 1.24) amplitudes and random phases.
+    ///
+    /// Parameters
+    /// ----------
+    /// duration_s : float
+    ///     Length of the record, s (≥ 0); samples at 0, `dt_s`, … up to `duration_s`.
+    /// dt_s : float
+    ///     Sampling interval, s (> 0). At most 1e8 samples and 1e11 samples × components.
+    /// components : int, default 1000
+    ///     Number of cosines (1 to ``MAX_POINTS``).
+    /// seed : int, default 0
+    ///     Seed of the phases (and amplitudes): the record is a function of it.
+    /// rayleigh : bool, default False
+    ///     Rayleigh-distributed amplitudes instead of fixed ones.
+    ///
+    /// Returns
+    /// -------
+    /// t_s : numpy.ndarray
+    ///     Times, s.
+    /// elevation_m : numpy.ndarray
+    ///     The series, m.
+    #[pyo3(signature = (duration_s, dt_s, components = 1000, seed = 0, rayleigh = false),
+        text_signature = "($self, duration_s, dt_s, components=1000, seed=0, rayleigh=False)")]
     fn synthesise<'py>(
         &self,
         py: Python<'py>,
@@ -201,6 +426,26 @@ impl Spectrum {
         seed: u64,
         rayleigh: bool,
     ) -> PyResult<(Array<'py>, Array<'py>)> {
+        if !(1..=MAX_POINTS).contains(&components) {
+            return Err(value_error(format!(
+                "components = {components}: allowed 1 to {MAX_POINTS}"
+            )));
+        }
+        // The record's budget is checked before the discretisation, not after it.
+        let samples = (duration_s / dt_s).floor() + 1.0;
+        if dt_s > 0.0 && duration_s >= 0.0 && samples.is_finite() {
+            if samples > MAX_RECORD_SAMPLES as f64 {
+                return Err(value_error(format!(
+                    "duration_s / dt_s + 1 = {samples:e} samples: allowed at most {MAX_RECORD_SAMPLES:e}"
+                )));
+            }
+            if samples * components as f64 > MAX_RECORD_WORK {
+                return Err(value_error(format!(
+                    "samples × components = {:e}: allowed at most {MAX_RECORD_WORK:e}",
+                    samples * components as f64
+                )));
+            }
+        }
         let spectrum = self.inner.clone();
         let (t, eta) = py
             .detach(move || {

@@ -55,15 +55,53 @@ def test_box_barge_has_the_textbook_gm(tmp_path):
     assert gz[1] == pytest.approx(p["gm_m"] * math.sin(math.radians(5.0)), rel=0.02)
 
 
-def test_dtc_crest_amidships_lowers_gm(root):
-    hull = pararoll.LoadedHull(
-        mesh=root / "data/dtc/DTC-scaled.stl.gz",
-        mesh_scale=[43.84403943661971, 46.59372549019607, 47.115896551724134],
-        lpp_m=262.0, draught_m=11.5, gm_m=1.965,
-    )
-    assert hull.kind == "mesh"
-    dgm = hull.delta_gm_curve(np.array([-2.0, 2.0]), 262.0)
+C11_FROM_DTC = pararoll.DTC.scaled_to(262.0, 40.0, 11.5)
+
+
+@pytest.fixture(scope="module")
+def c11_hull(root):
+    return pararoll.LoadedHull.from_preset(C11_FROM_DTC, root / "data/dtc/DTC-scaled.stl.gz", gm_m=1.965)
+
+
+def test_dtc_crest_amidships_lowers_gm(c11_hull):
+    assert c11_hull.kind == "mesh"
+    dgm = c11_hull.delta_gm_curve(np.array([-2.0, 2.0]), 262.0)
     assert dgm[0] < 0 < dgm[1], dgm
+
+
+def test_the_dtc_preset_is_the_hull_crates(root):
+    dtc = pararoll.DTC
+    assert (dtc.name, dtc.mesh_axes, dtc.mesh_scale, dtc.mesh_origin_m) == ("DTC", "x,y,z", (59.407,) * 3, (0.0,) * 3)
+    assert (dtc.lpp_m, dtc.beam_m, dtc.draught_m, dtc.ap_x_m) == (355.0, 51.0, 14.5, 0.0)
+    hull = pararoll.LoadedHull.from_preset(dtc, root / "data/dtc/DTC-scaled.stl.gz", gm_m=5.0)
+    p = hull.particulars()
+    assert p["lpp_m"] == 355.0 and p["draught_m"] == 14.5
+    assert p["volume_m3"] == pytest.approx(dtc.volume_m3, rel=0.005)
+    assert p["cb"] == pytest.approx(dtc.cb, abs=0.002)
+    by_hand = pararoll.LoadedHull(mesh=root / "data/dtc/DTC-scaled.stl.gz", lpp_m=355.0, draught_m=14.5,
+                                  gm_m=5.0, **dtc.mesh_kwargs())
+    assert by_hand.particulars() == p
+    # The sister hull of the reproduction: the per-axis scale it used to spell out.
+    np.testing.assert_allclose(C11_FROM_DTC.mesh_scale,
+                               [43.84403943661971, 46.59372549019607, 47.115896551724134], rtol=1e-14)
+
+
+def test_roll_ship_from_hull_is_what_assess_fits(c11_hull, root):
+    ship = pararoll.RollShip.from_hull(c11_hull, 25.1, 3.64e-3, 4.25)
+    fit = c11_hull.restoring_fit()
+    assert ship.gamma == fit["gamma"] and ship.rho == fit["rho"] and ship.gm_m == fit["gm_m"]
+    assert (ship.lpp_m, ship.roll_period_s, ship.beta1_per_s, ship.beta3_s_per_rad2) == (262.0, 25.1, 3.64e-3, 4.25)
+    np.testing.assert_allclose(ship.gamma, SHIP["gamma"], atol=0.03)
+    config = {
+        "ship": dict(mesh=str(root / "data/dtc/DTC-scaled.stl.gz"), mesh_scale=list(C11_FROM_DTC.mesh_scale),
+                     lpp_m=262.0, draught_m=11.5, gm_m=1.965, roll_period_s=25.1, beta1=3.64e-3, beta3=4.25),
+        "sea_states": [dict(kind="ittc", hs=5.0, t01=9.99)],
+        "analysis": dict(realisations=1, duration_s=60.0, closure=2, thresholds_deg=[10.0]),
+    }
+    theirs = pararoll.assess(config)["ship"]
+    assert theirs["gamma"] == ship.gamma and theirs["rho"] == ship.rho and theirs["gm_m"] == ship.gm_m
+    with pytest.raises(ValueError, match="roll_period_s"):
+        pararoll.RollShip.from_hull(c11_hull, float("nan"), 3.64e-3, 4.25)
 
 
 def test_bad_hull_input_raises():
@@ -168,5 +206,51 @@ def test_assess_from_a_dict_and_bad_fields(root):
     config["sea_states"][0]["hs"] = -1.0
     with pytest.raises(ValueError, match=r"sea_states\[0\]\.hs"):
         pararoll.assess(config)
-    with pytest.raises(ValueError):
+    with pytest.raises(TypeError, match="config: allowed TOML text"):
         pararoll.assess(42)
+
+
+def _small_config():
+    return {
+        "ship": dict(lpp_m=262.0, gm_m=1.965, roll_period_s=25.1, beta1=3.64e-3, beta3=4.25,
+                     gamma=SHIP["gamma"], rho=SHIP["rho"]),
+        "sea_states": [dict(kind="ittc", hs=5.0, t01=9.99) for _ in range(3)],
+        "analysis": dict(realisations=2, duration_s=120.0, closure=2, thresholds_deg=[10.0]),
+    }
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda c: c["sea_states"][2].update(hs="x"), r"^invalid assessment: sea_states\[2\]\.hs: invalid type: string \"x\", expected f64$"),
+        (lambda c: c["sea_states"][2].update(hs=float("nan")), r"^sea_states\[2\]\.hs = NaN: allowed finite numbers only$"),
+        (lambda c: c["sea_states"][2].update(hs=-1.0), r"^sea_states\[2\]\.hs = -1: allowed"),
+        (lambda c: c["sea_states"][1].update(foo=1.0), r"^invalid assessment: sea_states\[1\]\.foo: unknown field `foo`"),
+        (lambda c: c["ship"].pop("roll_period_s"), r"^invalid assessment: ship: missing field `roll_period_s`$"),
+        (lambda c: c["analysis"].update(closure=2.5), r"^invalid assessment: analysis\.closure: invalid type: floating point `2\.5`"),
+        (lambda c: c["ship"].update(gamma="abc"), r"^invalid assessment: ship\.gamma: invalid type: string"),
+        (lambda c: c.update(bogus={}), r"^invalid assessment: bogus: unknown field `bogus`"),
+    ],
+    ids=["type", "nan", "range", "unknown", "missing", "int", "sequence", "table"],
+)
+def test_assess_dict_errors_name_the_key_path(change, message):
+    config = _small_config()
+    change(config)
+    with pytest.raises(ValueError, match=message) as error:
+        pararoll.assess(config)
+    assert "line 1" not in str(error.value) and "column" not in str(error.value)
+
+
+def test_assess_dict_takes_numpy_values_and_refuses_others():
+    config = _small_config()
+    config["sea_states"] = config["sea_states"][:1]
+    config["ship"]["rho"] = np.array(SHIP["rho"])
+    config["analysis"]["thresholds_deg"] = (np.float32(10.0),)
+    config["analysis"]["realisations"] = np.int64(2)
+    assert pararoll.assess(config)["ship"]["rho"] == SHIP["rho"]
+    config["ship"]["rho"] = object()
+    with pytest.raises(TypeError, match=r"^ship\.rho: a value of type object is not allowed"):
+        pararoll.assess(config)
+    config["ship"]["rho"] = None
+    with pytest.raises(ValueError, match=r"^ship\.rho: None is not a value"):
+        pararoll.assess(config)

@@ -1,7 +1,10 @@
 """Spectra, transforms and synthesis through the bindings: closed forms, the CLI's numbers,
 MHKiT's where it is installed, seeds and bad input."""
 
+import importlib
+import importlib.util
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -41,8 +44,23 @@ def test_hz_convention_keeps_the_variance():
     assert m0 == pytest.approx(s.moments()["m0"], rel=2e-3)
 
 
+def mhkit_wave_resource():
+    """``mhkit.wave.resource``, or a skip that says why not: MHKiT absent, or installed without
+    the optional dependencies of ``mhkit.wave`` (``pip install "mhkit[wave]"``), with the
+    import error."""
+    if importlib.util.find_spec("mhkit") is None:
+        pytest.skip('mhkit is not installed (optional: pip install "mhkit[wave]")')
+    try:
+        return importlib.import_module("mhkit.wave.resource")
+    except Exception as e:  # noqa: BLE001 - whatever mhkit.wave raises is the reason
+        pytest.skip(
+            "mhkit is installed but mhkit.wave fails to import (install mhkit[wave]): "
+            f"{type(e).__name__}: {e}"
+        )
+
+
 def test_mhkit_agrees_where_installed():
-    mhkit = pytest.importorskip("mhkit.wave.resource", reason="MHKiT is not installed (optional)")
+    mhkit = mhkit_wave_resource()
     f = np.linspace(0.02, 0.5, 200)
     hs, tp = 3.0, 9.0
     ours_pm = pararoll.Spectrum.pierson_moskowitz(hs, tp).density_hz(f)
@@ -51,6 +69,71 @@ def test_mhkit_agrees_where_installed():
     ours_j = pararoll.Spectrum.jonswap(hs, tp, gamma=3.3).density_hz(f)
     theirs_j = np.asarray(mhkit.jonswap_spectrum(f, tp, hs, gamma=3.3)).ravel()
     np.testing.assert_allclose(ours_j, theirs_j, rtol=1e-6, atol=1e-12)
+    # MHKiT's own S(f) (a pandas object) goes straight in.
+    back = pararoll.Spectrum.from_hz(f, mhkit.jonswap_spectrum(f, tp, hs, gamma=3.3))
+    np.testing.assert_allclose(back.density_hz(f[1:-1]), ours_j[1:-1], rtol=1e-6, atol=1e-12)
+
+
+def _without_real_mhkit(monkeypatch, tmp_path, wave_init):
+    for name in [m for m in sys.modules if m == "mhkit" or m.startswith("mhkit.")]:
+        monkeypatch.delitem(sys.modules, name)
+    package = tmp_path / "mhkit"
+    (package / "wave").mkdir(parents=True)
+    (package / "__init__.py").write_text("")
+    (package / "wave" / "__init__.py").write_text(wave_init)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    importlib.invalidate_caches()
+
+
+def test_mhkit_skip_names_a_broken_mhkit_wave(monkeypatch, tmp_path):
+    _without_real_mhkit(monkeypatch, tmp_path, "import netCDF4_not_here\n")
+    with pytest.raises(pytest.skip.Exception) as skipped:
+        mhkit_wave_resource()
+    reason = str(skipped.value)
+    assert "installed but mhkit.wave fails to import (install mhkit[wave])" in reason
+    assert "netCDF4_not_here" in reason
+    for name in [m for m in sys.modules if m == "mhkit" or m.startswith("mhkit.")]:
+        del sys.modules[name]
+
+
+def test_mhkit_skip_names_a_missing_mhkit(monkeypatch):
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "mhkit" else real(name, *a))
+    with pytest.raises(pytest.skip.Exception, match=r"mhkit is not installed \(optional: pip install \"mhkit\[wave\]\"\)"):
+        mhkit_wave_resource()
+
+
+def test_jonswap_gamma_differs_from_mhkits_default_by_43_percent_at_hs5_tp10():
+    # MHKiT's jonswap_spectrum without gamma: DNV-RP-C205's γ = exp(5.75 − 1.15 Tp/√Hs) for
+    # 3.6 < Tp/√Hs ≤ 5 (docs/python.md quotes the figure).
+    hs, tp = 5.0, 10.0
+    gamma_mhkit = math.exp(5.75 - 1.15 * tp / math.sqrt(hs))
+    assert gamma_mhkit == pytest.approx(1.835, abs=1e-3)
+    w = np.linspace(0.3, 1.5, 4001)
+    ours = pararoll.Spectrum.jonswap(hs, tp).density(w)
+    theirs = pararoll.Spectrum.jonswap(hs, tp, gamma=gamma_mhkit).density(w)
+    assert ours.max() / theirs.max() == pytest.approx(1.43, abs=0.005)
+
+
+def test_transforms_refuse_a_wrong_order_or_a_repeat():
+    sea = pararoll.Spectrum.ittc(5.0, 9.99)
+    right = sea.effective_wave(262.0).encounter(5.0)
+    assert right.transforms == ["effective_wave(lpp_m=262, heading_deg=180)", "encounter(speed_m_s=5, heading_deg=180)"]
+    with pytest.raises(ValueError, match="already an effective wave.*force=True"):
+        sea.effective_wave(262.0).effective_wave(262.0)
+    with pytest.raises(ValueError, match="already in encounter frequency.*apply effective_wave first"):
+        sea.encounter(5.0).effective_wave(262.0)
+    with pytest.raises(ValueError, match="already in encounter frequency"):
+        right.encounter(5.0)
+    with pytest.raises(ValueError, match="already in encounter frequency"):
+        right.effective_wave(262.0)
+    # Asked for explicitly, the wrong order is computed, and is not the right answer.
+    wrong = sea.encounter(5.0).effective_wave(262.0, force=True)
+    assert wrong.transforms[-1] == "effective_wave(lpp_m=262, heading_deg=180)"
+    assert abs(wrong.variance_m2() / right.variance_m2() - 1.0) > 0.2
+    twice = sea.effective_wave(262.0).effective_wave(262.0, force=True)
+    assert twice.variance_m2() < sea.effective_wave(262.0).variance_m2()
+    assert sea.transforms == []
 
 
 def test_encounter_conserves_the_effective_variance():

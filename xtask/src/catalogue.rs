@@ -81,4 +81,6 @@ pub fn list_all(report: &mut Report) {
     for (id, label, status) in items {
         report.catalogue(id, label, status);
     }
+    // Table 6 is listed with Table 5 ("p2 Tables 5–6") but has a section of its own.
+    report.place_after("p2-table6", "p2-table5");
 }

@@ -31,9 +31,14 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         .out
         .clone()
         .unwrap_or_else(|| crate::project_root().join("target").join("reproduction"));
-    // Everything goes into a staging directory that replaces `out` only when every item
-    // succeeded: a failed run leaves the previous report untouched.
-    let staged = pararoll_plot::StagedDir::new(&out)?;
+    // Everything goes into a staging directory that replaces `out` when the run ends: a run
+    // that stops early (an error outside the items, or an interrupt) leaves the previous
+    // report untouched.
+    // The repository's own data and sources are inputs: `--out .` or `--out data` is refused.
+    let root = crate::project_root();
+    let inputs = [root.join("data"), root.join("xtask"), root.join("crates")];
+    let inputs: Vec<&std::path::Path> = inputs.iter().map(PathBuf::as_path).collect();
+    let staged = pararoll_plot::StagedDir::new(&out, &inputs)?;
     for sub in ["fig", "data"] {
         std::fs::create_dir_all(staged.path().join(sub))
             .with_context(|| format!("creating {}", staged.path().join(sub).display()))?;
@@ -73,10 +78,18 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         if options.quick { "quick" } else { "full" },
         ctx.out().display()
     );
+    // An item that fails is marked in the report and the rest go on: the finished items are
+    // written, and the run exits non-zero naming the failed ones.
+    let mut failed = Vec::new();
     for (id, build) in selected {
         progress.set_message(*id);
         let started = std::time::Instant::now();
-        build(&ctx, &mut report).with_context(|| format!("reproducing {id}"))?;
+        if let Err(e) = build(&ctx, &mut report) {
+            let reason = format!("{e:#}");
+            progress.suspend(|| eprintln!("{id}: failed: {reason}"));
+            report.mark_failed(id, &reason);
+            failed.push(*id);
+        }
         // One line per item: id, status (as judged from the result), seconds.
         progress.suspend(|| {
             eprintln!(
@@ -102,6 +115,13 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
         out.join("REPORT.md").display(),
         counts.join(", ")
     );
+    if !failed.is_empty() {
+        bail!(
+            "{} item(s) failed and are marked in the report: {}",
+            failed.len(),
+            failed.join(", ")
+        );
+    }
     Ok(report)
 }
 

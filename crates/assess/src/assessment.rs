@@ -17,7 +17,7 @@ use pararoll_ship::RollModel;
 
 use crate::assessment_result::{
     AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
-    PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
+    PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
 use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble, RollEnsembleResult};
 use crate::spec::{Assessment, SeaStateSpec};
@@ -39,9 +39,11 @@ impl Assessment {
     ///
     /// # Errors
     /// [`AssessError::Config`] for the spec (as [`Assessment::validate`]) and the ship;
-    /// [`AssessError::TooMuchWork`] above [`MAX_PATH_STEPS`] in all; a failed sea state as
-    /// [`AssessError::SeaState`] with its index, e.g. a blown-up Monte Carlo
-    /// ([`AssessError::BlownUp`]): no rate or risk is ever given from a failed simulation.
+    /// [`AssessError::TooMuchWork`] above [`MAX_PATH_STEPS`] in all; [`AssessError::SeaState`]
+    /// with the first one's index when every sea state failed. A sea state that fails alone
+    /// (a filter that cannot be fitted, a blown-up Monte Carlo) is listed in
+    /// [`AssessmentResult::failed_sea_states`] with its stage and reason, and gives no rate or
+    /// risk: the operational rate is over the others, with the failed probability beside it.
     pub fn run(
         &self,
         base: &Path,
@@ -63,66 +65,61 @@ impl Assessment {
         let (ship, provenance) = self.ship.roll_ship(base)?;
         let model = ship.roll_model()?;
         let total = states.len() * a.realisations;
-        let in_sea_state = |index: usize| {
-            move |e: AssessError| AssessError::SeaState {
-                index,
-                source: Box::new(e),
-            }
-        };
         // The fits and closures of all sea states at once (each is serial), then the Monte
         // Carlo of one sea state after another (each uses every thread), then the PDF fits
-        // and rates of all at once. Errors are reported for the first failing sea state of
-        // the first failing phase.
+        // and rates of all at once. A sea state that fails in any phase is set aside as a
+        // diagnosed blank with its stage and reason; the others go on.
         let prepared: Vec<Result<Prepared, AssessError>> = states
             .par_iter()
-            .enumerate()
-            .map(|(index, state)| self.prepare(state, &ship).map_err(in_sea_state(index)))
+            .map(|state| self.prepare(state, &ship))
             .collect();
-        let prepared: Vec<Prepared> = prepared.into_iter().collect::<Result<_, _>>()?;
+        let mut failures: Vec<SeaStateFailure> = Vec::new();
+        let mut fail = |index: usize, stage: &'static str, e: AssessError| {
+            failures.push(SeaStateFailure::new(index, &states[index], stage, &e));
+        };
         let mut simulated = Vec::with_capacity(states.len());
         let monte_carlo_started = Instant::now();
-        for (index, p) in prepared.iter().enumerate() {
+        for (index, p) in prepared.into_iter().enumerate() {
             let done = index * a.realisations;
             let tell = |d: usize, _: usize| {
                 if let Some(p) = progress {
                     p(done + d, total);
                 }
             };
-            let mc = self
-                .monte_carlo(index, p, &model, &tell)
-                .map_err(in_sea_state(index))?;
-            simulated.push(mc);
+            match p {
+                Err(e) => fail(index, "filter fit", e),
+                Ok(p) => match self.monte_carlo(index, &p, &model, &tell) {
+                    Ok(mc) => simulated.push((index, p, mc)),
+                    Err(e) => fail(index, "Monte Carlo", e),
+                },
+            }
         }
         let monte_carlo_s = monte_carlo_started.elapsed().as_secs_f64();
-        let sea_states: Vec<Result<SeaStateResult, AssessError>> = states
-            .par_iter()
-            .zip(prepared)
-            .zip(simulated)
-            .enumerate()
-            .map(|(index, ((state, p), mc))| {
-                self.summarise(index, state, p, mc)
-                    .map_err(in_sea_state(index))
-            })
+        let summarised: Vec<(usize, Result<SeaStateResult, AssessError>)> = simulated
+            .into_par_iter()
+            .map(|(index, p, mc)| (index, self.summarise(index, &states[index], p, mc)))
             .collect();
-        let sea_states: Vec<SeaStateResult> = sea_states.into_iter().collect::<Result<_, _>>()?;
-        let probabilities: Vec<f64> = sea_states.iter().map(|s| s.probability).collect();
-        let operational = a
-            .thresholds_deg
-            .iter()
-            .enumerate()
-            .map(|(j, deg)| {
-                let rates: Vec<f64> = sea_states
-                    .iter()
-                    .map(|s| s.thresholds[j].rate_per_h)
-                    .collect();
-                let rate = scatter_rate_per_h(&probabilities, &rates)?;
-                Ok(OperationalRisk {
-                    threshold_deg: *deg,
-                    rate_per_h: rate,
-                    risk_over_exposure: probability_of_exceedance(rate, a.exposure_h)?,
-                })
-            })
-            .collect::<Result<_, AssessError>>()?;
+        let mut sea_states = Vec::with_capacity(summarised.len());
+        for (index, r) in summarised {
+            match r {
+                Ok(s) => sea_states.push(s),
+                Err(e) => fail(index, "rates and PDF", e),
+            }
+        }
+        failures.sort_by_key(|f| f.sea_state);
+        if sea_states.is_empty() {
+            // Nothing to report: the first sea state's own error is the answer.
+            let first = &failures[0];
+            return Err(AssessError::SeaState {
+                index: first.sea_state,
+                source: Box::new(AssessError::Config(format!(
+                    "{} failed: {}",
+                    first.stage, first.reason
+                ))),
+            });
+        }
+        let operational =
+            operational_risk(&a.thresholds_deg, a.exposure_h, &sea_states, &failures)?;
         Ok(AssessmentResult {
             ship: ShipSummary {
                 restoring_from: provenance.source,
@@ -135,6 +132,7 @@ impl Assessment {
             },
             exposure_h: a.exposure_h,
             sea_states,
+            failed_sea_states: failures,
             operational,
             elapsed_s: started.elapsed().as_secs_f64(),
             monte_carlo_s,
@@ -231,6 +229,7 @@ impl Assessment {
                 alpha: fit.filter.alpha().to_vec(),
                 k: fit.filter.k(),
                 relative_l2_error: fit.relative_l2_error,
+                at_stability_margin: fit.margin.at_bound,
             },
             closure,
             monte_carlo: MonteCarloSummary {
@@ -248,6 +247,35 @@ impl Assessment {
             pdf,
         })
     }
+}
+
+/// The probability-weighted rate and the risk over the exposure per threshold, over the sea
+/// states that succeeded; the probability of the failed ones is reported beside it.
+fn operational_risk(
+    thresholds_deg: &[f64],
+    exposure_h: f64,
+    sea_states: &[SeaStateResult],
+    failures: &[SeaStateFailure],
+) -> Result<Vec<OperationalRisk>, AssessError> {
+    let probabilities: Vec<f64> = sea_states.iter().map(|s| s.probability).collect();
+    let missing: f64 = failures.iter().map(|f| f.probability).sum();
+    thresholds_deg
+        .iter()
+        .enumerate()
+        .map(|(j, deg)| {
+            let rates: Vec<f64> = sea_states
+                .iter()
+                .map(|s| s.thresholds[j].rate_per_h)
+                .collect();
+            let rate = scatter_rate_per_h(&probabilities, &rates)?;
+            Ok(OperationalRisk {
+                threshold_deg: *deg,
+                rate_per_h: rate,
+                risk_over_exposure: probability_of_exceedance(rate, exposure_h)?,
+                failed_probability: missing,
+            })
+        })
+        .collect()
 }
 
 /// A sea state's filter and closure, made before its Monte Carlo.

@@ -14,8 +14,12 @@ pub struct AssessmentResult {
     pub ship: ShipSummary,
     /// Exposure of the risks, h.
     pub exposure_h: f64,
-    /// One entry per sea state, in the order of the assessment.
+    /// One entry per sea state that succeeded, in the order of the assessment (each names its
+    /// index in `sea_state`).
     pub sea_states: Vec<SeaStateResult>,
+    /// The sea states that failed, each with its stage and reason: diagnosed blanks, not part
+    /// of the operational rate.
+    pub failed_sea_states: Vec<SeaStateFailure>,
     /// Rate and risk over the sea states weighted by their probabilities, per threshold.
     pub operational: Vec<OperationalRisk>,
     /// Wall time of the run, s.
@@ -25,6 +29,47 @@ pub struct AssessmentResult {
     pub monte_carlo_s: f64,
     /// Path-steps the Monte Carlo took (sea states × realisations × duration / dt).
     pub monte_carlo_path_steps: f64,
+}
+
+/// A sea state that gave no result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SeaStateFailure {
+    /// Index of the sea state.
+    pub sea_state: usize,
+    /// Spectrum family.
+    pub kind: String,
+    /// Significant wave height, m.
+    pub hs: Option<f64>,
+    /// Peak period, s.
+    pub tp: Option<f64>,
+    /// Mean period, s.
+    pub t01: Option<f64>,
+    /// Probability (weight) it had in the operational rate.
+    pub probability: f64,
+    /// Where it failed: "filter fit", "Monte Carlo" or "rates and PDF".
+    pub stage: &'static str,
+    /// Why.
+    pub reason: String,
+}
+
+impl SeaStateFailure {
+    pub(crate) fn new(
+        index: usize,
+        state: &crate::spec::SeaStateSpec,
+        stage: &'static str,
+        error: &crate::AssessError,
+    ) -> Self {
+        Self {
+            sea_state: index,
+            kind: state.kind.clone(),
+            hs: state.hs,
+            tp: state.tp,
+            t01: state.t01,
+            probability: state.probability,
+            stage,
+            reason: error.to_string(),
+        }
+    }
 }
 
 /// The ship's roll-model parameters and where the restoring came from.
@@ -88,6 +133,9 @@ pub struct FilterSummary {
     pub k: f64,
     /// Relative L2 error of the fitted spectrum on its band.
     pub relative_l2_error: f64,
+    /// True when the fit presses on the filter's stability margin (`FilterFit::margin`): the
+    /// free optimum was marginally stable or degenerate, and this is the constrained fit.
+    pub at_stability_margin: bool,
 }
 
 /// The closure's steady state.
@@ -155,4 +203,7 @@ pub struct OperationalRisk {
     pub rate_per_h: f64,
     /// Risk over the exposure.
     pub risk_over_exposure: f64,
+    /// Summed probability of the sea states that failed and are not in the rate: 0 when every
+    /// sea state succeeded; otherwise the rate covers only 1 − this of the scatter.
+    pub failed_probability: f64,
 }

@@ -52,7 +52,7 @@ mod toml_numbers;
 pub use assessment::Progress;
 pub use assessment_result::{
     AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
-    PdfSummary, SeaStateResult, ShipSummary, ThresholdResult,
+    PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
 pub use error::AssessError;
 pub use pararoll_integrate::SimdLevel;
@@ -63,6 +63,10 @@ pub use roll_ensemble::{
 pub use roll_histogram::RollHistogram;
 pub use roll_ship::RollShip;
 pub use ship_restoring::RestoringProvenance;
-pub use spec::{AnalysisSpec, Assessment, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec};
-pub use threshold_map::{ThresholdCell, ThresholdMapSpec, threshold_map};
+pub use spec::{
+    AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
+};
+pub use threshold_map::{
+    MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec, estimated_cell_seconds, threshold_map,
+};
 pub use toml_numbers::{first_non_finite, reject_non_finite};

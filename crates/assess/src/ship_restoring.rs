@@ -117,7 +117,9 @@ fn gamma_from(ship: &ShipSpec, gm: f64) -> Result<([f64; 5], &'static str), Asse
     match (&ship.gz_table, &ship.gamma) {
         (Some(table), None) => {
             let heels: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
-            let ratio: Vec<f64> = table.iter().map(|r| r[1] / gm).collect();
+            let gz: Vec<f64> = table.iter().map(|r| r[1]).collect();
+            pararoll_ship::check_gz_table("ship.gz_table (heels in rad)", &heels, &gz)?;
+            let ratio: Vec<f64> = gz.iter().map(|g| g / gm).collect();
             let fit = fit_odd_polynomial(&heels, &ratio, 5)
                 .map_err(|e| at("ship.gz_table: [heel_deg, gz_m] rows, at least 5")(e.into()))?;
             Ok((std::array::from_fn(|i| fit.coefficients[i]), "tables"))
@@ -162,6 +164,16 @@ fn rho_from(ship: &ShipSpec) -> Result<(Vec<f64>, &'static str), AssessError> {
 }
 
 impl ShipSpec {
+    /// The files the spec reads (`offsets`, `mesh`), resolved against `base` as
+    /// [`ShipSpec::roll_ship`] resolves them: what an output path must never be or contain.
+    pub fn input_paths(&self, base: &Path) -> Vec<std::path::PathBuf> {
+        [&self.offsets, &self.mesh]
+            .into_iter()
+            .flatten()
+            .map(|p| base.join(p))
+            .collect()
+    }
+
     /// The roll model's ship from whichever restoring source the spec gives; `base` is the
     /// folder against which `offsets` and `mesh` are resolved (the assessment file's).
     ///

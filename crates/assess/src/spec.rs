@@ -43,7 +43,12 @@ pub struct ShipSpec {
     pub mesh_axes: Option<String>,
     /// Mesh scale, file units → m: one factor or one per hull axis (default 1).
     pub mesh_scale: Option<MeshScale>,
-    /// Hull-frame point (after scaling), m, that becomes the origin (default 0).
+    /// Hull-frame point (after scaling), m, that becomes the origin (default 0); exactly 3
+    /// values.
+    #[serde(
+        default,
+        deserialize_with = "pararoll_numeric::exact_length::option_array"
+    )]
     pub mesh_origin_m: Option<[f64; 3]>,
     /// Length between perpendiculars, m (Grim's effective wave, Froude number); required.
     pub lpp_m: Option<f64>,
@@ -56,8 +61,16 @@ pub struct ShipSpec {
     /// Height of the centre of gravity above the baseline, m (with a hull, instead of `gm_m`).
     pub kg_m: Option<f64>,
     /// GZ table `[heel_deg, gz_m]` rows, fitted by γ (p2 eq 18); without a hull.
+    #[serde(
+        default,
+        deserialize_with = "pararoll_numeric::exact_length::option_rows"
+    )]
     pub gz_table: Option<Vec<[f64; 2]>>,
     /// ΔGM table `[elevation_m, dgm_m]` rows, fitted by ρ (p2 eq 19); without a hull.
+    #[serde(
+        default,
+        deserialize_with = "pararoll_numeric::exact_length::option_rows"
+    )]
     pub dgm_table: Option<Vec<[f64; 2]>>,
     /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (p2 eq 18, φ in rad); without a hull.
     pub gamma: Option<Vec<f64>>,
@@ -77,14 +90,39 @@ pub struct ShipSpec {
     pub heading_deg: f64,
 }
 
-/// `ship.mesh_scale`: one factor for all axes, or `[x, y, z]` (an affine stretch).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+/// `ship.mesh_scale`: one factor for all axes, or `[x, y, z]` (an affine stretch; a negative
+/// factor mirrors its axis). A list of any other length is refused.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum MeshScale {
     /// The same factor on every axis.
     Uniform(f64),
     /// One factor per hull axis.
     PerAxis([f64; 3]),
+}
+
+impl<'de> Deserialize<'de> for MeshScale {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            One(f64),
+            Many(Vec<f64>),
+        }
+        match Raw::deserialize(d) {
+            Ok(Raw::One(s)) => Ok(Self::Uniform(s)),
+            Ok(Raw::Many(v)) => match <[f64; 3]>::try_from(v) {
+                Ok(a) => Ok(Self::PerAxis(a)),
+                Err(v) => Err(serde::de::Error::custom(format!(
+                    "{} values: allowed one factor or exactly 3 (x, y, z)",
+                    v.len()
+                ))),
+            },
+            Err(_) => Err(serde::de::Error::custom(
+                "allowed one factor or a list of exactly 3 (x, y, z)",
+            )),
+        }
+    }
 }
 
 fn head_seas() -> f64 {
@@ -305,6 +343,14 @@ impl Assessment {
                 "sea_states: give at least one [[sea_states]] or a [scatter] with a positive cell"
             );
         }
+        if states.len() > MAX_SEA_STATES {
+            return Err(AssessError::TooMuchWork {
+                what: "sea states ([[sea_states]] plus the scatter's cells of positive probability)",
+                requested: states.len() as f64,
+                limit: MAX_SEA_STATES as f64,
+                hint: "merge scatter cells or assess part of the scatter per run",
+            });
+        }
         for (i, st) in states.iter().enumerate() {
             if !matches!(st.kind.as_str(), "pm" | "jonswap" | "ittc") {
                 bail!(
@@ -337,8 +383,12 @@ impl Assessment {
         if let Err(e) = pararoll_closure::check_equation_count(8, a.closure) {
             bail!("analysis.closure = {}: {e}", a.closure);
         }
-        if a.realisations == 0 {
-            bail!("analysis.realisations = 0: allowed 1 or more");
+        if a.realisations == 0 || a.realisations > crate::MAX_REALISATIONS {
+            bail!(
+                "analysis.realisations = {}: allowed 1..={}",
+                a.realisations,
+                crate::MAX_REALISATIONS
+            );
         }
         check(
             "analysis.duration_s",
@@ -366,6 +416,11 @@ impl Assessment {
         Ok(())
     }
 }
+
+/// The most sea states one assessment may hold: each costs a filter fit and a closure solve
+/// (about a second of one core at order 3) before its Monte Carlo, so 1000 is a quarter of an
+/// hour of fits on 2 cores.
+pub const MAX_SEA_STATES: usize = 1000;
 
 impl Assessment {
     /// Reads an assessment from TOML text (the format of docs/assess.md) and checks it.

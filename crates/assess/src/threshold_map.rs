@@ -47,22 +47,44 @@ impl ThresholdMapSpec {
 }
 
 /// One cell of the map.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ThresholdCell {
     /// Mean period, s.
     pub t01_s: f64,
     /// Froude number.
     pub froude: f64,
     /// The significant wave height H1/3 (m) above which roll is mean-square unstable; `None`
-    /// when stable up to [`ThresholdMapSpec::hs_max_m`].
+    /// when stable up to [`ThresholdMapSpec::hs_max_m`] or when the cell failed.
     pub hs_threshold_m: Option<f64>,
+    /// Why the cell has no value, when its spectrum, filter fit or closure failed: a failed
+    /// cell is a diagnosed blank, and the rest of the map stands.
+    pub failure: Option<String>,
+}
+
+/// The most single-core seconds one map may ask for, estimated before any work from the cells
+/// and [`estimated_cell_seconds`]: half an hour (a quarter of that on 2 cores' wall clock is
+/// not promised: the estimate is per core).
+pub const MAX_MAP_ESTIMATED_S: f64 = 1800.0;
+
+/// The estimated single-core cost of one cell at closure order `order`, s, as measured on
+/// the C11-class ship (docs/moments.md): order 2 about 10 ms, order 3 about 0.4 s (the filter
+/// fit and the bisection), order 4 about 8.5 s.
+pub fn estimated_cell_seconds(order: usize) -> f64 {
+    match order {
+        0..=2 => 0.01,
+        3 => 0.4,
+        _ => 8.5,
+    }
 }
 
 /// Computes every cell (T01 outer, Fn inner), in parallel; `progress(done, total)` after each.
+/// A cell whose spectrum, filter fit or closure fails is returned with
+/// [`ThresholdCell::failure`] set, never as an error of the whole map.
 ///
 /// # Errors
 /// [`AssessError::OutOfRange`] for an empty or invalid grid, a closure order outside 2..=4 or a
-/// bad ship; [`AssessError::Cell`] naming the cell whose spectrum, filter fit or closure failed.
+/// bad ship; [`AssessError::TooMuchWork`] when the cells' [`estimated_cell_seconds`] exceed
+/// [`MAX_MAP_ESTIMATED_S`], before any work.
 pub fn threshold_map(
     spec: &ThresholdMapSpec,
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
@@ -101,6 +123,16 @@ pub fn threshold_map(
             allowed: "(0.1, inf) m",
         });
     }
+    let work =
+        (spec.t01_s.len() * spec.froude.len()) as f64 * estimated_cell_seconds(spec.closure_order);
+    if !(work <= MAX_MAP_ESTIMATED_S) {
+        return Err(AssessError::TooMuchWork {
+            what: "estimated single-core seconds of the threshold map (cells × cost per cell at the closure order)",
+            requested: work,
+            limit: MAX_MAP_ESTIMATED_S,
+            hint: "fewer periods or Froude numbers, or a lower closure order",
+        });
+    }
     let cells: Vec<(f64, f64)> = spec
         .t01_s
         .iter()
@@ -108,13 +140,14 @@ pub fn threshold_map(
         .collect();
     let total = cells.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    cells
+    Ok(cells
         .par_iter()
         .map(|&(t01_s, froude)| {
-            let out = cell(spec, t01_s, froude).map_err(|e| AssessError::Cell {
+            let out = cell(spec, t01_s, froude).unwrap_or_else(|e| ThresholdCell {
                 t01_s,
                 froude,
-                source: Box::new(e),
+                hs_threshold_m: None,
+                failure: Some(e.to_string()),
             });
             if let Some(p) = progress {
                 p(
@@ -124,7 +157,7 @@ pub fn threshold_map(
             }
             out
         })
-        .collect()
+        .collect())
 }
 
 fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCell, AssessError> {
@@ -149,5 +182,6 @@ fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCel
         t01_s,
         froude,
         hs_threshold_m: scale,
+        failure: None,
     })
 }

@@ -71,3 +71,38 @@ fn bad_grids_are_named() {
             .contains("closure_order")
     );
 }
+
+#[test]
+fn a_failed_cell_is_a_diagnosed_blank_and_the_map_stands() {
+    // At T01 = 0.3 s the waves are a few centimetres long: Grim's effective wave over a
+    // 262 m hull has no variance left, so that cell has no filter; the 10 s cell is unharmed.
+    let spec = ThresholdMapSpec {
+        closure_order: 2,
+        ..ThresholdMapSpec::new(ship(), vec![0.3, 10.0], vec![0.0])
+    };
+    let cells = threshold_map(&spec, None).unwrap();
+    assert_eq!(cells.len(), 2);
+    assert!(cells[0].hs_threshold_m.is_none());
+    let why = cells[0]
+        .failure
+        .as_deref()
+        .expect("the short-wave cell fails");
+    assert!(!why.is_empty());
+    assert!(cells[1].failure.is_none(), "{:?}", cells[1].failure);
+    assert!(cells[1].hs_threshold_m.is_some());
+}
+
+#[test]
+fn an_oversize_map_is_refused_before_any_work() {
+    let spec = ThresholdMapSpec {
+        closure_order: 4,
+        ..ThresholdMapSpec::new(
+            ship(),
+            (0..60).map(|i| 5.0 + 0.2 * i as f64).collect(),
+            vec![0.0, 0.05, 0.1, 0.15, 0.2],
+        )
+    };
+    // 300 cells at about 8.5 s each: refused with the estimate and the limit.
+    let e = threshold_map(&spec, None).unwrap_err().to_string();
+    assert!(e.contains("2.550e3") && e.contains("1.800e3"), "{e}");
+}

@@ -32,8 +32,18 @@ impl AssessCommand {
             .with_context(|| format!("reading {}", self.config.display()))?;
         let spec =
             Assessment::from_toml_str(&text).with_context(|| self.config.display().to_string())?;
-        // --out is written into a staging directory that replaces it only on success.
-        let staged = self.out.as_deref().map(StagedDir::new).transpose()?;
+        // --out is written into a staging directory that replaces it only on success, and
+        // only if it is new, empty or an earlier run's output; never over an input.
+        let inputs = spec
+            .ship
+            .input_paths(self.config.parent().unwrap_or(Path::new(".")));
+        let mut input_refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+        input_refs.push(&self.config);
+        let staged = self
+            .out
+            .as_deref()
+            .map(|dir| StagedDir::new(dir, &input_refs))
+            .transpose()?;
         let bar = crate::progress::bar(0, "realisations");
         let tell = |done: usize, total: usize| {
             bar.set_length(total as u64);
@@ -42,10 +52,27 @@ impl AssessCommand {
         let base = self.config.parent().unwrap_or(Path::new("."));
         let result = spec.run(base, Some(&tell))?;
         bar.finish_and_clear();
+        for st in result
+            .sea_states
+            .iter()
+            .filter(|s| s.filter.at_stability_margin)
+        {
+            eprintln!(
+                "warning: sea_states[{}]: the filter fit presses on its stability margin (relative L2 error {:.3}); check its spectrum",
+                st.sea_state, st.filter.relative_l2_error
+            );
+        }
+        for f in &result.failed_sea_states {
+            eprintln!(
+                "warning: sea_states[{}] failed at its {} and is left out of the operational rate: {}",
+                f.sea_state, f.stage, f.reason
+            );
+        }
         let mut json = serde_json::to_value(&result)?;
         if let Some(dir) = staged.as_ref().map(StagedDir::path) {
             let mut figures = Vec::new();
-            for (s, st) in result.sea_states.iter().enumerate() {
+            for (k, st) in result.sea_states.iter().enumerate() {
+                let s = st.sea_state;
                 let name = format!("sea_state_{s}_roll_pdf");
                 let title = format!(
                     "sea state {s}: {} Hs {:?} m, roll PDF",
@@ -61,17 +88,16 @@ impl AssessCommand {
                     st.pdf.as_ref(),
                 )
                 .with_context(|| format!("sea_states[{s}]: roll-PDF figure"))?;
-                json["sea_states"][s]["figure"] = format!("{name}.svg").into();
+                json["sea_states"][k]["figure"] = format!("{name}.svg").into();
                 figures.push(format!("{name}.svg"));
             }
             std::fs::write(
                 dir.join("result.json"),
                 serde_json::to_string_pretty(&json)?,
             )?;
-            let roll_period_s = spec.ship.roll_period_s;
             std::fs::write(
                 dir.join("report.md"),
-                report_markdown(&result, roll_period_s, &figures),
+                report_markdown(&result, &spec.ship, &figures),
             )?;
         }
         if let Some(dir) = staged {

@@ -23,35 +23,43 @@ pub struct HullCommand {
 
 /// The mesh options, flattened into the verbs that read a mesh.
 #[derive(Debug, Args)]
-#[command(allow_negative_numbers = true)]
 struct MeshArgs {
     /// Which file axis is the hull's x (forward), y and z (up), e.g. `x,-y,z` or `-x,y,z`.
-    #[arg(long, default_value = "x,y,z", value_name = "AXES")]
+    #[arg(
+        long,
+        default_value = "x,y,z",
+        value_name = "AXES",
+        allow_hyphen_values = true
+    )]
     mesh_axes: String,
     /// Scale from file units to metres: one factor for all axes (e.g. 59.407 for the DTC
-    /// mesh) or `sx,sy,sz` to stretch the hull affinely.
-    #[arg(long, value_delimiter = ',', num_args = 1..=3, default_values_t = [1.0], value_name = "S[,SY,SZ]")]
-    mesh_scale: Vec<f64>,
-    /// Point (m, after scaling) that becomes the origin: `x,y,z`.
-    #[arg(long, value_delimiter = ',', num_args = 3, default_values_t = [0.0, 0.0, 0.0], value_name = "X,Y,Z")]
-    mesh_origin_m: Vec<f64>,
+    /// mesh) or `sx,sy,sz` to stretch the hull affinely; a negative factor mirrors its axis
+    /// (e.g. `-59.407,59.407,59.407`).
+    #[arg(
+        long,
+        default_value = "1",
+        value_name = "S|SX,SY,SZ",
+        allow_hyphen_values = true,
+        value_parser = hull_input::parse_scale
+    )]
+    mesh_scale: [f64; 3],
+    /// Point (m, after scaling) that becomes the origin, e.g. `0,0,5`.
+    #[arg(
+        long,
+        default_value = "0,0,0",
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        value_parser = hull_input::parse_point
+    )]
+    mesh_origin_m: [f64; 3],
 }
 
 impl MeshArgs {
     fn options(&self) -> anyhow::Result<pararoll_hull::MeshOptions> {
-        let scale = match self.mesh_scale[..] {
-            [s] => [s; 3],
-            [x, y, z] => [x, y, z],
-            _ => bail!("--mesh-scale: allowed one factor or three (sx,sy,sz)"),
-        };
         hull_input::mesh_options(
             &self.mesh_axes,
-            scale,
-            [
-                self.mesh_origin_m[0],
-                self.mesh_origin_m[1],
-                self.mesh_origin_m[2],
-            ],
+            self.mesh_scale,
+            self.mesh_origin_m,
             "--mesh-axes",
         )
     }
@@ -343,7 +351,7 @@ impl SliceArgs {
             mesh.display(),
             m.facet_count()
         );
-        write_atomically(&write, &offsets.to_csv_with_comments(&[&source]))?;
+        write_atomically(&write, &offsets.to_csv_with_comments(&[&source]), &[&mesh])?;
         serde_json::to_writer_pretty(
             &mut *out,
             &json!({
@@ -360,7 +368,7 @@ impl SliceArgs {
 /// `pararoll hull c11-standin`: writes the stand-in's offsets and prints its particulars.
 fn c11_standin_offsets(write: &std::path::Path, out: &mut dyn Write) -> anyhow::Result<()> {
     let ship = c11_standin(&C11Particulars::TABLE3)?;
-    write_atomically(write, &ship.hull().to_csv())?;
+    write_atomically(write, &ship.hull().to_csv(), &[])?;
     let p = ship.particulars();
     serde_json::to_writer_pretty(
         &mut *out,
@@ -374,10 +382,17 @@ fn c11_standin_offsets(write: &std::path::Path, out: &mut dyn Write) -> anyhow::
     Ok(())
 }
 
-/// Writes `text` to a sibling temporary file and renames it over `path`, so a failure never
-/// leaves a half-written file.
-fn write_atomically(path: &std::path::Path, text: &str) -> anyhow::Result<()> {
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("writing {}", path.display()))
+/// Writes `text` through a fresh temporary sibling renamed over `path` (pararoll-plot's
+/// rule), so a failure never leaves a half-written file, and refuses a `path` that is one of
+/// `inputs` or not a regular file.
+fn write_atomically(
+    path: &std::path::Path,
+    text: &str,
+    inputs: &[&std::path::Path],
+) -> anyhow::Result<()> {
+    Ok(pararoll_plot::write_file_atomically(
+        path,
+        text.as_bytes(),
+        inputs,
+    )?)
 }

@@ -55,7 +55,8 @@ enum Command {
     Mathieu(mathieu_command::MathieuCommand),
     /// Simulate a ship model described in a TOML file: CSV per realisation or JSON summary.
     Simulate(simulate_command::SimulateCommand),
-    /// Hull hydrostatics from offsets: particulars, GZ, GM in waves, the C11 stand-in.
+    /// Hull hydrostatics from offsets (CSV) or a mesh (STL, ASCII or binary, optionally
+    /// gzip): particulars, GZ, GM in waves, slicing a mesh to offsets, the C11 stand-in.
     Hull(hull_command::HullCommand),
     /// Moment equations of a polynomial Itô SDE with cumulant-neglect closure: JSON.
     Moments(moments_command::MomentsCommand),

@@ -120,7 +120,8 @@ impl<A: DeserializeOwned> CliKeys for Start<A> {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RollKeys {
-    /// Initial (φ rad, φ̇ rad/s).
+    /// Initial (φ rad, φ̇ rad/s): exactly two values.
+    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
     pub initial: [f64; 2],
     /// What drives y.
     pub excitation: ExcitationConfig,

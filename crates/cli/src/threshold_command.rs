@@ -56,8 +56,16 @@ impl ThresholdCommand {
         bar.finish_and_clear();
         let rows: Vec<serde_json::Value> = cells
             .iter()
-            .map(|c| json!({ "t01_s": c.t01_s, "froude": c.froude, "hs_threshold_m": c.hs_threshold_m }))
+            .map(|c| json!({ "t01_s": c.t01_s, "froude": c.froude, "hs_threshold_m": c.hs_threshold_m, "failure": c.failure }))
             .collect();
+        for c in cells.iter().filter(|c| c.failure.is_some()) {
+            eprintln!(
+                "warning: cell T01 = {} s, Fn = {} has no threshold: {}",
+                c.t01_s,
+                c.froude,
+                c.failure.as_deref().unwrap_or_default()
+            );
+        }
         serde_json::to_writer_pretty(
             &mut *out,
             &json!({
@@ -65,7 +73,7 @@ impl ThresholdCommand {
                 "restoring_from": provenance.source, "lpp_m": lpp_m,
                 "hs_max_m": self.hs_max_m,
                 "cells": rows,
-                "meaning": "H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (null: stable up to hs_max_m)",
+                "meaning": "H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (null: stable up to hs_max_m, or the cell failed: then `failure` says why)",
             }),
         )?;
         writeln!(out)?;

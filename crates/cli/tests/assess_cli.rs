@@ -31,6 +31,14 @@ fn assess_runs_the_chain() {
         assert!(report.contains(&format!("({name}.svg)")), "{report}");
         assert_eq!(v["sea_states"][s]["figure"], format!("{name}.svg"));
     }
+    // The sea-state headings name the period, speed and heading; E[φ²] has its r.m.s. in deg.
+    for heading in [
+        "### Sea state 0: ittc, Hs 5 m, T01 9.99 s, speed 0 m/s (Fn 0.000), heading 180° (head seas)",
+        "### Sea state 1: ittc, Hs 8 m, T01 11 s, speed 0 m/s",
+    ] {
+        assert!(report.contains(heading), "{heading}: {report}");
+    }
+    assert!(report.contains("rad² (r.m.s. roll "), "{report}");
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, "[ship]\noffsets = \"x.csv\"\ndraught_m = 1\ngm_m = 1\nroll_period_s = 10\nbeta1 = 0\nbeta3 = 0\nbogus = 2\n[[sea_states]]\nkind = \"ittc\"\n").unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
@@ -180,9 +188,10 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
-/// A run that fails after it started (the last scatter cell's absurd period makes its filter
-/// fit unstable, after four sea states have been computed and their figures drawn) leaves the
-/// earlier `--out` untouched, and leaves no staging directory behind.
+/// A run that fails after it started (every scatter cell's absurd period makes its filter fit
+/// fail, after the fits were tried) leaves the earlier `--out` untouched, and leaves no
+/// staging directory behind; a run where only one sea state fails succeeds, with that sea state
+/// a diagnosed blank outside the operational rate.
 #[test]
 fn a_failed_run_leaves_earlier_output_untouched() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -225,22 +234,106 @@ fn a_failed_run_leaves_earlier_output_untouched() {
     };
     let before = snapshot();
     let late = dir.join("late.toml");
-    let broken = polynomials.replace(
-        "period_s = [8.0, 10.0, 12.0]",
-        "period_s = [8.0, 10.0, 1e6]",
-    );
+    let broken = polynomials.replace("period_s = [8.0, 10.0, 12.0]", "period_s = [1e6, 2e6, 3e6]");
     assert_ne!(broken, polynomials);
     std::fs::write(&late, broken).unwrap();
     let failed = run(&late);
-    assert!(!failed.status.success(), "the last sea state should fail");
-    assert!(String::from_utf8_lossy(&failed.stderr).contains("sea_states[4]"));
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert!(!failed.status.success(), "every sea state should fail");
+    assert!(
+        stderr.contains("sea_states[0]") && stderr.contains("filter fit"),
+        "{stderr}"
+    );
     assert!(before.len() >= 3, "result, report and figures");
     assert!(snapshot() == before, "the earlier output changed");
+    // One absurd cell: a blank with its stage and reason, the rest assessed.
+    let one = dir.join("one.toml");
+    std::fs::write(
+        &one,
+        polynomials.replace(
+            "period_s = [8.0, 10.0, 12.0]",
+            "period_s = [8.0, 10.0, 1e6]",
+        ),
+    )
+    .unwrap();
+    let partly = run(&one);
+    assert!(
+        partly.status.success(),
+        "{}",
+        String::from_utf8_lossy(&partly.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&partly.stdout).unwrap();
+    let failed = v["failed_sea_states"].as_array().unwrap();
+    assert_eq!(failed.len(), 1, "{failed:?}");
+    assert_eq!(failed[0]["sea_state"], 4);
+    assert_eq!(failed[0]["stage"], "filter fit");
+    assert!(!failed[0]["reason"].as_str().unwrap().is_empty());
+    assert_eq!(v["sea_states"].as_array().unwrap().len(), 4);
+    let missing = v["operational"][0]["failed_probability"].as_f64().unwrap();
+    assert!(missing > 0.0, "{missing}");
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains("failed"), "{report}");
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(|e| e.ok())
         .filter(|e| e.file_name().to_string_lossy().contains(".partial-"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// `--out` never deletes what the run did not create: the directory that holds the config or
+/// the mesh, the config file itself, and a directory of the user's own files are refused
+/// before any work, and every one of those files survives.
+#[test]
+fn out_never_deletes_the_users_files() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = std::env::temp_dir().join(format!("pararoll-assess-out-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("ship.toml");
+    let text = std::fs::read_to_string(root.join("examples/assess_scatter_polynomials.toml"))
+        .unwrap()
+        .replace("realisations = ", "realisations = 1 #")
+        .replace("duration_s = ", "duration_s = 60.0 #");
+    std::fs::write(&config, &text).unwrap();
+    let theirs = dir.join("theirs");
+    std::fs::create_dir_all(&theirs).unwrap();
+    std::fs::write(theirs.join("notes.txt"), "mine").unwrap();
+    let run = |out_dir: &std::path::Path| {
+        Command::new(env!("CARGO_BIN_EXE_pararoll"))
+            .args(["assess", "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(out_dir)
+            .output()
+            .unwrap()
+    };
+    for (target, why) in [
+        (dir.clone(), "contains the input"),
+        (config.clone(), "is the input"),
+        (theirs.clone(), "no pararoll run wrote"),
+    ] {
+        let out = run(&target);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{}: accepted", target.display());
+        assert!(stderr.contains(why), "{}: {stderr}", target.display());
+    }
+    assert_eq!(std::fs::read_to_string(&config).unwrap(), text);
+    assert_eq!(
+        std::fs::read_to_string(theirs.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    // A new directory is written, and the same run may replace its own output.
+    let ours = dir.join("ours");
+    for _ in 0..2 {
+        let out = run(&ours);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    assert!(ours.join("result.json").is_file());
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -414,34 +414,57 @@ fn errors_name_the_cause_and_the_flag() {
         "60",
     ]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    refuses(
-        &[
-            "filter",
-            "fit",
-            "--kind",
-            "ittc",
-            "--hs",
-            "5",
-            "--t01",
-            "9.99",
-            "--effective-wave-length",
-            "262",
-            "--heading",
-            "90",
-        ],
-        &["beam seas", "effective wave vanishes"],
+    let beam = [
+        "filter",
+        "fit",
+        "--kind",
+        "ittc",
+        "--hs",
+        "5",
+        "--t01",
+        "9.99",
+        "--effective-wave-length",
+        "262",
+        "--heading",
+        "90",
+    ];
+    refuses(&beam, &["beam seas", "effective wave vanishes"]);
+    // Messages say each cause once.
+    let r = pararoll(&beam);
+    assert_eq!(
+        r.stderr.matches("effective wave vanishes").count(),
+        1,
+        "{}",
+        r.stderr
     );
+    // Following seas at speed: the encounter spectrum folds towards ωe = 0. The fit keeps its
+    // stability margin (it once failed with a pole on the axis, and the run was refused), so
+    // the assessment runs, and a sea state whose fit presses on the margin is flagged.
     let following = edited(
         "assess_scatter_polynomials.toml",
         &[
             ("heading_deg = 180.0", "heading_deg = 0.0"),
             ("speed_m_s = 0.0", "speed_m_s = 5.0"),
+            ("realisations = ", "realisations = 2 #"),
+            ("duration_s = ", "duration_s = 600.0 #"),
         ],
         "following.toml",
     );
-    refuses(
-        &["assess", "--config", &following],
-        &["following seas", "ship.speed_m_s"],
+    let r = pararoll(&["assess", "--config", &following]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let flagged: Vec<bool> = v["sea_states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["filter"]["at_stability_margin"].as_bool().unwrap())
+        .collect();
+    assert_eq!(flagged.len(), 5);
+    assert_eq!(
+        r.stderr.matches("stability margin").count(),
+        flagged.iter().filter(|f| **f).count(),
+        "one warning per flagged sea state: {}",
+        r.stderr
     );
     refuses(&["mathieu", "chart", "--damping", "-1"], &["--damping -1"]);
     refuses(
@@ -451,14 +474,6 @@ fn errors_name_the_cause_and_the_flag() {
     let r = pararoll(&["mathieu", "chart", "--x", "-1:10:12", "--y", "0:5:3"]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert_eq!(r.stdout.lines().count(), 1 + 12 * 3);
-    // Messages say each cause once.
-    let r = pararoll(&["assess", "--config", &following]);
-    assert_eq!(
-        r.stderr.matches("the filter is unstable").count(),
-        1,
-        "{}",
-        r.stderr
-    );
 }
 
 #[test]

@@ -194,3 +194,226 @@ fn sizes_and_orders_out_of_range_are_refused_with_the_flag() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--step-deg 1e-308"));
 }
+
+/// A closed box [x0, x0 + l] × [−b/2, b/2] × [z0, z0 + d] as an ASCII STL file in a fresh
+/// temporary directory, wound outward.
+fn box_stl(name: &str, x0: f64, l: f64, b: f64, z0: f64, d: f64) -> std::path::PathBuf {
+    let c = |i: usize| -> [f64; 3] {
+        [
+            if i & 1 == 0 { x0 } else { x0 + l },
+            if i & 2 == 0 { -0.5 * b } else { 0.5 * b },
+            if i & 4 == 0 { z0 } else { z0 + d },
+        ]
+    };
+    let faces = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let mut s = String::from("solid box\n");
+    for f in faces {
+        for t in [[f[0], f[1], f[2]], [f[0], f[2], f[3]]] {
+            s.push_str("facet normal 0 0 0\nouter loop\n");
+            for i in t {
+                let p = c(i);
+                s.push_str(&format!("vertex {} {} {}\n", p[0], p[1], p[2]));
+            }
+            s.push_str("endloop\nendfacet\n");
+        }
+    }
+    s.push_str("endsolid box\n");
+    let dir = std::env::temp_dir().join(format!("pararoll-hull-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.stl"));
+    std::fs::write(&path, s).unwrap();
+    path
+}
+
+fn pararoll(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `hull particulars` of `mesh` at draught 4 m, GM 2 m, with `extra` flags: its ∇ (m³).
+fn mesh_volume(mesh: &std::path::Path, extra: &[&str]) -> Result<f64, String> {
+    let mut args = vec!["hull", "particulars", "--mesh", mesh.to_str().unwrap()];
+    args.extend_from_slice(&["--draught", "4", "--gm", "2"]);
+    args.extend_from_slice(extra);
+    let out = pararoll(&args);
+    if !out.status.success() {
+        return Err(String::from_utf8_lossy(&out.stderr).into_owned());
+    }
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    Ok(v["volume_m3"].as_f64().unwrap())
+}
+
+#[test]
+fn the_mesh_flags_take_their_documented_forms() {
+    // A 100 m × 20 m × 30 m box, keel 5 m up in the file: --mesh-origin-m 0,0,5 puts it on
+    // the baseline; ∇ at 4 m draught is 8000 m³.
+    let raised = box_stl("raised", 0.0, 100.0, 20.0, 5.0, 30.0);
+    let v = mesh_volume(&raised, &["--lpp-m", "100", "--mesh-origin-m", "0,0,5"]).unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    // Signed components after a comma-separated value, and the `=` form.
+    let on_base = box_stl("base", 0.0, 100.0, 20.0, 0.0, 30.0);
+    let v = mesh_volume(
+        &on_base,
+        &["--lpp-m", "100", "--mesh-origin-m=-5,0,0", "--ap-x-m", "5"],
+    )
+    .unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    // --mesh-axes -x,y,z mirrors the box aft of x = 0.
+    let v = mesh_volume(
+        &on_base,
+        &[
+            "--lpp-m",
+            "100",
+            "--ap-x-m",
+            "-100",
+            "--mesh-axes",
+            "-x,y,z",
+        ],
+    )
+    .unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    // A signed per-axis scale mirrors the same way; a single scalar scales all three axes.
+    let v = mesh_volume(
+        &on_base,
+        &[
+            "--lpp-m",
+            "100",
+            "--ap-x-m",
+            "-100",
+            "--mesh-scale",
+            "-1,1,1",
+        ],
+    )
+    .unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    let small = box_stl("small", 0.0, 50.0, 10.0, 0.0, 15.0);
+    let v = mesh_volume(&small, &["--lpp-m", "100", "--mesh-scale", "2"]).unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    let v = mesh_volume(&small, &["--lpp-m", "100", "--mesh-scale", "2,2,2"]).unwrap();
+    assert!((v - 8000.0).abs() < 1e-6, "{v}");
+    // Wrong counts are refused with the flag and the allowed form.
+    let e = mesh_volume(&on_base, &["--lpp-m", "100", "--mesh-origin-m", "0,0,0,99"]).unwrap_err();
+    assert!(
+        e.contains("--mesh-origin-m") && e.contains("exactly three"),
+        "{e}"
+    );
+    let e = mesh_volume(&on_base, &["--lpp-m", "100", "--mesh-scale", "1,1"]).unwrap_err();
+    assert!(
+        e.contains("--mesh-scale") && e.contains("one factor or three"),
+        "{e}"
+    );
+    let e = mesh_volume(&on_base, &["--lpp-m", "100", "--mesh-scale", "0"]).unwrap_err();
+    assert!(e.contains("scale[0]"), "{e}");
+    for p in [raised, on_base, small] {
+        let _ = std::fs::remove_dir_all(p.parent().unwrap());
+    }
+}
+
+#[test]
+fn the_help_shows_one_placeholder_per_value_and_names_meshes() {
+    let help = |args: &[&str]| String::from_utf8(pararoll(args).stdout).unwrap();
+    let particulars = help(&["hull", "particulars", "--help"]);
+    assert!(
+        particulars.contains("--mesh-origin-m <X,Y,Z>") && !particulars.contains("<X,Y,Z> <X,Y,Z>"),
+        "{particulars}"
+    );
+    assert!(
+        particulars.contains("--mesh-scale <S|SX,SY,SZ>"),
+        "{particulars}"
+    );
+    assert!(particulars.contains("--mesh-axes <AXES>"), "{particulars}");
+    let hull = help(&["hull", "--help"]);
+    assert!(hull.contains("mesh") && hull.contains("STL"), "{hull}");
+    let top = help(&["--help"]);
+    assert!(top.contains("STL"), "{top}");
+}
+
+#[test]
+fn nonsense_geometry_and_steep_waves_are_refused_with_the_reason() {
+    let on_base = box_stl("nonsense", 0.0, 100.0, 20.0, 0.0, 30.0);
+    // --lpp-m 1e-3 gave Cb 234 480.
+    let e = mesh_volume(&on_base, &["--lpp-m", "1e-3"]).unwrap_err();
+    assert!(e.contains("lpp_m") && e.contains("hull's length"), "{e}");
+    // A scale 1000 times too large (59407 for 59.407).
+    let e = mesh_volume(&on_base, &["--lpp-m", "100", "--mesh-scale", "1000"]).unwrap_err();
+    assert!(e.contains("lpp_m"), "{e}");
+    // Swapped axes: 20 m long and 100 m broad.
+    let e = mesh_volume(
+        &on_base,
+        &["--lpp-m", "20", "--ap-x-m", "-10", "--mesh-axes", "y,x,z"],
+    )
+    .unwrap_err();
+    assert!(e.contains("beam_m"), "{e}");
+    // The keel 10 m below the baseline.
+    let e = mesh_volume(&on_base, &["--lpp-m", "100", "--mesh-origin-m", "0,0,10"]).unwrap_err();
+    assert!(e.contains("keel"), "{e}");
+    // A steepness of 4000 (H = 4000 λ).
+    let out = pararoll(&[
+        "hull",
+        "gm-wave",
+        "--mesh",
+        on_base.to_str().unwrap(),
+        "--lpp-m",
+        "100",
+        "--draught",
+        "4",
+        "--gm",
+        "2",
+        "--height",
+        "400000",
+        "--order",
+        "4",
+    ]);
+    assert!(!out.status.success());
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("steepness") && e.contains("1/7"), "{e}");
+    let _ = std::fs::remove_dir_all(on_base.parent().unwrap());
+}
+
+/// `hull slice --write` never destroys an input or a special file, and never takes the
+/// user's own `*.partial` file as its temporary.
+#[test]
+fn slice_writes_never_replace_inputs_or_special_files() {
+    let mesh = box_stl("slice-out", 0.0, 100.0, 20.0, 0.0, 10.0);
+    let m = mesh.to_str().unwrap();
+    let original = std::fs::read(&mesh).unwrap();
+    let slice = |write: &str| pararoll(&["hull", "slice", "--mesh", m, "--write", write]);
+    let r = slice(m);
+    assert!(!r.status.success(), "the mesh itself accepted as --write");
+    assert!(String::from_utf8_lossy(&r.stderr).contains("is the input"));
+    assert_eq!(std::fs::read(&mesh).unwrap(), original);
+    #[cfg(unix)]
+    {
+        let r = slice("/dev/full");
+        let stderr = String::from_utf8_lossy(&r.stderr);
+        assert!(
+            !r.status.success() && stderr.contains("not a regular file"),
+            "{stderr}"
+        );
+        use std::os::unix::fs::FileTypeExt as _;
+        assert!(
+            std::fs::symlink_metadata("/dev/full")
+                .unwrap()
+                .file_type()
+                .is_char_device()
+        );
+    }
+    let dir = mesh.parent().unwrap();
+    let keep = dir.join("keep.partial");
+    std::fs::write(&keep, "mine").unwrap();
+    let out = dir.join("keep.csv");
+    let r = slice(out.to_str().unwrap());
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert_eq!(std::fs::read_to_string(&keep).unwrap(), "mine");
+    assert!(std::fs::read_to_string(&out).unwrap().contains("sliced by"));
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -185,3 +185,38 @@ fn every_model_kind_runs_from_its_table() {
         assert_eq!(text.lines().count(), 1 + 3, "{name}");
     }
 }
+
+/// A list of the wrong length is refused, not truncated (issue #24): the roll model's
+/// `initial` and its `gamma`.
+#[test]
+fn lists_of_the_wrong_length_are_refused() {
+    let head = "duration_s = 2\ndt_s = 0.01\nrecord_every = 100\n[model]\n";
+    let roll = "kind = \"roll\"\nbeta1 = 0.01\nbeta3 = 0\nomega0 = 0.25\ngm_m = 2\nrho = [0.3]\n[model.excitation]\nkind = \"regular\"\namplitude_m = 1\nomega = 0.5\n";
+    let dir = std::env::temp_dir();
+    for (name, keys, word) in [
+        (
+            "initial",
+            "gamma = [1, 0, 0, 0, 0]\ninitial = [0.1, 0, 99]\n",
+            "initial",
+        ),
+        (
+            "gamma",
+            "gamma = [1, 0, 0, 0, 0, 99]\ninitial = [0.1, 0]\n",
+            "gamma",
+        ),
+    ] {
+        let path = dir.join(format!(
+            "pararoll-{}-length-{name}.toml",
+            std::process::id()
+        ));
+        std::fs::write(&path, format!("{head}{keys}{roll}")).unwrap();
+        let out = simulate(&path);
+        let _ = std::fs::remove_file(&path);
+        assert!(!out.status.success(), "{name}");
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            e.contains(word) && e.contains("allowed exactly"),
+            "{name}: {e}"
+        );
+    }
+}

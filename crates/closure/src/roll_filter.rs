@@ -20,7 +20,11 @@ pub struct RollFilterCoefficients {
     pub omega0: f64,
     /// Calm-water GM, m.
     pub gm_m: f64,
-    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM.
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (exactly five in the serde form).
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "pararoll_numeric::exact_length::array")
+    )]
     pub gamma: [f64; 5],
     /// ρ1…ρN of ΔGM(y) (m).
     pub rho: Vec<f64>,
@@ -353,5 +357,24 @@ impl RollFilterCoefficients {
         options.extra_starts.push(start(0.0)?);
         let state = sys.steady_state(&start(roll_variance_rad2)?, &options)?;
         Ok((sys, state))
+    }
+}
+
+#[cfg(all(test, feature = "serde"))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gamma_of_the_wrong_length_is_refused_not_truncated() {
+        let table = |gamma: &str| {
+            format!(
+                "beta1 = 0.004\nbeta3 = 4.25\nomega0 = 0.25\ngm_m = 1.965\ngamma = {gamma}\nrho = [0.3]\nalpha = [1.0, 0.5]\nk = 1.0"
+            )
+        };
+        assert!(toml::from_str::<RollFilterCoefficients>(&table("[1, 0, 0, 0, 0]")).is_ok());
+        let e = toml::from_str::<RollFilterCoefficients>(&table("[1, 0, 0, 0, 0, 99]"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("gamma") && e.contains("exactly 5"), "{e}");
     }
 }

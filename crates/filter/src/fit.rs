@@ -7,6 +7,34 @@ use crate::quadratic_factors::QuadraticFactors;
 use crate::{FilterError, LinearFilter};
 use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, NelderMeadOptions, solve_lyapunov};
 
+/// The stability margin of every fitted filter: no pole p has a damping ratio −Re p/|p| below
+/// this. Without it a factor whose resonance lies outside the fitting band costs nothing and
+/// drifts towards zero damping, until the pole sits on the imaginary axis to rounding (an
+/// unbounded spectral line outside the band).
+pub const MIN_POLE_DAMPING_RATIO: f64 = 1e-3;
+
+/// The other half of the margin: every pole's natural frequency |p| lies between the fitting
+/// band's upper edge divided by this and multiplied by it. Without it an overdamped factor
+/// splits into a pole drifting to s = 0 and one running to −∞, and the coefficients span so
+/// many decades that their companion-matrix roots cross the axis.
+pub const POLE_FREQUENCY_RANGE: f64 = 1e3;
+
+/// Where a fitted filter's poles stand against the stability margin
+/// ([`MIN_POLE_DAMPING_RATIO`], [`POLE_FREQUENCY_RANGE`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StabilityMargin {
+    /// The smallest damping ratio −Re p/|p| over the poles (1 for a real pole).
+    pub smallest_damping_ratio: f64,
+    /// The smallest natural frequency |p| over the poles, rad/s.
+    pub smallest_natural_frequency_rad_s: f64,
+    /// The largest natural frequency |p| over the poles, rad/s.
+    pub largest_natural_frequency_rad_s: f64,
+    /// True when the best fit presses on the margin (within 1 % of a bound): the
+    /// unconstrained optimum would be a marginally stable or degenerate filter, and the fit is
+    /// the constrained one. Its spectrum outside the band then deserves a look.
+    pub at_bound: bool,
+}
+
 /// How the squared errors of the fit are weighted across the band.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(
@@ -99,6 +127,8 @@ pub struct FilterFit {
     pub iterations: u64,
     /// Number of starting points tried.
     pub starts: usize,
+    /// The fitted denominator against the stability margin.
+    pub margin: StabilityMargin,
 }
 
 /// The band grid and target values an objective is evaluated on.
@@ -108,6 +138,10 @@ struct Grid {
     target: Vec<f64>,
     weight: Vec<f64>,
     norm: f64,
+    /// The margin's natural frequencies of a pole, rad/s: (lowest, highest).
+    pole_range_rad_s: (f64, f64),
+    /// Whether the objective is infinite outside the margin (the second search).
+    enforce_margin: bool,
     target_variance: f64,
     order: usize,
     match_variance: bool,
@@ -159,6 +193,8 @@ impl Grid {
                 target: values,
                 weight,
                 norm,
+                pole_range_rad_s: (hi / POLE_FREQUENCY_RANGE, hi * POLE_FREQUENCY_RANGE),
+                enforce_margin: false,
                 target_variance: energy.variance_m2(),
                 order: options.order,
                 match_variance: options.match_variance,
@@ -182,6 +218,9 @@ impl Grid {
             return (f64::INFINITY, f64::NAN);
         }
         let factors = QuadraticFactors::from_log_params(theta);
+        if self.enforce_margin && !self.keeps_margin(&factors) {
+            return (f64::INFINITY, f64::NAN);
+        }
         let g = self.shape(&factors);
         let k2 = if self.match_variance {
             match unit_variance(&factors.alpha(), self.order) {
@@ -208,6 +247,14 @@ impl Grid {
         } else {
             (f64::INFINITY, f64::NAN)
         }
+    }
+
+    /// Every pole within the stability margin.
+    fn keeps_margin(&self, factors: &QuadraticFactors) -> bool {
+        let (zeta, lo, hi) = factors.pole_extent();
+        zeta >= MIN_POLE_DAMPING_RATIO
+            && lo >= self.pole_range_rad_s.0
+            && hi <= self.pole_range_rad_s.1
     }
 
     fn cost_with(&self, g: &[f64], k2: f64) -> f64 {
@@ -260,7 +307,11 @@ fn unit_variance(alpha: &[f64], order: usize) -> Option<f64> {
 /// a_j, b_j > 0 parameterised by their logarithms, so every iterate is stable (p2's stability
 /// constraint, eq 11, holds by construction). For a given denominator the optimal k² is a
 /// closed-form least-squares value (or set by the variance), so only the 2m logarithms are
-/// searched. Starts: natural frequencies spread around the target's peak (ratios 1.15 and
+/// searched. Every pole of the result keeps the stability margin ([`MIN_POLE_DAMPING_RATIO`],
+/// [`POLE_FREQUENCY_RANGE`]): when the best fit of the free search does not, the search is
+/// run again with an infinite objective beyond the margin, and [`FilterFit::margin`] says
+/// whether the result presses on it. The poles are those of the
+/// factors themselves, so the result is never refused as unstable by rounding. Starts: natural frequencies spread around the target's peak (ratios 1.15 and
 /// 1.3 between neighbours) with damping ratios 0.05, 0.15 and 0.3, six starts in all. Each
 /// start runs argmin's Nelder–Mead (≤ 4000 iterations) then a Levenberg–Marquardt polish on
 /// the residuals; the best result is kept. Deterministic.
@@ -273,9 +324,47 @@ pub fn fit_filter<S: Spectrum + ?Sized>(
     target: &S,
     options: FitOptions,
 ) -> Result<FilterFit, FilterError> {
-    let (grid, band) = Grid::new(target, &options)?;
-    let m = options.order / 2;
+    let (mut grid, band) = Grid::new(target, &options)?;
     let peak = peak_frequency(target);
+    // The search without the margin first: where its best fit keeps the margin anyway (every
+    // fit of the reproduction), that is the result, bit for bit what it was before the margin
+    // existed. Otherwise the search runs again with the margin enforced.
+    let (mut objective, mut theta, mut iterations, mut starts) = search(&grid, peak)?;
+    if !grid.keeps_margin(&QuadraticFactors::from_log_params(&theta)) {
+        grid.enforce_margin = true;
+        let (o, t, i, s) = search(&grid, peak)?;
+        (objective, theta) = (o, t);
+        iterations += i;
+        starts += s;
+    }
+    let k2 = grid.evaluate(&theta).1;
+    let factors = QuadraticFactors::from_log_params(&theta);
+    let (zeta, lo, hi) = factors.pole_extent();
+    let margin = StabilityMargin {
+        smallest_damping_ratio: zeta,
+        smallest_natural_frequency_rad_s: lo,
+        largest_natural_frequency_rad_s: hi,
+        at_bound: zeta < 1.01 * MIN_POLE_DAMPING_RATIO
+            || lo < 1.01 * grid.pole_range_rad_s.0
+            || hi > grid.pole_range_rad_s.1 / 1.01,
+    };
+    let filter = LinearFilter::from_factors(&factors, k2.sqrt())?;
+    let variance = filter.output_variance_m2()?;
+    Ok(FilterFit {
+        variance_error: variance / grid.target_variance - 1.0,
+        filter,
+        objective,
+        relative_l2_error: objective.sqrt(),
+        band_rad_s: band,
+        iterations,
+        starts,
+        margin,
+    })
+}
+
+/// The multi-start search of [`fit_filter`] on `grid`: (objective, θ, iterations, starts).
+fn search(grid: &Grid, peak: f64) -> Result<(f64, Vec<f64>, u64, usize), FilterError> {
+    let m = grid.order / 2;
     let mut best: Option<(f64, Vec<f64>)> = None;
     let mut iterations = 0;
     let mut starts = 0;
@@ -285,8 +374,8 @@ pub fn fit_filter<S: Spectrum + ?Sized>(
                 .map(|j| peak * spread.powf(j as f64 - 0.5 * (m as f64 - 1.0)))
                 .collect();
             let theta0 = QuadraticFactors::log_params(&omega_n, zeta);
-            let (theta, iters) = nelder_mead(&grid, theta0)?;
-            let (theta, polish) = levenberg_marquardt(&grid, theta);
+            let (theta, iters) = nelder_mead(grid, theta0)?;
+            let (theta, polish) = levenberg_marquardt(grid, theta);
             iterations += iters + polish;
             starts += 1;
             let cost = grid.evaluate(&theta).0;
@@ -300,18 +389,7 @@ pub fn fit_filter<S: Spectrum + ?Sized>(
     if !objective.is_finite() {
         return Err(FilterError::Optimiser("every start diverged".into()));
     }
-    let k2 = grid.evaluate(&theta).1;
-    let filter = LinearFilter::new(QuadraticFactors::from_log_params(&theta).alpha(), k2.sqrt())?;
-    let variance = filter.output_variance_m2()?;
-    Ok(FilterFit {
-        variance_error: variance / grid.target_variance - 1.0,
-        filter,
-        objective,
-        relative_l2_error: objective.sqrt(),
-        band_rad_s: band,
-        iterations,
-        starts,
-    })
+    Ok((objective, theta, iterations, starts))
 }
 
 /// The objective [`fit_filter`] minimises, for any filter (e.g. published coefficients), with

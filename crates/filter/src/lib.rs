@@ -47,7 +47,10 @@ mod simulation;
 mod stationary_sampler;
 
 pub use error::FilterError;
-pub use fit::{FilterFit, FitOptions, Weighting, fit_filter, fit_objective};
+pub use fit::{
+    FilterFit, FitOptions, MIN_POLE_DAMPING_RATIO, POLE_FREQUENCY_RANGE, StabilityMargin,
+    Weighting, fit_filter, fit_objective,
+};
 pub use linear_filter::LinearFilter;
 pub use poles::{Pole, poles_of};
 pub use simulation::{ExactDiscretisation, MAX_SAMPLES, Recording, Start};

@@ -6,6 +6,7 @@ use pararoll_spectra::{SpectralShape, Spectrum};
 
 use crate::FilterError;
 use crate::poles::{Pole, poles_of};
+use crate::quadratic_factors::QuadraticFactors;
 
 /// The filter x^{(n)} + α_1 x^{(n−1)} + … + α_n x = k√π (d/dt)^{m} Ẇ, n = 2m, driven by a
 /// standard Wiener process W (p2 eq 7 for n = 6; eqs 29–32 for n = 2, 4).
@@ -54,6 +55,31 @@ impl LinearFilter {
         }
         positive("k", k)?;
         let poles = poles_of(&alpha);
+        if let Some(p) = poles.iter().find(|p| !(p.re < 0.0)) {
+            return Err(FilterError::Unstable { re: p.re, im: p.im });
+        }
+        Ok(Self { alpha, k, poles })
+    }
+
+    /// The filter with the denominator Π (s² + a_j s + b_j) of `factors` (every a_j, b_j > 0)
+    /// and gain `k`: the poles come from each quadratic, so rounding in a root finder can never
+    /// declare the fitter's own stable result unstable.
+    ///
+    /// # Errors
+    /// [`FilterError::OutOfRange`] for a gain that is not finite and > 0 or a non-finite
+    /// coefficient, [`FilterError::Unstable`] if a factor's root is not in the left half-plane
+    /// (which positive factors exclude).
+    pub(crate) fn from_factors(factors: &QuadraticFactors, k: f64) -> Result<Self, FilterError> {
+        positive("k", k)?;
+        let alpha = factors.alpha();
+        if let Some(&bad) = alpha.iter().find(|a| !a.is_finite()) {
+            return Err(FilterError::OutOfRange {
+                name: "alpha",
+                value: bad,
+                allowed: "finite coefficients",
+            });
+        }
+        let poles = factors.poles();
         if let Some(p) = poles.iter().find(|p| !(p.re < 0.0)) {
             return Err(FilterError::Unstable { re: p.re, im: p.im });
         }

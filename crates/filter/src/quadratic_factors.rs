@@ -1,5 +1,7 @@
 //! The stable parameterisation of a filter denominator as a product of quadratics.
 
+use crate::Pole;
+
 /// Denominator D(s) = Π_j (s² + a_j s + b_j) with a_j = e^{θ_{2j}}, b_j = e^{θ_{2j+1}}.
 ///
 /// Every a_j, b_j > 0 makes each quadratic, and so the product, strictly stable; every stable
@@ -46,6 +48,47 @@ impl QuadraticFactors {
         poly.split_off(1)
     }
 
+    /// Over the poles of every factor ([`QuadraticFactors::poles`]): the smallest damping
+    /// ratio −Re p/|p| (1 for a real pole) and the smallest and largest natural frequency |p|,
+    /// rad/s.
+    pub(crate) fn pole_extent(&self) -> (f64, f64, f64) {
+        self.poles().iter().fold(
+            (f64::INFINITY, f64::INFINITY, 0.0f64),
+            |(zeta, lo, hi), p| {
+                let w = p.re.hypot(p.im);
+                (zeta.min(-p.re / w), lo.min(w), hi.max(w))
+            },
+        )
+    }
+
+    /// The roots of every factor, each from its own quadratic (not from the multiplied-out
+    /// polynomial), so a stable factor always gives roots with negative real parts: a complex
+    /// pair −a/2 ± i√(b − a²/4), or real roots −(a + √(a² − 4b))/2 and b over it. Sorted as
+    /// [`crate::poles_of`] sorts (imaginary part, then real part).
+    pub(crate) fn poles(&self) -> Vec<Pole> {
+        let mut poles = Vec::with_capacity(2 * self.a.len());
+        for (&a, &b) in self.a.iter().zip(&self.b) {
+            let disc = a * a - 4.0 * b;
+            if disc < 0.0 {
+                let im = 0.5 * (-disc).sqrt();
+                poles.push(Pole { re: -0.5 * a, im });
+                poles.push(Pole {
+                    re: -0.5 * a,
+                    im: -im,
+                });
+            } else {
+                let r1 = -0.5 * (a + disc.sqrt());
+                poles.push(Pole { re: r1, im: 0.0 });
+                poles.push(Pole {
+                    re: b / r1,
+                    im: 0.0,
+                });
+            }
+        }
+        poles.sort_by(|p, q| p.im.total_cmp(&q.im).then(p.re.total_cmp(&q.re)));
+        poles
+    }
+
     /// θ for factors with natural frequencies `omega_n` and damping ratios `zeta`.
     pub(crate) fn log_params(omega_n: &[f64], zeta: f64) -> Vec<f64> {
         omega_n
@@ -79,5 +122,36 @@ mod tests {
             .iter()
             .fold(nalgebra::Complex::new(1.0, 0.0), |acc, &c| acc * d + c);
         assert!((direct.norm_sqr() / q.magnitude_squared(w) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn factor_poles_are_the_roots_of_the_product() {
+        // One complex pair (a² < 4b) and one pair of real roots (a² > 4b).
+        let q = QuadraticFactors::from_log_params(&[
+            0.3f64.ln(),
+            2.0f64.ln(),
+            3.0f64.ln(),
+            0.5f64.ln(),
+        ]);
+        let exact = q.poles();
+        let companion = crate::poles_of(&q.alpha());
+        assert_eq!(exact.len(), 4);
+        for (p, c) in exact.iter().zip(&companion) {
+            assert!((p.re - c.re).abs() < 1e-10 && (p.im - c.im).abs() < 1e-10);
+            assert!(p.re < 0.0);
+        }
+        // Real roots of s² + 3s + 0.5: (−3 ± √7)/2; the pair of s² + 0.3s + 2 has |p| = √2.
+        let (zeta, lo, hi) = q.pole_extent();
+        assert!((lo - (3.0 - 7.0f64.sqrt()) / 2.0).abs() < 1e-12);
+        assert!((hi - (3.0 + 7.0f64.sqrt()) / 2.0).abs() < 1e-12);
+        assert!((zeta - 0.3 / (2.0 * 2.0f64.sqrt())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_nearly_undamped_factor_keeps_a_negative_real_part() {
+        // The companion matrix of such a product can put the root on the wrong side of the
+        // axis by rounding; the factor's own formula cannot.
+        let q = QuadraticFactors::from_log_params(&[-45.0, 7.585f64.ln(), 0.2f64.ln(), 1.0]);
+        assert!(q.poles().iter().all(|p| p.re < 0.0));
     }
 }

@@ -1,5 +1,7 @@
 //! The error type of the hull crate.
 
+use crate::loading_checks::ASYMMETRY_TOLERANCE;
+
 /// Everything that can go wrong with a hull or its hydrostatics.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -13,6 +15,31 @@ pub enum HullError {
         value: f64,
         /// The allowed range, in words.
         allowed: &'static str,
+    },
+    /// A loading or perpendiculars that do not fit the hull's own geometry: Lpp against the
+    /// hull's length, the perpendiculars against its ends, the keel against the baseline, the
+    /// draught against the depth, and Cb, beam and LCB against physical ranges.
+    #[error("`{name}` = {value} does not fit the hull: allowed {allowed}")]
+    AgainstGeometry {
+        /// Name of the parameter or derived quantity, with its unit.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The allowed range for this hull, with the reason.
+        allowed: String,
+    },
+    /// A hull that is not symmetric about its centreline y = 0 (upright it would heel: GZ at
+    /// zero heel is the centre of buoyancy's offset, and BM about the centreline is wrong).
+    #[error(
+        "the hull is not symmetric about y = 0: its upright centre of buoyancy is at y = {ycb_m:.4} m; allowed |y| <= {allowed_m:.4} m ({ASYMMETRY_TOLERANCE} of the beam {beam_m:.3} m); check the mesh's axes and origin"
+    )]
+    Asymmetric {
+        /// Transverse centre of buoyancy, upright at the draught, m.
+        ycb_m: f64,
+        /// The largest offset allowed, m.
+        allowed_m: f64,
+        /// The waterline beam, m.
+        beam_m: f64,
     },
     /// Offsets that do not describe a hull, naming the station.
     #[error("offsets, station {station} (x = {x_m} m): {reason}")]
@@ -87,6 +114,19 @@ pub enum MeshError {
         facets_read: usize,
         /// The reader's message.
         reason: String,
+    },
+    /// A binary STL whose header's facet count disagrees with the facets its bytes hold
+    /// (84 header bytes, then 50 bytes a facet): truncated, padded, or a wrong header.
+    #[error(
+        "binary STL: the header says {header_facets} facets but the bytes after it hold {data_facets} facets and {extra_bytes} bytes more; allowed a header count equal to the facets held"
+    )]
+    FacetCount {
+        /// The count in the header.
+        header_facets: u32,
+        /// Whole 50-byte facets after the header.
+        data_facets: u64,
+        /// Bytes left over after the whole facets.
+        extra_bytes: u64,
     },
     /// A vertex coordinate is NaN or infinite.
     #[error("facet {facet}: a vertex coordinate is not finite")]

@@ -37,6 +37,12 @@ impl Hydrostatics for HullGeometry {
             Self::Mesh(h) => h.lowest_top_m(),
         }
     }
+    fn keel_m(&self) -> f64 {
+        match self {
+            Self::Sections(h) => h.keel_m(),
+            Self::Mesh(h) => h.keel_m(),
+        }
+    }
     fn immersion(&self, surface: &FreeSurface) -> Immersion {
         match self {
             Self::Sections(h) => h.immersion(surface),

@@ -81,6 +81,9 @@ pub trait Hydrostatics {
     /// The lowest height of the hull's top (deck edge) above the baseline, m: no level draught
     /// may reach it.
     fn lowest_top_m(&self) -> f64;
+    /// The lowest point of the hull (its keel), m above the baseline: 0 when the baseline is
+    /// drawn through the keel, as [`crate::LoadedHull`] requires (to a tolerance).
+    fn keel_m(&self) -> f64;
     /// The immersed volume and its moments below `surface`.
     fn immersion(&self, surface: &FreeSurface) -> Immersion;
     /// The upright waterplane at level draught `draught_m`.
@@ -131,6 +134,18 @@ pub(crate) fn particulars<H: Hydrostatics + ?Sized>(
     ap_x_m: f64,
     lpp_m: f64,
 ) -> Particulars {
+    particulars_and_ycb(hull, draught_m, kg_m, rho_kg_m3, ap_x_m, lpp_m).0
+}
+
+/// [`particulars`] and the upright transverse centre of buoyancy, m (0 for a symmetric hull).
+pub(crate) fn particulars_and_ycb<H: Hydrostatics + ?Sized>(
+    hull: &H,
+    draught_m: f64,
+    kg_m: f64,
+    rho_kg_m3: f64,
+    ap_x_m: f64,
+    lpp_m: f64,
+) -> (Particulars, f64) {
     let im = hull.immersion(&FreeSurface {
         heel_rad: 0.0,
         zeta0_m: draught_m,
@@ -141,7 +156,7 @@ pub(crate) fn particulars<H: Hydrostatics + ?Sized>(
     let wp = hull.waterplane(draught_m);
     let bm = wp.inertia_t_m4 / im.volume_m3;
     let km = im.kb_m() + bm;
-    Particulars {
+    let calm = Particulars {
         draught_m,
         volume_m3: im.volume_m3,
         displacement_kg: rho_kg_m3 * im.volume_m3,
@@ -156,5 +171,6 @@ pub(crate) fn particulars<H: Hydrostatics + ?Sized>(
         cb: im.volume_m3 / (lpp_m * wp.breadth_m * draught_m),
         lpp_m,
         beam_m: wp.breadth_m,
-    }
+    };
+    (calm, im.ycb_m())
 }

@@ -14,7 +14,11 @@
 //! - One interface, [`Hydrostatics`] ([`FreeSurface`] → [`Immersion`], [`Waterplane`]), and
 //!   on it [`LoadedHull`]: [`Particulars`], [`LoadedHull::gz_m`], [`LoadedHull::gz_curve`],
 //!   [`LoadedHull::gm_m`] in a [`RegularWave`], [`LoadedHull::delta_gm_curve`], with
-//!   [`Perpendiculars`] given explicitly.
+//!   [`Perpendiculars`] given explicitly. Loading checks the hull's geometry first (Lpp and
+//!   the perpendiculars against its extent, the keel against the baseline, the draught
+//!   against the depth, LCB, Cb and beam against physical ranges, port–starboard symmetry:
+//!   [`HullError::AgainstGeometry`], [`HullError::Asymmetric`]); waves are limited to
+//!   [`MAX_WAVE_STEEPNESS`].
 //! - Fits: [`fit_odd_polynomial`], [`fit_polynomial_without_constant`], and the roll model's
 //!   restoring from a loaded hull, [`LoadedHull::restoring_fit`] ([`RestoringSampling`] →
 //!   [`RestoringFit`]).
@@ -46,6 +50,7 @@ mod hull_geometry;
 mod hydrostatics;
 mod loaded_hull;
 mod loading;
+mod loading_checks;
 mod mesh;
 mod mesh_hydrostatics;
 mod offsets;
@@ -53,6 +58,7 @@ mod polygon;
 mod restoring_fit;
 mod section_hydrostatics;
 mod slicing;
+mod stl;
 
 pub use c11_standin::{C11Particulars, c11_standin};
 pub use dtc::DtcParticulars;
@@ -60,7 +66,9 @@ pub use error::{Axis, HullError, MeshError};
 pub use fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant};
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
-pub use loaded_hull::{GM_PROBE_HEEL_DEG, LoadedHull, Perpendiculars, RegularWave};
+pub use loaded_hull::{
+    GM_PROBE_HEEL_DEG, LoadedHull, MAX_WAVE_STEEPNESS, Perpendiculars, RegularWave,
+};
 pub use loading::{Loading, Stability};
 pub use mesh::{HullMesh, MeshOptions};
 pub use offsets::{HullOffsets, Station};

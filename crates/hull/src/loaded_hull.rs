@@ -2,7 +2,8 @@
 //! One implementation for every [`Hydrostatics`] (sections or mesh).
 
 use crate::HullError;
-use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, particulars};
+use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, particulars_and_ycb};
+use crate::loading_checks::{check_extent, check_particulars};
 use crate::offsets::HullOffsets;
 use pararoll_numeric::{finite, positive};
 
@@ -17,7 +18,52 @@ pub struct RegularWave {
     pub crest_x_m: f64,
 }
 
+/// The steepest regular wave taken, H/λ = 1/7: the limiting steepness of a Stokes wave in
+/// deep water (Michell 1893), beyond which a wave breaks. GM and GZ in waves refuse steeper.
+pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
+
 impl RegularWave {
+    /// A regular wave of length `length_m` (m), height `height_m` (m, crest to trough) with
+    /// its crest at `crest_x_m` (m on the hull's x axis), checked as [`RegularWave::check`].
+    ///
+    /// # Errors
+    /// As [`RegularWave::check`].
+    pub fn new(length_m: f64, height_m: f64, crest_x_m: f64) -> Result<Self, HullError> {
+        let wave = Self {
+            length_m,
+            height_m,
+            crest_x_m,
+        };
+        wave.check()?;
+        Ok(wave)
+    }
+
+    /// Checks the wave (its fields are public, so every use in waves checks it again).
+    ///
+    /// # Errors
+    /// [`HullError::OutOfRange`] for a length not > 0, a height not >= 0, a non-finite crest
+    /// position, or a steepness H/λ above [`MAX_WAVE_STEEPNESS`] (1/7).
+    pub fn check(&self) -> Result<(), HullError> {
+        positive("wave length_m", self.length_m)?;
+        if !(self.height_m >= 0.0 && self.height_m.is_finite()) {
+            return Err(HullError::OutOfRange {
+                name: "wave height_m",
+                value: self.height_m,
+                allowed: "[0, inf) m (crest to trough)",
+            });
+        }
+        finite("wave crest_x_m", self.crest_x_m)?;
+        let steepness = self.height_m / self.length_m;
+        if !(steepness <= MAX_WAVE_STEEPNESS) {
+            return Err(HullError::OutOfRange {
+                name: "wave steepness height_m/length_m",
+                value: steepness,
+                allowed: "[0, 1/7]: a regular wave breaks beyond H/λ = 1/7",
+            });
+        }
+        Ok(())
+    }
+
     /// Elevation at x, m.
     pub fn elevation_m(&self, x_m: f64) -> f64 {
         0.5 * self.height_m * (std::f64::consts::TAU * (x_m - self.crest_x_m) / self.length_m).cos()
@@ -85,9 +131,22 @@ impl<H: Hydrostatics> LoadedHull<H> {
     /// `hull` at level draught `draught_m` (m) with KG `kg_m` (m above baseline) in water of
     /// density `rho_kg_m3` (kg/m³), with its perpendiculars.
     ///
+    /// The loading is checked against the hull's own geometry, so that a wrong scale, axis
+    /// order, origin or Lpp is refused rather than giving numbers without meaning:
+    /// - Lpp within 0.5 to 1.1 times the hull's length (its extent along x), and each
+    ///   perpendicular at most 0.1 of that length beyond the hull's end;
+    /// - the keel (the hull's lowest point) no deeper than 0.05 T below the baseline z = 0;
+    /// - an immersion T − z_keel of at least 0.05 of the depth (keel to the lowest deck point);
+    /// - Cb = ∇/(Lpp B T) within [0.3, 1.0], the waterline beam at most Lpp, and the LCB
+    ///   within 0.25 to 0.75 of Lpp forward of the AP;
+    /// - port–starboard symmetry: the upright centre of buoyancy within 0.001 B of y = 0
+    ///   (BM is taken about the centreline, and GZ upright must be 0).
+    ///
     /// # Errors
     /// [`HullError::OutOfRange`] for a draught not > 0 (or at or above the lowest deck point),
-    /// a non-finite KG or a density not > 0.
+    /// a non-finite KG or a density not > 0; [`HullError::AgainstGeometry`] naming the first
+    /// check above that fails, with its range for this hull; [`HullError::Asymmetric`] for a
+    /// hull that is not symmetric about y = 0.
     pub fn new(
         hull: H,
         perpendiculars: Perpendiculars,
@@ -105,7 +164,8 @@ impl<H: Hydrostatics> LoadedHull<H> {
         }
         let kg = finite("kg_m", kg_m)?;
         let rho = positive("rho_kg_m3", rho_kg_m3)?;
-        let calm = particulars(
+        check_extent(&hull, &perpendiculars, t)?;
+        let (calm, ycb_m) = particulars_and_ycb(
             &hull,
             t,
             kg,
@@ -120,6 +180,7 @@ impl<H: Hydrostatics> LoadedHull<H> {
                 allowed: "a draught that immerses the hull",
             });
         }
+        check_particulars(&calm, ycb_m)?;
         Ok(Self {
             hull,
             perpendiculars,
@@ -274,8 +335,10 @@ impl<H: Hydrostatics> LoadedHull<H> {
     /// GZ = y_B cos φ + z_B sin φ − KG sin φ, positive when righting.
     ///
     /// # Errors
-    /// [`HullError::OutOfRange`] for a non-finite heel; [`HullError::NoEquilibrium`] when no
-    /// floating position exists (e.g. the hull is swamped).
+    /// [`HullError::OutOfRange`] for a heel that is not finite or outside [−π, π] (±180°), or
+    /// a wave that fails
+    /// [`RegularWave::check`] (steeper than H/λ = 1/7, a negative height, …);
+    /// [`HullError::NoEquilibrium`] when no floating position exists (e.g. the hull is swamped).
     pub fn gz_m(&self, heel_rad: f64, wave: Option<&RegularWave>) -> Result<f64, HullError> {
         self.gz_from(heel_rad, wave, None).map(|(gz, _)| gz)
     }
@@ -287,6 +350,16 @@ impl<H: Hydrostatics> LoadedHull<H> {
         start: Option<(f64, f64)>,
     ) -> Result<(f64, (f64, f64)), HullError> {
         let heel_rad = finite("heel_rad", heel_rad)?;
+        if !(heel_rad.abs() <= std::f64::consts::PI) {
+            return Err(HullError::OutOfRange {
+                name: "heel_rad",
+                value: heel_rad,
+                allowed: "[-pi, pi] rad (±180°)",
+            });
+        }
+        if let Some(w) = wave {
+            w.check()?;
+        }
         let start = start.unwrap_or((self.calm.draught_m * heel_rad.cos(), 0.0));
         let (w, im) = self.solve(heel_rad, wave.copied(), start)?;
         let (s, c) = heel_rad.sin_cos();
@@ -341,8 +414,9 @@ impl<H: Hydrostatics> LoadedHull<H> {
     /// Returns (a, ΔGM) pairs, m.
     ///
     /// # Errors
-    /// As [`LoadedHull::gz_m`], and [`HullError::OutOfRange`] for a wave length not > 0 or a
-    /// non-finite elevation.
+    /// As [`LoadedHull::gz_m`], and [`HullError::OutOfRange`] for a wave length not > 0, a
+    /// non-finite elevation, or an elevation whose wave (height 2|a|) is steeper than
+    /// H/λ = 1/7.
     pub fn delta_gm_curve(
         &self,
         elevations_m: &[f64],

@@ -3,7 +3,7 @@
 //! exactly two facets running it in opposite directions, and outward winding.
 
 use std::collections::HashMap;
-use std::io::{Cursor, Read};
+use std::io::Read;
 
 use crate::HullError;
 use crate::error::{Axis, MeshError};
@@ -16,7 +16,8 @@ use pararoll_numeric::{finite, positive};
 pub struct MeshOptions {
     /// Which file axis becomes the hull's x, y and z.
     pub axes: [Axis; 3],
-    /// Scale of each hull axis (file units → m); unequal scales stretch the hull affinely.
+    /// Scale of each hull axis (file units → m); unequal scales stretch the hull affinely, and
+    /// a negative scale mirrors its axis (the winding is corrected, as for a reversed axis).
     pub scale: [f64; 3],
     /// The hull-frame point (after scaling), m, that becomes the origin.
     pub origin_m: [f64; 3],
@@ -54,10 +55,12 @@ pub struct HullMesh {
 
 impl HullMesh {
     /// Reads STL bytes (ASCII or binary; gzip-compressed if they start with the gzip magic
-    /// number) and builds a validated mesh with `options`.
+    /// number) and builds a validated mesh with `options`. An ASCII file may hold several
+    /// `solid … endsolid` blocks: the facets of all of them make the mesh.
     ///
     /// # Errors
-    /// [`MeshError::Read`] for a truncated or malformed file, and every error of
+    /// [`MeshError::Read`] for a truncated or malformed file, [`MeshError::FacetCount`] for a
+    /// binary file whose header's facet count disagrees with its length, and every error of
     /// [`HullMesh::from_triangles`].
     pub fn from_stl_bytes(bytes: &[u8], options: &MeshOptions) -> Result<Self, HullError> {
         let unzipped;
@@ -77,19 +80,7 @@ impl HullMesh {
         if raw.iter().all(u8::is_ascii_whitespace) {
             return Err(MeshError::Empty.into());
         }
-        let mut cursor = Cursor::new(raw);
-        let reader = stl_io::create_stl_reader(&mut cursor).map_err(|e| MeshError::Read {
-            facets_read: 0,
-            reason: e.to_string(),
-        })?;
-        let mut triangles = Vec::new();
-        for t in reader {
-            let t = t.map_err(|e| MeshError::Read {
-                facets_read: triangles.len(),
-                reason: e.to_string(),
-            })?;
-            triangles.push(t.vertices.map(|v| v.0.map(f64::from)));
-        }
+        let triangles = crate::stl::read_stl(raw)?;
         Self::from_triangles(&triangles, options)
     }
 
@@ -102,7 +93,8 @@ impl HullMesh {
     /// (area below 1e-12 of the squared bounding-box diagonal, or a repeated vertex),
     /// [`MeshError::OpenSurface`], [`MeshError::InconsistentOrientation`],
     /// [`MeshError::InwardOrientation`], [`MeshError::AxisOrder`]; [`HullError::OutOfRange`]
-    /// for a scale not > 0 or a non-finite origin.
+    /// for a scale that is zero or not finite (a negative scale mirrors its axis, as a
+    /// reversed axis does) or a non-finite origin.
     pub fn from_triangles(
         triangles: &[[[f64; 3]; 3]],
         options: &MeshOptions,
@@ -115,7 +107,14 @@ impl HullMesh {
             return Err(MeshError::AxisOrder(options.axes).into());
         }
         for (k, name) in ["scale[0]", "scale[1]", "scale[2]"].into_iter().enumerate() {
-            positive(name, options.scale[k])?;
+            let s = options.scale[k];
+            if !(s.is_finite() && s != 0.0) {
+                return Err(HullError::OutOfRange {
+                    name,
+                    value: s,
+                    allowed: "a finite non-zero factor (negative mirrors the axis)",
+                });
+            }
         }
         for (k, name) in ["origin_m[0]", "origin_m[1]", "origin_m[2]"]
             .into_iter()
@@ -132,7 +131,8 @@ impl HullMesh {
                 s * p[i] * options.scale[k] - options.origin_m[k]
             })
         };
-        // A reflection (odd number of reversed or swapped axes) turns outward winding inward.
+        // A reflection (odd number of reversed or swapped axes and negative scales) turns
+        // outward winding inward.
         let parity = {
             let idx = options.axes.map(|a| a.index_sign().0);
             let swaps = (idx[0] > idx[1]) as u8 + (idx[0] > idx[2]) as u8 + (idx[1] > idx[2]) as u8;
@@ -140,7 +140,8 @@ impl HullMesh {
                 .axes
                 .iter()
                 .filter(|a| a.index_sign().1 < 0.0)
-                .count() as u8;
+                .count() as u8
+                + options.scale.iter().filter(|s| **s < 0.0).count() as u8;
             (swaps + flips) % 2 == 1
         };
         let mut index: HashMap<[u64; 3], u32> = HashMap::with_capacity(triangles.len() / 2 + 8);

@@ -220,6 +220,10 @@ impl Hydrostatics for HullMesh {
         self.bounding_box_m().1[2]
     }
 
+    fn keel_m(&self) -> f64 {
+        self.bounding_box_m().0[2]
+    }
+
     fn immersion(&self, surface: &FreeSurface) -> Immersion {
         let sums = self.wetted_sums(surface);
         let (s, c) = surface.heel_rad.sin_cos();

@@ -18,6 +18,13 @@ impl Hydrostatics for HullOffsets {
             .fold(f64::INFINITY, f64::min)
     }
 
+    fn keel_m(&self) -> f64 {
+        self.stations()
+            .iter()
+            .map(|s| s.points[0].0)
+            .fold(f64::INFINITY, f64::min)
+    }
+
     fn immersion(&self, surface: &FreeSurface) -> Immersion {
         let (s, c) = surface.heel_rad.sin_cos();
         let normal = (-s, c);

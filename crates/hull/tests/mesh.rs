@@ -262,13 +262,17 @@ fn every_malformed_mesh_gets_its_typed_error() {
         MeshError::Read { .. }
     ));
     let binary = binary_stl(&good);
-    assert!(matches!(
+    assert_eq!(
         mesh_error(HullMesh::from_stl_bytes(
             &binary[..binary.len() - 30],
             &opts
         )),
-        MeshError::Read { .. }
-    ));
+        MeshError::FacetCount {
+            header_facets: good.len() as u32,
+            data_facets: good.len() as u64 - 1,
+            extra_bytes: 20
+        }
+    );
     assert!(matches!(
         mesh_error(HullMesh::from_stl_bytes(&[0x1f, 0x8b, 1, 2, 3], &opts)),
         MeshError::Read { .. }
@@ -340,11 +344,13 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(16))]
 
     /// A rigid shift of the mesh along x and z (given as an origin, with the perpendiculars,
-    /// draught and KG moved with it) leaves GZ unchanged, calm and in a wave.
+    /// draught and KG moved with it) leaves GZ unchanged, calm and in a wave. The keel may sit
+    /// at most 0.05 T below the baseline, and a keel high above it makes Cb (with T from the
+    /// baseline) too small: dz stays within what `LoadedHull::new` accepts.
     #[test]
     fn rigid_shift_leaves_gz_unchanged(
         dx in -500.0f64..500.0,
-        dz in -20.0f64..20.0,
+        dz in -0.14f64..1.0,
         heel_deg in 1.0f64..60.0,
         bow in 2.0f64..12.0,
     ) {
@@ -356,8 +362,6 @@ proptest! {
         }).unwrap();
         let sa = LoadedHull::new(a, Perpendiculars::new(0.0, 40.0).unwrap(), 3.0, 4.0, 1025.0).unwrap();
         let sb = LoadedHull::new(shifted, Perpendiculars::new(dx, 40.0).unwrap(), 3.0 + dz, 4.0 + dz, 1025.0);
-        // A shift below the keel line is still a valid geometry; the draught must stay > 0.
-        prop_assume!(sb.is_ok());
         let sb = sb.unwrap();
         let phi = heel_deg.to_radians();
         let (ga, gb) = (sa.gz_m(phi, None).unwrap(), sb.gz_m(phi, None).unwrap());

@@ -22,6 +22,10 @@
 //! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
 //! type has an `OutOfRange { name, value, allowed }` variant and converts from it.
 //!
+//! With the `serde` feature, the module `exact_length` holds the serde helpers that read
+//! a fixed-length array of numbers and refuse any other length (`exact_length::array`,
+//! `option_array`, `option_rows`).
+//!
 //! The physical constants g ([`GRAVITY_M_S2`]) and ρ of sea water
 //! ([`SEA_WATER_DENSITY_KG_M3`]) live here too, so no layer repeats them.
 //!
@@ -44,6 +48,8 @@
 
 mod constants;
 mod error;
+#[cfg(feature = "serde")]
+pub mod exact_length;
 mod finite_difference;
 mod levenberg_marquardt;
 mod lyapunov;

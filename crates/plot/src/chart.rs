@@ -11,6 +11,101 @@ use plotters::style::FontStyle;
 
 use crate::PlotError;
 
+/// A curve with at most this many finite points is sparse: its points get markers.
+const SPARSE_POINTS: usize = 20;
+
+/// A tick label for a logarithmic axis: three significant digits at most, in plain decimals
+/// from 0.01 to 1000 and as `1e-4` or `2.5e-5` beyond, so that a tick the log scale computes
+/// as 9.999999999999999e-5 reads `1e-4`.
+fn log_tick_label(value: f64) -> String {
+    if !(value.is_finite() && value > 0.0) {
+        return format!("{value}");
+    }
+    let mut exponent = value.log10().floor() as i32;
+    let mut mantissa = (value / 10f64.powi(exponent) * 100.0).round() / 100.0;
+    if mantissa >= 10.0 {
+        mantissa /= 10.0;
+        exponent += 1;
+    } else if mantissa < 1.0 {
+        mantissa *= 10.0;
+        exponent -= 1;
+    }
+    let trim = |text: String| {
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            text
+        }
+    };
+    if (-2..=3).contains(&exponent) {
+        let decimals = (2 - exponent).max(0) as usize;
+        trim(format!("{:.decimals$}", mantissa * 10f64.powi(exponent)))
+    } else {
+        format!("{}e{exponent}", trim(format!("{mantissa:.2}")))
+    }
+}
+
+/// The shape of the point markers of a sparse curve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Marker {
+    Disc,
+    Triangle,
+    Square,
+    Diamond,
+}
+
+impl Marker {
+    /// The marker's outline in pixels about its point (a filled polygon, so that every shape
+    /// is one element type, in the plot and in the legend).
+    fn outline(self) -> Vec<(i32, i32)> {
+        match self {
+            Marker::Disc => vec![
+                (-2, -5),
+                (2, -5),
+                (5, -2),
+                (5, 2),
+                (2, 5),
+                (-2, 5),
+                (-5, 2),
+                (-5, -2),
+            ],
+            Marker::Triangle => vec![(0, -6), (5, 4), (-5, 4)],
+            Marker::Square => vec![(-4, -4), (4, -4), (4, 4), (-4, 4)],
+            Marker::Diamond => vec![(0, -6), (5, 0), (0, 6), (-5, 0)],
+        }
+    }
+}
+
+/// How one curve is drawn, so that curves that overlap stay distinct: the first of several
+/// is wide and drawn first (it shows as a band around, and through the gaps of, a curve on
+/// top of it), the later ones are thin and dashed, each with its own dash, and a sparse curve
+/// carries markers of its own shape.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct CurveStyle {
+    width: u32,
+    /// Dash length and gap, px; `None` is a solid line.
+    dash: Option<(u32, u32)>,
+    marker: Option<Marker>,
+}
+
+impl CurveStyle {
+    /// The style of curve `index` of `count` with `points` finite points.
+    fn of(index: usize, count: usize, points: usize) -> Self {
+        const DASHES: [(u32, u32); 3] = [(12, 6), (4, 4), (18, 5)];
+        const MARKERS: [Marker; 4] = [
+            Marker::Disc,
+            Marker::Triangle,
+            Marker::Square,
+            Marker::Diamond,
+        ];
+        Self {
+            width: if index == 0 && count > 1 { 5 } else { 2 },
+            dash: (index >= 1).then(|| DASHES[(index - 1) % DASHES.len()]),
+            marker: (points <= SPARSE_POINTS).then(|| MARKERS[index % MARKERS.len()]),
+        }
+    }
+}
+
 /// One curve of a chart.
 #[derive(Debug, Clone)]
 pub struct Series {
@@ -18,7 +113,8 @@ pub struct Series {
     pub name: String,
     /// (x, y) points in plotting order.
     pub points: Vec<(f64, f64)>,
-    /// Draw dashed-looking markers instead of a solid line.
+    /// Draw point markers only, no line (a curve that is not so marked gets a line, and
+    /// point markers too when it has at most 20 points).
     pub markers: bool,
 }
 
@@ -210,7 +306,7 @@ impl LineChart {
         let chart = frame(root, &self.title, caption_px)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
-        self.finish(chart, &|_| true)
+        self.finish(chart, &|_| true, None)
     }
 
     /// The same chart with a logarithmic y axis over the positive values.
@@ -236,45 +332,84 @@ impl LineChart {
         let chart = frame(root, "the tails, log scale", caption_px)
             .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
             .map_err(err)?;
-        self.finish(chart, &|y| y > 0.0)
+        self.finish(chart, &|y| y > 0.0, Some(&|y: &f64| log_tick_label(*y)))
     }
 
     fn finish<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
         &self,
         mut chart: ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
         keep: &dyn Fn(f64) -> bool,
+        y_labels: Option<&dyn Fn(&f64) -> String>,
     ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
     {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("{e:?}");
-        chart
-            .configure_mesh()
-            .x_desc(&self.x_label)
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+            .axis_desc_style(("sans-serif", 16));
+        if let Some(format) = y_labels {
+            mesh.y_label_formatter(format);
+        }
+        mesh.draw().map_err(err)?;
+        let count = self.series.len();
         for (i, s) in self.series.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
-            let points = s
+            let points: Vec<(f64, f64)> = s
                 .points
                 .iter()
                 .copied()
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && keep(*y));
-            let drawn = if s.markers {
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && keep(*y))
+                .collect();
+            if s.markers {
                 chart
-                    .draw_series(points.map(|p| Circle::new(p, 2, color.filled())))
+                    .draw_series(points.iter().map(|p| Circle::new(*p, 2, color.filled())))
                     .map_err(err)?
-            } else {
-                chart
-                    .draw_series(LineSeries::new(points, color.stroke_width(2)))
-                    .map_err(err)?
+                    .label(s.name.clone())
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+                continue;
+            }
+            let style = CurveStyle::of(i, count, points.len());
+            let line = color.stroke_width(style.width);
+            let drawn = match style.dash {
+                None => chart
+                    .draw_series(LineSeries::new(points.iter().copied(), line))
+                    .map_err(err)?,
+                Some((dash, gap)) => chart
+                    .draw_series(DashedLineSeries::new(
+                        points.iter().copied(),
+                        dash,
+                        gap,
+                        line,
+                    ))
+                    .map_err(err)?,
             };
+            // The legend shows the line as drawn: solid or in two dashes, with the marker.
+            let (first, second) = match style.dash {
+                None => ((0, 10), (10, 22)),
+                Some(_) => ((0, 8), (13, 22)),
+            };
+            // A curve without markers gets a degenerate outline on its own line: invisible.
+            let outline = style.marker.map_or_else(
+                || vec![(11, 0); 3],
+                |m| m.outline().into_iter().map(|(a, b)| (a + 11, b)).collect(),
+            );
             drawn.label(s.name.clone()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(first.0, 0), (first.1, 0)], line)
+                    + PathElement::new(vec![(second.0, 0), (second.1, 0)], line)
+                    + Polygon::new(outline.clone(), color.filled())
             });
+            if let Some(m) = style.marker {
+                let outline = m.outline();
+                chart
+                    .draw_series(points.iter().map(|p| {
+                        EmptyElement::at(*p) + Polygon::new(outline.clone(), color.filled())
+                    }))
+                    .map_err(err)?;
+            }
         }
         chart
             .configure_series_labels()
@@ -291,6 +426,7 @@ impl LineChart {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::output_path::tests::scratch;
     use proptest::prelude::*;
 
     fn chart(points: Vec<(f64, f64)>) -> LineChart {
@@ -300,12 +436,6 @@ mod tests {
             y_label: "y (m)".into(),
             series: vec![Series::line("a", points)],
         }
-    }
-
-    fn scratch(name: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("pararoll-plot-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        dir
     }
 
     #[test]
@@ -351,6 +481,84 @@ mod tests {
             PlotError::Draw { path, .. } => assert!(path.ends_with("chart.svg")),
             other => panic!("expected a draw error, got {other}"),
         }
+    }
+
+    #[test]
+    fn log_ticks_read_as_short_numbers() {
+        for (value, label) in [
+            (9.999999999999999e-5, "1e-4"),
+            (1e-4, "1e-4"),
+            (1.0000000000000002e-6, "1e-6"),
+            (2.5e-5, "2.5e-5"),
+            (0.01, "0.01"),
+            (0.049999999999999996, "0.05"),
+            (1.0, "1"),
+            (0.3, "0.3"),
+            (250.0, "250"),
+            (1000.0, "1000"),
+            (1e4, "1e4"),
+            (3.0000000000000004e7, "3e7"),
+        ] {
+            assert_eq!(log_tick_label(value), label, "{value:e}");
+        }
+    }
+
+    #[test]
+    fn overlapping_curves_are_drawn_apart_and_sparse_ones_get_markers() {
+        // One curve: a plain line, markers only when sparse.
+        let single = CurveStyle::of(0, 1, 500);
+        assert_eq!((single.width, single.dash, single.marker), (2, None, None));
+        // The first of several is the wide, solid under-curve; the later ones are thin and
+        // dashed, each differently from the one before.
+        let styles: Vec<CurveStyle> = (0..5).map(|i| CurveStyle::of(i, 5, 500)).collect();
+        assert!(styles[0].width > styles[1].width && styles[0].dash.is_none());
+        for w in styles[1..].windows(2) {
+            assert!(w[0].dash.is_some() && w[0].dash != w[1].dash);
+        }
+        // Sparse curves get markers, each series its own shape.
+        let sparse: Vec<Option<Marker>> = (0..4).map(|i| CurveStyle::of(i, 4, 9).marker).collect();
+        assert!(sparse.iter().all(Option::is_some));
+        for i in 0..4 {
+            for j in i + 1..4 {
+                assert_ne!(sparse[i], sparse[j]);
+            }
+        }
+        assert_eq!(CurveStyle::of(0, 2, SPARSE_POINTS + 1).marker, None);
+    }
+
+    #[test]
+    fn a_chart_of_several_sparse_and_dense_curves_renders_with_log_labels() {
+        let dir = scratch("styles");
+        let c = LineChart {
+            title: "styles".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: (0..4)
+                .map(|k| {
+                    let n = if k % 2 == 0 { 8 } else { 200 };
+                    Series::line(
+                        format!("s{k}"),
+                        (0..n)
+                            .map(|i| {
+                                let x = f64::from(i) / f64::from(n);
+                                (x, 1e-5 * (12.0 * x).exp() * (1.0 + 0.1 * f64::from(k)))
+                            })
+                            .collect(),
+                    )
+                })
+                .collect(),
+        };
+        c.render_pdf_panels(&dir.join("styles")).unwrap();
+        let svg = std::fs::read_to_string(dir.join("styles.svg")).unwrap();
+        let labels: Vec<&str> = svg
+            .split("</text>")
+            .filter_map(|t| t.rsplit('>').next())
+            .map(str::trim)
+            .collect();
+        assert!(labels.contains(&"1e-4"), "no 1e-4 tick: {labels:?}");
+        assert!(!svg.contains("9.99999"), "an unreadable tick label");
+        assert!(svg.contains("stroke-width=\"5\""), "no wide under-curve");
+        let _ = std::fs::remove_dir_all(dir);
     }
 
     proptest! {

@@ -31,6 +31,15 @@ pub enum PlotError {
         #[source]
         source: std::io::Error,
     },
+    /// An output path this run may not write: it is an input or holds one, it is not a
+    /// directory (or not a regular file, for a file output), or it holds files no run wrote.
+    #[error("{path}: refused as an output: {reason}")]
+    OutputRefused {
+        /// The output path.
+        path: PathBuf,
+        /// Why, and what to do instead.
+        reason: String,
+    },
     /// An output path that does not end in a directory name (e.g. `/` or `..`).
     #[error("{path}: not a directory name")]
     NotADirectoryName {

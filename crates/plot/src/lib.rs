@@ -8,7 +8,11 @@
 //! - [`LineChart`] of [`Series`]: [`LineChart::render`] (one panel) and
 //!   [`LineChart::render_pdf_panels`] (a density on linear axes and with its tails on a log
 //!   axis, as p2 draws its roll PDFs, Figs 3, 6, 13–16).
-//! - [`StagedDir`]: write into a staging directory, then [`StagedDir::commit`].
+//! - [`StagedDir`]: write into a staging directory, then [`StagedDir::commit`]; it replaces
+//!   only a directory an earlier run wrote (its [`MANIFEST_NAME`] lists every entry) or an
+//!   empty one, and refuses an output that is, or contains, an input.
+//! - [`write_file_atomically`]: one output file, through a fresh temporary, never over an
+//!   input, a device, a FIFO or a link.
 //! - Every failure is a [`PlotError`] naming the file.
 //!
 //! ## Example
@@ -16,7 +20,7 @@
 //! ```
 //! use pararoll_plot::{LineChart, Series, StagedDir};
 //! let out = std::env::temp_dir().join(format!("pararoll-plot-doc-{}", std::process::id()));
-//! let staged = StagedDir::new(&out)?;
+//! let staged = StagedDir::new(&out, &[])?;
 //! let chart = LineChart {
 //!     title: "GZ curve".into(),
 //!     x_label: "heel φ (deg)".into(),
@@ -35,8 +39,10 @@
 
 mod chart;
 mod error;
+mod output_path;
 mod staged_dir;
 
 pub use chart::{LineChart, Series};
 pub use error::PlotError;
-pub use staged_dir::StagedDir;
+pub use output_path::write_file_atomically;
+pub use staged_dir::{MANIFEST_NAME, StagedDir};

@@ -1,9 +1,28 @@
 //! Exceedance risk of a Poisson process (p1 eq 1.31) and rates from censored waiting times.
 
-use statrs::distribution::{ChiSquared, ContinuousCDF};
+use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
 
 use crate::RiskError;
 use crate::error::check;
+
+/// Degrees of freedom above which [`chi_squared_quantile`] uses Wilson–Hilferty's cube-root
+/// normal approximation: statrs's incomplete-gamma series needs O(√ν) terms and never ends
+/// once ν + 1 rounds to ν (ν ≳ 9e15), so an exact quantile of a huge count would not return.
+/// At this ν the approximation agrees with the exact quantile to 1e-9 relative (tested).
+const WILSON_HILFERTY_DOF: f64 = 1e6;
+
+/// The `p` quantile of χ² with `dof` degrees of freedom: exact (statrs) up to
+/// [`WILSON_HILFERTY_DOF`], Wilson–Hilferty's ν(1 − 2/(9ν) + z_p √(2/(9ν)))³ above.
+fn chi_squared_quantile(dof: f64, p: f64) -> Result<f64, RiskError> {
+    if dof > WILSON_HILFERTY_DOF {
+        let h = 2.0 / (9.0 * dof);
+        let z = Normal::standard().inverse_cdf(p);
+        return Ok(dof * (1.0 - h + z * h.sqrt()).powi(3));
+    }
+    Ok(ChiSquared::new(dof)
+        .map_err(|e| RiskError::Fit(e.to_string()))?
+        .inverse_cdf(p))
+}
 
 /// pr(loss) = pr(N ≥ 1) = 1 − e^{−λT} for a rate `rate_per_h` (1/h, ≥ 0) over `exposure_h`
 /// hours (≥ 0) (p1 eq 1.31).
@@ -106,15 +125,9 @@ impl RateEstimate {
         let lower = if events == 0 {
             0.0
         } else {
-            ChiSquared::new(2.0 * d)
-                .map_err(|e| RiskError::Fit(e.to_string()))?
-                .inverse_cdf(0.5 * alpha)
-                / (2.0 * exposure)
+            chi_squared_quantile(2.0 * d, 0.5 * alpha)? / (2.0 * exposure)
         };
-        let upper = ChiSquared::new(2.0 * d + 2.0)
-            .map_err(|e| RiskError::Fit(e.to_string()))?
-            .inverse_cdf(1.0 - 0.5 * alpha)
-            / (2.0 * exposure);
+        let upper = chi_squared_quantile(2.0 * d + 2.0, 1.0 - 0.5 * alpha)? / (2.0 * exposure);
         Ok(Self {
             rate_per_h: d / exposure,
             lower_per_h: lower,
@@ -176,4 +189,45 @@ pub fn paper_corrected_risk(
 /// Mean waiting time τ = 1/λ, h (infinite for λ = 0).
 pub fn mean_waiting_time_h(rate_per_h: f64) -> f64 {
     1.0 / rate_per_h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wilson_hilferty_agrees_with_the_exact_quantile_where_it_takes_over() {
+        for p in [0.005, 0.025, 0.5, 0.975, 0.995] {
+            let exact = ChiSquared::new(WILSON_HILFERTY_DOF).unwrap().inverse_cdf(p);
+            let h = 2.0 / (9.0 * WILSON_HILFERTY_DOF);
+            let z = Normal::standard().inverse_cdf(p);
+            let approx = WILSON_HILFERTY_DOF * (1.0 - h + z * h.sqrt()).powi(3);
+            assert!(
+                (approx / exact - 1.0).abs() < 1e-9,
+                "p = {p}: exact {exact}, Wilson–Hilferty {approx}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_huge_count_returns_its_interval() {
+        // Python's `rate_from_counts(2**64 - 1, 1.0)` never returned before the approximation.
+        let r = RateEstimate::from_counts(usize::MAX, 1.0, 0.95).unwrap();
+        let d = usize::MAX as f64;
+        assert_eq!(r.rate_per_h, d);
+        assert!(r.lower_per_h < d && d < r.upper_per_h, "{r:?}");
+        // Half-widths of ≈ 1.96 √d, the normal limit of the Poisson interval.
+        let half = 1.959_963_984_540_054 * d.sqrt();
+        assert!(((d - r.lower_per_h) / half - 1.0).abs() < 1e-3, "{r:?}");
+        assert!(((r.upper_per_h - d) / half - 1.0).abs() < 1e-3, "{r:?}");
+    }
+
+    #[test]
+    fn counts_either_side_of_the_switch_give_continuous_bounds() {
+        let n = (WILSON_HILFERTY_DOF / 2.0) as usize;
+        let below = RateEstimate::from_counts(n - 1, 1.0, 0.95).unwrap();
+        let above = RateEstimate::from_counts(n, 1.0, 0.95).unwrap();
+        assert!(((above.upper_per_h - below.upper_per_h) - 1.0).abs() < 1e-2);
+        assert!(((above.lower_per_h - below.lower_per_h) - 1.0).abs() < 1e-2);
+    }
 }

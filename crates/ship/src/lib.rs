@@ -60,7 +60,10 @@ pub use error::ShipError;
 pub use mathieu::{DampedMathieu, FloquetMultipliers};
 pub use outcome::{RollOutcome, run_to_outcome};
 pub use pendulum::ParametricPendulum;
-pub use roll::{DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel};
+pub use roll::{
+    DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel, TABLE_ZERO_TOLERANCE,
+    check_gz_table,
+};
 pub use shaping_filter::ShapingFilter;
 pub use spring_pendulum::{
     ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,

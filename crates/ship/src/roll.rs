@@ -67,19 +67,63 @@ fn interpolate(x: &[f64], y: &[f64], v: f64) -> f64 {
 }
 
 fn check_table(name: &'static str, x: &[f64], y: &[f64]) -> Result<(), ShipError> {
-    let ok = x.len() == y.len()
-        && x.len() >= 2
-        && x.iter().chain(y).all(|v| v.is_finite())
-        && x.windows(2).all(|w| w[1] > w[0]);
-    if ok {
-        Ok(())
-    } else {
+    let bad = |value: f64, allowed: &'static str| {
         Err(ShipError::OutOfRange {
             name,
-            value: x.len() as f64,
-            allowed: "a table of >= 2 finite points with strictly increasing abscissae",
+            value,
+            allowed,
         })
+    };
+    if x.len() != y.len() || x.len() < 2 {
+        return bad(
+            x.len() as f64,
+            "a table of >= 2 points, as many values as abscissae",
+        );
     }
+    if let Some(v) = x.iter().chain(y).find(|v| !v.is_finite()) {
+        return bad(*v, "finite abscissae and values");
+    }
+    if let Some(w) = x.windows(2).find(|w| !(w[1] > w[0])) {
+        return bad(
+            w[1],
+            "strictly increasing abscissae (no repeated or falling entry)",
+        );
+    }
+    Ok(())
+}
+
+/// Largest |GZ(0)| (in the table's units: GZ/GM, or m) a restoring table may have.
+pub const TABLE_ZERO_TOLERANCE: f64 = 1e-6;
+
+/// Checks a tabulated GZ (or GZ/GM) curve against heel: at least 2 finite points, heels
+/// strictly increasing within [−π, π] rad (±180°), and GZ(0) = 0 (the value interpolated at
+/// φ = 0, when the table spans it, within [`TABLE_ZERO_TOLERANCE`]: an upright ship has no
+/// heeling arm). `name` names the table in the caller's words.
+///
+/// # Errors
+/// [`ShipError::OutOfRange`] naming `name` and the allowed range of the first check that fails.
+pub fn check_gz_table(name: &'static str, heels_rad: &[f64], gz: &[f64]) -> Result<(), ShipError> {
+    check_table(name, heels_rad, gz)?;
+    let pi = std::f64::consts::PI;
+    if let Some(h) = heels_rad.iter().find(|h| h.abs() > pi) {
+        return Err(ShipError::OutOfRange {
+            name,
+            value: *h,
+            allowed: "heels within [-pi, pi] rad (±180°)",
+        });
+    }
+    let (first, last) = (heels_rad[0], heels_rad[heels_rad.len() - 1]);
+    if first <= 0.0 && last >= 0.0 {
+        let at_zero = interpolate(heels_rad, gz, 0.0);
+        if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
+            return Err(ShipError::OutOfRange {
+                name,
+                value: at_zero,
+                allowed: "GZ(0) = 0 within 1e-6 (an upright ship has no heeling arm)",
+            });
+        }
+    }
+    Ok(())
 }
 
 /// p2 eq 18: φ̈ + β1 φ̇ + β3 φ̇³ + ω0² GZ(φ)/GM + F(y) φ = 0 with F(y) = (ω0²/GM) ΔGM(y)
@@ -101,7 +145,9 @@ impl RollModel {
     ///
     /// # Errors
     /// [`ShipError::OutOfRange`] for negative or non-finite damping, ω0 or GM not > 0,
-    /// non-finite coefficients or invalid tables (a restoring table must start at φ = 0).
+    /// non-finite coefficients or invalid tables: a restoring table as [`check_gz_table`]
+    /// (heels strictly increasing in [0, π], GZ(0) = 0) and starting at φ = 0; a GM table
+    /// with strictly increasing elevations and ΔGM(0) = 0 (to 1e-6 m).
     pub fn new(
         beta1: f64,
         beta3: f64,
@@ -124,7 +170,7 @@ impl RollModel {
                 phi_rad,
                 gz_over_gm,
             } => {
-                check_table("restoring table", phi_rad, gz_over_gm)?;
+                check_gz_table("restoring table", phi_rad, gz_over_gm)?;
                 if phi_rad[0] != 0.0 {
                     return Err(ShipError::OutOfRange {
                         name: "restoring table",
@@ -145,7 +191,15 @@ impl RollModel {
                 }
             }
             GmVariation::Table { y_m, delta_gm_m } => {
-                check_table("gm variation table", y_m, delta_gm_m)?
+                check_table("gm variation table", y_m, delta_gm_m)?;
+                let at_zero = interpolate(y_m, delta_gm_m, 0.0);
+                if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
+                    return Err(ShipError::OutOfRange {
+                        name: "gm variation table",
+                        value: at_zero,
+                        allowed: "ΔGM(0) = 0 within 1e-6 m (no wave, no GM change; the table held at its ends must still give 0 at y = 0)",
+                    });
+                }
             }
         }
         let gm_fast = match &gm_variation {
@@ -335,4 +389,94 @@ impl<const N: usize> SdeSystem<N, 1> for RollFilterSde<'_, N> {
     fn additive(&self) -> bool {
         true
     }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with_restoring(phi_rad: Vec<f64>, gz_over_gm: Vec<f64>) -> Result<RollModel, ShipError> {
+        RollModel::new(
+            0.004,
+            4.25,
+            0.25,
+            1.965,
+            Restoring::Table {
+                phi_rad,
+                gz_over_gm,
+            },
+            GmVariation::Polynomial(vec![0.35]),
+        )
+    }
+
+    fn with_gm_table(y_m: Vec<f64>, delta_gm_m: Vec<f64>) -> Result<RollModel, ShipError> {
+        RollModel::new(
+            0.004,
+            4.25,
+            0.25,
+            1.965,
+            Restoring::OddPolynomial([1.0, 0.0, 0.0, 0.0, 0.0]),
+            GmVariation::Table { y_m, delta_gm_m },
+        )
+    }
+
+    fn allowed(r: Result<RollModel, ShipError>) -> (&'static str, &'static str) {
+        match r {
+            Err(ShipError::OutOfRange { name, allowed, .. }) => (name, allowed),
+            other => panic!("expected OutOfRange, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn restoring_tables_need_increasing_heels_within_pi_and_zero_gz_upright() {
+        assert!(with_restoring(vec![0.0, 0.5, 1.0], vec![0.0, 0.45, 0.6]).is_ok());
+        assert!(with_restoring(vec![0.0, 0.5, PI], vec![0.0, 0.45, 0.0]).is_ok());
+        // Duplicate heels.
+        let (name, why) = allowed(with_restoring(
+            vec![0.0, 0.5, 0.5, 1.0],
+            vec![0.0, 0.4, 0.5, 0.6],
+        ));
+        assert_eq!(name, "restoring table");
+        assert!(why.contains("strictly increasing"), "{why}");
+        // Heels up to 400°.
+        let (_, why) = allowed(with_restoring(
+            vec![0.0, 1.0, 400f64.to_radians()],
+            vec![0.0, 0.6, 0.1],
+        ));
+        assert!(why.contains("[-pi, pi]"), "{why}");
+        // GZ ≠ 0 at φ = 0.
+        let (_, why) = allowed(with_restoring(vec![0.0, 0.5, 1.0], vec![0.1, 0.45, 0.6]));
+        assert!(why.contains("GZ(0) = 0"), "{why}");
+        // A table that does not start at 0.
+        let (_, why) = allowed(with_restoring(vec![0.1, 0.5, 1.0], vec![0.1, 0.45, 0.6]));
+        assert!(why.contains("first heel angle of 0"), "{why}");
+    }
+
+    #[test]
+    fn a_gz_table_spanning_zero_is_interpolated_there() {
+        let pi = PI;
+        // Through zero between two points: accepted.
+        assert!(check_gz_table("t", &[-0.5, 0.5], &[-0.4, 0.4]).is_ok());
+        // Off by 0.1 at zero.
+        assert!(check_gz_table("t", &[-0.5, 0.5], &[-0.3, 0.5]).is_err());
+        // Not spanning zero: the fit through the origin takes care of GZ(0).
+        assert!(check_gz_table("t", &[0.1, 0.5], &[0.1, 0.4]).is_ok());
+        assert!(check_gz_table("t", &[-pi, 0.0, pi], &[0.0, 0.0, 0.0]).is_ok());
+        assert!(check_gz_table("t", &[0.0, 3.2], &[0.0, 0.0]).is_err());
+        assert!(check_gz_table("t", &[0.0, f64::NAN], &[0.0, 0.0]).is_err());
+        assert!(check_gz_table("t", &[0.0], &[0.0]).is_err());
+        assert!(check_gz_table("t", &[0.0, 1.0], &[0.0]).is_err());
+    }
+
+    #[test]
+    fn gm_tables_need_increasing_elevations_and_zero_change_at_zero() {
+        assert!(with_gm_table(vec![-2.0, 2.0], vec![0.5, -0.5]).is_ok());
+        let (name, why) = allowed(with_gm_table(vec![-2.0, -2.0, 2.0], vec![0.5, 0.4, -0.5]));
+        assert_eq!(name, "gm variation table");
+        assert!(why.contains("strictly increasing"), "{why}");
+        let (_, why) = allowed(with_gm_table(vec![1.0, 2.0], vec![0.5, -0.5]));
+        assert!(why.contains("ΔGM(0) = 0"), "{why}");
+    }
+
+    use std::f64::consts::PI;
 }

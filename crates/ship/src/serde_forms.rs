@@ -71,8 +71,11 @@ validated_table!(SpringDoublePendulum, SpringDoublePendulum::validated, {
     mass_kg: f64,
     stiffness_n_m: f64,
     heave_damping: f64,
+    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
     pendulum_mass_kg: [f64; 2],
+    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
     length_m: [f64; 2],
+    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
     pendulum_damping: [f64; 2],
 });
 
@@ -101,7 +104,11 @@ struct RollTable {
     beta3: f64,
     omega0: f64,
     gm_m: f64,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "pararoll_numeric::exact_length::option_array"
+    )]
     gamma: Option<[f64; 5]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     restoring_table: Option<RestoringTable>,
@@ -232,6 +239,24 @@ mod tests {
             err(&both).contains("exactly one of `gamma`"),
             "{}",
             err(&both)
+        );
+        // Six γ for five: refused, not truncated.
+        let six = roll_toml("gamma = [1.0, 0.0, 0.0, 0.0, 0.0, 99.0]\nrho = [0.3]");
+        assert!(
+            err(&six).contains("gamma") && err(&six).contains("exactly 5"),
+            "{}",
+            err(&six)
+        );
+        // A restoring table with a repeated heel, through the serde form.
+        let repeated = roll_toml(
+            "restoring_table = { phi_rad = [0.0, 0.5, 0.5], gz_over_gm = [0.0, 0.4, 0.5] }\n\
+             rho = [0.3]",
+        );
+        assert!(
+            err(&repeated).contains("restoring table")
+                && err(&repeated).contains("strictly increasing"),
+            "{}",
+            err(&repeated)
         );
         let typo = roll_toml("gamma = [1.0, 0.0, 0.0, 0.0, 0.0]\nrho = [0.3]\nbeta_1 = 0.1");
         assert!(err(&typo).contains("beta_1"), "{}", err(&typo));

@@ -28,6 +28,10 @@ pub const TABLE_MOMENTS: [(&str, [u8; 3]); 6] = [
     ("E[X3^2]", [0, 0, 2]),
 ];
 
+/// The unit of each of [`TABLE_MOMENTS`]: X1 is roll (rad), X2 roll rate (rad/s), X3 the
+/// effective wave (m).
+pub const TABLE_MOMENT_UNITS: [&str; 6] = ["rad", "rad²", "rad/s", "rad²/s²", "m", "m²"];
+
 /// p2's start value for every moment, and its transient (p2 §4.2: RK4, dt = 0.01 s).
 const P2_START: f64 = 0.01;
 const P2_DT_S: f64 = 0.01;

@@ -7,7 +7,7 @@ use pararoll_risk::PdfFamily;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::closure_cases::{TABLE_MOMENTS, case, closure_results};
+use crate::figures::closure_cases::{TABLE_MOMENT_UNITS, TABLE_MOMENTS, case, closure_results};
 use crate::figures::p2_monte_carlo::fitted_pdf_figure;
 use crate::report::{Report, Status};
 use crate::shared_results::{Case, RollMoments};
@@ -54,7 +54,7 @@ fn quote_case(
         report.quote(
             &format!("{prefix}.{name}"),
             &format!("{name} ({})", case.method),
-            "rad, rad/s, m",
+            TABLE_MOMENT_UNITS[i],
             paper(name),
             case.moments[i],
         )?;
@@ -139,10 +139,27 @@ pub fn tables_5_6(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     ] {
         let p2s = case(res, system, "p2", 2)?;
         let ours = case(res, system, "consistent", 2)?;
-        report.section(id, title).text(&note(&ctx.p2)).text(&format!(
-            "{} equations, {} higher moments per evaluation. p2's start: {}; the relative peak-to-peak of E[X1²] over the averaging window is {:.2} (p2 too averages an oscillating solution). Consistent start: {}.",
-            p2s.equations, p2s.higher, p2s.method, p2s.oscillation, ours.method
-        ));
+        // A start that fails has its reason said once, beside its key (quote_case).
+        let p2_start = if p2s.moments[1].is_nan() {
+            String::new()
+        } else {
+            format!(
+                " p2's start: {}; the relative peak-to-peak of E[X1²] over the averaging window is {:.2} (p2 too averages an oscillating solution).",
+                p2s.method, p2s.oscillation
+            )
+        };
+        let consistent = if ours.moments[1].is_nan() {
+            String::new()
+        } else {
+            format!(" Consistent start: {}.", ours.method)
+        };
+        report
+            .section(id, title)
+            .text(&note(&ctx.p2))
+            .text(&format!(
+                "{} equations, {} higher moments per evaluation.{p2_start}{consistent}",
+                p2s.equations, p2s.higher
+            ));
         let key = id.replace('-', ".");
         let paper = |name: &str| r.p2(&format!("/{table}/closure2/{name}")).ok();
         quote_case(report, &format!("{key}.closure2"), p2s, &paper)?;
@@ -234,7 +251,10 @@ fn transient_figure(
     let mut missing: Vec<String> = Vec::new();
     for (label, case, i) in lines {
         let Some((t, states)) = case.transient.as_ref() else {
-            let note = format!("{id}, {label}: no transient to draw ({})", case.method);
+            let note = format!(
+                "{id}, {label}: no transient to draw ({})",
+                case.method.trim_start_matches("p2's start: ")
+            );
             if !missing.contains(&note) {
                 report.text_on_last(&note)?;
                 missing.push(note);
@@ -325,6 +345,9 @@ pub fn figures(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     closure_pdf_figure(ctx, report, k4)
 }
 
+/// The title of Fig 14's section when it is not drawn.
+const FIG14_TITLE: &str = "p2 Figure 14 — PDFs fitted to the closure moments";
+
 /// Fig 14: type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments, over the
 /// SDE histogram of p2-table4.
 fn closure_pdf_figure(ctx: &Context, report: &mut Report, k4: &Case) -> anyhow::Result<()> {
@@ -352,12 +375,17 @@ fn closure_pdf_figure(ctx: &Context, report: &mut Report, k4: &Case) -> anyhow::
                 Status::StandIn("type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments of the C11-class hull (the best order: it carries the 4th cumulant), over the SDE histogram".to_owned()),
             )?;
         }
-        (None, _) => report
-            .text_on_last("Fig 14 needs the Monte Carlo histogram of p2-table4; run it too.")?,
-        (_, false) => report.text_on_last(&format!(
-            "Fig 14: the 4th-order closure has no stable root ({}).",
-            k4.method
-        ))?,
+        (None, _) => {
+            report
+                .section("p2-fig14", FIG14_TITLE)
+                .text("Fig 14 needs the Monte Carlo histogram of p2-table4; run it too.");
+        }
+        (_, false) => {
+            report.section("p2-fig14", FIG14_TITLE).text(&format!(
+                "Fig 14: the 4th-order closure has no stable root ({}).",
+                k4.method
+            ));
+        }
     }
     Ok(())
 }

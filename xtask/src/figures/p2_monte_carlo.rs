@@ -15,7 +15,7 @@ use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::closure_cases::TABLE_MOMENTS;
+use crate::figures::closure_cases::{TABLE_MOMENT_UNITS, TABLE_MOMENTS};
 use crate::figures::p2_shared::{p2_filter, p2_filter_fn004, p2_restoring};
 use crate::report::{Report, Status};
 use crate::shared_results::RollMoments;
@@ -297,19 +297,20 @@ fn quote_runs(
     for (kind, runs) in kinds {
         for (i, (mean, half)) in ensemble(&runs.per).iter().enumerate() {
             let name = TABLE_MOMENTS[i].0;
+            let unit = TABLE_MOMENT_UNITS[i];
             let key = format!("p2.{id}.{kind}.{name}");
             let paper = ctx.reference.p2(&format!("/{table}/{kind}/{name}")).ok();
             report.quote(
                 &key,
                 &format!("{name}, {kind}, {fn_key}"),
-                "rad, rad/s, m",
+                unit,
                 paper,
                 *mean,
             )?;
             report.quote(
                 &format!("{key}.ci95"),
                 &format!("half-width of the 95 % interval of {name}"),
-                "",
+                unit,
                 None,
                 *half,
             )?;
@@ -384,6 +385,7 @@ pub(crate) fn fitted_pdf_figure(
         2.0 * half
     };
     let mut notes = Vec::new();
+    let mut distances = Vec::new();
     for family in families {
         let name = match family {
             PdfFamily::Type1 => "type1",
@@ -399,13 +401,7 @@ pub(crate) fn fitted_pdf_figure(
             .zip(&bars)
             .map(|(f, b)| (f - b.1).abs() * width)
             .sum();
-        report.quote(
-            &format!("{}.{name}.l1_vs_sde", id.replace('-', ".")),
-            &format!("L1 distance between the {name} PDF and the SDE histogram"),
-            "",
-            None,
-            l1,
-        )?;
+        distances.push((name, l1));
         notes.push(format!(
             "{name}: L1 distance to the histogram {l1:.3}, fit objective {:.2e}",
             fit.objective
@@ -427,6 +423,7 @@ pub(crate) fn fitted_pdf_figure(
         series,
     }
     .render_pdf_panels(&ctx.figure_stem(id))?;
+    // The section opens before its quotes, so that their rows land in this figure's table.
     report
         .section(id, &format!("p2 Figure {} — PDFs fitted to the {moments_from}, Fn = {froude}", &id[6..]))
         .text(&format!(
@@ -434,6 +431,15 @@ pub(crate) fn fitted_pdf_figure(
             notes.join("; ")
         ))
         .figure(id);
+    for (name, l1) in distances {
+        report.quote(
+            &format!("{}.{name}.l1_vs_sde", id.replace('-', ".")),
+            &format!("L1 distance between the {name} PDF and the SDE histogram"),
+            "—",
+            None,
+            l1,
+        )?;
+    }
     Ok(())
 }
 
