@@ -14,9 +14,9 @@ use pyo3::types::PyDict;
 pub const MAX_POINTS: usize = 10_000_000;
 
 /// Most points of one hull curve (`gz_curve` heels, `gm_in_wave` crests, `delta_gm_curve`
-/// elevations), each a hydrostatic solve: 10 000, the CLI's cap on the heels of a GZ curve
-/// (`pararoll hull gz`: a 0.01° step over 0–100°).
-pub const MAX_HULL_POINTS: usize = 10_000;
+/// elevations), each a hydrostatic solve: the hull crate's `MAX_CURVE_POINTS` (10 000), which
+/// the CLI's `pararoll hull gz` shares.
+pub const MAX_HULL_POINTS: usize = pararoll_hull::MAX_CURVE_POINTS;
 
 /// The shape of an array as Python prints it: `(2, 3)`, `(4,)`, `()`.
 fn shape_text(shape: &[usize]) -> String {

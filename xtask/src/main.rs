@@ -11,6 +11,8 @@ mod catalogue;
 mod context;
 mod csv_table;
 mod figures;
+#[cfg(test)]
+mod golden;
 mod record_moments;
 mod reference;
 mod report;

@@ -25,8 +25,61 @@ pub struct Options {
     pub out: Option<PathBuf>,
 }
 
-/// Runs the reproduction and returns the report (also written to disk).
+/// Builds every selected item in turn, one line each on stderr (id, status as judged from the
+/// result, seconds) under a progress bar on a terminal. An item that fails is marked in the
+/// report and the rest go on; returns the bar and the failed ids.
+fn build_items(
+    selected: &[&(&'static str, figures::Build)],
+    ctx: &Context,
+    report: &mut Report,
+) -> (ProgressBar, Vec<&'static str>) {
+    let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
+        ProgressBar::new(selected.len() as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    progress.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let mut failed = Vec::new();
+    for (id, build) in selected.iter().copied() {
+        progress.set_message(*id);
+        let started = std::time::Instant::now();
+        if let Err(e) = build(ctx, report) {
+            let reason = format!("{e:#}");
+            progress.suspend(|| eprintln!("{id}: failed: {reason}"));
+            report.mark_failed(id, &reason);
+            failed.push(*id);
+        }
+        progress.suspend(|| {
+            eprintln!(
+                "{id:<22} {:<17} {:>7.1} s",
+                report.status_word(id),
+                started.elapsed().as_secs_f64()
+            )
+        });
+        progress.inc(1);
+    }
+    (progress, failed)
+}
+
+/// Runs the reproduction and returns the report (also written to disk). An item that fails is
+/// marked in the report and the rest go on: the finished items are written, and the run then
+/// returns an error naming the failed ones.
 pub fn run(options: &Options) -> anyhow::Result<Report> {
+    let selected: Vec<_> = figures::ALL
+        .iter()
+        .filter(|(id, _)| options.only.as_deref().is_none_or(|p| id.starts_with(p)))
+        .collect();
+    if selected.is_empty() {
+        let ids: Vec<&str> = figures::ALL.iter().map(|(id, _)| *id).collect();
+        bail!(
+            "--only {:?} matches no figure; ids are: {}",
+            options.only.as_deref().unwrap_or(""),
+            ids.join(", ")
+        );
+    }
     let out = options
         .out
         .clone()
@@ -51,55 +104,13 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
     let mut report = Report::new(if options.quick { "quick" } else { "full" });
     crate::catalogue::list_all(&mut report);
 
-    let selected: Vec<_> = figures::ALL
-        .iter()
-        .filter(|(id, _)| options.only.as_deref().is_none_or(|p| id.starts_with(p)))
-        .collect();
-    if selected.is_empty() {
-        let ids: Vec<&str> = figures::ALL.iter().map(|(id, _)| *id).collect();
-        bail!(
-            "--only {:?} matches no figure; ids are: {}",
-            options.only.as_deref().unwrap_or(""),
-            ids.join(", ")
-        );
-    }
-    let progress = if std::io::stderr().is_terminal() && std::env::var_os("CI").is_none() {
-        ProgressBar::new(selected.len() as u64)
-    } else {
-        ProgressBar::hidden()
-    };
-    progress.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
     eprintln!(
         "reproducing {} items ({} mode) into {}",
         selected.len(),
         if options.quick { "quick" } else { "full" },
         ctx.out().display()
     );
-    // An item that fails is marked in the report and the rest go on: the finished items are
-    // written, and the run exits non-zero naming the failed ones.
-    let mut failed = Vec::new();
-    for (id, build) in selected {
-        progress.set_message(*id);
-        let started = std::time::Instant::now();
-        if let Err(e) = build(&ctx, &mut report) {
-            let reason = format!("{e:#}");
-            progress.suspend(|| eprintln!("{id}: failed: {reason}"));
-            report.mark_failed(id, &reason);
-            failed.push(*id);
-        }
-        // One line per item: id, status (as judged from the result), seconds.
-        progress.suspend(|| {
-            eprintln!(
-                "{id:<22} {:<17} {:>7.1} s",
-                report.status_word(id),
-                started.elapsed().as_secs_f64()
-            )
-        });
-        progress.inc(1);
-    }
+    let (progress, failed) = build_items(&selected, &ctx, &mut report);
     progress.finish_and_clear();
     report.write(ctx.out())?;
     drop(ctx);
@@ -147,6 +158,19 @@ mod tests {
             .filter(|k| !docs.contains(&format!("`{k}`")))
             .collect();
         assert!(missing.is_empty(), "undocumented keys: {missing:?}");
+        // Value stability: every number against the committed golden copy.
+        let read = |path: &std::path::Path| -> std::collections::BTreeMap<String, f64> {
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+        };
+        let golden = crate::project_root().join("xtask/golden/quick-summary.json");
+        let moved = crate::golden::differences(&read(&golden), &read(&dir.join("summary.json")));
+        assert!(
+            moved.is_empty(),
+            "the quick reproduction's numbers moved from {} (update it in the same commit and say why):
+{}",
+            golden.display(),
+            moved.join("\n")
+        );
         for f in [
             "REPORT.md",
             "summary.json",

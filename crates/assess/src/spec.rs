@@ -337,44 +337,7 @@ impl Assessment {
             (0.0..=360.0).contains(&s.heading_deg),
             "[0, 360] deg",
         )?;
-        let states = self.all_sea_states()?;
-        if states.is_empty() {
-            bail!(
-                "sea_states: give at least one [[sea_states]] or a [scatter] with a positive cell"
-            );
-        }
-        if states.len() > MAX_SEA_STATES {
-            return Err(AssessError::TooMuchWork {
-                what: "sea states ([[sea_states]] plus the scatter's cells of positive probability)",
-                requested: states.len() as f64,
-                limit: MAX_SEA_STATES as f64,
-                hint: "merge scatter cells or assess part of the scatter per run",
-            });
-        }
-        for (i, st) in states.iter().enumerate() {
-            if !matches!(st.kind.as_str(), "pm" | "jonswap" | "ittc") {
-                bail!(
-                    "sea_states[{i}].kind = \"{}\": allowed \"pm\", \"jonswap\" or \"ittc\"",
-                    st.kind
-                );
-            }
-            for (name, value) in [
-                ("hs", st.hs),
-                ("tp", st.tp),
-                ("t01", st.t01),
-                ("gamma", st.gamma),
-            ] {
-                if let Some(v) = value {
-                    check(&format!("sea_states[{i}].{name}"), v, v > 0.0, "(0, inf)")?;
-                }
-            }
-            check(
-                &format!("sea_states[{i}].probability"),
-                st.probability,
-                st.probability >= 0.0,
-                "[0, inf)",
-            )?;
-        }
+        validate_sea_states(&self.all_sea_states()?)?;
         let a = &self.analysis;
         if !(1..=8).contains(&a.closure) {
             bail!("analysis.closure = {}: allowed 1..=4", a.closure);
@@ -415,6 +378,48 @@ impl Assessment {
         )?;
         Ok(())
     }
+}
+
+/// The sea states (the `[[sea_states]]` and the scatter's cells together): at least one, at
+/// most [`MAX_SEA_STATES`], each of a known kind with positive sizes and a probability ≥ 0,
+/// named `sea_states[i]`.
+fn validate_sea_states(states: &[SeaStateSpec]) -> Result<(), AssessError> {
+    if states.is_empty() {
+        bail!("sea_states: give at least one [[sea_states]] or a [scatter] with a positive cell");
+    }
+    if states.len() > MAX_SEA_STATES {
+        return Err(AssessError::TooMuchWork {
+            what: "sea states ([[sea_states]] plus the scatter's cells of positive probability)",
+            requested: states.len() as f64,
+            limit: MAX_SEA_STATES as f64,
+            hint: "merge scatter cells or assess part of the scatter per run",
+        });
+    }
+    for (i, st) in states.iter().enumerate() {
+        if !matches!(st.kind.as_str(), "pm" | "jonswap" | "ittc") {
+            bail!(
+                "sea_states[{i}].kind = \"{}\": allowed \"pm\", \"jonswap\" or \"ittc\"",
+                st.kind
+            );
+        }
+        for (name, value) in [
+            ("hs", st.hs),
+            ("tp", st.tp),
+            ("t01", st.t01),
+            ("gamma", st.gamma),
+        ] {
+            if let Some(v) = value {
+                check(&format!("sea_states[{i}].{name}"), v, v > 0.0, "(0, inf)")?;
+            }
+        }
+        check(
+            &format!("sea_states[{i}].probability"),
+            st.probability,
+            st.probability >= 0.0,
+            "[0, inf)",
+        )?;
+    }
+    Ok(())
 }
 
 /// The most sea states one assessment may hold: each costs a filter fit and a closure solve

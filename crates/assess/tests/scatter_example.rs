@@ -27,3 +27,35 @@ fn the_ten_by_ten_scatter_example_is_the_documented_case() {
         "{path_steps} path-steps"
     );
 }
+
+/// A 60 × 60 scatter (3600 sea states, each a filter fit and a closure before its Monte Carlo)
+/// is refused before any work, with the count and the limit.
+#[test]
+fn a_scatter_beyond_the_sea_state_limit_is_refused() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let text = std::fs::read_to_string(root.join("examples/assess_scatter_10x10.toml")).unwrap();
+    let head = &text[..text.find("[scatter]").expect("the example has a [scatter]")];
+    let hs: Vec<String> = (0..60)
+        .map(|i| format!("{:.2}", 0.5 + 0.1 * i as f64))
+        .collect();
+    let t: Vec<String> = (0..60)
+        .map(|j| format!("{:.2}", 6.0 + 0.1 * j as f64))
+        .collect();
+    let row = format!("[{}]", vec!["1.0"; 60].join(", "));
+    let rows = vec![row; 60].join(",\n");
+    let scatter = format!(
+        "[scatter]\nkind = \"ittc\"\nhs_m = [{}]\nperiod_s = [{}]\nprobability = [\n{rows}\n]\n",
+        hs.join(", "),
+        t.join(", ")
+    );
+    let tail = &text[text
+        .find("[analysis]")
+        .expect("the example has an [analysis]")..];
+    let e = Assessment::from_toml_str(&format!("{head}{scatter}{tail}"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("sea states") && e.contains("3.600e3") && e.contains("1.000e3"),
+        "{e}"
+    );
+}

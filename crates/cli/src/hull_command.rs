@@ -198,8 +198,8 @@ struct SliceArgs {
     write: PathBuf,
 }
 
-/// Most heel angles one GZ curve may have (a 0.01° step over 0–100°).
-const MAX_HEELS: f64 = 10_000.0;
+/// Most heel angles one GZ curve may have (the hull crate's cap: a 0.01° step over 0–100°).
+const MAX_HEELS: f64 = pararoll_hull::MAX_CURVE_POINTS as f64;
 
 fn steps(to: f64, step: f64) -> anyhow::Result<Vec<f64>> {
     if !(to.is_finite() && to > 0.0 && to <= 180.0) {

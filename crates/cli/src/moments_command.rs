@@ -213,7 +213,7 @@ fn start_of(cfg: &MomentsConfig, notes: &mut Vec<String>) -> anyhow::Result<Star
             bail!("initial_moment, [start]: give at most one");
         }
         let note = format!(
-            "initial_moment = {v}: setting every moment to one value (p2's start) is not the moments of any distribution and sends closures of order >= 3 astray; the consistent start is used instead. For p2's start write [start] kind = \"all_moments\", value = {v}"
+            "initial_moment = {v}: setting every moment to one value (p2's start: the moments of an unphysical all-states-equal Bernoulli variable, which breaks phi -> -phi) sends closures of order >= 3 astray; the consistent start is used instead. For p2's start write [start] kind = \"all_moments\", value = {v}"
         );
         eprintln!("warning: {note}");
         notes.push(note);

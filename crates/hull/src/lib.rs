@@ -67,7 +67,8 @@ pub use fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
 pub use loaded_hull::{
-    GM_PROBE_HEEL_DEG, LoadedHull, MAX_WAVE_STEEPNESS, Perpendiculars, RegularWave,
+    GM_PROBE_HEEL_DEG, LoadedHull, MAX_CURVE_POINTS, MAX_WAVE_STEEPNESS, Perpendiculars,
+    RegularWave,
 };
 pub use loading::{Loading, Stability};
 pub use mesh::{HullMesh, MeshOptions};

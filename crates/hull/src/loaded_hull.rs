@@ -18,6 +18,23 @@ pub struct RegularWave {
     pub crest_x_m: f64,
 }
 
+/// The most points one curve of [`LoadedHull::gz_curve`] or [`LoadedHull::delta_gm_curve`] may
+/// ask for, each a hydrostatic solve: 10 000 (a 0.01° step over 0–100° of heel). The CLI and
+/// the Python package refuse larger requests with this number before any work.
+pub const MAX_CURVE_POINTS: usize = 10_000;
+
+/// Refuses more than [`MAX_CURVE_POINTS`] points in the argument `name`.
+fn check_curve_points(name: &'static str, points: usize) -> Result<(), HullError> {
+    if points > MAX_CURVE_POINTS {
+        return Err(HullError::OutOfRange {
+            name,
+            value: points as f64,
+            allowed: "at most MAX_CURVE_POINTS = 10000 points per curve",
+        });
+    }
+    Ok(())
+}
+
 /// The steepest regular wave taken, H/λ = 1/7: the limiting steepness of a Stokes wave in
 /// deep water (Michell 1893), beyond which a wave breaks. GM and GZ in waves refuse steeper.
 pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
@@ -372,12 +389,14 @@ impl<H: Hydrostatics> LoadedHull<H> {
     /// The GZ curve at heel angles `heels_rad` (each solve starts from the previous one), m.
     ///
     /// # Errors
-    /// As [`LoadedHull::gz_m`].
+    /// As [`LoadedHull::gz_m`]; [`HullError::OutOfRange`] for more than [`MAX_CURVE_POINTS`]
+    /// heels, before any solve.
     pub fn gz_curve(
         &self,
         heels_rad: &[f64],
         wave: Option<&RegularWave>,
     ) -> Result<Vec<f64>, HullError> {
+        check_curve_points("heels_rad", heels_rad.len())?;
         // Each solve starts from the previous heel's position, extrapolated linearly through
         // the one before (a secant predictor).
         let mut previous: Vec<(f64, (f64, f64))> = Vec::new();
@@ -415,13 +434,14 @@ impl<H: Hydrostatics> LoadedHull<H> {
     ///
     /// # Errors
     /// As [`LoadedHull::gz_m`], and [`HullError::OutOfRange`] for a wave length not > 0, a
-    /// non-finite elevation, or an elevation whose wave (height 2|a|) is steeper than
-    /// H/λ = 1/7.
+    /// non-finite elevation, an elevation whose wave (height 2|a|) is steeper than
+    /// H/λ = 1/7, or more than [`MAX_CURVE_POINTS`] elevations (before any solve).
     pub fn delta_gm_curve(
         &self,
         elevations_m: &[f64],
         length_m: f64,
     ) -> Result<Vec<(f64, f64)>, HullError> {
+        check_curve_points("elevations_m", elevations_m.len())?;
         let lambda = positive("length_m", length_m)?;
         let calm = self.gm_m(None)?;
         let mid = self.perpendiculars.amidships_x_m();

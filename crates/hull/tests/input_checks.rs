@@ -362,3 +362,31 @@ fn a_negative_scale_mirrors_its_axis_like_a_reversed_axis() {
     let e = HullMesh::from_triangles(&tris, &MeshOptions::uniform_scale(f64::NAN)).unwrap_err();
     assert!(e.to_string().contains("scale[0]"), "{e}");
 }
+
+#[test]
+fn curves_beyond_the_point_cap_are_refused_before_any_solve() {
+    let hull = LoadedHull::new(
+        box_offsets(100.0, 20.0, 30.0),
+        perp(0.0, 100.0),
+        10.0,
+        6.0,
+        1025.0,
+    )
+    .unwrap();
+    let heels = vec![0.1; pararoll_hull::MAX_CURVE_POINTS + 1];
+    assert!(matches!(
+        hull.gz_curve(&heels, None),
+        Err(HullError::OutOfRange {
+            name: "heels_rad",
+            ..
+        })
+    ));
+    assert!(matches!(
+        hull.delta_gm_curve(&heels, 100.0),
+        Err(HullError::OutOfRange {
+            name: "elevations_m",
+            ..
+        })
+    ));
+    assert_eq!(hull.gz_curve(&[0.1, 0.2], None).unwrap().len(), 2);
+}

@@ -40,6 +40,16 @@ impl StagedDir {
     /// directory (a file, a symbolic link, a device), or holds entries no earlier run wrote;
     /// [`PlotError::Io`] when the staging directory cannot be created.
     pub fn new(target: &Path, inputs: &[&Path]) -> Result<Self, PlotError> {
+        // `.` or `dir/..` name their directory only once resolved.
+        let resolved;
+        let target = if target.file_name().is_none() {
+            resolved = target
+                .canonicalize()
+                .unwrap_or_else(|_| target.to_path_buf());
+            resolved.as_path()
+        } else {
+            target
+        };
         let name = target
             .file_name()
             .ok_or_else(|| PlotError::NotADirectoryName {
@@ -293,6 +303,12 @@ mod tests {
             let e = StagedDir::new(&target, &[&config]).unwrap_err().to_string();
             assert!(e.contains("input"), "{e}");
         }
+        // `dir/..` is its directory once resolved.
+        std::fs::create_dir_all(root.join("sub")).unwrap();
+        let e = StagedDir::new(&root.join("sub").join(".."), &[&config])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("contains the input"), "{e}");
         assert_eq!(std::fs::read_to_string(&config).unwrap(), "x");
         // A plain file that is not an input.
         let file = root.join("file.txt");
@@ -333,12 +349,7 @@ mod tests {
 
     #[test]
     fn a_target_without_a_name_is_refused() {
-        for bad in ["/", ".."] {
-            let e = StagedDir::new(Path::new(bad), &[]).unwrap_err();
-            assert!(
-                matches!(e, PlotError::NotADirectoryName { .. }),
-                "{bad}: {e}"
-            );
-        }
+        let e = StagedDir::new(Path::new("/"), &[]).unwrap_err();
+        assert!(matches!(e, PlotError::NotADirectoryName { .. }), "{e}");
     }
 }

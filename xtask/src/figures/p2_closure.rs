@@ -25,9 +25,10 @@ fn note(study: &P2Study) -> String {
 
 /// [`note`] after its numbers.
 const NOTE_REST: &str = "with the 6th-order filter into p2 eq 20. Two starts. **p2's**: every moment 0.01, RK4 at \
-    0.01 s for 3000 s, the average of the last 30 % (p2 §4.2). Those numbers are not the \
-    moments of any distribution, and they break the symmetry φ → −φ of the true stationary \
-    law. **Ours (consistent)**: the moments of a Gaussian with zero means, roll variance \
+    0.01 s for 3000 s, the average of the last 30 % (p2 §4.2). They are the moments of a \
+    distribution (X1 = … = X8 = B with B ~ Bernoulli(0.01)), but an unphysical one: every \
+    state equal, it breaks the symmetry φ → −φ of the true stationary law, and it starts the \
+    filter far from its stationary covariance. **Ours (consistent)**: the moments of a Gaussian with zero means, roll variance \
     (5°)², the filter at its stationary covariance, roll independent of the filter; then the \
     closure crate's steady state: RK4 until every moment is stationary over a 300 s window \
     (relative peak-to-peak ≤ 1e-3), Newton from there and from the upright state, and the \

@@ -38,34 +38,7 @@ pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             "The question a master asks: in which seas is it dangerous? For each ITTC sea of mean period T01 and the ship's Froude number, Grim's effective wave for Lpp, its encounter spectrum in head seas, the 6th-order filter fitted to it, and the 3rd-order closed moment equations of p2 eq 20 with the C11-class hull's γ and ρ and p2's damping at Fn = 0 (kept for every speed). The spectrum goes as H1/3², so the filter gain as H1/3; the threshold is the H1/3 at which the largest growth rate of the moments about the upright state crosses zero (bisection, 0.1 %). Above it the upright state is mean-square unstable: parametric roll grows from any disturbance. A blank point is stable up to {} m. `pararoll moments threshold --config FILE` computes the same map for any ship. The closure's threshold is an estimate: on a linear oscillator with coloured parametric noise (crates/closure/tests/coloured_parametric.rs) orders 3 and 4 and stochastic averaging agree within 7 % of one another but lie 15–23 % above the Monte Carlo threshold (averaging +15 %, K = 4 +18 %, K = 3 +23 %), so the map is on the unsafe side by about that much.",
             spec.hs_max_m
         ));
-    let failed: Vec<String> = cells
-        .iter()
-        .filter_map(|c| {
-            c.failure
-                .as_ref()
-                .map(|why| format!("T01 = {} s, Fn = {}: {why}", c.t01_s, c.froude))
-        })
-        .collect();
-    if !failed.is_empty() {
-        report.text_on_last(&format!(
-            "{} of {} cells have no value because their fit or closure failed (blank here, NaN in the table): {}.",
-            failed.len(),
-            cells.len(),
-            failed.join("; ")
-        ))?;
-    }
-    let stable: Vec<String> = cells
-        .iter()
-        .filter(|c| c.failure.is_none() && c.hs_threshold_m.is_none())
-        .map(|c| format!("T01 = {} s at Fn = {}", c.t01_s, c.froude))
-        .collect();
-    if !stable.is_empty() {
-        report.text_on_last(&format!(
-            "Stable up to {} m (no threshold found, blank): {}.",
-            spec.hs_max_m,
-            stable.join("; ")
-        ))?;
-    }
+    blank_cells(report, &cells, spec.hs_max_m)?;
     let mut table = CsvTable::new().column("t01_s", t01.clone());
     let mut series = Vec::new();
     for &f in &froude {
@@ -105,5 +78,43 @@ pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     }
     .render(&ctx.figure_stem(id))?;
     report.figure_on_last(id)?;
+    Ok(())
+}
+
+/// States the map's blank cells in its section: those that failed, with their reasons, and
+/// those stable up to `hs_max_m`.
+fn blank_cells(
+    report: &mut Report,
+    cells: &[pararoll_assess::ThresholdCell],
+    hs_max_m: f64,
+) -> anyhow::Result<()> {
+    let failed: Vec<String> = cells
+        .iter()
+        .filter_map(|c| {
+            c.failure
+                .as_ref()
+                .map(|why| format!("T01 = {} s, Fn = {}: {why}", c.t01_s, c.froude))
+        })
+        .collect();
+    if !failed.is_empty() {
+        report.text_on_last(&format!(
+            "{} of {} cells have no value because their fit or closure failed (blank here, NaN in the table): {}.",
+            failed.len(),
+            cells.len(),
+            failed.join("; ")
+        ))?;
+    }
+    let stable: Vec<String> = cells
+        .iter()
+        .filter(|c| c.failure.is_none() && c.hs_threshold_m.is_none())
+        .map(|c| format!("T01 = {} s at Fn = {}", c.t01_s, c.froude))
+        .collect();
+    if !stable.is_empty() {
+        report.text_on_last(&format!(
+            "Stable up to {} m (no threshold found, blank): {}.",
+            hs_max_m,
+            stable.join("; ")
+        ))?;
+    }
     Ok(())
 }
