@@ -43,7 +43,8 @@ impl Assessment {
     /// with the first one's index when every sea state failed. A sea state that fails alone
     /// (a filter that cannot be fitted, a blown-up Monte Carlo) is listed in
     /// [`AssessmentResult::failed_sea_states`] with its stage and reason, and gives no rate or
-    /// risk: the operational rate is over the others, with the failed probability beside it.
+    /// risk of its own: the operational rate and risk are then lower bounds (the failed sea
+    /// state counted with a rate of zero), marked so, with the failed share of the weight.
     pub fn run(
         &self,
         base: &Path,
@@ -249,16 +250,24 @@ impl Assessment {
     }
 }
 
-/// The probability-weighted rate and the risk over the exposure per threshold, over the sea
-/// states that succeeded; the probability of the failed ones is reported beside it.
+/// The probability-weighted rate and the risk over the exposure per threshold. A failed sea
+/// state keeps its weight with a rate of zero, so with failures the rate and the risk are
+/// lower bounds over the whole scatter (a blown-up Monte Carlo is likely the worst state), and
+/// the failed share of the weight is given beside them.
 fn operational_risk(
     thresholds_deg: &[f64],
     exposure_h: f64,
     sea_states: &[SeaStateResult],
     failures: &[SeaStateFailure],
 ) -> Result<Vec<OperationalRisk>, AssessError> {
-    let probabilities: Vec<f64> = sea_states.iter().map(|s| s.probability).collect();
-    let missing: f64 = failures.iter().map(|f| f.probability).sum();
+    let probabilities: Vec<f64> = sea_states
+        .iter()
+        .map(|s| s.probability)
+        .chain(failures.iter().map(|f| f.probability))
+        .collect();
+    let total: f64 = probabilities.iter().sum();
+    let failed: f64 = failures.iter().map(|f| f.probability).sum();
+    let failed_fraction = if total > 0.0 { failed / total } else { 0.0 };
     thresholds_deg
         .iter()
         .enumerate()
@@ -266,13 +275,15 @@ fn operational_risk(
             let rates: Vec<f64> = sea_states
                 .iter()
                 .map(|s| s.thresholds[j].rate_per_h)
+                .chain(failures.iter().map(|_| 0.0))
                 .collect();
             let rate = scatter_rate_per_h(&probabilities, &rates)?;
             Ok(OperationalRisk {
                 threshold_deg: *deg,
                 rate_per_h: rate,
                 risk_over_exposure: probability_of_exceedance(rate, exposure_h)?,
-                failed_probability: missing,
+                failed_fraction,
+                lower_bound: !failures.is_empty(),
             })
         })
         .collect()

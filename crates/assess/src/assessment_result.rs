@@ -17,8 +17,8 @@ pub struct AssessmentResult {
     /// One entry per sea state that succeeded, in the order of the assessment (each names its
     /// index in `sea_state`).
     pub sea_states: Vec<SeaStateResult>,
-    /// The sea states that failed, each with its stage and reason: diagnosed blanks, not part
-    /// of the operational rate.
+    /// The sea states that failed, each with its stage and reason: diagnosed blanks, counted
+    /// in the operational rate with a rate of zero (see [`OperationalRisk::lower_bound`]).
     pub failed_sea_states: Vec<SeaStateFailure>,
     /// Rate and risk over the sea states weighted by their probabilities, per threshold.
     pub operational: Vec<OperationalRisk>,
@@ -203,7 +203,10 @@ pub struct OperationalRisk {
     pub rate_per_h: f64,
     /// Risk over the exposure.
     pub risk_over_exposure: f64,
-    /// Summed probability of the sea states that failed and are not in the rate: 0 when every
-    /// sea state succeeded; otherwise the rate covers only 1 − this of the scatter.
-    pub failed_probability: f64,
+    /// The share of the scatter's weight (probability) in sea states that failed: 0 when
+    /// every sea state succeeded.
+    pub failed_fraction: f64,
+    /// True when a sea state failed: it counts with a rate of zero, so the rate and the risk
+    /// are lower bounds (a blown-up Monte Carlo is likely the worst sea state).
+    pub lower_bound: bool,
 }

@@ -105,6 +105,19 @@ impl AssessCommand {
         }
         serde_json::to_writer_pretty(&mut *out, &json)?;
         writeln!(out)?;
+        // Everything is written; the exit status still says that the result is incomplete.
+        if !result.failed_sea_states.is_empty() {
+            let ids: Vec<String> = result
+                .failed_sea_states
+                .iter()
+                .map(|f| f.sea_state.to_string())
+                .collect();
+            anyhow::bail!(
+                "{} sea state(s) failed (sea_states[{}]): the operational rates and risks are lower bounds",
+                ids.len(),
+                ids.join("], sea_states[")
+            );
+        }
         Ok(())
     }
 }

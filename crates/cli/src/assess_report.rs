@@ -33,11 +33,13 @@ pub fn report_markdown(
         let missing = result
             .operational
             .first()
-            .map_or(0.0, |c| c.failed_probability);
+            .map_or(0.0, |c| c.failed_fraction);
         md.push_str(&format!(
-            "\n**{} sea state(s) failed** and are left out of the rate and the risk above, which \
-             therefore cover the scatter less a probability of {missing:.4}:\n\n",
-            result.failed_sea_states.len()
+            "\n**{} sea state(s) failed** ({:.2} % of the scatter's probability). They count with a \
+             rate of zero, so the rates and risks above are **lower bounds**; a blown-up Monte \
+             Carlo is likely the worst sea state:\n\n",
+            result.failed_sea_states.len(),
+            100.0 * missing
         ));
         for f in &result.failed_sea_states {
             md.push_str(&format!(

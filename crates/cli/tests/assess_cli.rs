@@ -256,11 +256,13 @@ fn a_failed_run_leaves_earlier_output_untouched() {
         ),
     )
     .unwrap();
+    // Everything is written, and the exit status says the result is incomplete.
     let partly = run(&one);
+    let stderr = String::from_utf8_lossy(&partly.stderr);
+    assert_eq!(partly.status.code(), Some(1), "{stderr}");
     assert!(
-        partly.status.success(),
-        "{}",
-        String::from_utf8_lossy(&partly.stderr)
+        stderr.contains("sea_states[4]") && stderr.contains("lower bounds"),
+        "{stderr}"
     );
     let v: serde_json::Value = serde_json::from_slice(&partly.stdout).unwrap();
     let failed = v["failed_sea_states"].as_array().unwrap();
@@ -269,8 +271,10 @@ fn a_failed_run_leaves_earlier_output_untouched() {
     assert_eq!(failed[0]["stage"], "filter fit");
     assert!(!failed[0]["reason"].as_str().unwrap().is_empty());
     assert_eq!(v["sea_states"].as_array().unwrap().len(), 4);
-    let missing = v["operational"][0]["failed_probability"].as_f64().unwrap();
-    assert!(missing > 0.0, "{missing}");
+    // The failed cell's share of the scatter, and a rate marked as a lower bound.
+    let missing = v["operational"][0]["failed_fraction"].as_f64().unwrap();
+    assert!(missing > 0.0 && missing < 1.0, "{missing}");
+    assert_eq!(v["operational"][0]["lower_bound"], true);
     let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
     assert!(report.contains("failed"), "{report}");
     let leftovers: Vec<_> = std::fs::read_dir(&dir)

@@ -29,9 +29,10 @@ pub struct StabilityMargin {
     pub smallest_natural_frequency_rad_s: f64,
     /// The largest natural frequency |p| over the poles, rad/s.
     pub largest_natural_frequency_rad_s: f64,
-    /// True when the best fit presses on the margin (within 1 % of a bound): the
-    /// unconstrained optimum would be a marginally stable or degenerate filter, and the fit is
-    /// the constrained one. Its spectrum outside the band then deserves a look.
+    /// True when the fit lies within 1 % of a bound of the margin: the free search's best fit
+    /// fell outside the margin (a marginally stable or degenerate filter) and this is the
+    /// constrained fit, or the free fit itself lies that close. Its spectrum outside the band
+    /// then deserves a look.
     pub at_bound: bool,
 }
 
@@ -387,7 +388,11 @@ fn search(grid: &Grid, peak: f64) -> Result<(f64, Vec<f64>, u64, usize), FilterE
     let (objective, theta) =
         best.ok_or_else(|| FilterError::Optimiser("no start converged".into()))?;
     if !objective.is_finite() {
-        return Err(FilterError::Optimiser("every start diverged".into()));
+        return Err(FilterError::Optimiser(if grid.enforce_margin {
+            "no start found a fit within the stability margin".into()
+        } else {
+            "every start diverged".into()
+        }));
     }
     Ok((objective, theta, iterations, starts))
 }

@@ -2,7 +2,9 @@
 //! imaginary axis (a zero-damped resonance outside the band, or a pole drifting to s = 0) fit
 //! to a stable filter that keeps the margin, with every pole strictly in the left half-plane.
 
-use pararoll_filter::{FitOptions, LinearFilter, MIN_POLE_DAMPING_RATIO, fit_filter, poles_of};
+use pararoll_filter::{
+    FitOptions, LinearFilter, MIN_POLE_DAMPING_RATIO, POLE_FREQUENCY_RANGE, fit_filter, poles_of,
+};
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 use proptest::prelude::*;
 
@@ -25,6 +27,15 @@ fn check_fit(t01_s: f64, froude: f64, heading_rad: f64) {
         .unwrap_or_else(|e| panic!("T01 {t01_s} s, Fn {froude}, heading {heading_rad}: {e}"));
     assert!(fit.filter.poles().iter().all(|p| p.re < 0.0));
     assert!(fit.margin.smallest_damping_ratio >= MIN_POLE_DAMPING_RATIO);
+    // The frequency half of the margin, against the band's upper edge.
+    let hi = fit.band_rad_s.1;
+    for p in fit.filter.poles() {
+        let w = p.natural_frequency_rad_s();
+        assert!(
+            w >= hi / POLE_FREQUENCY_RANGE && w <= hi * POLE_FREQUENCY_RANGE,
+            "|p| = {w} rad/s against a band up to {hi} rad/s"
+        );
+    }
     // The companion-matrix roots of the published coefficients agree: the filter survives a
     // round trip through its coefficients (e.g. a TOML file read by `pararoll simulate`).
     assert!(poles_of(fit.filter.alpha()).iter().all(|p| p.re < 0.0));

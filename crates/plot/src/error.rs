@@ -40,6 +40,15 @@ pub enum PlotError {
         /// Why, and what to do instead.
         reason: String,
     },
+    /// The run's output could not be put in place; it is kept in its staging directory.
+    #[error("{source}; this run's output is kept in {staging}")]
+    OutputKept {
+        /// Where the output is.
+        staging: PathBuf,
+        /// Why it could not be put in place.
+        #[source]
+        source: Box<PlotError>,
+    },
     /// An output path that does not end in a directory name (e.g. `/` or `..`).
     #[error("{path}: not a directory name")]
     NotADirectoryName {

@@ -16,6 +16,19 @@ fn resolved(path: &Path) -> PathBuf {
             .map(|d| d.join(path))
             .unwrap_or_else(|_| path.to_path_buf())
     };
+    // `.` and `..` lexically first, so that `new/../data` names `data` even while `new` does
+    // not exist.
+    let mut lexical = PathBuf::new();
+    for part in absolute.components() {
+        match part {
+            std::path::Component::ParentDir => {
+                lexical.pop();
+            }
+            std::path::Component::CurDir => {}
+            other => lexical.push(other),
+        }
+    }
+    let absolute = lexical;
     let mut head = absolute.clone();
     let mut tail = Vec::new();
     loop {
@@ -228,6 +241,15 @@ pub(crate) mod tests {
             resolved(&deep),
             root.canonicalize().unwrap().join("a").join("b")
         );
+        // Through a directory that does not exist yet and back out of it.
+        let data = root.join("data");
+        std::fs::create_dir(&data).unwrap();
+        let roundabout = root.join("new").join("..").join("data");
+        assert_eq!(resolved(&roundabout), data.canonicalize().unwrap());
+        let e = refuse_inputs(&roundabout, &[&data])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is the input"), "{e}");
         let _ = std::fs::remove_dir_all(root);
     }
 }

@@ -40,7 +40,10 @@ impl StagedDir {
     /// directory (a file, a symbolic link, a device), or holds entries no earlier run wrote;
     /// [`PlotError::Io`] when the staging directory cannot be created.
     pub fn new(target: &Path, inputs: &[&Path]) -> Result<Self, PlotError> {
-        // `.` or `dir/..` name their directory only once resolved.
+        // `link/` would follow the link: the components drop a trailing slash. `.` or
+        // `dir/..` name their directory only once resolved.
+        let normalised: PathBuf = target.components().collect();
+        let target = normalised.as_path();
         let resolved;
         let target = if target.file_name().is_none() {
             resolved = target
@@ -77,55 +80,87 @@ impl StagedDir {
         &self.staging
     }
 
-    /// Writes the manifest and replaces the target with the staged directory: an old target
-    /// (checked again to be replaceable: empty or holding only what its manifest lists) is
-    /// renamed to a fresh sibling name, the staged one renamed into place, and the old one
-    /// removed.
+    /// Writes the manifest and puts the staged output in place of the target:
+    /// - no target: the staged directory is renamed to it;
+    /// - an empty directory (the user's, e.g. a mounted volume): the staged entries are moved
+    ///   into it, so the directory itself, its owner and its mode stay;
+    /// - an earlier run's output (checked again: nothing in it beyond its manifest): it is
+    ///   renamed to a fresh sibling name, the staged one renamed into place, and the old one
+    ///   removed only if it still holds nothing beyond its manifest (else it is kept, and
+    ///   said so).
+    ///
+    /// Whatever fails, the run's output is never thrown away: the error names the staging
+    /// directory that holds it.
     ///
     /// # Errors
-    /// [`PlotError::OutputRefused`] when the target gained foreign entries during the run
-    /// (the staged output is then left beside it, under its staging name, and said so);
+    /// [`PlotError::OutputKept`], naming where this run's output is kept, around
+    /// [`PlotError::OutputRefused`] when the target gained foreign entries during the run, or
     /// [`PlotError::Io`] when a rename fails (the old output is then restored if it was
     /// moved).
     pub fn commit(mut self) -> Result<PathBuf, PlotError> {
-        write_manifest(&self.staging)?;
-        if let Err(e) = check_replaceable(&self.target) {
-            // Keep what the run made: the user decides.
-            self.committed = true;
-            return Err(PlotError::OutputRefused {
-                path: self.target.clone(),
-                reason: format!(
-                    "{e}; this run's output is kept in {}",
-                    self.staging.display()
-                ),
-            });
+        // From here on the staging directory is kept whatever happens.
+        self.committed = true;
+        let kept = |e: PlotError, staging: &Path| PlotError::OutputKept {
+            staging: staging.to_path_buf(),
+            source: Box::new(e),
+        };
+        write_manifest(&self.staging).map_err(|e| kept(e, &self.staging))?;
+        check_replaceable(&self.target).map_err(|e| kept(e, &self.staging))?;
+        let placed = match std::fs::symlink_metadata(&self.target) {
+            Err(_) => std::fs::rename(&self.staging, &self.target)
+                .map_err(PlotError::io("writing", &self.target)),
+            Ok(_) if entries(&self.target).is_ok_and(|e| e.is_empty()) => self.fill_empty_target(),
+            Ok(_) => self.swap_with_earlier_output(),
+        };
+        placed.map_err(|e| kept(e, &self.staging))?;
+        Ok(self.target.clone())
+    }
+
+    /// Moves the staged entries into the empty target directory, then removes the staging
+    /// directory.
+    fn fill_empty_target(&self) -> Result<(), PlotError> {
+        for entry in
+            std::fs::read_dir(&self.staging).map_err(PlotError::io("reading", &self.staging))?
+        {
+            let entry = entry.map_err(PlotError::io("reading", &self.staging))?;
+            let to = self.target.join(entry.file_name());
+            std::fs::rename(entry.path(), &to).map_err(PlotError::io("moving into", &to))?;
         }
-        let parent = self
-            .staging
-            .parent()
-            .unwrap_or(Path::new("."))
-            .to_path_buf();
+        std::fs::remove_dir(&self.staging).map_err(PlotError::io("removing", &self.staging))
+    }
+
+    /// Swaps an earlier run's output for the staged one, and removes the earlier one if it
+    /// still holds only what its manifest lists.
+    fn swap_with_earlier_output(&self) -> Result<(), PlotError> {
+        let parent = self.staging.parent().unwrap_or(Path::new("."));
         let name = self
             .target
             .file_name()
             .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        let old = if std::fs::symlink_metadata(&self.target).is_ok() {
-            let old = unique_sibling(&parent, &name, "old", |p| std::fs::rename(&self.target, p))?;
-            Some(old)
-        } else {
-            None
-        };
+        let old = unique_sibling(parent, &name, "old", |p| std::fs::rename(&self.target, p))
+            .map_err(|e| PlotError::OutputRefused {
+                path: self.target.clone(),
+                reason: format!("could not move the earlier output aside: {e}"),
+            })?;
         if let Err(e) = std::fs::rename(&self.staging, &self.target) {
-            if let Some(old) = &old {
-                let _ = std::fs::rename(old, &self.target);
-            }
+            let _ = std::fs::rename(&old, &self.target);
             return Err(PlotError::io("writing", &self.target)(e));
         }
-        if let Some(old) = old {
-            let _ = std::fs::remove_dir_all(&old);
+        match check_replaceable(&old) {
+            Ok(()) => {
+                let _ = std::fs::remove_dir_all(&old);
+                Ok(())
+            }
+            // Something was written into the old output while it was being swapped: keep it.
+            Err(_) => Err(PlotError::OutputRefused {
+                path: old.clone(),
+                reason: format!(
+                    "the new output is in {}, but the earlier one gained files during the swap \
+                     and is kept here",
+                    self.target.display()
+                ),
+            }),
         }
-        self.committed = true;
-        Ok(self.target.clone())
     }
 }
 
@@ -286,10 +321,20 @@ mod tests {
             "mine"
         );
         // An empty directory is the user's invitation.
+        // It is filled in place (a mounted volume cannot be renamed): the same directory.
         let empty = root.join("empty");
         std::fs::create_dir(&empty).unwrap();
-        StagedDir::new(&empty, &[]).unwrap().commit().unwrap();
-        assert!(empty.join(MANIFEST_NAME).is_file());
+        let before = std::fs::metadata(&empty).unwrap();
+        let staged = StagedDir::new(&empty, &[]).unwrap();
+        std::fs::write(staged.path().join("result.json"), "{}").unwrap();
+        staged.commit().unwrap();
+        assert!(empty.join(MANIFEST_NAME).is_file() && empty.join("result.json").is_file());
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::MetadataExt as _;
+            assert_eq!(std::fs::metadata(&empty).unwrap().ino(), before.ino());
+        }
+        let _ = before;
         let _ = std::fs::remove_dir_all(root);
     }
 
