@@ -54,15 +54,7 @@ impl Assessment {
         let started = Instant::now();
         let a = &self.analysis;
         let states = self.all_sea_states()?;
-        let path_steps = (states.len() * a.realisations) as f64 * (a.duration_s / P2_DT_S);
-        if !(path_steps <= MAX_PATH_STEPS) {
-            return Err(AssessError::TooMuchWork {
-                what: "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
-                requested: path_steps,
-                limit: MAX_PATH_STEPS,
-                hint: "fewer sea states, realisations or a shorter analysis.duration_s",
-            });
-        }
+        let path_steps = self.path_steps(states.len())?;
         let (ship, provenance) = self.ship.roll_ship(base)?;
         let model = ship.roll_model()?;
         let total = states.len() * a.realisations;
@@ -109,27 +101,15 @@ impl Assessment {
         }
         failures.sort_by_key(|f| f.sea_state);
         if sea_states.is_empty() {
-            // Nothing to report: the first sea state's own error is the answer.
-            let first = &failures[0];
-            return Err(AssessError::SeaState {
-                index: first.sea_state,
-                source: Box::new(AssessError::Config(format!(
-                    "{} failed: {}",
-                    first.stage, first.reason
-                ))),
-            });
+            return Err(every_sea_state_failed(&failures));
         }
         let operational =
             operational_risk(&a.thresholds_deg, a.exposure_h, &sea_states, &failures)?;
         Ok(AssessmentResult {
             ship: ShipSummary {
                 restoring_from: provenance.source,
-                lpp_m: ship.lpp_m,
-                gm_m: ship.gm_m,
                 kg_m: provenance.kg_m,
-                gamma: ship.gamma,
-                rho: ship.rho.clone(),
-                omega0_rad_s: ship.omega0_rad_s(),
+                ..ShipSummary::of(&ship)
             },
             exposure_h: a.exposure_h,
             sea_states,
@@ -139,6 +119,22 @@ impl Assessment {
             monte_carlo_s,
             monte_carlo_path_steps: path_steps,
         })
+    }
+
+    /// The Monte Carlo's path-steps over `sea_states` sea states (realisations × duration /
+    /// p2's dt each), refused above [`MAX_PATH_STEPS`] before any work.
+    fn path_steps(&self, sea_states: usize) -> Result<f64, AssessError> {
+        let a = &self.analysis;
+        let path_steps = (sea_states * a.realisations) as f64 * (a.duration_s / P2_DT_S);
+        if !(path_steps <= MAX_PATH_STEPS) {
+            return Err(AssessError::TooMuchWork {
+                what: "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
+                requested: path_steps,
+                limit: MAX_PATH_STEPS,
+                hint: "fewer sea states, realisations or a shorter analysis.duration_s",
+            });
+        }
+        Ok(path_steps)
     }
 
     /// The serial part of one sea state before its Monte Carlo: the encountered effective
@@ -247,6 +243,19 @@ impl Assessment {
             histogram: mc.histogram,
             pdf,
         })
+    }
+}
+
+/// The error of a run whose every sea state failed: nothing to report, so the first sea
+/// state's own stage and reason are the answer.
+fn every_sea_state_failed(failures: &[SeaStateFailure]) -> AssessError {
+    let first = &failures[0];
+    AssessError::SeaState {
+        index: first.sea_state,
+        source: Box::new(AssessError::Config(format!(
+            "{} failed: {} (and so did every other sea state)",
+            first.stage, first.reason
+        ))),
     }
 }
 

@@ -91,6 +91,21 @@ pub struct ShipSummary {
     pub omega0_rad_s: f64,
 }
 
+impl ShipSummary {
+    /// The roll model's ship, with no restoring provenance (`restoring_from` empty, no KG).
+    pub(crate) fn of(ship: &crate::RollShip) -> Self {
+        Self {
+            restoring_from: String::new(),
+            lpp_m: ship.lpp_m,
+            gm_m: ship.gm_m,
+            kg_m: None,
+            gamma: ship.gamma,
+            rho: ship.rho.clone(),
+            omega0_rad_s: ship.omega0_rad_s(),
+        }
+    }
+}
+
 /// One sea state's results.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeaStateResult {

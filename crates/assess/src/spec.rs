@@ -298,45 +298,7 @@ impl Assessment {
     /// Checks the ranges of every numeric field before any work starts. Physical checks that
     /// need the hull (draught below the deck) are made by the layer crates.
     pub fn validate(&self) -> Result<(), AssessError> {
-        let s = &self.ship;
-        for (name, value) in [
-            ("ship.lpp_m", s.lpp_m),
-            ("ship.draught_m", s.draught_m),
-            ("ship.gm_m", s.gm_m),
-            ("ship.kg_m", s.kg_m),
-        ] {
-            if let Some(v) = value {
-                check(name, v, v > 0.0, "(0, inf) m")?;
-            }
-        }
-        if let Some(v) = s.aft_perpendicular_x_m {
-            check(
-                "ship.aft_perpendicular_x_m",
-                v,
-                v.is_finite(),
-                "any finite m",
-            )?;
-        }
-        check(
-            "ship.roll_period_s",
-            s.roll_period_s,
-            s.roll_period_s > 0.0 && s.roll_period_s <= 600.0,
-            "(0, 600] s (ships roll in 5–60 s)",
-        )?;
-        check("ship.beta1", s.beta1, s.beta1 >= 0.0, "[0, inf) 1/s")?;
-        check("ship.beta3", s.beta3, s.beta3 >= 0.0, "[0, inf) s/rad^2")?;
-        check(
-            "ship.speed_m_s",
-            s.speed_m_s,
-            s.speed_m_s >= 0.0,
-            "[0, inf) m/s",
-        )?;
-        check(
-            "ship.heading_deg",
-            s.heading_deg,
-            (0.0..=360.0).contains(&s.heading_deg),
-            "[0, 360] deg",
-        )?;
+        validate_ship(&self.ship)?;
         validate_sea_states(&self.all_sea_states()?)?;
         let a = &self.analysis;
         if !(1..=8).contains(&a.closure) {
@@ -378,6 +340,50 @@ impl Assessment {
         )?;
         Ok(())
     }
+}
+
+/// The ship's numeric fields: sizes > 0, a finite aft perpendicular, the roll period, the
+/// damping, the speed and the heading, named `ship.…`.
+fn validate_ship(s: &ShipSpec) -> Result<(), AssessError> {
+    for (name, value) in [
+        ("ship.lpp_m", s.lpp_m),
+        ("ship.draught_m", s.draught_m),
+        ("ship.gm_m", s.gm_m),
+        ("ship.kg_m", s.kg_m),
+    ] {
+        if let Some(v) = value {
+            check(name, v, v > 0.0, "(0, inf) m")?;
+        }
+    }
+    if let Some(v) = s.aft_perpendicular_x_m {
+        check(
+            "ship.aft_perpendicular_x_m",
+            v,
+            v.is_finite(),
+            "any finite m",
+        )?;
+    }
+    check(
+        "ship.roll_period_s",
+        s.roll_period_s,
+        s.roll_period_s > 0.0 && s.roll_period_s <= 600.0,
+        "(0, 600] s (ships roll in 5–60 s)",
+    )?;
+    check("ship.beta1", s.beta1, s.beta1 >= 0.0, "[0, inf) 1/s")?;
+    check("ship.beta3", s.beta3, s.beta3 >= 0.0, "[0, inf) s/rad^2")?;
+    check(
+        "ship.speed_m_s",
+        s.speed_m_s,
+        s.speed_m_s >= 0.0,
+        "[0, inf) m/s",
+    )?;
+    check(
+        "ship.heading_deg",
+        s.heading_deg,
+        (0.0..=360.0).contains(&s.heading_deg),
+        "[0, 360] deg",
+    )?;
+    Ok(())
 }
 
 /// The sea states (the `[[sea_states]]` and the scatter's cells together): at least one, at

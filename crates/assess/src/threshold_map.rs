@@ -62,8 +62,8 @@ pub struct ThresholdCell {
 }
 
 /// The most single-core seconds one map may ask for, estimated before any work from the cells
-/// and [`estimated_cell_seconds`]: half an hour (a quarter of that on 2 cores' wall clock is
-/// not promised: the estimate is per core).
+/// and [`estimated_cell_seconds`]: half an hour of one core (the cells run in parallel, so
+/// the wall time is about that over the number of cores).
 pub const MAX_MAP_ESTIMATED_S: f64 = 1800.0;
 
 /// The estimated single-core cost of one cell at closure order `order`, s, as measured on

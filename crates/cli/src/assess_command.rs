@@ -52,53 +52,10 @@ impl AssessCommand {
         let base = self.config.parent().unwrap_or(Path::new("."));
         let result = spec.run(base, Some(&tell))?;
         bar.finish_and_clear();
-        for st in result
-            .sea_states
-            .iter()
-            .filter(|s| s.filter.at_stability_margin)
-        {
-            eprintln!(
-                "warning: sea_states[{}]: the filter fit presses on its stability margin (relative L2 error {:.3}); check its spectrum",
-                st.sea_state, st.filter.relative_l2_error
-            );
-        }
-        for f in &result.failed_sea_states {
-            eprintln!(
-                "warning: sea_states[{}] failed at its {} and is left out of the operational rate: {}",
-                f.sea_state, f.stage, f.reason
-            );
-        }
+        warn_of(&result);
         let mut json = serde_json::to_value(&result)?;
         if let Some(dir) = staged.as_ref().map(StagedDir::path) {
-            let mut figures = Vec::new();
-            for (k, st) in result.sea_states.iter().enumerate() {
-                let s = st.sea_state;
-                let name = format!("sea_state_{s}_roll_pdf");
-                let title = format!(
-                    "sea state {s}: {} Hs {:?} m, roll PDF",
-                    st.kind,
-                    st.hs.unwrap_or(f64::NAN)
-                );
-                let variance = st.monte_carlo.e_x1_sq_rad2;
-                render_roll_pdf(
-                    &dir.join(&name),
-                    &title,
-                    &st.histogram,
-                    variance,
-                    st.pdf.as_ref(),
-                )
-                .with_context(|| format!("sea_states[{s}]: roll-PDF figure"))?;
-                json["sea_states"][k]["figure"] = format!("{name}.svg").into();
-                figures.push(format!("{name}.svg"));
-            }
-            std::fs::write(
-                dir.join("result.json"),
-                serde_json::to_string_pretty(&json)?,
-            )?;
-            std::fs::write(
-                dir.join("report.md"),
-                report_markdown(&result, &spec.ship, &figures),
-            )?;
+            write_out_dir(dir, &result, &spec.ship, &mut json)?;
         }
         if let Some(dir) = staged {
             dir.commit()?;
@@ -120,4 +77,65 @@ impl AssessCommand {
         }
         Ok(())
     }
+}
+
+/// Warns on stderr of each sea state whose filter fit presses on its stability margin, and of
+/// each sea state that failed.
+fn warn_of(result: &pararoll_assess::AssessmentResult) {
+    for st in result
+        .sea_states
+        .iter()
+        .filter(|s| s.filter.at_stability_margin)
+    {
+        eprintln!(
+            "warning: sea_states[{}]: the filter fit presses on its stability margin (relative L2 error {:.3}); check its spectrum",
+            st.sea_state, st.filter.relative_l2_error
+        );
+    }
+    for f in &result.failed_sea_states {
+        eprintln!(
+            "warning: sea_states[{}] failed at its {} and counts with a rate of zero (the operational rate is a lower bound): {}",
+            f.sea_state, f.stage, f.reason
+        );
+    }
+}
+
+/// Writes `--out`'s roll-PDF figures, `result.json` (`json`, given each figure's name) and
+/// `report.md` into the staging directory `dir`.
+fn write_out_dir(
+    dir: &Path,
+    result: &pararoll_assess::AssessmentResult,
+    ship: &pararoll_assess::ShipSpec,
+    json: &mut serde_json::Value,
+) -> anyhow::Result<()> {
+    let mut figures = Vec::new();
+    for (k, st) in result.sea_states.iter().enumerate() {
+        let s = st.sea_state;
+        let name = format!("sea_state_{s}_roll_pdf");
+        let title = format!(
+            "sea state {s}: {} Hs {:?} m, roll PDF",
+            st.kind,
+            st.hs.unwrap_or(f64::NAN)
+        );
+        let variance = st.monte_carlo.e_x1_sq_rad2;
+        render_roll_pdf(
+            &dir.join(&name),
+            &title,
+            &st.histogram,
+            variance,
+            st.pdf.as_ref(),
+        )
+        .with_context(|| format!("sea_states[{s}]: roll-PDF figure"))?;
+        json["sea_states"][k]["figure"] = format!("{name}.svg").into();
+        figures.push(format!("{name}.svg"));
+    }
+    std::fs::write(
+        dir.join("result.json"),
+        serde_json::to_string_pretty(&*json)?,
+    )?;
+    std::fs::write(
+        dir.join("report.md"),
+        report_markdown(result, ship, &figures),
+    )?;
+    Ok(())
 }

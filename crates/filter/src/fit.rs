@@ -311,9 +311,9 @@ fn unit_variance(alpha: &[f64], order: usize) -> Option<f64> {
 /// searched. Every pole of the result keeps the stability margin ([`MIN_POLE_DAMPING_RATIO`],
 /// [`POLE_FREQUENCY_RANGE`]): when the best fit of the free search does not, the search is
 /// run again with an infinite objective beyond the margin, and [`FilterFit::margin`] says
-/// whether the result presses on it. The poles are those of the
-/// factors themselves, so the result is never refused as unstable by rounding. Starts: natural frequencies spread around the target's peak (ratios 1.15 and
-/// 1.3 between neighbours) with damping ratios 0.05, 0.15 and 0.3, six starts in all. Each
+/// whether the result presses on it. The poles are those of the factors themselves, so the
+/// result is never refused as unstable by rounding. Starts: natural frequencies spread around
+/// the target's peak (ratios 1.15 and 1.3 between neighbours) with damping ratios 0.05, 0.15 and 0.3, six starts in all. Each
 /// start runs argmin's Nelder–Mead (≤ 4000 iterations) then a Levenberg–Marquardt polish on
 /// the residuals; the best result is kept. Deterministic.
 ///

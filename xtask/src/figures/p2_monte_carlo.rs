@@ -379,11 +379,7 @@ pub(crate) fn fitted_pdf_figure(
         .column("roll_deg", x.clone())
         .column("pdf_sde_per_deg", bars.iter().map(|p| p.1).collect());
     let mut series = vec![Series::line("SDE histogram", bars.clone())];
-    let width = if bars.len() > 1 {
-        bars[1].0 - bars[0].0
-    } else {
-        2.0 * half
-    };
+    let width = bars.get(1).map_or(2.0 * half, |b| b.0 - bars[0].0);
     let mut notes = Vec::new();
     let mut distances = Vec::new();
     for family in families {
