@@ -76,6 +76,9 @@ impl Marker {
     }
 }
 
+/// A horizontal piece of a legend sample: x from, x to, px.
+type Span = (i32, i32);
+
 /// How one curve is drawn, so that curves that overlap stay distinct: the first of several
 /// is wide and drawn first (it shows as a band around, and through the gaps of, a curve on
 /// top of it), the later ones are thin and dashed, each with its own dash, and a sparse curve
@@ -89,6 +92,21 @@ struct CurveStyle {
 }
 
 impl CurveStyle {
+    /// The legend's sample of the curve, as drawn: its two line pieces (x from, x to, px; one
+    /// solid line split in two, or two dashes) and the marker's outline in the middle (for a
+    /// curve without markers a degenerate outline on its own line: invisible).
+    fn legend(&self) -> (Span, Span, Vec<(i32, i32)>) {
+        let (first, second) = match self.dash {
+            None => ((0, 10), (10, 22)),
+            Some(_) => ((0, 8), (13, 22)),
+        };
+        let outline = self.marker.map_or_else(
+            || vec![(11, 0); 3],
+            |m| m.outline().into_iter().map(|(a, b)| (a + 11, b)).collect(),
+        );
+        (first, second, outline)
+    }
+
     /// The style of curve `index` of `count` with `points` finite points.
     fn of(index: usize, count: usize, points: usize) -> Self {
         const DASHES: [(u32, u32); 3] = [(12, 6), (4, 4), (18, 5)];
@@ -386,16 +404,7 @@ impl LineChart {
                     ))
                     .map_err(err)?,
             };
-            // The legend shows the line as drawn: solid or in two dashes, with the marker.
-            let (first, second) = match style.dash {
-                None => ((0, 10), (10, 22)),
-                Some(_) => ((0, 8), (13, 22)),
-            };
-            // A curve without markers gets a degenerate outline on its own line: invisible.
-            let outline = style.marker.map_or_else(
-                || vec![(11, 0); 3],
-                |m| m.outline().into_iter().map(|(a, b)| (a + 11, b)).collect(),
-            );
+            let (first, second, outline) = style.legend();
             drawn.label(s.name.clone()).legend(move |(x, y)| {
                 EmptyElement::at((x, y))
                     + PathElement::new(vec![(first.0, 0), (first.1, 0)], line)
