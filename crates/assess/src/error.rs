@@ -74,14 +74,4 @@ pub enum AssessError {
         /// What failed.
         source: Box<AssessError>,
     },
-    /// A cell of a map failed; which one.
-    #[error("T01 = {t01_s} s, Fn = {froude}: {source}")]
-    Cell {
-        /// Mean period, s.
-        t01_s: f64,
-        /// Froude number.
-        froude: f64,
-        /// What failed.
-        source: Box<AssessError>,
-    },
 }

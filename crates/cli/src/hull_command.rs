@@ -351,7 +351,11 @@ impl SliceArgs {
             mesh.display(),
             m.facet_count()
         );
-        write_atomically(&write, &offsets.to_csv_with_comments(&[&source]), &[&mesh])?;
+        pararoll_plot::write_file_atomically(
+            &write,
+            offsets.to_csv_with_comments(&[&source]).as_bytes(),
+            &[&mesh],
+        )?;
         serde_json::to_writer_pretty(
             &mut *out,
             &json!({
@@ -368,7 +372,7 @@ impl SliceArgs {
 /// `pararoll hull c11-standin`: writes the stand-in's offsets and prints its particulars.
 fn c11_standin_offsets(write: &std::path::Path, out: &mut dyn Write) -> anyhow::Result<()> {
     let ship = c11_standin(&C11Particulars::TABLE3)?;
-    write_atomically(write, &ship.hull().to_csv(), &[])?;
+    pararoll_plot::write_file_atomically(write, ship.hull().to_csv().as_bytes(), &[])?;
     let p = ship.particulars();
     serde_json::to_writer_pretty(
         &mut *out,
@@ -380,19 +384,4 @@ fn c11_standin_offsets(write: &std::path::Path, out: &mut dyn Write) -> anyhow::
     )?;
     writeln!(out)?;
     Ok(())
-}
-
-/// Writes `text` through a fresh temporary sibling renamed over `path` (pararoll-plot's
-/// rule), so a failure never leaves a half-written file, and refuses a `path` that is one of
-/// `inputs` or not a regular file.
-fn write_atomically(
-    path: &std::path::Path,
-    text: &str,
-    inputs: &[&std::path::Path],
-) -> anyhow::Result<()> {
-    Ok(pararoll_plot::write_file_atomically(
-        path,
-        text.as_bytes(),
-        inputs,
-    )?)
 }

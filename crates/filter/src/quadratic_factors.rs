@@ -52,39 +52,32 @@ impl QuadraticFactors {
     /// ratio −Re p/|p| (1 for a real pole) and the smallest and largest natural frequency |p|,
     /// rad/s.
     pub(crate) fn pole_extent(&self) -> (f64, f64, f64) {
-        self.poles().iter().fold(
-            (f64::INFINITY, f64::INFINITY, 0.0f64),
-            |(zeta, lo, hi), p| {
-                let w = p.re.hypot(p.im);
-                (zeta.min(-p.re / w), lo.min(w), hi.max(w))
-            },
-        )
+        // The objective asks this at every iterate of the margin-constrained search: the
+        // factors' roots one pair at a time, with nothing allocated or sorted.
+        self.a
+            .iter()
+            .zip(&self.b)
+            .flat_map(|(&a, &b)| factor_roots(a, b))
+            .fold(
+                (f64::INFINITY, f64::INFINITY, 0.0f64),
+                |(zeta, lo, hi), p| {
+                    let w = p.re.hypot(p.im);
+                    (zeta.min(-p.re / w), lo.min(w), hi.max(w))
+                },
+            )
     }
 
     /// The roots of every factor, each from its own quadratic (not from the multiplied-out
-    /// polynomial), so a stable factor always gives roots with negative real parts: a complex
-    /// pair −a/2 ± i√(b − a²/4), or real roots −(a + √(a² − 4b))/2 and b over it. Sorted as
-    /// [`crate::poles_of`] sorts (imaginary part, then real part).
+    /// polynomial), so a stable factor always gives roots with negative real parts
+    /// ([`factor_roots`]). Sorted as [`crate::poles_of`] sorts (imaginary part, then real
+    /// part).
     pub(crate) fn poles(&self) -> Vec<Pole> {
-        let mut poles = Vec::with_capacity(2 * self.a.len());
-        for (&a, &b) in self.a.iter().zip(&self.b) {
-            let disc = a * a - 4.0 * b;
-            if disc < 0.0 {
-                let im = 0.5 * (-disc).sqrt();
-                poles.push(Pole { re: -0.5 * a, im });
-                poles.push(Pole {
-                    re: -0.5 * a,
-                    im: -im,
-                });
-            } else {
-                let r1 = -0.5 * (a + disc.sqrt());
-                poles.push(Pole { re: r1, im: 0.0 });
-                poles.push(Pole {
-                    re: b / r1,
-                    im: 0.0,
-                });
-            }
-        }
+        let mut poles: Vec<Pole> = self
+            .a
+            .iter()
+            .zip(&self.b)
+            .flat_map(|(&a, &b)| factor_roots(a, b))
+            .collect();
         poles.sort_by(|p, q| p.im.total_cmp(&q.im).then(p.re.total_cmp(&q.re)));
         poles
     }
@@ -95,6 +88,31 @@ impl QuadraticFactors {
             .iter()
             .flat_map(|w| [(2.0 * zeta * w).ln(), (w * w).ln()])
             .collect()
+    }
+}
+
+/// The roots of s² + a s + b: a complex pair −a/2 ± i√(b − a²/4), or the real roots
+/// −(a + √(a² − 4b))/2 and b over it (the second without cancellation).
+fn factor_roots(a: f64, b: f64) -> [Pole; 2] {
+    let disc = a * a - 4.0 * b;
+    if disc < 0.0 {
+        let im = 0.5 * (-disc).sqrt();
+        [
+            Pole { re: -0.5 * a, im },
+            Pole {
+                re: -0.5 * a,
+                im: -im,
+            },
+        ]
+    } else {
+        let r1 = -0.5 * (a + disc.sqrt());
+        [
+            Pole { re: r1, im: 0.0 },
+            Pole {
+                re: b / r1,
+                im: 0.0,
+            },
+        ]
     }
 }
 
