@@ -1,12 +1,12 @@
 //! Moment equations of p2 eq 20 (8 states) with restoring fitted to real container-ship lines
-//! (examples/moments_roll_dtc_c11dims.toml): generate, close, and solve from a consistent start
+//! (examples/moments_roll_c11_class.toml): generate, close, and solve from a consistent start
 //! to a stable steady state, the stability check (Jacobian eigenvalues at both roots)
 //! included — the user's path of `pararoll moments`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pararoll_closure::{RollFilterCoefficients, SteadySource, SteadyStateOptions};
 
-/// The shipped examples/moments_roll_dtc_c11dims.toml.
+/// The shipped examples/moments_roll_c11_class.toml.
 fn coefficients() -> RollFilterCoefficients {
     #[derive(serde::Deserialize)]
     struct File {
@@ -14,7 +14,7 @@ fn coefficients() -> RollFilterCoefficients {
     }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../examples/moments_roll_dtc_c11dims.toml"
+        "/../examples/moments_roll_c11_class.toml"
     );
     toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
         .unwrap()

@@ -4,7 +4,8 @@
     python python/examples/parametric_roll.py [--out DIR]
 
 Steps: p2's ITTC sea (H1/3 = 5 m, T01 = 9.99 s); the DTC's public hull lines stretched to the
-C11's Lpp, beam and draught (docs/hull.md); GM in waves and the restoring polynomials
+C11's Lpp, beam and draught and transformed by Lackenby's method to its Cb 0.562 (the C11-class
+hull of docs/hull.md); GM in waves and the restoring polynomials
 (p2 eqs 18-19); Grim's effective wave and its 6th-order filter (p2 eqs 2-11); a Monte Carlo
 of the 8-state roll SDE (p2 eq 20); closure moments (p2 eqs 13-24); the roll PDF (eq 26)
 and the Poisson risk of exceeding 20 degrees over 100 h (p1 eq 1.31). With matplotlib
@@ -35,10 +36,13 @@ def main():
     sea = pararoll.Spectrum.ittc(5.0, 9.99)
     print(f"sea: {sea}, Hs = {sea.moments()['hs_m']:.3f} m")
 
-    hull = pararoll.LoadedHull(
+    stretched = pararoll.LoadedHull(
         mesh=ROOT / "data/dtc/DTC-scaled.stl.gz", mesh_scale=DTC_TO_C11,
         lpp_m=262.0, draught_m=11.5, gm_m=1.965,
     )
+    # Sections moved along the length to the C11's fullness (LCB/Lpp kept).
+    hull, form = stretched.transformed(0.562, gm_m=1.965)
+    print(f"Lackenby: Cb {form['before']['cb']:.3f} -> {form['after']['cb']:.3f}")
     p = hull.particulars()
     print(f"hull: Lpp {p['lpp_m']:.1f} m, B {p['beam_m']:.1f} m, Cb {p['cb']:.3f}, GM {p['gm_m']:.3f} m")
     crests = np.linspace(0.0, 262.0, 27)

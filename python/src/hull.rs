@@ -1,13 +1,14 @@
 //! `pararoll.LoadedHull`: a hull from offsets (CSV) or a mesh (STL) loaded to a draught and
-//! KG or GM (hull crate): particulars, GZ, GM in a regular wave (Froude–Krylov), the ΔGM curve
+//! KG or GM (hull crate): particulars, GZ, GM in a regular wave (hydrostatic pressure under the wave profile), the ΔGM curve
 //! of p2 Fig 4 and the restoring polynomials γ and ρ of p2 eqs 18–19.
 
 use std::path::PathBuf;
 
 use numpy::PyArray1;
 use pararoll_hull::{
-    Axis, DtcParticulars, HullGeometry, Loading, MeshOptions, Perpendiculars, RegularWave,
-    RestoringSampling, Stability,
+    Axis, C11Particulars, DtcParticulars, FormCoefficients, FormTarget, FormTransform,
+    HalfBodyShift, HullGeometry, Loading, MeshOptions, Perpendiculars, RegularWave,
+    RestoringSampling, SectionShift, Stability, lackenby_transform,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -34,6 +35,32 @@ fn regular_wave(length_m: f64, height_m: f64, crest_x_m: f64) -> PyResult<Regula
         height_m: non_negative("wave_height_m", height_m)?,
         crest_x_m: finite("crest_x_m", crest_x_m)?,
     })
+}
+
+/// A Lackenby shift as a dict: ``amidships_x_m`` (m) and, for ``aft`` and ``fore``,
+/// ``half_length_m`` (m), ``a`` and ``b`` of δx = L_h (1 − ξ)(a + b ξ).
+fn shift_dict<'py>(py: Python<'py>, s: &SectionShift) -> PyResult<Bound<'py, PyDict>> {
+    let half = |h: &HalfBodyShift| -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("half_length_m", h.half_length_m)?;
+        d.set_item("a", h.a)?;
+        d.set_item("b", h.b)?;
+        Ok(d)
+    };
+    let d = PyDict::new(py);
+    d.set_item("amidships_x_m", s.amidships_x_m)?;
+    d.set_item("aft", half(&s.aft)?)?;
+    d.set_item("fore", half(&s.fore)?)?;
+    Ok(d)
+}
+
+/// Cb, LCB from the AP (m) and volume (m³) as a dict.
+fn coefficients_dict<'py>(py: Python<'py>, c: &FormCoefficients) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("cb", c.cb)?;
+    d.set_item("lcb_from_ap_m", c.lcb_from_ap_m)?;
+    d.set_item("volume_m3", c.volume_m3)?;
+    Ok(d)
 }
 
 /// How a published hull's mesh file is read at full scale, with its particulars: the frame
@@ -152,6 +179,92 @@ impl MeshPreset {
             volume_m3: self.volume_m3 * rx * ry * rz,
             cb: self.cb,
         })
+    }
+
+    /// A sister hull of another fullness, as ``DtcParticulars::transformed_to`` (hull crate)
+    /// builds p2's C11-class ship from the DTC: the preset's lines transformed by Lackenby's
+    /// method (1950) to `cb` at the preset's design draught, keeping its LCB/Lpp and midship
+    /// section, then stretched affinely to `lpp_m`, `beam_m` and `draught_m` (which keeps Cb
+    /// and LCB/Lpp) and loaded to `gm_m` in sea water (1025 kg/m³). The hull's AP is at x = 0.
+    ///
+    /// Parameters
+    /// ----------
+    /// mesh : str or os.PathLike
+    ///     The preset's mesh file (the DTC's is ``data/dtc/DTC-scaled.stl.gz``).
+    /// lpp_m : float
+    ///     Target length between perpendiculars, m (> 0).
+    /// beam_m : float
+    ///     Target beam, m (> 0).
+    /// draught_m : float
+    ///     Target design draught, m (> 0).
+    /// cb : float
+    ///     Target block coefficient, in (0, 1] and within what the lines reach (a ValueError
+    ///     names ``cb`` and the reachable range otherwise).
+    /// gm_m : float
+    ///     Calm-water metacentric height, m.
+    ///
+    /// Returns
+    /// -------
+    /// tuple of (LoadedHull, dict)
+    ///     The loaded hull, and the shift in the preset's frame: ``amidships_x_m`` (m) and,
+    ///     for ``aft`` and ``fore``, ``half_length_m`` (m), ``a`` and ``b`` of
+    ///     δx = L_h (1 − ξ)(a + b ξ).
+    #[pyo3(text_signature = "($self, mesh, lpp_m, beam_m, draught_m, cb, gm_m)")]
+    #[allow(clippy::too_many_arguments)]
+    fn transformed_to<'py>(
+        &self,
+        py: Python<'py>,
+        mesh: PathBuf,
+        lpp_m: f64,
+        beam_m: f64,
+        draught_m: f64,
+        cb: f64,
+        gm_m: f64,
+    ) -> PyResult<(LoadedHull, Bound<'py, PyDict>)> {
+        let target = C11Particulars {
+            lpp_m: positive("lpp_m", lpp_m)?,
+            beam_m: positive("beam_m", beam_m)?,
+            // Not used by `transformed_to`.
+            depth_m: f64::NAN,
+            draught_m: positive("draught_m", draught_m)?,
+            cb: finite("cb", cb)?,
+            gm_m: finite("gm_m", gm_m)?,
+        };
+        // The preset's lines with its AP moved to x = 0, the frame `DtcParticulars` uses.
+        let (sx, sy, sz) = self.mesh_scale;
+        let (ox, oy, oz) = self.mesh_origin_m;
+        let options = MeshOptions {
+            axes: Axis::parse_triple(&self.mesh_axes).map_err(hull_error)?,
+            scale: [sx, sy, sz],
+            origin_m: [ox + self.ap_x_m, oy, oz],
+        };
+        let lines = DtcParticulars {
+            lpp_m: self.lpp_m,
+            beam_m: self.beam_m,
+            draught_m: self.draught_m,
+            volume_m3: self.volume_m3,
+            cb: self.cb,
+            mesh_scale: sx,
+        };
+        let source = mesh.clone();
+        let built = py.detach(move || {
+            let HullGeometry::Mesh(m) = HullGeometry::read(None, Some(&mesh), &options, "mesh")?
+            else {
+                unreachable!("a mesh path reads as a mesh");
+            };
+            lines.transformed_to(&m, &target)
+        });
+        let (ship, shift) = built.map_err(hull_error)?;
+        // The same hull behind the geometry the class holds.
+        let inner = pararoll_hull::LoadedHull::with_gm(
+            HullGeometry::Mesh(ship.hull().clone()),
+            ship.perpendiculars(),
+            ship.particulars().draught_m,
+            gm_m,
+            ship.rho_kg_m3(),
+        )
+        .map_err(hull_error)?;
+        Ok((LoadedHull { inner, source }, shift_dict(py, &shift)?))
     }
 
     fn __repr__(&self) -> String {
@@ -430,7 +543,7 @@ impl LoadedHull {
         Ok(PyArray1::from_vec(py, gz))
     }
 
-    /// GM in a regular wave for each crest position: the GM-in-waves curve (Froude–Krylov).
+    /// GM in a regular wave for each crest position: the GM-in-waves curve (hydrostatic pressure under the wave profile).
     ///
     /// Parameters
     /// ----------
@@ -542,6 +655,83 @@ impl LoadedHull {
         )?;
         d.set_item("delta_gm_m", PyArray1::from_slice(py, &fit.delta_gm_m))?;
         Ok(d)
+    }
+
+    /// Lackenby's transformation of this hull (1950; hull crate ``lackenby_transform``):
+    /// every section keeps its shape and moves along the length, the aft and fore bodies each
+    /// by its own smooth shift, so that Cb and the LCB reach their targets at this hull's
+    /// draught and perpendiculars. The new hull is loaded at the same draught, perpendiculars
+    /// and water density, with this hull's KG unless `kg_m` or `gm_m` is given.
+    ///
+    /// Parameters
+    /// ----------
+    /// cb : float
+    ///     Target block coefficient ∇/(Lpp B T), in (0, 1] and within what a shift of this
+    ///     hull reaches (a ValueError names ``cb`` and the reachable range otherwise).
+    /// lcb_from_ap_m : float, optional
+    ///     Target LCB forward of the aft perpendicular, m; None keeps this hull's LCB/Lpp.
+    /// parallel_middle_body_added_m : float, default 0.0
+    ///     Parallel middle body to insert amidships, m (≥ 0; the hull must be prismatic where
+    ///     it crosses amidships).
+    /// kg_m : float, optional
+    ///     KG of the new hull, m; give at most one of `kg_m` and `gm_m`.
+    /// gm_m : float, optional
+    ///     Calm-water GM of the new hull, m.
+    ///
+    /// Returns
+    /// -------
+    /// tuple of (LoadedHull, dict)
+    ///     The transformed hull, and ``before`` and ``after`` (each ``cb``,
+    ///     ``lcb_from_ap_m`` in m and ``volume_m3`` in m³) with ``shift``
+    ///     (``amidships_x_m`` in m and, for ``aft`` and ``fore``, ``half_length_m`` in m,
+    ///     ``a`` and ``b`` of δx = L_h (1 − ξ)(a + b ξ)).
+    #[pyo3(signature = (cb, *, lcb_from_ap_m = None, parallel_middle_body_added_m = 0.0,
+        kg_m = None, gm_m = None),
+        text_signature = "($self, cb, *, lcb_from_ap_m=None, parallel_middle_body_added_m=0.0, kg_m=None, gm_m=None)")]
+    fn transformed<'py>(
+        &self,
+        py: Python<'py>,
+        cb: f64,
+        lcb_from_ap_m: Option<f64>,
+        parallel_middle_body_added_m: f64,
+        kg_m: Option<f64>,
+        gm_m: Option<f64>,
+    ) -> PyResult<(Self, Bound<'py, PyDict>)> {
+        let stability = match (kg_m, gm_m) {
+            (None, None) => Stability::Kg {
+                kg_m: self.inner.kg_m(),
+            },
+            (kg, gm) => Stability::from_kg_or_gm(kg, gm)
+                .ok_or_else(|| value_error("kg_m, gm_m: give at most one"))?,
+        };
+        let target = FormTarget {
+            cb,
+            lcb_from_ap_m,
+            parallel_middle_body_added_m,
+        };
+        let perp = self.inner.perpendiculars();
+        let loading = Loading {
+            draught_m: self.inner.particulars().draught_m,
+            stability,
+            rho_kg_m3: self.inner.rho_kg_m3(),
+        };
+        let (inner, (before, after, shift)) = py
+            .detach(|| {
+                let FormTransform {
+                    hull,
+                    shift,
+                    before,
+                    after,
+                } = lackenby_transform(self.inner.hull(), perp, loading.draught_m, &target)?;
+                Ok((loading.load(hull, perp)?, (before, after, shift)))
+            })
+            .map_err(hull_error)?;
+        let d = PyDict::new(py);
+        d.set_item("before", coefficients_dict(py, &before)?)?;
+        d.set_item("after", coefficients_dict(py, &after)?)?;
+        d.set_item("shift", shift_dict(py, &shift)?)?;
+        let source = PathBuf::from(format!("{} (Lackenby to Cb {cb})", self.source.display()));
+        Ok((Self { inner, source }, d))
     }
 
     /// "sections" (offsets) or "mesh".

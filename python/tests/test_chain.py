@@ -15,8 +15,8 @@ SHIP = dict(
     roll_period_s=25.1,
     beta1_per_s=3.64e-3,
     beta3_s_per_rad2=4.25,
-    gamma=[0.922, 2.717, -4.768, 2.326, -0.390],
-    rho=[0.507, 0.037, -0.0095, -0.0031],
+    gamma=[1.0, 0.961, -1.625, 0.367, 0.0202],
+    rho=[0.610, 0.031, -0.0030, -0.00013],
 )
 
 
@@ -60,7 +60,10 @@ C11_FROM_DTC = pararoll.DTC.scaled_to(262.0, 40.0, 11.5)
 
 @pytest.fixture(scope="module")
 def c11_hull(root):
-    return pararoll.LoadedHull.from_preset(C11_FROM_DTC, root / "data/dtc/DTC-scaled.stl.gz", gm_m=1.965)
+    # The C11-class hull: the DTC stretched to the C11's dimensions, then transformed to its Cb.
+    stretched = pararoll.LoadedHull.from_preset(C11_FROM_DTC, root / "data/dtc/DTC-scaled.stl.gz", gm_m=1.965)
+    hull, _ = stretched.transformed(0.562, gm_m=1.965)
+    return hull
 
 
 def test_dtc_crest_amidships_lowers_gm(c11_hull):
@@ -94,7 +97,8 @@ def test_roll_ship_from_hull_is_what_assess_fits(c11_hull, root):
     np.testing.assert_allclose(ship.gamma, SHIP["gamma"], atol=0.03)
     config = {
         "ship": dict(mesh=str(root / "data/dtc/DTC-scaled.stl.gz"), mesh_scale=list(C11_FROM_DTC.mesh_scale),
-                     lpp_m=262.0, draught_m=11.5, gm_m=1.965, roll_period_s=25.1, beta1=3.64e-3, beta3=4.25),
+                     lpp_m=262.0, draught_m=11.5, gm_m=1.965, lackenby_cb=0.562, roll_period_s=25.1,
+                     beta1=3.64e-3, beta3=4.25),
         "sea_states": [dict(kind="ittc", hs=5.0, t01=9.99)],
         "analysis": dict(realisations=1, duration_s=60.0, closure=2, thresholds_deg=[10.0]),
     }
@@ -162,8 +166,8 @@ SMALL_ASSESSMENT = """
 [ship]
 lpp_m = 262.0
 gm_m = 1.965
-gamma = [0.922, 2.717, -4.768, 2.326, -0.390]
-rho = [0.507, 0.037, -0.0095, -0.0031]
+gamma = [1.0, 0.961, -1.625, 0.367, 0.0202]
+rho = [0.610, 0.031, -0.0030, -0.00013]
 roll_period_s = 25.1
 beta1 = 3.64e-3
 beta3 = 4.25

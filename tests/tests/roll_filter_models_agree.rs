@@ -16,7 +16,7 @@ fn coefficients() -> RollFilterCoefficients {
     }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../examples/moments_roll_dtc_c11dims.toml"
+        "/../examples/moments_roll_c11_class.toml"
     );
     toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
         .unwrap()

@@ -38,12 +38,17 @@ pub struct EffectiveWaveRecords {
     pub sde: Vec<Vec<f64>>,
 }
 
-/// The C11-class hull from real lines (the DTC scaled affinely to the C11's Lpp, B and T and
+/// The C11-class hull from real lines (the DTC transformed to the C11's Cb by Lackenby's method,
+/// scaled affinely to its Lpp, B and T and
 /// loaded to its GM), its GZ and ΔGM curves and their fits (γ of p2 eq 18, ρ of eq 19).
 #[derive(Debug)]
 pub struct P2Restoring {
     /// The hull, loaded to p2's draught and GM.
     pub ship: LoadedHull<HullMesh>,
+    /// The Lackenby shift that took the DTC's lines to the C11's Cb, in the DTC's axes.
+    pub shift: pararoll_hull::SectionShift,
+    /// The DTC's LCB forward of AP over its Lpp, the fraction the transformation keeps.
+    pub dtc_lcb_fraction: f64,
     /// Heel angles of the GZ curve, rad.
     pub heels_rad: Vec<f64>,
     /// GZ at those heels, m.
@@ -56,7 +61,8 @@ pub struct P2Restoring {
     pub delta_gm_m: Vec<f64>,
     /// 12th-order fit of ΔGM (ρ1…ρ12).
     pub dgm_fit: pararoll_hull::PolynomialFit,
-    /// Wall time of reading the mesh and of the two curves with their fits, s.
+    /// Wall time of transforming and loading the mesh and of the two curves with their
+    /// fits, s.
     pub seconds: (f64, f64),
 }
 

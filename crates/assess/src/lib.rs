@@ -67,6 +67,7 @@ pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
 };
 pub use threshold_map::{
-    MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec, estimated_cell_seconds, threshold_map,
+    ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,
+    estimated_cell_seconds, threshold_map,
 };
 pub use toml_numbers::{first_non_finite, reject_non_finite};

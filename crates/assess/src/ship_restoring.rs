@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use pararoll_hull::{
-    Axis, HullGeometry, Loading, MeshOptions, Perpendiculars, RestoringSampling, Stability,
-    fit_odd_polynomial, fit_polynomial_without_constant,
+    Axis, FormTarget, HullGeometry, Loading, MeshOptions, Perpendiculars, RestoringSampling,
+    Stability, fit_gz_over_gm, fit_polynomial_without_constant, lackenby_transform,
 };
 use serde::Serialize;
 
@@ -84,6 +84,14 @@ fn from_hull(
     };
     let perp = Perpendiculars::new(ship.aft_perpendicular_x_m.unwrap_or(0.0), lpp)
         .map_err(|e| at("ship.lpp_m, ship.aft_perpendicular_x_m")(e.into()))?;
+    let hull = match ship.lackenby_cb {
+        None => hull,
+        Some(cb) => {
+            lackenby_transform(&hull, perp, draught, &FormTarget::block_coefficient(cb))
+                .map_err(|e| at("ship.lackenby_cb")(e.into()))?
+                .hull
+        }
+    };
     let Some(stability) = Stability::from_kg_or_gm(ship.kg_m, ship.gm_m) else {
         return config("ship.gm_m, ship.kg_m: give exactly one with a hull".into());
     };
@@ -119,8 +127,7 @@ fn gamma_from(ship: &ShipSpec, gm: f64) -> Result<([f64; 5], &'static str), Asse
             let heels: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
             let gz: Vec<f64> = table.iter().map(|r| r[1]).collect();
             pararoll_ship::check_gz_table("ship.gz_table (heels in rad)", &heels, &gz)?;
-            let ratio: Vec<f64> = gz.iter().map(|g| g / gm).collect();
-            let fit = fit_odd_polynomial(&heels, &ratio, 5)
+            let fit = fit_gz_over_gm(&heels, &gz, gm)
                 .map_err(|e| at("ship.gz_table: [heel_deg, gz_m] rows, at least 5")(e.into()))?;
             Ok((std::array::from_fn(|i| fit.coefficients[i]), "tables"))
         }
@@ -211,6 +218,7 @@ impl ShipSpec {
             ("mesh_axes", self.mesh_axes.is_some()),
             ("mesh_scale", self.mesh_scale.is_some()),
             ("mesh_origin_m", self.mesh_origin_m.is_some()),
+            ("lackenby_cb", self.lackenby_cb.is_some()),
         ] {
             if given {
                 return config(format!(

@@ -50,6 +50,11 @@ pub struct ShipSpec {
         deserialize_with = "pararoll_numeric::exact_length::option_array"
     )]
     pub mesh_origin_m: Option<[f64; 3]>,
+    /// Block coefficient to transform the hull to before loading, by Lackenby's method
+    /// (`pararoll_hull::lackenby_transform`: sections move along the length, LCB/Lpp and the
+    /// midship section kept), at `draught_m`; with a hull only. E.g. 0.562 takes the DTC's
+    /// lines (Cb 0.661) to the C11's fullness.
+    pub lackenby_cb: Option<f64>,
     /// Length between perpendiculars, m (Grim's effective wave, Froude number); required.
     pub lpp_m: Option<f64>,
     /// x of the aft perpendicular in hull axes, m (default 0; with a hull only).

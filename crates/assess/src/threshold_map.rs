@@ -61,6 +61,25 @@ pub struct ThresholdCell {
     pub failure: Option<String>,
 }
 
+/// The ratio of the almost-sure (Lyapunov) to the mean-square threshold in H1/3 for the
+/// stochastically averaged linear roll equation with parametric excitation: with averaged
+/// amplitude drift −ζω0 + 3κ/8 and diffusion κ/4 (κ ∝ ω0² S(2ω0) ∝ H1/3², the parametric intensity at twice the roll frequency),
+/// E[A²] grows when κ > 2ζω0 and A itself only when κ > 4ζω0, so the intensities differ by 2
+/// and the wave heights by √2. docs/theory.md, "Two thresholds".
+pub const ALMOST_SURE_OVER_MEAN_SQUARE_HS: f64 = std::f64::consts::SQRT_2;
+
+impl ThresholdCell {
+    /// The H1/3 (m) above which roll grows almost surely (every path, not only the second
+    /// moment) and a stationary rolling state exists, estimated as
+    /// [`ALMOST_SURE_OVER_MEAN_SQUARE_HS`] × the mean-square threshold: exact for the averaged
+    /// linear system, an estimate for the closure's. Between the two, roll is intermittent:
+    /// its mean square grows on rare large excursions while most paths decay.
+    pub fn hs_almost_sure_estimate_m(&self) -> Option<f64> {
+        self.hs_threshold_m
+            .map(|h| h * ALMOST_SURE_OVER_MEAN_SQUARE_HS)
+    }
+}
+
 /// The most single-core seconds one map may ask for, estimated before any work from the cells
 /// and [`estimated_cell_seconds`]: half an hour of one core (the cells run in parallel, so
 /// the wall time is about that over the number of cores).

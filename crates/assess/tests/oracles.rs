@@ -22,7 +22,7 @@ fn a_hull_and_the_polynomials_it_fits_give_the_same_bits() {
     let damping = "roll_period_s = 25.1\nbeta1 = 3.64e-3\nbeta3 = 4.25\n";
     let rest = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n\n[analysis]\nrealisations = 3\nduration_s = 120.0\nseed = 11\nthresholds_deg = [5.0]\n";
     let by_offsets = Assessment::from_toml_str(&format!(
-        "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 17.545\n{damping}\n{rest}"
+        "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 18.12\n{damping}\n{rest}"
     ))
     .unwrap()
     .run(&examples(), None)

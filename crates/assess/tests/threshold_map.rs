@@ -2,7 +2,7 @@
 
 use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
 
-/// The shipped examples/moments_roll_dtc_c11dims.toml, as the roll model sees the ship.
+/// The shipped examples/moments_roll_c11_class.toml, as the roll model sees the ship.
 fn ship() -> RollShip {
     #[derive(serde::Deserialize)]
     struct File {
@@ -10,7 +10,7 @@ fn ship() -> RollShip {
     }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/moments_roll_dtc_c11dims.toml"
+        "/../../examples/moments_roll_c11_class.toml"
     );
     let c = toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
         .unwrap()

@@ -1,17 +1,18 @@
-//! `pararoll hull …`: particulars, GZ, GM in waves, and the C11 stand-in.
+//! `pararoll hull …`: particulars, GZ, GM in waves, slicing a mesh, Lackenby's form
+//! transformation, and the C11 stand-in.
 
 use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use pararoll_hull::{
     C11Particulars, HullGeometry, LoadedHull, Perpendiculars, RegularWave, Stability, c11_standin,
-    fit_odd_polynomial, fit_polynomial_without_constant,
+    fit_gz_over_gm, fit_polynomial_without_constant,
 };
 
-use crate::hull_input;
+use crate::{hull_input, hull_transform};
 use serde_json::json;
 
 /// `pararoll hull <verb>`.
@@ -65,9 +66,10 @@ impl MeshArgs {
     }
 }
 
+/// The hull a verb reads and where it floats: the file, its perpendiculars and its draught.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
-struct Loading {
+pub(crate) struct HullSource {
     /// Offsets CSV (`x_m,z_m,half_breadth_m`; see docs/hull.md).
     #[arg(
         long,
@@ -75,21 +77,50 @@ struct Loading {
         required_unless_present = "mesh",
         conflicts_with = "mesh"
     )]
-    offsets: Option<PathBuf>,
+    pub(crate) offsets: Option<PathBuf>,
     /// Closed hull surface as STL, ASCII or binary, optionally gzip-compressed (`.stl.gz`).
     #[arg(long, value_name = "FILE")]
-    mesh: Option<PathBuf>,
+    pub(crate) mesh: Option<PathBuf>,
     #[command(flatten)]
     mesh_args: MeshArgs,
     /// Length between perpendiculars Lpp, m (Cb, amidships and the default wave length use it).
     #[arg(long, value_name = "M")]
-    lpp_m: f64,
+    pub(crate) lpp_m: f64,
     /// x of the aft perpendicular on the hull's axis, m.
     #[arg(long, default_value_t = 0.0, value_name = "M")]
-    ap_x_m: f64,
+    pub(crate) ap_x_m: f64,
     /// Level draught, m.
     #[arg(long, value_name = "M")]
-    draught: f64,
+    pub(crate) draught: f64,
+}
+
+impl HullSource {
+    /// The hull read from its file, and its perpendiculars.
+    pub(crate) fn read(&self) -> anyhow::Result<(HullGeometry, Perpendiculars)> {
+        let hull = HullGeometry::read(
+            self.offsets.as_deref(),
+            self.mesh.as_deref(),
+            &self.mesh_args.options()?,
+            "--offsets, --mesh",
+        )?;
+        let perp = Perpendiculars::new(self.ap_x_m, self.lpp_m).context("--lpp-m, --ap-x-m")?;
+        Ok((hull, perp))
+    }
+
+    /// The file given (--offsets or --mesh).
+    pub(crate) fn path(&self) -> &Path {
+        self.offsets
+            .as_deref()
+            .or(self.mesh.as_deref())
+            .unwrap_or(Path::new(""))
+    }
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct Loading {
+    #[command(flatten)]
+    source: HullSource,
     /// KG above the baseline, m (or give --gm).
     #[arg(
         long,
@@ -108,18 +139,12 @@ struct Loading {
 
 impl Loading {
     fn load(&self) -> anyhow::Result<LoadedHull<HullGeometry>> {
-        let hull = pararoll_hull::HullGeometry::read(
-            self.offsets.as_deref(),
-            self.mesh.as_deref(),
-            &self.mesh_args.options()?,
-            "--offsets, --mesh",
-        )?;
-        let perp = Perpendiculars::new(self.ap_x_m, self.lpp_m).context("--lpp-m, --ap-x-m")?;
+        let (hull, perp) = self.source.read()?;
         let Some(stability) = Stability::from_kg_or_gm(self.kg, self.gm) else {
             bail!("--kg, --gm: give exactly one");
         };
         let loading = pararoll_hull::Loading {
-            draught_m: self.draught,
+            draught_m: self.source.draught,
             stability,
             rho_kg_m3: self.rho,
         };
@@ -138,6 +163,14 @@ enum HullVerb {
     GmWave(GmWaveArgs),
     /// Cut transverse sections from a mesh and write them as an offsets CSV.
     Slice(SliceArgs),
+    /// Vary a hull to a target Cb and LCB (Lackenby 1950), then stretch it: offsets CSV or
+    /// binary STL, and JSON.
+    ///
+    /// Sections move along the length, each half body by its own smooth shift, at the
+    /// source's draught; the result is then stretched affinely to --to-lpp-m, --to-beam-m and
+    /// --to-draught-m. Writes offsets CSV for --offsets or binary STL for --mesh, and prints
+    /// the coefficients before and after, and the shift, as JSON.
+    Transform(TransformArgs),
     /// Write the offsets of the synthetic C11 stand-in (p2 Table 3 particulars) as CSV.
     /// Unrepresentative: its GM rises on a crest, so it cannot roll parametrically.
     C11Standin {
@@ -198,6 +231,44 @@ struct SliceArgs {
     write: PathBuf,
 }
 
+/// `pararoll hull transform`. Lengths of the target (--lcb-from-ap-m,
+/// --parallel-middle-body-added-m) are in the output frame, after the stretch to --to-lpp-m.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub(crate) struct TransformArgs {
+    #[command(flatten)]
+    pub(crate) source: HullSource,
+    /// Target block coefficient ∇/(Lpp B T) at the draught, in (0, 1]; an affine stretch
+    /// keeps it.
+    #[arg(long, value_name = "CB")]
+    pub(crate) cb: f64,
+    /// Target LCB forward of the aft perpendicular, m, in the output frame (after the stretch
+    /// to --to-lpp-m) [default: the source's LCB/Lpp kept].
+    #[arg(long, value_name = "M")]
+    pub(crate) lcb_from_ap_m: Option<f64>,
+    /// Parallel middle body to insert amidships, m in the output frame (≥ 0; the hull must be
+    /// prismatic where it crosses amidships).
+    #[arg(long, default_value_t = 0.0, value_name = "M")]
+    pub(crate) parallel_middle_body_added_m: f64,
+    /// Output Lpp, m: x is stretched by --to-lpp-m / --lpp-m [default: --lpp-m].
+    #[arg(long, value_name = "M")]
+    pub(crate) to_lpp_m: Option<f64>,
+    /// Output waterline beam, m: y is stretched by its ratio to the source's waterline beam
+    /// at --draught [default: the source's].
+    #[arg(long, value_name = "M")]
+    pub(crate) to_beam_m: Option<f64>,
+    /// Output draught, m: z is stretched by --to-draught-m / --draught [default: --draught].
+    #[arg(long, value_name = "M")]
+    pub(crate) to_draught_m: Option<f64>,
+    /// Water density for the displacements reported, kg/m³.
+    #[arg(long, default_value_t = SEA_WATER_DENSITY_KG_M3, value_name = "KG_M3")]
+    pub(crate) rho: f64,
+    /// Output file: offsets CSV for --offsets, binary STL for --mesh (hull axes in metres:
+    /// read it back with the default --mesh-axes, --mesh-scale and --mesh-origin-m).
+    #[arg(long, value_name = "FILE")]
+    pub(crate) write: PathBuf,
+}
+
 /// Most heel angles one GZ curve may have (the hull crate's cap: a 0.01° step over 0–100°).
 const MAX_HEELS: f64 = pararoll_hull::MAX_CURVE_POINTS as f64;
 
@@ -224,6 +295,7 @@ impl HullCommand {
             HullVerb::Gz(args) => args.run(out),
             HullVerb::GmWave(args) => args.run(out),
             HullVerb::Slice(args) => args.run(out),
+            HullVerb::Transform(args) => hull_transform::run(&args, out),
             HullVerb::C11Standin { write } => c11_standin_offsets(&write, out),
         }
     }
@@ -260,13 +332,12 @@ impl GzArgs {
         let gz = ship.gz_curve(&heels, None)?;
         if json {
             let gm = ship.particulars().gm_m;
-            let ratio: Vec<f64> = gz.iter().map(|g| g / gm).collect();
-            let fit = fit_odd_polynomial(&heels, &ratio, 5)?;
+            let fit = fit_gz_over_gm(&heels, &gz, gm)?;
             serde_json::to_writer_pretty(
                 &mut *out,
                 &json!({
                     "heel_deg": heels_deg, "gz_m": gz, "gm_m": gm,
-                    "fit": { "gamma": fit.coefficients, "of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad", "rms_residual": fit.rms_residual, "max_residual": fit.max_residual },
+                    "fit": { "gamma": fit.coefficients, "of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, gamma_1 = 1 (GZ'(0) = GM)", "rms_residual": fit.rms_residual, "max_residual": fit.max_residual },
                 }),
             )?;
             writeln!(out)?;

@@ -12,6 +12,7 @@ mod filter_command;
 mod fuzz;
 mod hull_command;
 mod hull_input;
+mod hull_transform;
 mod linear_range;
 mod mathieu_command;
 mod merge_command;

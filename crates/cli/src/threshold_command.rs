@@ -56,7 +56,7 @@ impl ThresholdCommand {
         bar.finish_and_clear();
         let rows: Vec<serde_json::Value> = cells
             .iter()
-            .map(|c| json!({ "t01_s": c.t01_s, "froude": c.froude, "hs_threshold_m": c.hs_threshold_m, "failure": c.failure }))
+            .map(|c| json!({ "t01_s": c.t01_s, "froude": c.froude, "hs_threshold_m": c.hs_threshold_m, "hs_almost_sure_estimate_m": c.hs_almost_sure_estimate_m(), "failure": c.failure }))
             .collect();
         for c in cells.iter().filter(|c| c.failure.is_some()) {
             eprintln!(
@@ -73,7 +73,7 @@ impl ThresholdCommand {
                 "restoring_from": provenance.source, "lpp_m": lpp_m,
                 "hs_max_m": self.hs_max_m,
                 "cells": rows,
-                "meaning": "H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (null: stable up to hs_max_m, or the cell failed: then `failure` says why)",
+                "meaning": "hs_threshold_m: H1/3 (m) of an ITTC sea at which the upright state turns mean-square unstable (E[phi^2] grows from a small disturbance; null: stable up to hs_max_m, or the cell failed: then `failure` says why). hs_almost_sure_estimate_m: sqrt(2) times it, the H1/3 above which roll grows on almost every path and a stationary rolling state exists (the ratio of the averaged linear system, an estimate here). Between the two, roll is intermittent.",
             }),
         )?;
         writeln!(out)?;

@@ -118,7 +118,7 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
         &dir,
         "offsets.toml",
         &format!(
-            "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 17.545\n{damping}\n{rest}"
+            "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 18.12\n{damping}\n{rest}"
         ),
     )
     .unwrap();

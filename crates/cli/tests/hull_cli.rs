@@ -26,8 +26,9 @@ fn particulars_gz_and_gm_wave() {
         .unwrap();
     assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
     let v: serde_json::Value = serde_json::from_slice(&p.stdout).unwrap();
-    // Cb with Lpp = 262 m, not the 272 m span of the sections: the DTC's 0.661.
-    assert!((v["cb"].as_f64().unwrap() - 0.661).abs() < 5e-3, "{v}");
+    // Cb with Lpp = 262 m, not the 272 m span of the sections: the C11's 0.562 (the sliced
+    // sections lose 0.2 % of the mesh's volume).
+    assert!((v["cb"].as_f64().unwrap() - 0.562).abs() < 3e-3, "{v}");
     assert!((v["gm_m"].as_f64().unwrap() - 1.965).abs() < 1e-3);
     let gz = Command::new(env!("CARGO_BIN_EXE_pararoll"))
         .args([
@@ -415,5 +416,256 @@ fn slice_writes_never_replace_inputs_or_special_files() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert_eq!(std::fs::read_to_string(&keep).unwrap(), "mine");
     assert!(std::fs::read_to_string(&out).unwrap().contains("sliced by"));
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// `hull transform` with `args` (after the verb): its exit, stdout JSON (if any) and stderr.
+fn transform(args: &[&str]) -> (bool, serde_json::Value, String) {
+    let mut all = vec!["hull", "transform"];
+    all.extend_from_slice(args);
+    let out = pararoll(&all);
+    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (
+        out.status.success(),
+        json,
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// `hull particulars` of `args` (a hull and its Lpp and draught) at GM 2 m.
+fn particulars_of(args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["hull", "particulars", "--gm", "2"];
+    all.extend_from_slice(args);
+    let out = pararoll(&all);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("pararoll-transform-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn transform_of_offsets_reaches_the_target_cb_and_reads_back() {
+    let dir = scratch_dir("offsets");
+    let csv = dir.join("c11_cb060.csv");
+    let o = offsets();
+    let source = [
+        "--offsets",
+        o.to_str().unwrap(),
+        "--lpp-m",
+        "262",
+        "--draught",
+        "11.5",
+    ];
+    let (ok, v, e) = transform(
+        &[
+            &source[..],
+            &["--cb", "0.6", "--write", csv.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let (before, after) = (&v["before"], &v["after"]);
+    let f = |x: &serde_json::Value| x.as_f64().unwrap();
+    // The shipped offsets' own Cb (0.659 at Lpp 262 m when this was written) is not 0.6.
+    assert!((f(&before["cb"]) - 0.6).abs() > 0.02, "{v}");
+    assert!((f(&after["cb"]) - 0.6).abs() < 1e-6, "{v}");
+    // LCB/Lpp kept; the volume falls with Cb (same Lpp, B, T).
+    assert!((f(&after["lcb_from_ap_m"]) - f(&before["lcb_from_ap_m"])).abs() < 1e-6);
+    let volumes = f(&after["volume_m3"]) / f(&before["volume_m3"]);
+    assert!((volumes - 0.6 / f(&before["cb"])).abs() < 1e-6, "{v}");
+    // Finer bodies have b < 0, fuller b > 0.
+    let finer = f(&before["cb"]) > 0.6;
+    for body in ["aft", "fore"] {
+        assert_eq!(f(&v["shift"][body]["b"]) < 0.0, finer, "{v}");
+    }
+    assert_eq!(v["written"], csv.to_str().unwrap());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.starts_with("# transformed by `pararoll hull transform` (Lackenby 1950) from")
+            && text.contains("target Cb 0.6"),
+        "{}",
+        &text[..200]
+    );
+    // Read back: the full-precision CSV keeps Cb to well within 1e-3 (measured 0.6 to 1e-12).
+    let p = particulars_of(&[
+        "--offsets",
+        csv.to_str().unwrap(),
+        "--lpp-m",
+        "262",
+        "--draught",
+        "11.5",
+    ]);
+    assert!((f(&p["cb"]) - 0.6).abs() < 1e-6, "{p}");
+    assert!(
+        (f(&p["volume_m3"]) / f(&after["volume_m3"]) - 1.0).abs() < 1e-9,
+        "{p}"
+    );
+    // With an LCB in the output frame and an affine stretch to 300 m x 45 m x 13 m.
+    let big = dir.join("big.csv");
+    let (ok, v, e) = transform(
+        &[
+            &source[..],
+            &[
+                "--cb",
+                "0.6",
+                "--lcb-from-ap-m",
+                "140",
+                "--to-lpp-m",
+                "300",
+                "--to-beam-m",
+                "45",
+            ],
+            &["--to-draught-m", "13", "--write", big.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let p = particulars_of(&[
+        "--offsets",
+        big.to_str().unwrap(),
+        "--lpp-m",
+        "300",
+        "--draught",
+        "13",
+    ]);
+    for (key, want) in [("cb", 0.6), ("lcb_from_ap_m", 140.0), ("beam_m", 45.0)] {
+        assert!((f(&p[key]) - want).abs() < 1e-6 * want, "{key}: {p}");
+        assert!(
+            (f(&v["after"][key]) - want).abs() < 1e-6 * want,
+            "{key}: {v}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn transform_refuses_unreachable_targets_naming_the_parameter() {
+    let o = offsets();
+    let dir = scratch_dir("refused");
+    let out = dir.join("never.csv");
+    let source = [
+        "--offsets",
+        o.to_str().unwrap(),
+        "--lpp-m",
+        "262",
+        "--draught",
+        "11.5",
+    ];
+    let (ok, _, e) = transform(
+        &[
+            &source[..],
+            &["--cb", "0.2", "--write", out.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(!ok);
+    // With the reachable range of this hull (measured [0.4803, 0.8380]).
+    assert!(e.contains("`cb` = 0.2") && e.contains("allowed [0."), "{e}");
+    let (ok, _, e) = transform(
+        &[
+            &source[..],
+            &[
+                "--cb",
+                "0.6",
+                "--lcb-from-ap-m",
+                "10",
+                "--write",
+                out.to_str().unwrap(),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(
+        !ok && e.contains("lcb_from_ap_m") && e.contains("allowed ["),
+        "{e}"
+    );
+    let (ok, _, e) = transform(
+        &[
+            &source[..],
+            &[
+                "--cb",
+                "0.6",
+                "--to-beam-m",
+                "-3",
+                "--write",
+                out.to_str().unwrap(),
+            ],
+        ]
+        .concat(),
+    );
+    assert!(!ok && e.contains("--to-beam-m -3"), "{e}");
+    assert!(!out.exists());
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn transform_of_the_dtc_mesh_writes_a_readable_stl() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mesh = root.join("data/dtc/DTC-scaled.stl.gz");
+    let dir = scratch_dir("mesh");
+    let stl = dir.join("dtc_cb0562.stl");
+    let dtc = ["--mesh", mesh.to_str().unwrap(), "--mesh-scale", "59.407"];
+    let at = ["--lpp-m", "355", "--draught", "14.5"];
+    let (ok, v, e) = transform(
+        &[
+            &dtc[..],
+            &at,
+            &["--cb", "0.562", "--write", stl.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let f = |x: &serde_json::Value| x.as_f64().unwrap();
+    assert_eq!(v["geometry"], "mesh");
+    assert!((f(&v["after"]["cb"]) - 0.562).abs() < 1e-6, "{v}");
+    let bytes = std::fs::read(&stl).unwrap();
+    assert!(!bytes.starts_with(b"solid"), "binary STL");
+    // Read back in hull axes (default mesh options): the f32 coordinates of binary STL keep
+    // Cb to about 1e-8 (measured 0.562000006) and the volume to about 1e-8.
+    let p = particulars_of(&[&["--mesh", stl.to_str().unwrap()][..], &at].concat());
+    assert_eq!(p["geometry"], "mesh");
+    assert!((f(&p["cb"]) - 0.562).abs() < 1e-6, "{p}");
+    assert!(
+        (f(&p["volume_m3"]) / f(&v["after"]["volume_m3"]) - 1.0).abs() < 1e-6,
+        "{p}"
+    );
+    let before = particulars_of(&[&dtc[..], &at].concat());
+    assert!(
+        (f(&p["lcb_from_ap_m"]) - f(&before["lcb_from_ap_m"])).abs() < 1e-3,
+        "{p}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn transform_never_writes_over_its_input() {
+    let dir = scratch_dir("input");
+    let copy = dir.join("c11.csv");
+    std::fs::copy(offsets(), &copy).unwrap();
+    let original = std::fs::read(&copy).unwrap();
+    let c = copy.to_str().unwrap();
+    let (ok, _, e) = transform(&[
+        "--offsets",
+        c,
+        "--lpp-m",
+        "262",
+        "--draught",
+        "11.5",
+        "--cb",
+        "0.6",
+        "--write",
+        c,
+    ]);
+    assert!(!ok && e.contains("is the input"), "{e}");
+    assert_eq!(std::fs::read(&copy).unwrap(), original);
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -38,11 +38,12 @@ fn duffing_closure_improves_with_order() {
 
 /// p2 eq 20 with real-lines restoring: K = 3 finds a stable rolling root and reports the
 /// upright root as unstable; the legacy all-moments field is reported, not used; p2's start,
-/// asked for explicitly, gives a typed blow-up naming the violated inequality.
+/// asked for explicitly, is used: at K = 3 it reaches the same root, at K = 4 it gives a typed
+/// blow-up naming the violated inequality.
 #[test]
 fn parametric_roll_closure_reports_roots_and_stability() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let config = root.join("examples/moments_roll_dtc_c11dims.toml");
+    let config = root.join("examples/moments_roll_c11_class.toml");
     let text = std::fs::read_to_string(&config).unwrap();
     let dir = std::env::temp_dir().join(format!("pararoll-moments-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -68,7 +69,7 @@ fn parametric_roll_closure_reports_roots_and_stability() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["steady"], "stable root", "{v}");
     let roll = v["second_moment"][0].as_f64().unwrap();
-    assert!(roll > 0.01 && roll < 0.03, "E[X1²] = {roll}");
+    assert!(roll > 0.02 && roll < 0.04, "E[X1²] = {roll}");
     let roots = v["roots"].as_array().unwrap();
     let upright = roots.iter().find(|r| r["from"] == "extra(0)").unwrap();
     assert_eq!(upright["stable"], false);
@@ -87,6 +88,25 @@ fn parametric_roll_closure_reports_roots_and_stability() {
     .unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
         .args(["moments", "--closure", "3", "--config"])
+        .arg(&p2)
+        .output()
+        .unwrap();
+    // On this system p2's start is used as asked (no warning about `initial_moment`) and its
+    // transient reaches the same stable rolling root as the consistent start.
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("initial_moment"));
+    let w: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(w["steady"], "stable root", "{w}");
+    let from_p2 = w["second_moment"][0].as_f64().unwrap();
+    assert!((from_p2 / roll - 1.0).abs() < 1e-3, "{from_p2} vs {roll}");
+    // At K = 4 the same start sends the moment equations astray within seconds: a typed
+    // blow-up naming the first moment inequality it broke.
+    let out = Command::new(env!("CARGO_BIN_EXE_pararoll"))
+        .args(["moments", "--closure", "4", "--config"])
         .arg(&p2)
         .output()
         .unwrap();

@@ -1,5 +1,5 @@
 //! Cumulant-neglect closure of order 2, 3 and 4 on p2 eq 20 with restoring fitted to real
-//! container-ship lines (examples/moments_roll_dtc_c11dims.toml): every root, its stability,
+//! container-ship lines (examples/moments_roll_c11_class.toml): every root, its stability,
 //! and the steady roll variance.
 //!
 //! `cargo run --release -p pararoll-closure --example parametric_roll`

@@ -20,7 +20,7 @@ fn filter_covariance_agrees_with_lyapunov() {
 }
 
 /// p2 eq 20 with the restoring fitted to real container lines, read from the shipped
-/// examples/moments_roll_dtc_c11dims.toml (the DTC's lines scaled to the C11's dimensions;
+/// examples/moments_roll_c11_class.toml (the C11-class hull: the DTC's lines transformed to the C11's Cb and dimensions;
 /// provenance in docs/moments.md).
 fn dtc_c11dims() -> RollFilterCoefficients {
     #[derive(serde::Deserialize)]
@@ -29,7 +29,7 @@ fn dtc_c11dims() -> RollFilterCoefficients {
     }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../examples/moments_roll_dtc_c11dims.toml"
+        "/../../examples/moments_roll_c11_class.toml"
     );
     let text = std::fs::read_to_string(path).unwrap();
     toml::from_str::<File>(&text).unwrap().roll_filter
@@ -186,7 +186,7 @@ fn multiplicative_white_noise_oscillator_matches_its_closed_form() {
 }
 
 /// From a consistent start, K = 3 and K = 4 reach a stable rolling root on the shared system
-/// (the Monte Carlo of the same model gives E[X1²] ≈ 0.02 rad²); the upright root is a root
+/// (E[X1²] ≈ 0.029 and 0.030 rad², docs/moments.md); the upright root is a root
 /// too, and unstable.
 #[test]
 fn third_and_fourth_order_find_a_stable_rolling_root() {
@@ -204,7 +204,7 @@ fn third_and_fourth_order_find_a_stable_rolling_root() {
             s.notes
         );
         assert!(
-            s.moments[roll] > 0.015 && s.moments[roll] < 0.025,
+            s.moments[roll] > 0.024 && s.moments[roll] < 0.036,
             "K = {k}: E[X1²] = {}",
             s.moments[roll]
         );

@@ -1,6 +1,8 @@
 //! The Duisburg Test Case (DTC) post-Panamax container ship: its published particulars, the
-//! axes of its public bare-hull mesh, and sister hulls scaled affinely from its lines.
+//! axes of its public bare-hull mesh, and sister hulls from its lines: scaled affinely, or
+//! first transformed to another block coefficient (Lackenby) and then scaled.
 
+use crate::form_transform::{FormTarget, SectionShift, lackenby_transform};
 use crate::mesh::{HullMesh, MeshOptions};
 use crate::{C11Particulars, HullError, LoadedHull, Perpendiculars};
 use pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
@@ -85,5 +87,42 @@ impl DtcParticulars {
             target.gm_m,
             SEA_WATER_DENSITY_KG_M3,
         )
+    }
+
+    /// A sister hull of another fullness: the DTC's lines transformed by Lackenby's method
+    /// ([`lackenby_transform`]) to `target.cb` at the DTC's design draught, keeping the DTC's
+    /// LCB/Lpp and its midship section, then stretched affinely to `target`'s Lpp, beam and
+    /// draught (which keeps Cb and LCB/Lpp) and loaded to its GM, ρ = 1025 kg/m³. This is
+    /// how the C11-class hull is built (docs/hull.md): the C11's own lines are not public,
+    /// and its LCB is not published, so the DTC's LCB/Lpp stands in. `mesh` is the full-scale
+    /// DTC ([`DtcParticulars::mesh_options`]). Also returns the shift, in the DTC's axes.
+    ///
+    /// # Errors
+    /// As [`lackenby_transform`] (e.g. a Cb the DTC's lines cannot reach), [`HullMesh::scaled`]
+    /// and [`LoadedHull::with_gm`].
+    pub fn transformed_to(
+        &self,
+        mesh: &HullMesh,
+        target: &C11Particulars,
+    ) -> Result<(LoadedHull<HullMesh>, SectionShift), HullError> {
+        let transform = lackenby_transform(
+            mesh,
+            self.perpendiculars(),
+            self.draught_m,
+            &FormTarget::block_coefficient(target.cb),
+        )?;
+        let scaled = transform.hull.scaled([
+            target.lpp_m / self.lpp_m,
+            target.beam_m / self.beam_m,
+            target.draught_m / self.draught_m,
+        ])?;
+        let ship = LoadedHull::with_gm(
+            scaled,
+            Perpendiculars::new(0.0, target.lpp_m)?,
+            target.draught_m,
+            target.gm_m,
+            SEA_WATER_DENSITY_KG_M3,
+        )?;
+        Ok((ship, transform.shift))
     }
 }

@@ -80,3 +80,36 @@ pub fn fit_polynomial_without_constant(
     let powers: Vec<i32> = (1..=order as i32).collect();
     fit_powers(x, y, &powers)
 }
+
+/// Fits the restoring of p2 eq 18 to a GZ curve: GZ/GM ≈ φ + γ_3 φ³ + γ_5 φ⁵ + γ_7 φ⁷ + γ_9 φ⁹
+/// (φ in rad), with γ_1 = 1 held fixed, because GZ'(0) = GM by definition: a free γ_1 would
+/// move the model's linear roll period away from the one its GM gives. Returns
+/// γ = [1, γ_3, γ_5, γ_7, γ_9]; the residuals are those of GZ/GM.
+///
+/// # Errors
+/// [`HullError::OutOfRange`] for a `gm_m` not > 0; [`HullError::Fit`] for fewer than 4
+/// points, columns of unequal length, or non-finite data.
+pub fn fit_gz_over_gm(
+    heels_rad: &[f64],
+    gz_m: &[f64],
+    gm_m: f64,
+) -> Result<PolynomialFit, HullError> {
+    let gm = pararoll_numeric::positive("gm_m", gm_m)?;
+    if heels_rad.len() != gz_m.len() {
+        return Err(HullError::Fit(
+            "need at least as many points as coefficients, in equal-length columns",
+        ));
+    }
+    let beyond_linear: Vec<f64> = heels_rad
+        .iter()
+        .zip(gz_m)
+        .map(|(&phi, &gz)| gz / gm - phi)
+        .collect();
+    let fit = fit_powers(heels_rad, &beyond_linear, &[3, 5, 7, 9])?;
+    let mut coefficients = vec![1.0];
+    coefficients.extend(fit.coefficients);
+    Ok(PolynomialFit {
+        coefficients,
+        ..fit
+    })
+}

@@ -2,7 +2,8 @@
 //!
 //! Hydrostatics of a hull for parametric-roll models, from offsets (sections) or a closed
 //! triangle mesh (STL): calm-water particulars and GZ with free sinkage and trim, GM in regular
-//! waves under the Froude–Krylov assumption (hydrostatic pressure under the wave profile), ΔGM
+//! waves by hydrostatic pressure under the wave profile (no e^{kz} decay, so not the
+//! Froude–Krylov pressure), ΔGM
 //! against the effective-wave elevation amidships (p2 Fig 4), and the polynomial fits the roll
 //! model takes (γ_n of p2 eq 18, ρ_n of eq 19). SI units; heel in radians, positive to
 //! starboard; x forward along the hull's axis, z up from the baseline.
@@ -10,7 +11,8 @@
 //! ## Contents
 //! - Geometry: [`HullOffsets`] ([`Station`]s of (z, half-breadth), CSV in and out) and
 //!   [`HullMesh`] (STL in, [`MeshOptions`] for axes, scale and origin, validated; sliced to
-//!   offsets by [`HullMesh::to_offsets`]); [`HullGeometry`] holds either.
+//!   offsets by [`HullMesh::to_offsets`], written as binary STL by [`HullMesh::to_stl_bytes`]);
+//!   [`HullGeometry`] holds either.
 //! - One interface, [`Hydrostatics`] ([`FreeSurface`] → [`Immersion`], [`Waterplane`]), and
 //!   on it [`LoadedHull`]: [`Particulars`], [`LoadedHull::gz_m`], [`LoadedHull::gz_curve`],
 //!   [`LoadedHull::gm_m`] in a [`RegularWave`], [`LoadedHull::delta_gm_curve`], with
@@ -19,9 +21,12 @@
 //!   against the depth, LCB, Cb and beam against physical ranges, port–starboard symmetry:
 //!   [`HullError::AgainstGeometry`], [`HullError::Asymmetric`]); waves are limited to
 //!   [`MAX_WAVE_STEEPNESS`].
-//! - Fits: [`fit_odd_polynomial`], [`fit_polynomial_without_constant`], and the roll model's
+//! - Fits: [`fit_gz_over_gm`] (γ of p2 eq 18 with γ1 = 1), [`fit_odd_polynomial`], [`fit_polynomial_without_constant`], and the roll model's
 //!   restoring from a loaded hull, [`LoadedHull::restoring_fit`] ([`RestoringSampling`] →
 //!   [`RestoringFit`]).
+//! - Form variation: [`lackenby_transform`] moves sections along the length to a target Cb
+//!   and LCB ([`FormTarget`]), on offsets or a mesh ([`ShiftSections`]); affine scaling is
+//!   [`HullMesh::scaled`].
 //! - Real lines: [`DtcParticulars`] (the DTC container ship and sisters scaled from it).
 //! - [`c11_standin`]: a synthetic hull meeting the C11's published particulars;
 //!   unrepresentative (GM rises on a crest), kept as a test case.
@@ -44,6 +49,7 @@ mod c11_standin;
 mod dtc;
 mod error;
 mod fit;
+mod form_transform;
 mod froude_krylov;
 mod hull_file;
 mod hull_geometry;
@@ -59,11 +65,16 @@ mod restoring_fit;
 mod section_hydrostatics;
 mod slicing;
 mod stl;
+mod stl_write;
 
 pub use c11_standin::{C11Particulars, c11_standin};
 pub use dtc::DtcParticulars;
 pub use error::{Axis, HullError, MeshError};
-pub use fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant};
+pub use fit::{PolynomialFit, fit_gz_over_gm, fit_odd_polynomial, fit_polynomial_without_constant};
+pub use form_transform::{
+    FormCoefficients, FormTarget, FormTransform, HalfBodyShift, MIN_SPACING_RATIO, SectionShift,
+    ShiftSections, lackenby_transform,
+};
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
 pub use loaded_hull::{

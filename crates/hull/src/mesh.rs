@@ -329,6 +329,17 @@ impl HullMesh {
         })
     }
 
+    /// The same facets with every vertex's x replaced by `map(x)` (a strictly increasing
+    /// map keeps the surface closed, outward-wound and free of self-intersections).
+    pub(crate) fn mapped_along_x(&self, map: &dyn Fn(f64) -> f64) -> Self {
+        Self {
+            x: self.x.iter().map(|&v| map(v)).collect(),
+            y: self.y.clone(),
+            z: self.z.clone(),
+            facets: self.facets.clone(),
+        }
+    }
+
     pub(crate) fn coordinates(&self) -> (&[f64], &[f64], &[f64]) {
         (&self.x, &self.y, &self.z)
     }

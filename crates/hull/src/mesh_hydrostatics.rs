@@ -7,8 +7,9 @@
 //! the fields (0, 0, f), (0, 0, x f), (0, 0, y_e f) and (0, 0, f (ζ + h)/2) have divergences
 //! 1, x, y_e and ζ, and all of them vanish on the water surface. By the divergence theorem
 //! ∇, ∫x dV, ∫y_e dV and ∫ζ dV are therefore integrals over the *wetted hull surface only*,
-//! of f n_ζ times 1, x, y_e and (ζ + h)/2: exactly the vertical Froude–Krylov pressure
-//! force ρ g ∫ (h − ζ)(−n_ζ) dS and its moments. The derivatives with respect to ζ0 and θ are
+//! of f n_ζ times 1, x, y_e and (ζ + h)/2: exactly the vertical force of hydrostatic pressure
+//! under the wave profile, ρ g ∫ (h − ζ)(−n_ζ) dS, and its moments (no e^{kz} decay, so not
+//! the incident wave's Froude–Krylov pressure). The derivatives with respect to ζ0 and θ are
 //! −∫ n_ζ (1, x − x_ref) (1, x) dS, waterplane integrals, given to the equilibrium solver.
 //!
 //! On each facet f is taken linear (exact in calm water, where h is linear in x; in a wave

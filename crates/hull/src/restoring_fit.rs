@@ -1,7 +1,7 @@
 //! The restoring terms the roll model takes, fitted to a loaded hull's curves: γ of p2 eq 18
 //! from the calm GZ curve and ρ of eq 19 from the ΔGM curve.
 
-use crate::fit::{PolynomialFit, fit_odd_polynomial, fit_polynomial_without_constant};
+use crate::fit::{PolynomialFit, fit_gz_over_gm, fit_polynomial_without_constant};
 use crate::hydrostatics::Hydrostatics;
 use crate::{HullError, LoadedHull};
 
@@ -42,7 +42,8 @@ pub struct RestoringFit {
     pub sampling: RestoringSampling,
     /// GZ at the heels, m.
     pub gz_m: Vec<f64>,
-    /// GZ/GM ≈ γ1 φ + γ3 φ³ + … + γ9 φ⁹ (p2 eq 18), φ in rad.
+    /// GZ/GM ≈ γ1 φ + γ3 φ³ + … + γ9 φ⁹ (p2 eq 18), φ in rad, with γ1 = 1
+    /// ([`fit_gz_over_gm`]).
     pub gamma_fit: PolynomialFit,
     /// ΔGM at the elevations, m.
     pub delta_gm_m: Vec<f64>,
@@ -59,7 +60,7 @@ impl RestoringFit {
 
 impl<H: Hydrostatics> LoadedHull<H> {
     /// Samples the calm GZ curve and the ΔGM curve as `sampling` says and fits γ (odd, five
-    /// terms, of GZ/GM) and ρ (no constant, `rho_order` terms).
+    /// terms, of GZ/GM, γ1 = 1) and ρ (no constant, `rho_order` terms).
     ///
     /// # Errors
     /// [`HullError::OutOfRange`] for a GM not > 0 (the fits divide by it) or a `rho_order`
@@ -81,8 +82,7 @@ impl<H: Hydrostatics> LoadedHull<H> {
             });
         }
         let gz_m = self.gz_curve(&sampling.heels_rad, None)?;
-        let ratio: Vec<f64> = gz_m.iter().map(|g| g / gm).collect();
-        let gamma_fit = fit_odd_polynomial(&sampling.heels_rad, &ratio, 5)?;
+        let gamma_fit = fit_gz_over_gm(&sampling.heels_rad, &gz_m, gm)?;
         let delta_gm_m: Vec<f64> = self
             .delta_gm_curve(&sampling.elevations_m, sampling.wave_length_m)?
             .into_iter()

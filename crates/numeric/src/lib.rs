@@ -11,7 +11,8 @@
 //! the thread count: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
 //!
 //! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
-//! [`polynomial_roots`] (companion-matrix eigenvalues).
+//! [`polynomial_roots`] (companion-matrix eigenvalues); [`bracketed_root`], a scalar root inside a
+//! sign-change bracket.
 //!
 //! Fitting: finite-difference Jacobians ([`central_difference_jacobian`],
 //! [`forward_difference_jacobian`], with a [`DifferenceStep`] rule) and
@@ -46,6 +47,7 @@
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod bracketed_root;
 mod constants;
 mod error;
 #[cfg(feature = "serde")]
@@ -60,6 +62,7 @@ mod quadrature;
 mod statistics;
 mod validate;
 
+pub use bracketed_root::bracketed_root;
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
 pub use finite_difference::{

@@ -5,45 +5,14 @@ use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::ValueFormatter;
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
 use crate::PlotError;
+use crate::axis::{LABELS, LinearAxis, LogAxis};
 
 /// A curve with at most this many finite points is sparse: its points get markers.
 const SPARSE_POINTS: usize = 20;
-
-/// A tick label for a logarithmic axis: three significant digits at most, in plain decimals
-/// from 0.01 to 1000 and as `1e-4` or `2.5e-5` beyond, so that a tick the log scale computes
-/// as 9.999999999999999e-5 reads `1e-4`.
-fn log_tick_label(value: f64) -> String {
-    if !(value.is_finite() && value > 0.0) {
-        return format!("{value}");
-    }
-    let mut exponent = value.log10().floor() as i32;
-    let mut mantissa = (value / 10f64.powi(exponent) * 100.0).round() / 100.0;
-    if mantissa >= 10.0 {
-        mantissa /= 10.0;
-        exponent += 1;
-    } else if mantissa < 1.0 {
-        mantissa *= 10.0;
-        exponent -= 1;
-    }
-    let trim = |text: String| {
-        if text.contains('.') {
-            text.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            text
-        }
-    };
-    if (-2..=3).contains(&exponent) {
-        let decimals = (2 - exponent).max(0) as usize;
-        trim(format!("{:.decimals$}", mantissa * 10f64.powi(exponent)))
-    } else {
-        format!("{}e{exponent}", trim(format!("{mantissa:.2}")))
-    }
-}
 
 /// The shape of the point markers of a sparse curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -322,9 +291,9 @@ impl LineChart {
         root.fill(&WHITE).map_err(err)?;
         let ((x0, x1), (y0, y1)) = self.ranges();
         let chart = frame(root, &self.title, caption_px)
-            .build_cartesian_2d(x0..x1, y0..y1)
+            .build_cartesian_2d(LinearAxis::new(x0..x1), LinearAxis::new(y0..y1))
             .map_err(err)?;
-        self.finish(chart, &|_| true, None)
+        self.finish(chart, &|_| true)
     }
 
     /// The same chart with a logarithmic y axis over the positive values.
@@ -348,16 +317,15 @@ impl LineChart {
         let (lo, hi) = positive.fold((f64::MAX, f64::MIN), |(a, b), y| (a.min(y), b.max(y)));
         let (lo, hi) = if lo < hi { (lo, 2.0 * hi) } else { (1e-6, 1.0) };
         let chart = frame(root, "the tails, log scale", caption_px)
-            .build_cartesian_2d(x0..x1, (lo..hi).log_scale())
+            .build_cartesian_2d(LinearAxis::new(x0..x1), LogAxis::new(lo..hi))
             .map_err(err)?;
-        self.finish(chart, &|y| y > 0.0, Some(&|y: &f64| log_tick_label(*y)))
+        self.finish(chart, &|y| y > 0.0)
     }
 
     fn finish<'a, DB: DrawingBackend + 'a, Y: Ranged<ValueType = f64> + ValueFormatter<f64>>(
         &self,
-        mut chart: ChartContext<'a, DB, Cartesian2d<RangedCoordf64, Y>>,
+        mut chart: ChartContext<'a, DB, Cartesian2d<LinearAxis, Y>>,
         keep: &dyn Fn(f64) -> bool,
-        y_labels: Option<&dyn Fn(&f64) -> String>,
     ) -> Result<(), String>
     where
         DB::ErrorType: 'static,
@@ -367,10 +335,9 @@ impl LineChart {
         mesh.x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16));
-        if let Some(format) = y_labels {
-            mesh.y_label_formatter(format);
-        }
+            .axis_desc_style(("sans-serif", 16))
+            .x_labels(LABELS)
+            .y_labels(LABELS);
         mesh.draw().map_err(err)?;
         let count = self.series.len();
         for (i, s) in self.series.iter().enumerate() {
@@ -493,26 +460,6 @@ mod tests {
     }
 
     #[test]
-    fn log_ticks_read_as_short_numbers() {
-        for (value, label) in [
-            (9.999999999999999e-5, "1e-4"),
-            (1e-4, "1e-4"),
-            (1.0000000000000002e-6, "1e-6"),
-            (2.5e-5, "2.5e-5"),
-            (0.01, "0.01"),
-            (0.049999999999999996, "0.05"),
-            (1.0, "1"),
-            (0.3, "0.3"),
-            (250.0, "250"),
-            (1000.0, "1000"),
-            (1e4, "1e4"),
-            (3.0000000000000004e7, "3e7"),
-        ] {
-            assert_eq!(log_tick_label(value), label, "{value:e}");
-        }
-    }
-
-    #[test]
     fn overlapping_curves_are_drawn_apart_and_sparse_ones_get_markers() {
         // One curve: a plain line, markers only when sparse.
         let single = CurveStyle::of(0, 1, 500);
@@ -566,6 +513,20 @@ mod tests {
             .collect();
         assert!(labels.contains(&"1e-4"), "no 1e-4 tick: {labels:?}");
         assert!(!svg.contains("9.99999"), "an unreadable tick label");
+        // Every tick label, of both panels and all four axes, is a short clean number.
+        let ticks: Vec<&str> = labels
+            .iter()
+            .copied()
+            .filter(|l| l.parse::<f64>().is_ok())
+            .collect();
+        assert!(ticks.len() > 10, "{labels:?}");
+        for tick in ticks {
+            assert!(tick.len() <= 8, "a long tick label {tick}");
+            assert!(!tick.contains("99999") && !tick.contains("00000"), "{tick}");
+        }
+        for label in ["0", "0.5", "1e-5", "0.001", "0.01", "0.1", "1"] {
+            assert!(labels.contains(&label), "no {label} tick: {labels:?}");
+        }
         assert!(svg.contains("stroke-width=\"5\""), "no wide under-curve");
         let _ = std::fs::remove_dir_all(dir);
     }

@@ -37,6 +37,7 @@
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod axis;
 mod chart;
 mod error;
 mod output_path;

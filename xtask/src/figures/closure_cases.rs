@@ -198,7 +198,7 @@ fn consistent_case(c: &RollFilterCoefficients, k: usize, record: bool) -> anyhow
     Ok(case)
 }
 
-/// The `[roll_filter]` table of examples/moments_roll_dtc_c11dims.toml.
+/// The `[roll_filter]` table of examples/moments_roll_c11_class.toml.
 #[derive(Debug, Deserialize)]
 struct SharedFile {
     roll_filter: RollFilterCoefficients,
@@ -206,7 +206,7 @@ struct SharedFile {
 
 /// The shared roll system's coefficients (copied into examples/, provenance in docs/moments.md).
 pub fn shared_coefficients() -> anyhow::Result<RollFilterCoefficients> {
-    let path = crate::project_root().join("examples/moments_roll_dtc_c11dims.toml");
+    let path = crate::project_root().join("examples/moments_roll_c11_class.toml");
     let text =
         std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let f: SharedFile = toml::from_str(&text).with_context(|| path.display().to_string())?;

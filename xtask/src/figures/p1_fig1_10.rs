@@ -19,7 +19,12 @@ use crate::figures::p2_shared::p2_restoring;
 use crate::report::{Report, Status};
 use pararoll_plot::{LineChart, Series};
 
-const WIND_SPEEDS_M_S: [f64; 5] = [16.0, 18.0, 20.0, 22.0, 24.0];
+/// p1's wind speeds (16–24 m/s) and, below them, 8–15 m/s, by 0.5 m/s from 12 m/s: the
+/// onset lies near U10 = 13 m/s (H1/3 ≈ 2.4 m), so a trend can only show, or be ruled out,
+/// across it.
+const WIND_SPEEDS_M_S: [f64; 16] = [
+    8.0, 9.0, 10.0, 11.0, 12.0, 12.5, 13.0, 13.5, 14.0, 14.5, 15.0, 16.0, 18.0, 20.0, 22.0, 24.0,
+];
 const MAX_DURATION_H: f64 = 10.0;
 const THRESHOLD_DEG: f64 = 20.0;
 /// Output grid of the wave force (the RK4 step is twice it, so half steps fall on the grid).
@@ -277,20 +282,59 @@ fn quote_rows(report: &mut Report, rows: &[WindRow]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The status, judged from the events: none at all is "not reproduced".
+/// The status, judged from the events: none at all, or a jump from none to all between two
+/// neighbouring wind speeds with nothing in between, is "not reproduced" (no trend to compare);
+/// a rise through intermediate fractions is a partial reproduction of p1's trend.
 fn judge(report: &mut Report, id: &str, rows: &[WindRow], sims: usize) -> anyhow::Result<()> {
     let any_events = rows.iter().any(|r| r.4 > 0);
     let events_of = |m: Model| rows.iter().filter(|r| r.0 == m).map(|r| r.4).sum::<usize>();
     let (spring, one_dof) = (events_of(Model::SpringPendulum), events_of(Model::Roll1Dof));
     let total = sims * WIND_SPEEDS_M_S.len();
+    let trends: Vec<String> = [
+        (Model::SpringPendulum, "p1's spring-pendulum"),
+        (Model::Roll1Dof, "the 1-DOF roll"),
+    ]
+    .into_iter()
+    .filter_map(|(m, label)| trend(rows, m, sims).map(|t| format!("{label}: {t}")))
+    .collect();
+    let counts = format!(
+        "{one_dof} of {total} runs of the 1-DOF roll with the hull's GM variation and {spring} of {total} runs of p1's spring-pendulum reach {THRESHOLD_DEG}° within {MAX_DURATION_H} h over U10 = {}–{} m/s",
+        WIND_SPEEDS_M_S[0],
+        WIND_SPEEDS_M_S[WIND_SPEEDS_M_S.len() - 1]
+    );
     let status = if !any_events {
         Status::NotReproduced(format!(
             "no simulation of either model of the C11-class hull reaches {THRESHOLD_DEG}° within {MAX_DURATION_H} h at any wind speed, so the risk is 0 with only an upper bound, where p1's rises with wind speed"
         ))
+    } else if trends.is_empty() {
+        Status::NotReproduced(format!(
+            "no trend: {counts}, and in each model the fraction jumps from none to all (or stays at one of them) with at most one wind speed in between, where p1's risk rises gradually with wind speed"
+        ))
     } else {
         Status::Partial(format!(
-            "C11-class hull from real lines, two models in the same seas: {one_dof} of {total} runs of the 1-DOF roll with the hull's GM variation and {spring} of {total} runs of p1's spring-pendulum reach {THRESHOLD_DEG}° within {MAX_DURATION_H} h; p1's vessel data are not public, so only the trend with wind speed compares"
+            "C11-class hull from real lines, two models in the same seas: {counts}; the risk rises with wind speed through intermediate values ({}); p1's vessel data are not public, so only the trend compares",
+            trends.join("; ")
         ))
     };
     report.set_status(id, status)
+}
+
+/// A rising trend of one model's event fraction, if it shows one: at least two wind speeds
+/// with some but not all runs reaching the threshold, and more events at the highest speed
+/// than at the lowest. Returns the fractions as text.
+fn trend(rows: &[WindRow], model: Model, sims: usize) -> Option<String> {
+    let fractions: Vec<(f64, usize)> = rows
+        .iter()
+        .filter(|r| r.0 == model)
+        .map(|r| (r.1, r.4))
+        .collect();
+    let intermediate = fractions.iter().filter(|f| f.1 > 0 && f.1 < sims).count();
+    let rising = fractions.last()?.1 > fractions.first()?.1;
+    (intermediate >= 2 && rising).then(|| {
+        fractions
+            .iter()
+            .map(|(u, e)| format!("{u}: {e}/{sims}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    })
 }

@@ -69,7 +69,8 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
              1-DOF threshold 4μ/ω0 = {:.2}), encounter frequency ω = 2ω0, roll starting at 1°. \
              The roll grows and saturates through the sin φ nonlinearity. Its period is twice \
              the GM period, the period doubling the figure shows. p1 gives no parameters \
-             for its figure.",
+             for its figure. Convention: GM_a is the amplitude of the GM variation, half of \
+             p1's δGM (crest to trough), so p1's p = δGM/GM_m is 2 GM_a/GM_m here.",
             one_dof_threshold(MU_OVER_OMEGA0)
         ))
         .figure(id);
@@ -180,7 +181,7 @@ pub fn stability_chart(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
     .render(&ctx.figure_stem(id))?;
     report
         .section(id, "p1 §1.2.1 — damped Ince–Strutt chart with the 1-DOF threshold (p1 states it, draws none)")
-        .text("Floquet multipliers of φ̈ + 2μφ̇ + ω0²(1 + p cos ωt)φ = 0 over one period (RK4 monodromy), on a grid of ω/ω0 and p; the principal boundary is found by bisection in p. p1 states that parametric roll starts when p > 4μ/ω0; the Floquet boundary at ω = 2ω0 is quoted beside it.")
+        .text("Floquet multipliers of φ̈ + 2μφ̇ + ω0²(1 + p cos ωt)φ = 0 over one period (RK4 monodromy), on a grid of ω/ω0 and p; the principal boundary is found by bisection in p. p1 states that parametric roll starts when p > 4μ/ω0; the Floquet boundary at ω = 2ω0 is quoted beside it. Convention: p here is the amplitude of the modulation (GM_a/GM_m), for which 4μ/ω0 is the threshold (μ/ω0 the damping ratio). p1 defines p = δGM/GM_m with δGM the difference between the trough and crest GM, twice the amplitude; in that convention the same threshold is p > 8μ/ω0, so p1's 4μ/ω0 is right only for the amplitude.")
         .figure(id);
     report.quote(
         "p1.ince_strutt.one_dof_threshold",

@@ -76,7 +76,8 @@ pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
     .validated()?;
     let description = format!(
         "Stand-in vessel (not MARIN's X, Y, Z, whose data are not public), from the C11-class \
-         hull of real lines (the DTC's mesh scaled to the C11's Lpp, B and T; p2 Figure 4): \
+         hull of real lines (the DTC's mesh transformed to the C11's Cb and scaled to its Lpp, B and T; \
+         p2 Figure 4): \
          M = ρ∇ = {mass:.3e} kg; pendulum length l = gT²/4π² = {pendulum_length:.1} m from \
          T_roll = {t_roll} s (p1 §1.3.1); pendulum mass from the roll inertia \
          M({GYRATION_OVER_BEAM}B)², m = {pendulum_mass:.3e} kg; heave stiffness ρ g A_wp with the \

@@ -16,7 +16,7 @@ pub fn against_monte_carlo(ctx: &Context, report: &mut Report) -> anyhow::Result
     let mc = monte_carlo_moments(ctx)?;
     let id = "p2-closure-mc";
     report.section(id, "Closure against Monte Carlo — E[X1²], E[X1⁴] and kurtosis by closure order").text(
-        "Each order's steady roll moments beside the Monte Carlo of the same model (8-state SDE, Euler–Maruyama at 0.001 s, 1 h per realisation from 5° roll with the filter stationary; 95 % intervals from the spread between realisations, the kurtosis's by the jackknife). `fn0` and `fn004` are the C11-class hull at Fn = 0 and 0.04 with our fitted filters; `shared` is examples/moments_roll_dtc_c11dims.toml (the DTC's lines at the C11's dimensions, 4 ρ terms, p2's Table 1 filter). K = 2 is given from p2's start (its time average) and from the consistent start; K = 3 and 4 from the consistent start. E[X1⁴] at K = 2 and 3 follows from cumulants up to K with the rest zero: Gaussian in roll, so their kurtosis is 3.",
+        "Each order's steady roll moments beside the Monte Carlo of the same model (8-state SDE, Euler–Maruyama at 0.001 s, 1 h per realisation from 5° roll with the filter stationary; 95 % intervals from the spread between realisations, the kurtosis's by the jackknife). `fn0` and `fn004` are the C11-class hull at Fn = 0 and 0.04 with our fitted filters; `shared` is examples/moments_roll_c11_class.toml (the DTC's lines at the C11's dimensions, 4 ρ terms, p2's Table 1 filter). K = 2 is given from p2's start (its time average) and from the consistent start; K = 3 and 4 from the consistent start. E[X1⁴] at K = 2 and 3 follows from cumulants up to K with the rest zero: Gaussian in roll, so their kurtosis is 3.",
     );
     let mut claims = Vec::new();
     for system in ["fn0", "fn004", "shared"] {
@@ -41,7 +41,7 @@ pub fn against_monte_carlo(ctx: &Context, report: &mut Report) -> anyhow::Result
 }
 
 /// The Monte Carlo roll moments by system: those p2-table4 cached ("fn0", "fn004") and the
-/// `shared` system of examples/moments_roll_dtc_c11dims.toml, simulated here.
+/// `shared` system of examples/moments_roll_c11_class.toml, simulated here.
 fn monte_carlo_moments(ctx: &Context) -> anyhow::Result<BTreeMap<String, RollMoments>> {
     let mc = ctx
         .p2_monte_carlo

@@ -16,19 +16,22 @@ fn stand_in(study: &P2Study) -> String {
     let c = &study.c11;
     format!(
         "The C11's offsets are not public. The hull here is real container-ship lines: the DTC \
-         post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, data/dtc) \
+         post-Panamax container ship (el Moctar, Shigunov & Zorn 2012; public mesh, data/dtc), \
+         its sections moved along the length by Lackenby's method (1950) from its Cb of {} to \
+         the C11's {} with the DTC's LCB/Lpp kept (the C11's LCB is not published), then \
          stretched affinely to the C11's Lpp {} m, B {} m and T {} m and loaded to its GM {} m \
-         (roll period {} s in the roll model). An affine stretch keeps the DTC's Cb of {} \
-         against the C11's {}, so this hull is fuller than the C11; its curves are computed from \
-         the mesh (pressure integration over the wetted surface), never tuned to any roll \
-         result, and differences from p2 below may come from the hull.",
+         (roll period {} s in the roll model). Matched: Cb, Lpp, B, T, GM, and so the \
+         displacement. Not matched: the section shapes, the flare, the bow and stern (the \
+         DTC's), and the LCB (the DTC's fraction). Its curves are computed from the mesh \
+         (pressure integration over the wetted surface), never tuned to any roll result, and \
+         differences from p2 below may come from the hull.",
+        pararoll_hull::DtcParticulars::PUBLISHED.cb,
+        c.cb,
         c.lpp_m,
         c.beam_m,
         c.draught_m,
         c.gm_m,
         study.roll_period_s,
-        pararoll_hull::DtcParticulars::PUBLISHED.cb,
-        c.cb
     )
 }
 
@@ -82,6 +85,42 @@ pub fn particulars(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     )?;
     report.quote("p2.table3.kb_m", "KB", "m", None, p.kb_m)?;
     report.quote("p2.table3.bm_m", "BM", "m", None, p.bm_m)?;
+    quote_transformation(report, r)
+}
+
+/// How the C11-class hull was made: its LCB (the DTC's fraction, not the C11's, which is not
+/// published) and the Lackenby shift coefficients of each half body.
+fn quote_transformation(report: &mut Report, r: &P2Restoring) -> anyhow::Result<()> {
+    let p = r.ship.particulars();
+    let lpp = r.ship.perpendiculars().lpp_m();
+    report.quote(
+        "p2.table3.lcb_from_ap_m",
+        "LCB forward of AP (the DTC's LCB/Lpp; the C11's is not published)",
+        "m",
+        None,
+        p.lcb_from_ap_m,
+    )?;
+    report.quote(
+        "p2.table3.lcb_fraction_error",
+        "LCB/Lpp minus the DTC's",
+        "—",
+        None,
+        p.lcb_from_ap_m / lpp - r.dtc_lcb_fraction,
+    )?;
+    report.quote(
+        "p2.table3.lackenby_b_aft",
+        "Lackenby shift coefficient b of the aft body (< 0: finer)",
+        "—",
+        None,
+        r.shift.aft.b,
+    )?;
+    report.quote(
+        "p2.table3.lackenby_b_fore",
+        "Lackenby shift coefficient b of the fore body",
+        "—",
+        None,
+        r.shift.fore.b,
+    )?;
     Ok(())
 }
 
@@ -113,7 +152,7 @@ fn delta_gm_chart(ctx: &Context, r: &P2Restoring, id: &str) -> anyhow::Result<()
         .column("delta_gm_fit_m", fitted.clone())
         .write(&ctx.data_path(id))?;
     let mut computed = Series::line(
-        "computed (Froude–Krylov, GZ(2°)/sin 2°)",
+        "computed (hydrostatic under the wave profile, GZ(2°)/sin 2°)",
         r.elevations_m
             .iter()
             .copied()

@@ -223,10 +223,12 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let realisations = ctx.realisations(100, 10);
     let fn004 = p2_filter_fn004(ctx)?;
     report.section("p2-table4", "p2 Tables 4–6 — Monte Carlo moments (C11-class hull, real lines)").text(&format!(
-        "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull is fuller than the C11 (Cb {} against {}) and its ΔGM curve is not the C11's (which is not public), so the level of E[X1²] is not expected to match p2's; it is quoted as measured, never tuned.",
-        pararoll_hull::DtcParticulars::PUBLISHED.cb,
-        ctx.p2.c11.cb
+        "p2's source text prints the E[X1] row of Table 4 twice, once garbled (−2.00e-1, 1.10e-1); the clean copy, −2.00e-5 and 1.10e-5 (the SDE value confirmed by Table 5), is quoted. The roll model of p2 eq 18 with the γ and ρ of the C11-class hull from the DTC's real lines (Figs 4 and 9) and p2's damping, roll starting at 5°. Superposition: the effective wave by 1000 equal-energy components on the record's FFT grid, RK4 at dt = 0.02 s. SDE: the 8-state system of p2 eq 20 by Euler–Maruyama at dt = 0.001 s, the filter started from its stationary distribution. Each moment is the time average over the hour, averaged over {realisations} realisations (p2: 100), ± the half-width of its 95 % interval. The roll is parametric: it builds up from the waves and is sustained by the GM variation, as in p2. Our hull has the C11's Cb ({}) but the DTC's sections, so its ΔGM curve is not the C11's (which is not public) and the level of E[X1²] need not match p2's; it is quoted as measured, never tuned. The status is judged from the level: E[X1²] within a factor {LEVEL_FACTOR} of p2's in every column (a factor {:.2} in r.m.s. roll) is a reproduction with a stand-in, beyond it only a partial one.",
+        ctx.p2.c11.cb,
+        LEVEL_FACTOR.sqrt()
     ));
+    let mut levels = Vec::with_capacity(4);
+    let mut rolling = true;
     let mut simulated = Vec::with_capacity(2);
     for (id, fn_key, table, damping, filter, spectrum_encounter) in [
         (
@@ -255,7 +257,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         let sde = sde_runs(&m, filter, realisations, 42)?;
         let variance = ensemble(&sde.per)[1].0 - ensemble(&sde.per)[0].0.powi(2);
         if id == "table4" {
-            judge_parametric_roll(report, variance)?;
+            rolling = judge_parametric_roll(report, variance)?;
         }
         ctx.p2_monte_carlo
             .lock()
@@ -267,15 +269,50 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             [id, fn_key, table],
             [("superposition", &sup), ("sde", &sde)],
         )?;
+        for (kind, runs) in [("superposition", &sup), ("sde", &sde)] {
+            let paper = ctx.reference.p2(&format!("/{table}/{kind}/E[X1^2]"))?;
+            levels.push((format!("{id} {kind}"), ensemble(&runs.per)[1].0 / paper));
+        }
         simulated.push((sup, sde, variance));
+    }
+    if rolling {
+        judge_level(report, &levels)?;
     }
     monte_carlo_figures(ctx, report, &simulated)
 }
 
+/// The factor within which our E[X1²] must lie of p2's, in every Monte Carlo column, for
+/// Tables 4–6 to count as reproduced with a stand-in (the hull's sections are the DTC's).
+const LEVEL_FACTOR: f64 = 1.5;
+
+/// The status of the Monte Carlo columns from their level: (column, ours / p2's E[X1²]).
+fn judge_level(report: &mut Report, levels: &[(String, f64)]) -> anyhow::Result<()> {
+    let listed = levels
+        .iter()
+        .map(|(what, r)| format!("{what} {:.0} %", 100.0 * r))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let within = levels
+        .iter()
+        .all(|(_, r)| *r <= LEVEL_FACTOR && *r >= 1.0 / LEVEL_FACTOR);
+    let status = if within {
+        Status::StandIn(format!(
+            "superposition and SDE Monte Carlo with the C11-class hull (the C11's Cb, the DTC's sections); E[X1²] against p2's: {listed}"
+        ))
+    } else {
+        Status::Partial(format!(
+            "E[X1²] is off p2's by more than a factor {LEVEL_FACTOR} ({listed}): the level is not reproduced"
+        ))
+    };
+    report.set_status("p2-table4", status)
+}
+
 /// Judged from the result: with r.m.s. roll under 1° the ship has not rolled parametrically
 /// (what remains is the decay of the initial 5°), and the items that show the roll say so.
-fn judge_parametric_roll(report: &mut Report, variance_rad2: f64) -> anyhow::Result<()> {
-    if !(variance_rad2 > 1f64.to_radians().powi(2)) {
+/// Returns whether it rolled.
+fn judge_parametric_roll(report: &mut Report, variance_rad2: f64) -> anyhow::Result<bool> {
+    let rolling = variance_rad2 > 1f64.to_radians().powi(2);
+    if !rolling {
         let why = format!(
             "no parametric roll: the SDE's roll variance is {variance_rad2:.1e} rad² (r.m.s. under 1°)"
         );
@@ -283,7 +320,7 @@ fn judge_parametric_roll(report: &mut Report, variance_rad2: f64) -> anyhow::Res
             report.set_status(item, Status::NotReproduced(why.clone()))?;
         }
     }
-    Ok(())
+    Ok(rolling)
 }
 
 /// The six ensemble moments of each kind with their 95 % half-widths, beside the paper's
@@ -328,7 +365,7 @@ fn monte_carlo_figures(
 ) -> anyhow::Result<()> {
     if let Some((sup, sde, variance)) = simulated.first() {
         roll_trace_figure(ctx, report, &sde.per[0].trace)?;
-        roll_pdf_figure(ctx, report, &sup.histogram, &sde.histogram, *variance)?;
+        roll_pdf_figure(ctx, report, sup, sde, *variance)?;
         fitted_pdf_figure(
             ctx,
             report,
@@ -423,8 +460,9 @@ pub(crate) fn fitted_pdf_figure(
     report
         .section(id, &format!("p2 Figure {} — PDFs fitted to the {moments_from}, Fn = {froude}", &id[6..]))
         .text(&format!(
-            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate) with p2's objective Σ|J_n| of eqs 27–28 in raw moments (rad; the standardised variant, J_n of x/√E[X²], is `FitObjective::Standardised`) to E[X1ᵏ], k = 1…6, of the {moments_from}, drawn over the histogram of all samples of the Fn = {froude} SDE ensemble of the Table 4 section. {}.",
-            notes.join("; ")
+            "The families of p2 eq 25 (type 1) and eq 26 (type 2) fitted (risk crate) with p2's objective Σ|J_n| of eqs 27–28 in raw moments (rad; the standardised variant, J_n of x/√E[X²], is `FitObjective::Standardised`) to E[X1ᵏ], k = 1…6, of the {moments_from}, drawn over the histogram of all samples of the Fn = {froude} SDE ensemble of the Table 4 section. {}.{}",
+            notes.join("; "),
+            which_type_fits_better(&distances)
         ))
         .figure(id);
     for (name, l1) in distances {
@@ -437,6 +475,21 @@ pub(crate) fn fitted_pdf_figure(
         )?;
     }
     Ok(())
+}
+
+/// Whether p2's finding, that type 2 fits the roll PDF better than type 1, holds on these
+/// L1 distances to the histogram (empty when only one type is drawn).
+fn which_type_fits_better(distances: &[(&str, f64)]) -> String {
+    let l1 = |name: &str| distances.iter().find(|d| d.0 == name).map(|d| d.1);
+    match (l1("type1"), l1("type2")) {
+        (Some(a), Some(b)) if b < a => format!(
+            " p2 finds that type 2 fits better than type 1; on our numbers it holds here (L1 {b:.3} against {a:.3})."
+        ),
+        (Some(a), Some(b)) => format!(
+            " p2 finds that type 2 fits better than type 1; on our numbers it does not hold here (type 2's L1 {b:.3} against type 1's {a:.3})."
+        ),
+        _ => String::new(),
+    }
 }
 
 /// p2 Fig 12: roll of realisation 0 of the SDE at Fn = 0 over the hour.
@@ -477,16 +530,44 @@ fn roll_trace_figure(ctx: &Context, report: &mut Report, trace: &[f64]) -> anyho
     Ok(())
 }
 
+/// What the kurtosis of each route says about the shape of its roll PDF, with its 95 %
+/// interval (jackknife over realisations): above 3 heavy-tailed and sharply peaked as p2
+/// describes, below 3 lighter-tailed than a Gaussian, within the interval of 3 Gaussian-like;
+/// and whether every route is heavy-tailed.
+fn tail_shape(routes: &[(&str, &Runs)]) -> (String, bool) {
+    let heavy = routes.iter().all(|(_, runs)| {
+        let (k, half) = roll_moments(runs).kurtosis;
+        k - half > 3.0
+    });
+    let parts: Vec<String> = routes
+        .iter()
+        .map(|(name, runs)| {
+            let (k, half) = roll_moments(runs).kurtosis;
+            let reading = if k - half > 3.0 {
+                "heavier-tailed and more sharply peaked than a Gaussian, as p2 describes"
+            } else if k + half < 3.0 {
+                "lighter-tailed than a Gaussian (the bounded roll of a sustained parametric state), not p2's sharply peaked shape"
+            } else {
+                "not distinguishable from a Gaussian's 3"
+            };
+            format!("{name} kurtosis {k:.2} ± {half:.2}: {reading}")
+        })
+        .collect();
+    (format!("Here: {}.", parts.join("; ")), heavy)
+}
+
 /// p2 Fig 13: PDF of X1 from the SDE and from superposition, with the Gaussian of the SDE's
 /// variance.
 fn roll_pdf_figure(
     ctx: &Context,
     report: &mut Report,
-    sup: &RollHistogram,
-    sde: &RollHistogram,
+    sup_runs: &Runs,
+    sde_runs: &Runs,
     variance_rad2: f64,
 ) -> anyhow::Result<()> {
     let id = "p2-fig13";
+    let (sup, sde) = (&sup_runs.histogram, &sde_runs.histogram);
+    let (shape, heavy) = tail_shape(&[("SDE", sde_runs), ("superposition", sup_runs)]);
     let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
     let half = (4.0 * sd_deg).max(0.5);
     let a = sde.density_per_deg(half, 80);
@@ -533,9 +614,17 @@ fn roll_pdf_figure(
     report
         .section(id, "p2 Figure 13 — PDF of roll, SDE against superposition")
         .text(&format!(
-            "Histograms of X1 sampled every 0.02 s over every hour of the Table 4 (Fn = 0) ensembles, in 80 bars over ±4 standard deviations, with the Gaussian of the SDE's variance. p2 compares the PDFs of a parametrically rolling ship: non-Gaussian, sharply peaked with heavy tails; both routes (filter SDE and superposition) show that shape here. The L1 distance between the two histograms is {l1:.3} (0 = identical, 2 = disjoint)."
+            "Histograms of X1 sampled every 0.02 s over every hour of the Table 4 (Fn = 0) ensembles, in 80 bars over ±4 standard deviations, with the Gaussian of the SDE's variance. p2 compares the PDFs of a parametrically rolling ship and finds them non-Gaussian, sharply peaked with heavy tails. {shape} The L1 distance between the two histograms is {l1:.3} (0 = identical, 2 = disjoint)."
         ))
         .figure(id);
+    if variance_rad2 > 1f64.to_radians().powi(2) && !heavy {
+        report.set_status(
+            id,
+            Status::Partial(format!(
+                "the SDE and superposition roll PDFs agree (L1 distance {l1:.3}), but not in p2's sharply peaked, heavy-tailed shape: {}", shape.trim_start_matches("Here: ")
+            )),
+        )?;
+    }
     report.quote(
         "p2.fig13.l1_sde_vs_superposition",
         "L1 distance between the SDE and superposition roll histograms",

@@ -41,22 +41,28 @@ pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
     }
     let start = Instant::now();
     let target = ctx.p2.c11;
-    let ship = DtcParticulars::PUBLISHED.scaled_to(dtc_mesh(ctx)?, &target)?;
+    let dtc = DtcParticulars::PUBLISHED;
+    let (ship, shift) = dtc.transformed_to(dtc_mesh(ctx)?, &target)?;
+    let dtc_lcb_fraction = dtc
+        .loaded(dtc_mesh(ctx)?.clone(), target.gm_m)?
+        .particulars()
+        .lcb_from_ap_m
+        / dtc.lpp_m;
     let t_mesh = start.elapsed().as_secs_f64();
     let start = Instant::now();
     let fit = ship.restoring_fit(&RestoringSampling::p2(target.lpp_m))?;
     let t_fit = start.elapsed().as_secs_f64();
     let restoring = serde_json::json!({
         "note": format!(
-            "C11-class hull from real lines: the DTC scaled affinely to the C11's Lpp, B and T (Cb stays the DTC's {}), loaded to GM {} m",
-            DtcParticulars::PUBLISHED.cb,
+            "C11-class hull from real lines: the DTC transformed by Lackenby's method to the C11's Cb {} (its LCB/Lpp {dtc_lcb_fraction:.4} kept), then scaled affinely to the C11's Lpp, B and T, loaded to GM {} m",
+            target.cb,
             target.gm_m
         ),
         "lpp_m": target.lpp_m,
         "gm_m": fit.gm_m,
         "kg_m": ship.kg_m(),
         "gamma": fit.gamma_fit.coefficients,
-        "gamma_of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, n = 1..5",
+        "gamma_of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, n = 1..5, gamma_1 = 1 (GZ'(0) = GM)",
         "rho": fit.rho_fit.coefficients,
         "rho_of": "delta GM (m) = sum rho_n y^n, n = 1..12, y effective elevation amidships (m, trough positive)",
     });
@@ -66,6 +72,8 @@ pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
     )?;
     let _ = ctx.p2_restoring.set(P2Restoring {
         ship,
+        shift,
+        dtc_lcb_fraction,
         heels_rad: fit.sampling.heels_rad.clone(),
         gz_m: fit.gz_m,
         gz_fit: fit.gamma_fit,
