@@ -215,20 +215,30 @@ impl RollShip {
 /// record_every : int, default 20
 ///     Observe every this many steps (moments, histogram, entries).
 /// initial_roll_deg : float, default 5.0
-///     Roll at t = 0, degrees (roll rate 0).
+///     Roll at t = 0, degrees (roll rate 0): p2's start. For stationary statistics give
+///     ``start_spread_deg`` > 0 and a ``burn_in_s``, or use ``assess`` (whose default
+///     protocol chooses both and the number of paths).
+/// start_spread_deg : float, default 0.0
+///     Standard deviation of a random roll start added to ``initial_roll_deg``, degrees
+///     (the rate gets ω0 times it), drawn from each path's own stream.
+/// burn_in_s : float, default 0.0
+///     Time simulated before the first observation, s.
 ///
 /// Returns
 /// -------
 /// dict
 ///     ``raw_roll_moments`` (E[φ^k], k = 1…6, rad^k), ``e_x1_sq_rad2`` (E[φ²], rad²),
-///     ``kurtosis`` (-), ``thresholds_deg`` (deg), ``entries`` (count per threshold),
+///     ``kurtosis`` (-), ``thresholds_deg`` (deg), ``entries`` (raw up-crossings per
+///     threshold), ``clusters`` (entries declustered by runs of two roll periods),
+///     ``clusters_per_path`` (one row per path),
 ///     ``exposure_h`` (h, all paths), ``max_abs_roll_deg`` (deg, per path), and the pooled
 ///     histogram ``histogram_deg`` (bin centres, deg) with ``histogram_density_per_deg``
 ///     (1/deg).
 #[pyfunction]
 #[pyo3(signature = (ship, filter, *, realisations = 20, duration_s = 1800.0, seed = 0,
-    thresholds_deg = None, dt_s = 0.001, record_every = 20, initial_roll_deg = 5.0),
-    text_signature = "(ship, filter, *, realisations=20, duration_s=1800.0, seed=0, thresholds_deg=(), dt_s=0.001, record_every=20, initial_roll_deg=5.0)")]
+    thresholds_deg = None, dt_s = 0.001, record_every = 20, initial_roll_deg = 5.0,
+    start_spread_deg = 0.0, burn_in_s = 0.0),
+    text_signature = "(ship, filter, *, realisations=20, duration_s=1800.0, seed=0, thresholds_deg=(), dt_s=0.001, record_every=20, initial_roll_deg=5.0, start_spread_deg=0.0, burn_in_s=0.0)")]
 #[allow(clippy::too_many_arguments)]
 pub fn roll_ensemble<'py>(
     py: Python<'py>,
@@ -241,6 +251,8 @@ pub fn roll_ensemble<'py>(
     dt_s: f64,
     record_every: usize,
     initial_roll_deg: f64,
+    start_spread_deg: f64,
+    burn_in_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let thresholds_deg = match thresholds_deg {
         Some(t) => floats(t, "thresholds_deg", MAX_THRESHOLDS)?,
@@ -254,6 +266,9 @@ pub fn roll_ensemble<'py>(
         record_every,
         initial_roll_rad: initial_roll_deg.to_radians(),
         initial_roll_rate_rad_s: 0.0,
+        start_spread_rad: start_spread_deg.to_radians(),
+        burn_in_s,
+        decluster_gap_s: None,
         filter_start: pararoll_assess::FilterStart::Stationary,
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
@@ -273,8 +288,13 @@ pub fn roll_ensemble<'py>(
     let entries: Vec<usize> = (0..thresholds_deg.len())
         .map(|j| result.entries(j))
         .collect();
+    let entries_len = entries.len();
     d.set_item("thresholds_deg", thresholds_deg)?;
     d.set_item("entries", entries)?;
+    let clusters: Vec<usize> = (0..entries_len).map(|j| result.clusters(j)).collect();
+    d.set_item("clusters", clusters)?;
+    let per_path: Vec<Vec<usize>> = result.paths.iter().map(|p| p.clusters.clone()).collect();
+    d.set_item("clusters_per_path", per_path)?;
     d.set_item("exposure_h", realisations as f64 * duration_s / 3600.0)?;
     let max_deg: Vec<f64> = result
         .paths

@@ -388,7 +388,7 @@ mod tests {
 
     /// The sections a full run opens, in the order it opens them (figures::ALL, each item
     /// with the sections it writes).
-    const OPENED: [&str; 34] = [
+    const OPENED: [&str; 35] = [
         "p1-fig1.2",
         "p1-ince-strutt",
         "p1-fig1.5",
@@ -423,6 +423,7 @@ mod tests {
         "p2-table7",
         "p2-closure-mc",
         "threshold-map",
+        "method-map",
     ];
 
     #[test]
@@ -470,6 +471,7 @@ mod tests {
             "hull-dtc",
             "p2-closure-mc",
             "threshold-map",
+            "method-map",
         ];
         assert_eq!(report.section_ids(), expected);
         // REPORT.md prints them so.

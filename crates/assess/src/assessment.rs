@@ -11,16 +11,21 @@ use rayon::prelude::*;
 use pararoll_closure::{SteadySource, SteadyStateOptions, up_to_order};
 use pararoll_filter::{FilterFit, FitOptions, fit_filter};
 use pararoll_risk::{
-    FittedPdf, PdfFamily, RateEstimate, probability_of_exceedance, scatter_rate_per_h,
+    FittedPdf, PathCountRate, PdfFamily, PeaksOverThreshold, probability_of_exceedance,
+    scatter_rate_per_h,
 };
-use pararoll_ship::RollModel;
+use pararoll_ship::{AveragedRoll, RollModel, StochasticAveraging};
 
 use crate::assessment_result::{
-    AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
-    PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
+    AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
+    OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
 use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble, RollEnsembleResult};
 use crate::spec::{Assessment, SeaStateSpec};
+use crate::stationary_protocol::{
+    Protocol, Stationarity, StationaryOptions, e_x1_sq_interval, halves_difference,
+    kurtosis_interval, run_stationary,
+};
 use crate::{AssessError, RollShip};
 
 /// Initial roll of the Monte Carlo and, squared, the roll variance of the closure's
@@ -54,7 +59,7 @@ impl Assessment {
         let started = Instant::now();
         let a = &self.analysis;
         let states = self.all_sea_states()?;
-        let path_steps = self.path_steps(states.len())?;
+        self.path_steps(states.len())?;
         let (ship, provenance) = self.ship.roll_ship(base)?;
         let model = ship.roll_model()?;
         let total = states.len() * a.realisations;
@@ -105,6 +110,13 @@ impl Assessment {
         }
         let operational =
             operational_risk(&a.thresholds_deg, a.exposure_h, &sea_states, &failures)?;
+        let monte_carlo_path_steps = sea_states
+            .iter()
+            .map(|s| {
+                let m = &s.monte_carlo;
+                m.realisations as f64 * (m.burn_in_s + m.duration_s) / P2_DT_S
+            })
+            .sum();
         Ok(AssessmentResult {
             ship: ShipSummary {
                 restoring_from: provenance.source,
@@ -117,21 +129,31 @@ impl Assessment {
             operational,
             elapsed_s: started.elapsed().as_secs_f64(),
             monte_carlo_s,
-            monte_carlo_path_steps: path_steps,
+            monte_carlo_path_steps,
         })
     }
 
-    /// The Monte Carlo's path-steps over `sea_states` sea states (realisations × duration /
-    /// p2's dt each), refused above [`MAX_PATH_STEPS`] before any work.
+    /// The most path-steps the Monte Carlo may take over `sea_states` sea states (under p2's
+    /// protocol realisations × duration / p2's dt each, under the stationary one its budget
+    /// `max_path_steps` each), refused above [`MAX_PATH_STEPS`] before any work.
     fn path_steps(&self, sea_states: usize) -> Result<f64, AssessError> {
         let a = &self.analysis;
-        let path_steps = (sea_states * a.realisations) as f64 * (a.duration_s / P2_DT_S);
+        let (path_steps, what) = match a.protocol {
+            Protocol::P2 => (
+                (sea_states * a.realisations) as f64 * (a.duration_s / P2_DT_S),
+                "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
+            ),
+            Protocol::Stationary => (
+                sea_states as f64 * a.max_path_steps,
+                "path-steps budget (sea states × analysis.max_path_steps)",
+            ),
+        };
         if !(path_steps <= MAX_PATH_STEPS) {
             return Err(AssessError::TooMuchWork {
-                what: "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
+                what,
                 requested: path_steps,
                 limit: MAX_PATH_STEPS,
-                hint: "fewer sea states, realisations or a shorter analysis.duration_s",
+                hint: "fewer sea states, a smaller analysis.max_path_steps, fewer realisations or a shorter analysis.duration_s",
             });
         }
         Ok(path_steps)
@@ -161,16 +183,17 @@ impl Assessment {
         Ok(Prepared { fit, closure })
     }
 
-    /// The Monte Carlo of sea state `index` (its seed is the analysis seed + index).
+    /// The Monte Carlo of sea state `index` (its seed is the analysis seed + index), under
+    /// the analysis's protocol.
     fn monte_carlo(
         &self,
         index: usize,
         prepared: &Prepared,
         model: &RollModel,
         progress: &(dyn Fn(usize, usize) + Sync),
-    ) -> Result<RollEnsembleResult, AssessError> {
+    ) -> Result<MonteCarloRun, AssessError> {
         let a = &self.analysis;
-        let ensemble = RollEnsemble {
+        let template = RollEnsemble {
             thresholds_rad: a.thresholds_deg.iter().map(|d| d.to_radians()).collect(),
             ..RollEnsemble::p2(
                 a.realisations,
@@ -178,7 +201,39 @@ impl Assessment {
                 a.seed.wrapping_add(index as u64),
             )
         };
-        ensemble.run(model, &prepared.fit.filter, Some(progress))
+        let filter = &prepared.fit.filter;
+        match a.protocol {
+            Protocol::P2 => Ok(MonteCarloRun {
+                model: model.clone(),
+                ensemble: template.run(model, filter, Some(progress))?,
+                burn_in_s: 0.0,
+                stationarity: None,
+            }),
+            Protocol::Stationary => {
+                let options = StationaryOptions {
+                    target_half_width: a.target_half_width,
+                    max_path_steps: a.max_path_steps,
+                    start_spread_rad: a.start_spread_deg.to_radians(),
+                    burn_in_s: a.burn_in_s,
+                };
+                let c = &prepared.closure;
+                let run = run_stationary(
+                    &template,
+                    model,
+                    filter,
+                    self.ship.beta1,
+                    &[c.upright_growth_rate_per_s, c.growth_rate_per_s],
+                    &options,
+                    Some(progress),
+                )?;
+                Ok(MonteCarloRun {
+                    model: model.clone(),
+                    ensemble: run.ensemble,
+                    burn_in_s: run.burn_in_s,
+                    stationarity: Some(run.verdict),
+                })
+            }
+        }
     }
 
     /// The PDF, the rates and the summary of one sea state from its Monte Carlo.
@@ -187,34 +242,21 @@ impl Assessment {
         index: usize,
         state: &SeaStateSpec,
         prepared: Prepared,
-        mc: RollEnsembleResult,
+        run: MonteCarloRun,
     ) -> Result<SeaStateResult, AssessError> {
         let a = &self.analysis;
         let Prepared { fit, closure } = prepared;
+        let mc = &run.ensemble;
         let raw = mc.raw_roll_moments();
         let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
-        let hours = a.realisations as f64 * a.duration_s / 3600.0;
-        let thresholds = a
-            .thresholds_deg
-            .iter()
-            .enumerate()
-            .map(|(j, deg)| {
-                let events = mc.entries(j);
-                let est = RateEstimate::from_counts(events, hours, CONFIDENCE)?;
-                let risk = |rate| probability_of_exceedance(rate, a.exposure_h);
-                Ok(ThresholdResult {
-                    threshold_deg: *deg,
-                    mc_entries: events,
-                    rate_per_h: est.rate_per_h,
-                    rate_95: [est.lower_per_h, est.upper_per_h],
-                    risk_over_exposure: risk(est.rate_per_h)?,
-                    risk_95: [risk(est.lower_per_h)?, risk(est.upper_per_h)?],
-                    pdf_exceedance: pdf
-                        .as_ref()
-                        .and_then(|f| f.exceedance(deg.to_radians()).ok()),
-                })
-            })
-            .collect::<Result<_, AssessError>>()?;
+        let thresholds = threshold_results(
+            mc,
+            &a.thresholds_deg,
+            a.duration_s,
+            a.exposure_h,
+            pdf.as_ref(),
+        )?;
+        let e_x1_sq = e_x1_sq_interval(mc);
         Ok(SeaStateResult {
             sea_state: index,
             kind: state.kind.clone(),
@@ -228,22 +270,100 @@ impl Assessment {
                 relative_l2_error: fit.relative_l2_error,
                 at_stability_margin: fit.margin.at_bound,
             },
-            closure,
             monte_carlo: MonteCarloSummary {
-                realisations: a.realisations,
+                protocol: a.protocol,
+                realisations: mc.paths.len(),
                 duration_s: a.duration_s,
+                burn_in_s: run.burn_in_s,
                 e_x1_sq_rad2: raw[1],
+                e_x1_sq_95: e_x1_sq.map(|m| m.bounds()),
                 kurtosis: raw[3] / (raw[1] * raw[1]),
+                kurtosis_95: kurtosis_interval(mc).map(|m| m.bounds()),
+                stationarity: run.stationarity.clone(),
+                halves_difference_rad2: halves_difference(mc)
+                    .map(|d| [d.estimate, d.bounds()[0], d.bounds()[1]]),
+                closure_within_interval: closure
+                    .e_x1_sq_rad2
+                    .zip(e_x1_sq)
+                    .map(|(c, m)| (c - m.estimate).abs() <= m.half_width),
             },
+            averaging: averaging_summary(&run.model, &fit.filter, e_x1_sq),
+            closure,
             pdf_type2: pdf.as_ref().map(|f| PdfSummary {
                 d: f.d,
                 objective: f.objective,
             }),
             thresholds,
-            histogram: mc.histogram,
+            histogram: run.ensemble.histogram,
             pdf,
         })
     }
+}
+
+/// Per threshold: raw entries and their rate, the declustered clusters with the extremal
+/// index and the over-dispersed cluster rate, the risk over `exposure_h` from the cluster rate,
+/// the tail rate of a GPD fitted to the cluster peaks over the lowest threshold, and the PDF's
+/// exceedance probability.
+fn threshold_results(
+    mc: &RollEnsembleResult,
+    thresholds_deg: &[f64],
+    duration_s: f64,
+    exposure_h: f64,
+    pdf: Option<&FittedPdf>,
+) -> Result<Vec<ThresholdResult>, AssessError> {
+    let hours_per_path = duration_s / 3600.0;
+    let hours = mc.paths.len() as f64 * hours_per_path;
+    let tail = tail_fit(mc, thresholds_deg, hours);
+    let lowest = thresholds_deg.iter().copied().fold(f64::INFINITY, f64::min);
+    let risk = |rate| probability_of_exceedance(rate, exposure_h);
+    thresholds_deg
+        .iter()
+        .enumerate()
+        .map(|(j, deg)| {
+            let entries = mc.entries(j);
+            let per_path: Vec<usize> = mc.paths.iter().map(|p| p.clusters[j]).collect();
+            let rate = PathCountRate::from_path_counts(&per_path, hours_per_path, CONFIDENCE)?;
+            let tail_rate = tail
+                .as_ref()
+                .filter(|_| *deg > lowest)
+                .and_then(|t| t.rate_interval(deg.to_radians(), CONFIDENCE).ok());
+            Ok(ThresholdResult {
+                threshold_deg: *deg,
+                mc_entries: entries,
+                entry_rate_per_h: entries as f64 / hours,
+                clusters: rate.events,
+                extremal_index: (entries > 0).then(|| rate.events as f64 / entries as f64),
+                rate_per_h: rate.rate_per_h,
+                rate_95: [rate.lower_per_h, rate.upper_per_h],
+                dispersion: rate.dispersion,
+                risk_over_exposure: risk(rate.rate_per_h)?,
+                risk_95: [risk(rate.lower_per_h)?, risk(rate.upper_per_h)?],
+                tail_rate_per_h: tail_rate.as_ref().map(|t| t.rate_per_h),
+                tail_rate_95: tail_rate.as_ref().map(|t| [t.lower_per_h, t.upper_per_h]),
+                pdf_exceedance: pdf.and_then(|f| f.exceedance(deg.to_radians()).ok()),
+            })
+        })
+        .collect()
+}
+
+/// The GPD fitted to the cluster peaks over the lowest threshold, when there are enough.
+fn tail_fit(
+    mc: &RollEnsembleResult,
+    thresholds_deg: &[f64],
+    hours: f64,
+) -> Option<PeaksOverThreshold> {
+    let (j, u_deg) = thresholds_deg
+        .iter()
+        .copied()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    let peaks: Vec<f64> = mc
+        .paths
+        .iter()
+        .flat_map(|p| p.cluster_peaks_rad.iter().copied())
+        .collect();
+    let per_path: Vec<usize> = mc.paths.iter().map(|p| p.clusters[j]).collect();
+    PeaksOverThreshold::fit(&peaks, u_deg.to_radians(), hours, Some(&per_path)).ok()
 }
 
 /// The error of a run whose every sea state failed: nothing to report, so the first sea
@@ -298,6 +418,49 @@ fn operational_risk(
         .collect()
 }
 
+/// The stationary roll by stochastic averaging, against the Monte Carlo's interval `mc`.
+fn averaging_summary(
+    model: &RollModel,
+    filter: &pararoll_filter::LinearFilter,
+    mc: Option<pararoll_numeric::MeanInterval>,
+) -> AveragingSummary {
+    let within = |e: f64| mc.map(|m| (e - m.estimate).abs() <= m.half_width);
+    match StochasticAveraging::new(model, filter).and_then(|a| a.stationary()) {
+        Ok(AveragedRoll::Upright {
+            lyapunov_exponent_per_s,
+        }) => AveragingSummary {
+            state: "upright".into(),
+            e_x1_sq_rad2: Some(0.0),
+            lyapunov_exponent_per_s: Some(lyapunov_exponent_per_s),
+            within_interval: within(0.0),
+        },
+        Ok(AveragedRoll::Rolling {
+            mean_square_rad2,
+            lyapunov_exponent_per_s,
+            ..
+        }) => AveragingSummary {
+            state: "rolling".into(),
+            e_x1_sq_rad2: Some(mean_square_rad2),
+            lyapunov_exponent_per_s: Some(lyapunov_exponent_per_s),
+            within_interval: within(mean_square_rad2),
+        },
+        Err(e) => AveragingSummary {
+            state: e.to_string(),
+            e_x1_sq_rad2: None,
+            lyapunov_exponent_per_s: None,
+            within_interval: None,
+        },
+    }
+}
+
+/// A sea state's Monte Carlo under either protocol, with the model it ran.
+struct MonteCarloRun {
+    model: RollModel,
+    ensemble: RollEnsembleResult,
+    burn_in_s: f64,
+    stationarity: Option<Stationarity>,
+}
+
 /// A sea state's filter and closure, made before its Monte Carlo.
 struct Prepared {
     fit: FilterFit,
@@ -323,6 +486,16 @@ fn closure_summary(
         Ok((sys, st)) => ClosureSummary {
             order,
             equations: sys.len(),
+            upright_growth_rate_per_s: sys.position(&roll_index).and_then(|i| {
+                st.roots
+                    .iter()
+                    .find(|r| r.moments[i].abs() < 1e-12)
+                    .map(|r| r.largest_growth_rate_per_s)
+            }),
+            growth_rate_per_s: match st.source {
+                SteadySource::Root(i) => Some(st.roots[i].largest_growth_rate_per_s),
+                _ => None,
+            },
             stable_root: matches!(st.source, SteadySource::Root(_)),
             state: match st.source {
                 SteadySource::Root(_) => "stable root".to_owned(),
@@ -339,6 +512,8 @@ fn closure_summary(
             stable_root: false,
             state: e.to_string(),
             e_x1_sq_rad2: None,
+            upright_growth_rate_per_s: None,
+            growth_rate_per_s: None,
         },
     }
 }

@@ -27,7 +27,8 @@ pub struct AssessmentResult {
     /// Wall time of the Monte Carlo phase alone (all sea states' ensembles), s; the rest of
     /// `elapsed_s` is the filter fits, closures, PDF fits and rates.
     pub monte_carlo_s: f64,
-    /// Path-steps the Monte Carlo took (sea states × realisations × duration / dt).
+    /// Path-steps the Monte Carlo took over the sea states that succeeded (realisations ×
+    /// (burn-in + duration) / dt each).
     pub monte_carlo_path_steps: f64,
 }
 
@@ -125,6 +126,8 @@ pub struct SeaStateResult {
     pub filter: FilterSummary,
     /// The closure moments (p2 eqs 13–24).
     pub closure: ClosureSummary,
+    /// Stochastic averaging of the roll amplitude (docs/theory.md).
+    pub averaging: AveragingSummary,
     /// The Monte Carlo of the 8-state SDE (p2 eq 20).
     pub monte_carlo: MonteCarloSummary,
     /// The type-2 PDF (p2 eq 26) fitted to the Monte Carlo moments, if the fit succeeded.
@@ -166,19 +169,57 @@ pub struct ClosureSummary {
     pub state: String,
     /// E\[X1²\], rad², absent when no steady state was found.
     pub e_x1_sq_rad2: Option<f64>,
+    /// The largest growth rate of the moments about the upright state, 1/s (> 0: roll is
+    /// mean-square unstable; its inverse is the slowest time scale near the threshold).
+    pub upright_growth_rate_per_s: Option<f64>,
+    /// The largest growth rate at the steady state, 1/s (< 0 at a stable root).
+    pub growth_rate_per_s: Option<f64>,
 }
 
-/// The Monte Carlo moments.
+/// The stationary roll by stochastic averaging of its amplitude (pararoll-ship's
+/// `StochasticAveraging`): first order in damping and excitation; fast, but near the
+/// threshold as approximate as the closure (docs/theory.md).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AveragingSummary {
+    /// `rolling`, `upright` (the almost-sure exponent is ≤ 0: no stationary roll), or why it
+    /// failed.
+    pub state: String,
+    /// E\[X1²\] = E\[A²\]/2, rad² (0 when upright; absent when it failed).
+    pub e_x1_sq_rad2: Option<f64>,
+    /// The almost-sure growth exponent of the amplitude at A → 0, 1/s.
+    pub lyapunov_exponent_per_s: Option<f64>,
+    /// Whether E\[X1²\] lies inside the Monte Carlo's 95 % interval (absent without either).
+    pub within_interval: Option<bool>,
+}
+
+/// The Monte Carlo moments, with intervals from independent paths.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MonteCarloSummary {
-    /// Realisations.
+    /// The protocol run: `stationary` or `p2`.
+    pub protocol: crate::Protocol,
+    /// Realisations (paths) run: under the stationary protocol as many as its target needed.
     pub realisations: usize,
-    /// Length of each, s.
+    /// Observed length of each, s.
     pub duration_s: f64,
-    /// E\[X1²\], rad².
+    /// Unobserved burn-in before it, s (0 under p2's protocol).
+    pub burn_in_s: f64,
+    /// E\[X1²\], rad², over all observations.
     pub e_x1_sq_rad2: f64,
+    /// Its 95 % interval from the spread between paths (Student t), rad².
+    pub e_x1_sq_95: Option<[f64; 2]>,
     /// E\[X1⁴\]/E\[X1²\]² (3 for a Gaussian).
     pub kurtosis: f64,
+    /// Its 95 % interval, by the jackknife over paths.
+    pub kurtosis_95: Option<[f64; 2]>,
+    /// Stationary protocol's verdict (`stationary`, `upright` or `not_stationary` with its
+    /// reason); absent under p2's protocol, whose statistics carry the start.
+    pub stationarity: Option<crate::Stationarity>,
+    /// Second half minus first half of each path's mean φ², averaged over paths, with its 95 %
+    /// interval, rad²: the batch-means check of stationarity.
+    pub halves_difference_rad2: Option<[f64; 3]>,
+    /// Whether the closure's E\[X1²\] lies inside the Monte Carlo's 95 % interval (absent
+    /// without either): `false` flags a sea state where the fast method cannot be trusted.
+    pub closure_within_interval: Option<bool>,
 }
 
 /// The fitted type-2 PDF.
@@ -195,16 +236,31 @@ pub struct PdfSummary {
 pub struct ThresholdResult {
     /// Threshold, deg.
     pub threshold_deg: f64,
-    /// Entries of the Monte Carlo roll into |φ| > c.
+    /// Entries of the Monte Carlo roll into |φ| > c (raw up-crossings, bursts and all).
     pub mc_entries: usize,
-    /// Poisson rate of entries, 1/h.
+    /// Raw entries per hour, 1/h: not a rate of independent events.
+    pub entry_rate_per_h: f64,
+    /// Exceedance clusters (entries declustered by runs of two roll periods).
+    pub clusters: usize,
+    /// Extremal index θ = clusters / entries (1: isolated entries; 1/θ entries per burst);
+    /// absent without entries.
+    pub extremal_index: Option<f64>,
+    /// Rate of clusters, the independent events, 1/h.
     pub rate_per_h: f64,
-    /// Its exact 95 % interval, 1/h.
+    /// Its 95 % interval allowing for over-dispersion between paths (quasi-Poisson), 1/h.
     pub rate_95: [f64; 2],
-    /// Risk of at least one entry over the exposure (p1 eq 1.31).
+    /// The over-dispersion of the per-path cluster counts (≥ 1).
+    pub dispersion: f64,
+    /// Risk of at least one cluster over the exposure (p1 eq 1.31 on the cluster rate).
     pub risk_over_exposure: f64,
     /// Its 95 % interval.
     pub risk_95: [f64; 2],
+    /// The cluster rate from a generalized Pareto tail fitted to the cluster peaks over the
+    /// lowest threshold, 1/h: the rate beyond the data; absent for the lowest threshold or
+    /// with fewer than 10 clusters there.
+    pub tail_rate_per_h: Option<f64>,
+    /// Its 95 % interval (profile likelihood with the cluster count's), 1/h.
+    pub tail_rate_95: Option<[f64; 2]>,
     /// P(|φ| > c) under the fitted PDF, if there is one.
     pub pdf_exceedance: Option<f64>,
 }

@@ -17,7 +17,13 @@
 //!   tables or polynomials.
 //! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system with its observers
 //!   (moments, histogram, threshold entries, extremes), streaming and bit-identical for any
-//!   thread count; [`RollHistogram`].
+//!   thread count; [`RollHistogram`]. Its threshold entries are also declustered into
+//!   exceedance clusters, with their peaks kept for a tail fit.
+//! - [`run_stationary`]: the stationary protocol ([`Protocol`], [`StationaryOptions`] →
+//!   [`StationaryRun`] with a [`Stationarity`] verdict): a random small start, a burn-in from
+//!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
+//!   independent paths ([`e_x1_sq_interval`]) meets its target, and a two-halves check;
+//!   [`kurtosis_interval`] by the jackknife over paths.
 //! - [`reject_non_finite`]: TOML's `nan` and `inf` refused by path, for every config reader.
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
@@ -27,7 +33,7 @@
 //! use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
 //! let ship = RollShip {
 //!     lpp_m: 262.0, gm_m: 1.965, roll_period_s: 25.1, beta1_per_s: 3.64e-3, beta3_s_per_rad2: 4.25,
-//!     gamma: [0.922, 2.717, -4.768, 2.326, -0.390], rho: vec![0.507, 0.037, -0.0095, -0.0031],
+//!     gamma: [1.0, 0.961, -1.625, 0.367, 0.0202], rho: vec![0.610, 0.031, -0.0030, -0.00013],
 //! };
 //! let spec = ThresholdMapSpec { closure_order: 2, ..ThresholdMapSpec::new(ship, vec![10.0], vec![0.0]) };
 //! let cells = threshold_map(&spec, None)?;
@@ -46,13 +52,14 @@ mod roll_ship;
 mod sea_state;
 mod ship_restoring;
 mod spec;
+mod stationary_protocol;
 mod threshold_map;
 mod toml_numbers;
 
 pub use assessment::Progress;
 pub use assessment_result::{
-    AssessmentResult, ClosureSummary, FilterSummary, MonteCarloSummary, OperationalRisk,
-    PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
+    AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
+    OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
 pub use error::AssessError;
 pub use pararoll_integrate::SimdLevel;
@@ -65,6 +72,11 @@ pub use roll_ship::RollShip;
 pub use ship_restoring::RestoringProvenance;
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
+};
+pub use stationary_protocol::{
+    BURN_IN_TIME_CONSTANTS, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS, Protocol, Stationarity,
+    StationaryOptions, StationaryRun, burn_in_s, e_x1_sq_interval, halves_difference,
+    kurtosis_interval, path_mean_squares, run_stationary,
 };
 pub use threshold_map::{
     ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,

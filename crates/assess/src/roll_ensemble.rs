@@ -52,8 +52,12 @@ pub enum Observables {
 
 /// An ensemble of roll + filter paths: the filter starts as `filter_start` says (by default
 /// from its stationary distribution), roll at `initial_roll_rad` with rate
-/// `initial_roll_rate_rad_s` (p2 §4.2: 5° and 0); the state is observed every `record_every`
-/// steps (at t = k · record_every · dt_s, k ≥ 1).
+/// `initial_roll_rate_rad_s` (p2 §4.2: 5° and 0), plus, with `start_spread_rad` > 0, a random
+/// perturbation drawn from the path's own stream; the paths run `burn_in_s` unobserved, then
+/// `duration_s` observed every `record_every` steps (at t = burn_in + k · record_every ·
+/// dt_s, k ≥ 1). Threshold entries are also declustered into exceedance clusters: an entry
+/// starts a new cluster when the roll has stayed within the threshold for longer than
+/// `decluster_gap_s` (runs declustering).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollEnsemble {
     /// Number of realisations; realisation i uses the generator of (seed, i).
@@ -70,6 +74,18 @@ pub struct RollEnsemble {
     pub initial_roll_rad: f64,
     /// Initial roll rate, rad/s.
     pub initial_roll_rate_rad_s: f64,
+    /// Standard deviation of a random roll start, rad (0: the fixed start above). Each path
+    /// adds σ z1 to its roll and ω0 σ z2 to its rate, z1 and z2 standard normals drawn from
+    /// its own stream after the filter's start: a small disturbance of both signs, so that
+    /// the start keeps the φ → −φ symmetry of the stationary law.
+    pub start_spread_rad: f64,
+    /// Time simulated before the first observation, s (0: observe from the start). A burn-in
+    /// of several of the system's slowest time constants lets the start's memory decay.
+    pub burn_in_s: f64,
+    /// Run length of the declustering, s: an entry into |φ| > c after at least this long
+    /// within c starts a new cluster. `None`: two natural roll periods, 2 · 2π/ω0 (in a burst
+    /// of parametric roll |φ| passes c every half period).
+    pub decluster_gap_s: Option<f64>,
     /// How the filter starts.
     pub filter_start: FilterStart,
     /// Roll thresholds c, rad: entries of |φ| into (c, ∞) are counted at the observations.
@@ -83,7 +99,8 @@ pub struct RollEnsemble {
 }
 
 impl RollEnsemble {
-    /// p2's set-up: dt = 0.001 s, observed every 20 steps (0.02 s), roll starting at 5°.
+    /// p2's set-up: dt = 0.001 s, observed every 20 steps (0.02 s), roll starting at 5°, no
+    /// burn-in (p2 §4.2).
     pub fn p2(realisations: usize, duration_s: f64, seed: u64) -> Self {
         Self {
             realisations,
@@ -93,6 +110,9 @@ impl RollEnsemble {
             record_every: 20,
             initial_roll_rad: 5f64.to_radians(),
             initial_roll_rate_rad_s: 0.0,
+            start_spread_rad: 0.0,
+            burn_in_s: 0.0,
+            decluster_gap_s: None,
             filter_start: FilterStart::Stationary,
             thresholds_rad: Vec::new(),
             trace_every: None,
@@ -110,8 +130,18 @@ pub struct RollPath {
     pub moments: [RunningMoments; 3],
     /// Σ X1ᵏ over the observations, k = 0…6 (k = 0 counts them).
     pub roll_powers: [f64; 7],
-    /// Entries into |φ| > c, one count per threshold.
+    /// Entries into |φ| > c, one count per threshold (every up-crossing of |φ| through c
+    /// seen at the observations).
     pub entries: Vec<usize>,
+    /// Exceedance clusters of |φ| > c, one count per threshold (entries declustered by runs of
+    /// [`RollEnsemble::decluster_gap_s`]).
+    pub clusters: Vec<usize>,
+    /// The largest |φ| of each cluster over the lowest threshold, rad, in time order (empty
+    /// without thresholds): the peaks over threshold of a tail fit.
+    pub cluster_peaks_rad: Vec<f64>,
+    /// Mean of φ² over the first and the second half of the observations, rad²: the batch
+    /// means of a stationarity check.
+    pub roll_sq_halves: [f64; 2],
     /// Time of the first observation with |φ| > c, s, one per threshold (`None`: never).
     pub first_entry_s: Vec<Option<f64>>,
     /// Largest observed |φ|, rad.
@@ -145,6 +175,21 @@ impl RollEnsembleResult {
             .map(|p| p.entries.get(j).copied().unwrap_or(0))
             .sum()
     }
+
+    /// Exceedance clusters of |φ| > c over all paths, for threshold `j`.
+    pub fn clusters(&self, j: usize) -> usize {
+        self.paths
+            .iter()
+            .map(|p| p.clusters.get(j).copied().unwrap_or(0))
+            .sum()
+    }
+
+    /// Appends the paths of `other` (later realisations of the same ensemble) and pools its
+    /// histogram.
+    pub fn extend(&mut self, other: RollEnsembleResult) {
+        self.histogram.merge(&other.histogram);
+        self.paths.extend(other.paths);
+    }
 }
 
 fn check(
@@ -165,9 +210,20 @@ fn check(
 }
 
 impl RollEnsemble {
-    /// Steps per path.
+    /// Observed steps per path (after the burn-in).
     pub fn steps(&self) -> usize {
         (self.duration_s / self.dt_s) as usize
+    }
+
+    /// Unobserved steps of the burn-in per path.
+    pub fn burn_in_steps(&self) -> usize {
+        (self.burn_in_s / self.dt_s).round() as usize
+    }
+
+    /// The run length of the declustering, s, for `model` ([`RollEnsemble::decluster_gap_s`]).
+    pub fn decluster_gap_for(&self, model: &RollModel) -> f64 {
+        self.decluster_gap_s
+            .unwrap_or(2.0 * std::f64::consts::TAU / model.omega0())
     }
 
     /// Checks the set-up and its size against [`MAX_PATH_STEPS`] and [`MAX_REALISATIONS`]
@@ -195,6 +251,21 @@ impl RollEnsemble {
             true,
             "any finite rate, rad/s",
         )?;
+        check(
+            "start_spread_rad",
+            self.start_spread_rad,
+            (0.0..0.5).contains(&self.start_spread_rad),
+            "[0, 0.5) rad",
+        )?;
+        check(
+            "burn_in_s",
+            self.burn_in_s,
+            self.burn_in_s >= 0.0,
+            "[0, inf) s",
+        )?;
+        if let Some(gap) = self.decluster_gap_s {
+            check("decluster_gap_s", gap, gap >= 0.0, "[0, inf) s, or none")?;
+        }
         if self.record_every == 0 {
             return Err(AssessError::OutOfRange {
                 name: "record_every",
@@ -220,10 +291,11 @@ impl RollEnsemble {
                 hint: "at least 1; run larger ensembles as shards",
             });
         }
-        let path_steps = self.realisations as f64 * (self.duration_s / self.dt_s);
+        let path_steps =
+            self.realisations as f64 * ((self.duration_s + self.burn_in_s) / self.dt_s);
         if !(path_steps <= MAX_PATH_STEPS) {
             return Err(AssessError::TooMuchWork {
-                what: "path-steps (realisations × duration_s / dt_s)",
+                what: "path-steps (realisations × (burn_in_s + duration_s) / dt_s)",
                 requested: path_steps,
                 limit: MAX_PATH_STEPS,
                 hint: "fewer or shorter realisations, or shards",
@@ -277,6 +349,31 @@ impl RollEnsemble {
         self.run_realisations(&mine, model, filter, progress)
     }
 
+    /// As [`RollEnsemble::run`] for the realisations `range` only (within `0..realisations`),
+    /// each path as in the full run: the way an adaptive protocol adds paths to an ensemble
+    /// it has already run.
+    ///
+    /// # Errors
+    /// As [`RollEnsemble::run`]; [`AssessError::OutOfRange`] for a range beyond
+    /// `realisations` or empty.
+    pub fn run_range(
+        &self,
+        range: std::ops::Range<usize>,
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Result<RollEnsembleResult, AssessError> {
+        if range.is_empty() || range.end > self.realisations {
+            return Err(AssessError::OutOfRange {
+                name: "realisation range end",
+                value: range.end as f64,
+                allowed: "a non-empty range within 0..realisations",
+            });
+        }
+        let mine: Vec<usize> = range.collect();
+        self.run_realisations(&mine, model, filter, progress)
+    }
+
     /// The ensemble restricted to the realisations `indices` (ascending, below
     /// `realisations`), in lockstep groups of [`LANES`].
     fn run_realisations(
@@ -294,6 +391,8 @@ impl RollEnsemble {
         let arch = self.simd.arch()?;
         let normal = Ziggurat::new();
         let (roll, rate) = (self.initial_roll_rad, self.initial_roll_rate_rad_s);
+        let (spread, omega0) = (self.start_spread_rad, model.omega0());
+        let gap_s = self.decluster_gap_for(model);
         let lowest_threshold_rad = self
             .thresholds_rad
             .iter()
@@ -306,15 +405,24 @@ impl RollEnsemble {
             let index = |l: usize| indices[first + l % live] as u64;
             let mut paths: [PathRng; LANES] =
                 std::array::from_fn(|l| PathRng::new(self.seed, index(l)));
-            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| match self.filter_start {
-                FilterStart::Stationary => {
-                    let y0 = stationary.sample(&mut paths[l]);
-                    RollFilterSde::<8>::state(roll, rate, y0.as_slice())
-                }
-                FilterStart::AtRest => RollFilterSde::<8>::state(roll, rate, &[]),
+            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
+                let y0 = match self.filter_start {
+                    FilterStart::Stationary => Some(stationary.sample(&mut paths[l])),
+                    FilterStart::AtRest => None,
+                };
+                // The random roll start comes after the filter's, from the same stream, so
+                // a spread of 0 leaves every earlier result as it was.
+                let (phi0, rate0) = if spread > 0.0 {
+                    let z1 = normal.sample(&mut paths[l]);
+                    let z2 = normal.sample(&mut paths[l]);
+                    (roll + spread * z1, rate + omega0 * spread * z2)
+                } else {
+                    (roll, rate)
+                };
+                RollFilterSde::<8>::state(phi0, rate0, y0.as_ref().map_or(&[], |y| y.as_slice()))
             });
             let mut observers: Vec<PathObserver> = (0..live)
-                .map(|l| PathObserver::new(self, index(l) == 0))
+                .map(|l| PathObserver::new(self, index(l) == 0, gap_s))
                 .collect();
             arch.dispatch(LockstepPaths {
                 sde: &sde,
@@ -322,6 +430,7 @@ impl RollEnsemble {
                 paths: &paths,
                 starts: &starts,
                 observers: &mut observers,
+                burn_in_steps: self.burn_in_steps(),
                 steps,
                 every,
                 lowest_threshold_rad,
@@ -376,6 +485,9 @@ struct LockstepPaths<'s, 'o, 'm> {
     paths: &'s [PathRng; LANES],
     starts: &'s [[f64; 8]; LANES],
     observers: &'o mut [PathObserver<'s>],
+    /// Steps before the first observation.
+    burn_in_steps: usize,
+    /// Observed steps.
     steps: usize,
     every: usize,
     /// The smallest of the spec's thresholds, rad (+∞ without any).
@@ -446,6 +558,16 @@ impl LockstepPaths<'_, '_, '_> {
             // per-path threshold checks are skipped (they would change nothing).
             let mut beyond_any = false;
             let lowest = self.lowest_threshold_rad;
+            // The burn-in: the same steps, nothing observed (a path that leaves the physical
+            // range here is caught at its first observation, where its roll is not finite
+            // or beyond π).
+            for _ in 0..self.burn_in_steps {
+                let z = to_vector::<S, W>(self.normal.sample_lanes(&mut rng));
+                x = self
+                    .sde
+                    .euler_maruyama_simd(simd, &x, z, self.dt, self.sqrt_dt);
+            }
+            let half = self.steps / 2;
             let mut done = 0;
             while done < self.steps {
                 // Steps up to the next observation or trace point, then those. (Counting down
@@ -465,7 +587,8 @@ impl LockstepPaths<'_, '_, '_> {
                 done += run;
                 let phi = to_lanes::<S, W>(x[0]);
                 if done % self.every == 0 {
-                    let t_s = done as f64 * self.dt;
+                    let t_s = (self.burn_in_steps + done) as f64 * self.dt;
+                    let second = done > half;
                     // Lanes past the live ones repeat live paths, so the largest |φ| over all
                     // lanes is that of the live ones (used only when every one is inside).
                     let inside = phi[..live]
@@ -474,7 +597,7 @@ impl LockstepPaths<'_, '_, '_> {
                     let peak = simd.reduce_max_f64s(simd.abs_f64s(x[0]));
                     match &mut vectors {
                         Some(g) if inside => {
-                            g.push(simd, [x[0], x[1], x[2]], ALL);
+                            g.push(simd, [x[0], x[1], x[2]], ALL, second);
                             let observers = &mut self.observers[sub..sub + live];
                             if ALL {
                                 let map = observers[0].histogram.position_map();
@@ -500,7 +623,7 @@ impl LockstepPaths<'_, '_, '_> {
                             let rate = to_lanes::<S, W>(x[1]);
                             let y = to_lanes::<S, W>(x[2]);
                             for l in 0..live {
-                                self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s);
+                                self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s, second);
                             }
                         }
                     }
@@ -523,6 +646,9 @@ struct GroupMoments<S: pulp::Simd> {
     moments: [RunningMomentsLanes<S>; 3],
     roll_powers: [S::f64s; 7],
     peak_abs_roll: S::f64s,
+    /// Σ φ² over the first and the second half of the observations, and their counts.
+    half_sq: [S::f64s; 2],
+    half_count: [usize; 2],
 }
 
 impl<S: pulp::Simd> GroupMoments<S> {
@@ -531,15 +657,21 @@ impl<S: pulp::Simd> GroupMoments<S> {
             moments: [RunningMomentsLanes::new(simd); 3],
             roll_powers: [simd.splat_f64s(0.0); 7],
             peak_abs_roll: simd.splat_f64s(0.0),
+            half_sq: [simd.splat_f64s(0.0); 2],
+            half_count: [0; 2],
         }
     }
 
     /// Adds one observation of roll `phi` (rad, every lane finite), its rate and the
-    /// effective elevation `y`; the moments of the last two and the roll powers with `all`.
+    /// effective elevation `y`; the moments of the last two and the roll powers with `all`;
+    /// φ² to the batch of the second half of the observations with `second`.
     #[inline(always)]
-    fn push(&mut self, simd: S, [phi, rate, y]: [S::f64s; 3], all: bool) {
+    fn push(&mut self, simd: S, [phi, rate, y]: [S::f64s; 3], all: bool, second: bool) {
         self.peak_abs_roll = simd.max_f64s(self.peak_abs_roll, simd.abs_f64s(phi));
         self.moments[0].push(simd, phi);
+        let h = usize::from(second);
+        self.half_sq[h] = simd.add_f64s(self.half_sq[h], simd.mul_f64s(phi, phi));
+        self.half_count[h] += 1;
         if all {
             self.moments[1].push(simd, rate);
             self.moments[2].push(simd, y);
@@ -568,7 +700,12 @@ impl<S: pulp::Simd> GroupMoments<S> {
     fn hand_over(&self, observers: &mut [PathObserver<'_>]) {
         let peaks =
             pulp::bytemuck::cast_slice::<S::f64s, f64>(std::slice::from_ref(&self.peak_abs_roll));
+        let halves: [&[f64]; 2] = std::array::from_fn(|h| {
+            pulp::bytemuck::cast_slice::<S::f64s, f64>(std::slice::from_ref(&self.half_sq[h]))
+        });
         for (l, o) in observers.iter_mut().enumerate() {
+            o.half_sums = [halves[0][l], halves[1][l]];
+            o.half_counts = self.half_count;
             o.path.max_abs_roll_rad = peaks[l];
             o.path.moments = std::array::from_fn(|k| self.moments[k].lane(l));
             o.path.roll_powers = std::array::from_fn(|k| {
@@ -591,33 +728,54 @@ struct PathObserver<'a> {
     path: RollPath,
     histogram: RollHistogram,
     outside: Vec<bool>,
+    /// Time of the last observation beyond each threshold, s (−∞: none yet).
+    last_beyond_s: Vec<f64>,
+    /// The run length of the declustering, s.
+    gap_s: f64,
+    /// Index of the lowest threshold, whose cluster peaks are kept.
+    lowest: Option<usize>,
+    /// Σ φ² over each half of the observations, and their counts.
+    half_sums: [f64; 2],
+    half_counts: [usize; 2],
     trace_every: Option<usize>,
     blown_at_s: Option<f64>,
 }
 
 impl<'a> PathObserver<'a> {
-    fn new(spec: &'a RollEnsemble, keeps_trace: bool) -> Self {
+    fn new(spec: &'a RollEnsemble, keeps_trace: bool, gap_s: f64) -> Self {
+        let n = spec.thresholds_rad.len();
+        let lowest =
+            (0..n).min_by(|&a, &b| spec.thresholds_rad[a].total_cmp(&spec.thresholds_rad[b]));
         Self {
             spec,
             path: RollPath {
                 moments: [RunningMoments::new(); 3],
                 roll_powers: [0.0; 7],
-                entries: vec![0; spec.thresholds_rad.len()],
-                first_entry_s: vec![None; spec.thresholds_rad.len()],
+                entries: vec![0; n],
+                clusters: vec![0; n],
+                cluster_peaks_rad: Vec::new(),
+                roll_sq_halves: [0.0; 2],
+                first_entry_s: vec![None; n],
                 max_abs_roll_rad: 0.0,
                 trace: Vec::new(),
             },
             histogram: RollHistogram::default(),
-            outside: vec![false; spec.thresholds_rad.len()],
+            outside: vec![false; n],
+            last_beyond_s: vec![f64::NEG_INFINITY; n],
+            gap_s,
+            lowest,
+            half_sums: [0.0; 2],
+            half_counts: [0; 2],
             trace_every: spec.trace_every.filter(|_| keeps_trace),
             blown_at_s: None,
         }
     }
 
     /// Observes roll `phi` (rad), its rate (rad/s) and the effective elevation `y` (m) at
-    /// `t_s`; after the path has left |φ| ≤ π nothing more is counted.
+    /// `t_s`, in the second half of the observations with `second`; after the path has left
+    /// |φ| ≤ π nothing more is counted.
     #[inline]
-    fn observe(&mut self, phi: f64, rate: f64, y: f64, t_s: f64) {
+    fn observe(&mut self, phi: f64, rate: f64, y: f64, t_s: f64, second: bool) {
         if self.blown_at_s.is_some() {
             return;
         }
@@ -625,6 +783,9 @@ impl<'a> PathObserver<'a> {
             self.blown_at_s = Some(t_s);
             return;
         }
+        let h = usize::from(second);
+        self.half_sums[h] += phi * phi;
+        self.half_counts[h] += 1;
         let p = &mut self.path;
         let all = self.spec.observables == Observables::All;
         p.moments[0].push(phi);
@@ -642,17 +803,32 @@ impl<'a> PathObserver<'a> {
         self.observe_thresholds(phi, t_s);
     }
 
-    /// The threshold entries of an observation of roll `phi` (rad) at `t_s`; whether φ is
-    /// beyond any threshold.
+    /// The threshold entries and clusters of an observation of roll `phi` (rad) at `t_s`,
+    /// and the peak of the lowest threshold's current cluster; whether φ is beyond any
+    /// threshold.
     #[inline]
     fn observe_thresholds(&mut self, phi: f64, t_s: f64) -> bool {
         let p = &mut self.path;
         let mut beyond_any = false;
         for (j, c) in self.spec.thresholds_rad.iter().enumerate() {
             let o = phi.abs() > *c;
-            if o && !self.outside[j] {
-                p.entries[j] += 1;
-                p.first_entry_s[j].get_or_insert(t_s);
+            if o {
+                if !self.outside[j] {
+                    p.entries[j] += 1;
+                    p.first_entry_s[j].get_or_insert(t_s);
+                    if t_s - self.last_beyond_s[j] > self.gap_s {
+                        p.clusters[j] += 1;
+                        if self.lowest == Some(j) {
+                            p.cluster_peaks_rad.push(0.0);
+                        }
+                    }
+                }
+                self.last_beyond_s[j] = t_s;
+                if self.lowest == Some(j)
+                    && let Some(peak) = p.cluster_peaks_rad.last_mut()
+                {
+                    *peak = peak.max(phi.abs());
+                }
             }
             self.outside[j] = o;
             beyond_any |= o;
@@ -668,7 +844,9 @@ impl<'a> PathObserver<'a> {
         }
     }
 
-    fn finish(self) -> (RollPath, RollHistogram, Option<f64>) {
+    fn finish(mut self) -> (RollPath, RollHistogram, Option<f64>) {
+        self.path.roll_sq_halves =
+            std::array::from_fn(|h| self.half_sums[h] / self.half_counts[h].max(1) as f64);
         (self.path, self.histogram, self.blown_at_s)
     }
 }

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use crate::stationary_protocol::Protocol;
 use serde::{Deserialize, Serialize};
 
 use crate::AssessError;
@@ -245,6 +246,27 @@ pub struct AnalysisSpec {
     /// Seed of the Monte Carlo; sea state i uses seed + i (default 0).
     #[serde(default)]
     pub seed: u64,
+    /// The Monte Carlo protocol: `"stationary"` (default: a random small start, a burn-in
+    /// from the system's time scales, paths added until E\[X1²\] is known to
+    /// `target_half_width`) or `"p2"` (p2 §4.2: from 5°, `realisations` paths, no burn-in).
+    #[serde(default)]
+    pub protocol: Protocol,
+    /// Stationary protocol: target relative half-width of the 95 % interval of E\[X1²\], in
+    /// (0, 1) (default 0.1).
+    #[serde(default = "tenth")]
+    pub target_half_width: f64,
+    /// Stationary protocol: path-steps one sea state may use (default 1e9, about 1000 path-hours
+    /// at dt = 0.001 s); when the target is not met within it the sea state's Monte Carlo is
+    /// reported "not stationary".
+    #[serde(default = "billion")]
+    pub max_path_steps: f64,
+    /// Stationary protocol: standard deviation of the random roll start, deg (default 0.5).
+    #[serde(default = "half")]
+    pub start_spread_deg: f64,
+    /// Stationary protocol: burn-in, s (default: 5 × the slowest of 2/β1 and the closure's
+    /// 1/|growth rate|, at most 4 h).
+    #[serde(default)]
+    pub burn_in_s: Option<f64>,
 }
 
 impl Default for AnalysisSpec {
@@ -256,8 +278,23 @@ impl Default for AnalysisSpec {
             thresholds_deg: default_thresholds(),
             exposure_h: 100.0,
             seed: 0,
+            protocol: Protocol::Stationary,
+            target_half_width: tenth(),
+            max_path_steps: billion(),
+            start_spread_deg: half(),
+            burn_in_s: None,
         }
     }
+}
+
+fn tenth() -> f64 {
+    0.1
+}
+fn billion() -> f64 {
+    1e9
+}
+fn half() -> f64 {
+    0.5
 }
 
 fn three() -> usize {
@@ -343,8 +380,35 @@ impl Assessment {
             a.exposure_h >= 0.0,
             "[0, inf) h",
         )?;
-        Ok(())
+        validate_protocol(a)
     }
+}
+
+/// The stationary protocol's fields (checked whichever protocol is chosen, so that a typo
+/// does not wait for a switch of protocol).
+fn validate_protocol(a: &AnalysisSpec) -> Result<(), AssessError> {
+    check(
+        "analysis.target_half_width",
+        a.target_half_width,
+        a.target_half_width > 0.0 && a.target_half_width < 1.0,
+        "(0, 1)",
+    )?;
+    check(
+        "analysis.max_path_steps",
+        a.max_path_steps,
+        a.max_path_steps > 0.0 && a.max_path_steps <= crate::MAX_PATH_STEPS,
+        "(0, 2e11]",
+    )?;
+    check(
+        "analysis.start_spread_deg",
+        a.start_spread_deg,
+        a.start_spread_deg > 0.0 && a.start_spread_deg <= 10.0,
+        "(0, 10] deg",
+    )?;
+    if let Some(b) = a.burn_in_s {
+        check("analysis.burn_in_s", b, b >= 0.0, "[0, inf) s")?;
+    }
+    Ok(())
 }
 
 /// The ship's numeric fields: sizes > 0, a finite aft perpendicular, the roll period, the

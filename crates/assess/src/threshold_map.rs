@@ -64,7 +64,7 @@ pub struct ThresholdCell {
 /// The ratio of the almost-sure (Lyapunov) to the mean-square threshold in H1/3 for the
 /// stochastically averaged linear roll equation with parametric excitation: with averaged
 /// amplitude drift −ζω0 + 3κ/8 and diffusion κ/4 (κ ∝ ω0² S(2ω0) ∝ H1/3², the parametric intensity at twice the roll frequency),
-/// E[A²] grows when κ > 2ζω0 and A itself only when κ > 4ζω0, so the intensities differ by 2
+/// E\[A²\] grows when κ > 2ζω0 and A itself only when κ > 4ζω0, so the intensities differ by 2
 /// and the wave heights by √2. docs/theory.md, "Two thresholds".
 pub const ALMOST_SURE_OVER_MEAN_SQUARE_HS: f64 = std::f64::consts::SQRT_2;
 

@@ -24,71 +24,130 @@ fn filter() -> LinearFilter {
     LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap()
 }
 
-/// One path alone: the filter stationary, roll at the start angle, Euler–Maruyama, observed
-/// after every `record_every` steps; (Σ φᵏ, entries with their first times, max |φ|,
-/// histogram, trace, moments).
-#[allow(clippy::type_complexity)]
-fn reference_path(
-    spec: &RollEnsemble,
-    index: usize,
-) -> (
-    [f64; 7],
-    (Vec<usize>, Vec<Option<f64>>),
-    f64,
-    RollHistogram,
-    Vec<f64>,
-    [RunningMoments; 3],
-) {
+/// One path alone, as the ensemble documents it.
+struct Reference {
+    powers: [f64; 7],
+    entries: (Vec<usize>, Vec<Option<f64>>),
+    max: f64,
+    histogram: RollHistogram,
+    trace: Vec<f64>,
+    moments: [RunningMoments; 3],
+    clusters: Vec<usize>,
+    cluster_peaks: Vec<f64>,
+    halves: [f64; 2],
+}
+
+/// One path alone: the filter stationary (or at rest), roll at the start angle plus the
+/// random start, the burn-in unobserved, then Euler–Maruyama observed after every
+/// `record_every` steps; entries declustered by the run length.
+fn reference_path(spec: &RollEnsemble, index: usize) -> Reference {
     let (m, f) = (model(), filter());
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &f).unwrap();
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
     let mut rng = PathRng::new(spec.seed, index as u64);
     let normal = Ziggurat::new();
-    let mut trace = Vec::new();
-    let mut moments = [RunningMoments::new(); 3];
     let y0 = match spec.filter_start {
         FilterStart::Stationary => StationarySampler::new(&f).unwrap().sample(&mut rng),
         FilterStart::AtRest => nalgebra::DVector::zeros(6),
     };
-    let mut x = RollFilterSde::<8>::state(
-        spec.initial_roll_rad,
-        spec.initial_roll_rate_rad_s,
-        y0.as_slice(),
-    );
-    let (mut powers, mut max, mut h) = ([0.0; 7], 0.0f64, RollHistogram::default());
-    let mut entries = vec![0; spec.thresholds_rad.len()];
-    let mut first = vec![None; spec.thresholds_rad.len()];
-    let mut outside = vec![false; spec.thresholds_rad.len()];
-    for i in 0..spec.steps() {
+    let (mut phi0, mut rate0) = (spec.initial_roll_rad, spec.initial_roll_rate_rad_s);
+    if spec.start_spread_rad > 0.0 {
+        phi0 += spec.start_spread_rad * normal.sample(&mut rng);
+        rate0 += m.omega0() * spec.start_spread_rad * normal.sample(&mut rng);
+    }
+    let mut x = RollFilterSde::<8>::state(phi0, rate0, y0.as_slice());
+    let burn = spec.burn_in_steps();
+    for i in 0..burn {
         x = stepper.step_with_normals(&sde, i as f64 * spec.dt_s, &x, &[normal.sample(&mut rng)]);
-        if let Some(t) = spec.trace_every.filter(|_| index == 0)
-            && (i + 1) % t == 0
+    }
+    let n = spec.thresholds_rad.len();
+    let gap = spec.decluster_gap_for(&m);
+    let lowest = (0..n).min_by(|&a, &b| spec.thresholds_rad[a].total_cmp(&spec.thresholds_rad[b]));
+    let mut r = Reference {
+        powers: [0.0; 7],
+        entries: (vec![0; n], vec![None; n]),
+        max: 0.0,
+        histogram: RollHistogram::default(),
+        trace: Vec::new(),
+        moments: [RunningMoments::new(); 3],
+        clusters: vec![0; n],
+        cluster_peaks: Vec::new(),
+        halves: [0.0; 2],
+    };
+    let (mut outside, mut last) = (vec![false; n], vec![f64::NEG_INFINITY; n]);
+    let (mut half_sums, mut half_counts) = ([0.0; 2], [0usize; 2]);
+    for i in 0..spec.steps() {
+        let t = (burn + i) as f64 * spec.dt_s;
+        x = stepper.step_with_normals(&sde, t, &x, &[normal.sample(&mut rng)]);
+        if let Some(every) = spec.trace_every.filter(|_| index == 0)
+            && (i + 1) % every == 0
         {
-            trace.push(x[0]);
+            r.trace.push(x[0]);
         }
-        if i % spec.record_every == spec.record_every - 1 {
-            let phi = x[0];
-            for k in 0..3 {
-                moments[k].push(x[k]);
-            }
-            h.add(phi);
-            let mut v = 1.0;
-            for p in &mut powers {
-                *p += v;
-                v *= phi;
-            }
-            max = max.max(phi.abs());
-            for (j, c) in spec.thresholds_rad.iter().enumerate() {
-                let o = phi.abs() > *c;
-                if o && !outside[j] {
-                    entries[j] += 1;
-                    first[j].get_or_insert((i + 1) as f64 * spec.dt_s);
+        if i % spec.record_every != spec.record_every - 1 {
+            continue;
+        }
+        let (phi, t_s) = (x[0], (burn + i + 1) as f64 * spec.dt_s);
+        let h = usize::from(i + 1 > spec.steps() / 2);
+        half_sums[h] += phi * phi;
+        half_counts[h] += 1;
+        for k in 0..3 {
+            r.moments[k].push(x[k]);
+        }
+        r.histogram.add(phi);
+        let mut v = 1.0;
+        for p in &mut r.powers {
+            *p += v;
+            v *= phi;
+        }
+        r.max = r.max.max(phi.abs());
+        for (j, c) in spec.thresholds_rad.iter().enumerate() {
+            let o = phi.abs() > *c;
+            if o && !outside[j] {
+                r.entries.0[j] += 1;
+                r.entries.1[j].get_or_insert(t_s);
+                if t_s - last[j] > gap {
+                    r.clusters[j] += 1;
+                    if lowest == Some(j) {
+                        r.cluster_peaks.push(0.0);
+                    }
                 }
-                outside[j] = o;
             }
+            if o {
+                last[j] = t_s;
+                if lowest == Some(j) {
+                    let p = r.cluster_peaks.last_mut().unwrap();
+                    *p = p.max(phi.abs());
+                }
+            }
+            outside[j] = o;
         }
     }
-    (powers, (entries, first), max, h, trace, moments)
+    r.halves = std::array::from_fn(|h| half_sums[h] / half_counts[h].max(1) as f64);
+    r
+}
+
+/// Every statistic of `path` against the path alone.
+fn assert_is_the_path_alone(path: &pararoll_assess::RollPath, r: &Reference, i: usize) {
+    assert_eq!(path.moments, r.moments, "path {i}");
+    assert_eq!(
+        path.roll_powers.map(f64::to_bits),
+        r.powers.map(f64::to_bits),
+        "path {i}"
+    );
+    assert_eq!(
+        (&path.entries, &path.first_entry_s),
+        (&r.entries.0, &r.entries.1),
+        "path {i}"
+    );
+    assert_eq!(path.max_abs_roll_rad.to_bits(), r.max.to_bits(), "path {i}");
+    assert_eq!(path.clusters, r.clusters, "path {i}");
+    assert_eq!(path.cluster_peaks_rad, r.cluster_peaks, "path {i}");
+    assert_eq!(
+        path.roll_sq_halves.map(f64::to_bits),
+        r.halves.map(f64::to_bits),
+        "path {i}"
+    );
 }
 
 #[test]
@@ -118,23 +177,10 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level(
     }
     let mut pooled = RollHistogram::default();
     for (i, path) in one.paths.iter().enumerate() {
-        let (powers, entries, max, h, trace, moments) = reference_path(&spec, i);
-        assert_eq!(path.moments, moments, "path {i}");
-        assert_eq!(path.trace, trace, "path {i}");
-        for k in 0..7 {
-            assert_eq!(
-                path.roll_powers[k].to_bits(),
-                powers[k].to_bits(),
-                "path {i}, power {k}"
-            );
-        }
-        assert_eq!(
-            (&path.entries, &path.first_entry_s),
-            (&entries.0, &entries.1),
-            "path {i}"
-        );
-        assert_eq!(path.max_abs_roll_rad.to_bits(), max.to_bits(), "path {i}");
-        pooled.merge(&h);
+        let r = reference_path(&spec, i);
+        assert_is_the_path_alone(path, &r, i);
+        assert_eq!(path.trace, r.trace, "path {i}");
+        pooled.merge(&r.histogram);
     }
     assert_eq!(one.histogram, pooled);
     assert_eq!(one.paths.len(), 11);
@@ -155,24 +201,55 @@ fn a_start_from_rest_and_a_shard_are_the_paths_alone() {
     let (m, f) = (model(), filter());
     let full = spec.run(&m, &f, None).unwrap();
     for (i, path) in full.paths.iter().enumerate() {
-        let (powers, entries, max, _, _, moments) = reference_path(&spec, i);
-        assert_eq!(path.moments, moments, "path {i}");
-        assert_eq!(
-            path.roll_powers.map(f64::to_bits),
-            powers.map(f64::to_bits),
-            "path {i}"
-        );
-        assert_eq!(
-            (&path.entries, &path.first_entry_s),
-            (&entries.0, &entries.1),
-            "path {i}"
-        );
-        assert_eq!(path.max_abs_roll_rad.to_bits(), max.to_bits(), "path {i}");
+        assert_is_the_path_alone(path, &reference_path(&spec, i), i);
     }
     let shard = spec.run_shard(2, 3, &m, &f, None).unwrap();
     let expected: Vec<_> = full.paths.iter().skip(2).step_by(3).cloned().collect();
     assert_eq!(shard.paths, expected);
     assert!(spec.run_shard(3, 3, &m, &f, None).is_err());
+}
+
+/// The stationary protocol's pieces: a random start drawn after the filter's, a burn-in
+/// before the first observation, entries declustered into clusters with their peaks, and
+/// the two halves' mean squares, are each path alone, for any SIMD level and thread count;
+/// and a range of realisations is the full run's.
+#[test]
+fn a_random_start_a_burn_in_and_the_clusters_are_the_paths_alone() {
+    let spec = RollEnsemble {
+        thresholds_rad: vec![6f64.to_radians(), 2f64.to_radians()],
+        start_spread_rad: 0.5f64.to_radians(),
+        burn_in_s: 37.3,
+        decluster_gap_s: Some(9.0),
+        ..RollEnsemble::p2(13, 200.0, 21)
+    };
+    let (m, f) = (model(), filter());
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| spec.run(&m, &f, None).unwrap());
+    assert_eq!(one, spec.run(&m, &f, None).unwrap());
+    for level in SimdLevel::ALL.into_iter().filter(|l| l.arch().is_ok()) {
+        let at = RollEnsemble {
+            simd: level,
+            ..spec.clone()
+        };
+        assert_eq!(one, at.run(&m, &f, None).unwrap(), "level {}", level.name());
+    }
+    for (i, path) in one.paths.iter().enumerate() {
+        assert_is_the_path_alone(path, &reference_path(&spec, i), i);
+        assert!(path.clusters.iter().zip(&path.entries).all(|(c, e)| c <= e));
+        assert!(path.first_entry_s.iter().flatten().all(|t| *t > 37.3));
+    }
+    // Some path has a burst: several entries in one cluster at 2°.
+    assert!(
+        one.paths.iter().any(|p| p.entries[1] > p.clusters[1]),
+        "no bursts"
+    );
+    let mut parts = spec.run_range(0..5, &m, &f, None).unwrap();
+    parts.extend(spec.run_range(5..13, &m, &f, None).unwrap());
+    assert_eq!(parts, one);
+    assert!(spec.run_range(5..14, &m, &f, None).is_err());
 }
 
 /// Keeping only the roll statistics changes none of them: the roll's moments, largest value,

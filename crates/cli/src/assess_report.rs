@@ -57,24 +57,98 @@ pub fn report_markdown(
             ));
         }
     }
-    md.push_str("\n## Sea states\n\nRoll PDF of each sea state: the Monte Carlo histogram, the Gaussian of the same variance and the type-2 PDF fitted to the Monte Carlo moments (p2 eq 26). Filter fits, closure moments and rates with 95 % intervals are in result.json. Roll is φ; its r.m.s. is √E[φ²] in degrees.\n\n");
+    md.push_str("\n## Sea states\n\nRoll PDF of each sea state: the Monte Carlo histogram, the Gaussian of the same variance and the type-2 PDF fitted to the Monte Carlo moments (p2 eq 26). Rates count exceedance clusters (entries into |φ| > c declustered by runs of two roll periods: a burst of parametric roll is one event), with 95 % intervals that allow for over-dispersion between paths; raw entries are given beside them. Filter fits, closure moments and every interval are in result.json. Roll is φ; its r.m.s. is √E[φ²] in degrees.\n\n");
     for (k, st) in result.sea_states.iter().enumerate() {
         let i = st.sea_state;
         let closure = match st.closure.e_x1_sq_rad2 {
             Some(v) => format!("{} ({})", mean_square(v), st.closure.state),
             None => format!("none ({})", st.closure.state),
         };
+        let averaging = match st.averaging.e_x1_sq_rad2 {
+            Some(v) => format!("{} ({})", mean_square(v), st.averaging.state),
+            None => format!("none ({})", st.averaging.state),
+        };
+        let averaging_flag = match st.averaging.within_interval {
+            Some(false) => " (outside the Monte Carlo's interval)",
+            _ => "",
+        };
         md.push_str(&format!(
-            "### Sea state {i}: {}\n\nMonte Carlo E[φ²] = {}, kurtosis {:.2}; closure E[φ²] = {closure}.\n\n",
+            "### Sea state {i}: {}\n\n{} Closure E[φ²] = {closure}. Stochastic averaging E[φ²] = {averaging}{averaging_flag}.\n\n",
             heading(st, ship_spec, ship.lpp_m),
-            mean_square(st.monte_carlo.e_x1_sq_rad2),
-            st.monte_carlo.kurtosis,
+            monte_carlo_line(&st.monte_carlo),
         ));
+        md.push_str(&threshold_table(st));
         if let Some(f) = figures.get(k) {
             md.push_str(&format!("![roll PDF, sea state {i}]({f})\n\n"));
         }
     }
     md
+}
+
+/// The Monte Carlo in words: its protocol, E[φ²] with its interval, the kurtosis, and the
+/// stationary protocol's verdict; and a flag when the closure lies outside the interval.
+fn monte_carlo_line(mc: &pararoll_assess::MonteCarloSummary) -> String {
+    use pararoll_assess::{Protocol, Stationarity};
+    let interval = mc.e_x1_sq_95.map_or(String::new(), |[lo, hi]| {
+        format!(" (95 % from the paths: {lo:.3e} to {hi:.3e})")
+    });
+    let protocol = match mc.protocol {
+        Protocol::P2 => format!(
+            "p2's protocol ({} paths of {} s from 5°, no burn-in: the start is in the statistics)",
+            mc.realisations, mc.duration_s
+        ),
+        Protocol::Stationary => format!(
+            "stationary protocol ({} paths of {} s after a {:.0} s burn-in)",
+            mc.realisations, mc.duration_s, mc.burn_in_s
+        ),
+    };
+    let verdict = match &mc.stationarity {
+        None => String::new(),
+        Some(Stationarity::Stationary) => " Stationary.".into(),
+        Some(Stationarity::Upright) => {
+            " **Upright**: the roll decayed from its small start; the stationary roll is zero and the E[φ²] above is what was left of the start.".into()
+        }
+        Some(Stationarity::NotStationary { reason }) => {
+            format!(" **Not stationary**: {reason}. Treat the numbers as indicative only.")
+        }
+    };
+    let flag = match mc.closure_within_interval {
+        Some(false) => {
+            " **The closure lies outside the Monte Carlo's interval**: do not use it for this sea state."
+        }
+        _ => "",
+    };
+    format!(
+        "Monte Carlo, {protocol}: E[φ²] = {}{interval}, kurtosis {:.2}.{verdict}{flag}",
+        mean_square(mc.e_x1_sq_rad2),
+        mc.kurtosis
+    )
+}
+
+/// Per threshold: raw entries, the declustered clusters, the extremal index, the cluster rate
+/// with its over-dispersed interval, and the tail rate of the GPD fit where there is one.
+fn threshold_table(st: &SeaStateResult) -> String {
+    let mut t = String::from(
+        "| threshold | entries | clusters | extremal index | cluster rate (1/h) | 95 % | GPD tail rate (1/h) |\n|---|---|---|---|---|---|---|\n",
+    );
+    for r in &st.thresholds {
+        t.push_str(&format!(
+            "| {}° | {} | {} | {} | {:.3e} | {:.2e}–{:.2e} | {} |\n",
+            r.threshold_deg,
+            r.mc_entries,
+            r.clusters,
+            r.extremal_index.map_or("–".into(), |x| format!("{x:.2}")),
+            r.rate_per_h,
+            r.rate_95[0],
+            r.rate_95[1],
+            match (r.tail_rate_per_h, r.tail_rate_95) {
+                (Some(v), Some([lo, hi])) => format!("{v:.2e} ({lo:.1e}–{hi:.1e})"),
+                _ => "–".into(),
+            }
+        ));
+    }
+    t.push('\n');
+    t
 }
 
 /// E[φ²] in rad² with the r.m.s. roll in degrees beside it.

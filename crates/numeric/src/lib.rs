@@ -8,7 +8,9 @@
 //! autocovariances and band shares.
 //!
 //! Streaming statistics, mergeable in a fixed order so that ensemble results do not depend on
-//! the thread count: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`].
+//! the thread count: [`RunningMoments`], [`StreamingHistogram`], [`Extremes`]. Intervals
+//! from independent units (paths or batch means), never from correlated samples:
+//! [`mean_interval`] (Student t) and [`jackknife_interval`].
 //!
 //! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
 //! [`polynomial_roots`] (companion-matrix eigenvalues); [`bracketed_root`], a scalar root inside a
@@ -60,6 +62,7 @@ mod nelder_mead;
 mod polynomial_roots;
 mod quadrature;
 mod statistics;
+mod unit_intervals;
 mod validate;
 
 pub use bracketed_root::bracketed_root;
@@ -77,4 +80,7 @@ pub use quadrature::{
     Integral, integrate, integrate_pieces, integrate_with_breakpoints, integrate_with_tolerance,
 };
 pub use statistics::{Extremes, RunningMoments, StreamingHistogram};
+pub use unit_intervals::{
+    MeanInterval, jackknife_interval, mean_interval, normal_quantile, student_t_quantile,
+};
 pub use validate::{OutOfRange, at_least, count_at_least, finite, non_negative, positive};

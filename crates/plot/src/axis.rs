@@ -182,15 +182,24 @@ pub(crate) fn linear_ticks(lo: f64, hi: f64, max_points: usize) -> (Vec<f64>, i3
     if max_points == 0 || !(lo < hi && (hi - lo).is_finite()) {
         return (Vec::new(), 0);
     }
-    let (m, e) = linear_step(lo, hi, max_points);
-    let step = decimal(m, e);
-    let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
-    let ticks = (first.saturating_sub(1)..=last.saturating_add(1))
-        .map(|i| decimal(i.saturating_mul(m), e))
-        .filter(|t| (lo..=hi).contains(t))
-        .take(max_points)
-        .collect();
-    (ticks, e)
+    // The step for `max_points` may still give one or two ticks too many at the ends; a
+    // coarser step then, never a cut that would drop the top ticks.
+    let mut budget = max_points;
+    loop {
+        let (m, e) = linear_step(lo, hi, budget);
+        let step = decimal(m, e);
+        let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
+        let ticks: Vec<f64> = (first.saturating_sub(1)..=last.saturating_add(1))
+            .map(|i| decimal(i.saturating_mul(m), e))
+            .filter(|t| (lo..=hi).contains(t))
+            .collect();
+        if ticks.len() <= max_points || budget == 1 {
+            let mut ticks = ticks;
+            ticks.truncate(max_points);
+            return (ticks, e);
+        }
+        budget -= 1;
+    }
 }
 
 /// A linear axis with [`linear_ticks`] and labels rounded to its labelled step's precision.
@@ -394,6 +403,14 @@ mod tests {
             [1e-12, 1e-9, 1e-6, 1e-3, 1.0, 1e3, 1e6, 1e9]
         );
         assert_eq!(log_ticks(0.5, 20.0, 11), [0.5, 1.0, 2.0, 5.0, 10.0, 20.0]);
+    }
+
+    #[test]
+    fn the_top_ticks_are_never_cut() {
+        // -0.3..0.3 by 0.05 would be 13 ticks for 11 labels: a coarser step keeps both ends.
+        let (ticks, _) = linear_ticks(-0.3, 0.3, 11);
+        assert!(ticks.len() <= 11, "{ticks:?}");
+        assert_eq!((ticks[0], ticks[ticks.len() - 1]), (-0.3, 0.3), "{ticks:?}");
     }
 
     #[test]

@@ -130,7 +130,7 @@ pub struct LineChart {
 }
 
 /// The chart frame every panel shares: caption, margin and label areas.
-fn frame<'a, 'b, DB: DrawingBackend>(
+pub(crate) fn frame<'a, 'b, DB: DrawingBackend>(
     root: &'a DrawingArea<DB, Shift>,
     caption: &str,
     caption_px: u32,
@@ -162,7 +162,8 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
-fn register_fonts() {
+/// Registers the embedded DejaVu fonts as plotters' `sans-serif` (once per process).
+pub(crate) fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // Errors here would mean the embedded font is corrupt; the charts then fail loudly.

@@ -49,6 +49,18 @@ pub enum PlotError {
         #[source]
         source: Box<PlotError>,
     },
+    /// A heat map that cannot be drawn: an axis empty, not finite or not strictly increasing,
+    /// values not of the grid's shape or not finite, or a colour scale without a range.
+    #[error("heat map `{title}`: {field} {reason}")]
+    InvalidHeatMap {
+        /// The map's title.
+        title: String,
+        /// The offending field, as written in the source: `x`, `y[2]`, `values[1][3]`,
+        /// `scale`, `maps[1].scale`, `columns`.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// An output path that does not end in a directory name (e.g. `/` or `..`).
     #[error("{path}: not a directory name")]
     NotADirectoryName {

@@ -8,6 +8,12 @@
 //! - [`LineChart`] of [`Series`]: [`LineChart::render`] (one panel) and
 //!   [`LineChart::render_pdf_panels`] (a density on linear axes and with its tails on a log
 //!   axis, as p2 draws its roll PDFs, Figs 3, 6, 13–16).
+//! - [`HeatMap`]: values on a grid of cells (uneven spacing allowed, blank cells hatched),
+//!   coloured by a [`ColourScale`] (viridis, or blue–white–red about a centre) with a colour
+//!   bar, optionally each cell's value written in it; [`HeatMapPanels`] draws several side by
+//!   side with one shared colour bar. Both files are drawn in full and then written
+//!   atomically; a map that cannot be drawn is a [`PlotError::InvalidHeatMap`] naming the
+//!   field.
 //! - [`StagedDir`]: write into a staging directory, then [`StagedDir::commit`]; it replaces
 //!   only a directory an earlier run wrote (its [`MANIFEST_NAME`] lists every entry) or an
 //!   empty one, and refuses an output that is, or contains, an input.
@@ -40,10 +46,12 @@
 mod axis;
 mod chart;
 mod error;
+mod heat_map;
 mod output_path;
 mod staged_dir;
 
 pub use chart::{LineChart, Series};
 pub use error::PlotError;
+pub use heat_map::{ColourScale, HeatMap, HeatMapPanels};
 pub use output_path::write_file_atomically;
 pub use staged_dir::{MANIFEST_NAME, StagedDir};

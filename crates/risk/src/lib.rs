@@ -6,11 +6,17 @@
 //! ## Contents
 //! - Poisson risk pr(loss) = 1 − e^{−λT} (p1 eq 1.31): [`probability_of_exceedance`],
 //!   [`mean_waiting_time_h`].
+//! - Rates from counts on independent paths with an over-dispersed (quasi-Poisson) interval:
+//!   [`PathCountRate`], for clustered events.
 //! - Rates from waiting times with censoring: [`RateEstimate::censored_mle`] (exact Garwood
 //!   interval), and p1's own correction [`paper_corrected_rate`], [`paper_corrected_risk`].
 //! - Level crossings: [`rice_upcrossing_rate`] from spectral moments, [`counted_upcrossing_rate`].
 //! - Extreme values: [`ExtremeFit`] (GEV, Gumbel, GPD by maximum likelihood), return levels with
 //!   delta-method intervals, [`mean_residual_life`].
+//! - Peaks over threshold beyond the data: [`PeaksOverThreshold`] fits a GPD tail to
+//!   declustered cluster peaks of |roll| (rad) and gives the rate of clusters beyond a level,
+//!   λ(c) = λ_u S(c − u) (1/h), with a profile-likelihood × Garwood interval ([`TailRate`]) and
+//!   the mean residual life check ([`MeanExcess`]).
 //! - Non-Gaussian densities of p2 eqs 25–26 fitted to moments (eqs 27–28): [`FittedPdf`].
 //! - Operational risk: [`scatter_rate_per_h`], [`markov_modulated_risk`].
 //!
@@ -35,14 +41,18 @@ mod error;
 mod extremes;
 mod numeric;
 mod operational;
+mod path_counts;
 mod pdf_family;
+mod peaks_over_threshold;
 mod poisson;
 
 pub use crossings::{counted_upcrossing_rate, rice_upcrossing_rate};
 pub use error::RiskError;
 pub use extremes::{ExtremeFit, ExtremeModel, mean_residual_life};
 pub use operational::{markov_modulated_risk, scatter_rate_per_h};
+pub use path_counts::PathCountRate;
 pub use pdf_family::{FitObjective, FittedPdf, PdfFamily};
+pub use peaks_over_threshold::{MeanExcess, PeaksOverThreshold, TailRate};
 pub use poisson::{
     RateEstimate, WaitingTime, mean_waiting_time_h, paper_corrected_rate, paper_corrected_risk,
     probability_of_exceedance,

@@ -13,7 +13,7 @@ const WILSON_HILFERTY_DOF: f64 = 1e6;
 
 /// The `p` quantile of χ² with `dof` degrees of freedom: exact (statrs) up to
 /// [`WILSON_HILFERTY_DOF`], Wilson–Hilferty's ν(1 − 2/(9ν) + z_p √(2/(9ν)))³ above.
-fn chi_squared_quantile(dof: f64, p: f64) -> Result<f64, RiskError> {
+pub(crate) fn chi_squared_quantile(dof: f64, p: f64) -> Result<f64, RiskError> {
     if dof > WILSON_HILFERTY_DOF {
         let h = 2.0 / (9.0 * dof);
         let z = Normal::standard().inverse_cdf(p);

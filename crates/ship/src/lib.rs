@@ -24,6 +24,12 @@
 //! - Ince–Strutt charts [`chart_aq`], [`chart_ratio_p`]; [`floquet_threshold`] and the 1-DOF
 //!   threshold [`one_dof_threshold`] (p1 §1.2.1).
 //! - Mathieu characteristic values [`mathieu_characteristic`].
+//! - Random seas: [`StochasticAveraging`], first-order stochastic averaging of the roll
+//!   amplitude of a [`RollModel`] driven through ΔGM by a [`ShapingFilter`] (Roberts 1982;
+//!   Roberts & Spanos; Dostal & Kreuzer): the stationary amplitude density, E\[φ²\], E\[φ⁴\] and
+//!   kurtosis ([`AveragedRoll`], upright below the almost-sure threshold), and the
+//!   mean-square and almost-sure thresholds as scales of the filter gain
+//!   ([`ExcitationThresholds`]); docs/theory.md, "Stochastic averaging".
 //!
 //! ## Example
 //!
@@ -53,6 +59,7 @@ mod serde_forms;
 mod shaping_filter;
 mod spring_pendulum;
 mod stability_chart;
+mod stochastic_averaging;
 
 pub use characteristic::{MathieuFamily, mathieu_characteristic};
 pub use double_pendulum::{LinearisedDoublePendulum, SpringDoublePendulum};
@@ -71,4 +78,8 @@ pub use spring_pendulum::{
 };
 pub use stability_chart::{
     ChartPoint, chart_aq, chart_ratio_p, floquet_threshold, one_dof_threshold,
+};
+pub use stochastic_averaging::{
+    AMPLITUDE_GRID_INTERVALS, AveragedRoll, ExcitationThresholds, STIFFNESS_FLOOR_FRACTION,
+    StochasticAveraging,
 };

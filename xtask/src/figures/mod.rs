@@ -2,6 +2,8 @@
 
 pub mod closure_cases;
 mod dtc_validation;
+mod method_map;
+mod method_table;
 mod p1_fig1_10;
 mod p1_fig1_7;
 mod p1_fig1_8;
@@ -18,6 +20,7 @@ pub mod p2_monte_carlo;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;
+mod threshold_check;
 mod threshold_map;
 
 use crate::context::Context;
@@ -56,4 +59,5 @@ pub const ALL: &[(&str, Build)] = &[
     ("p2-table7", p2_closure::table_7),
     ("p2-closure-mc", p2_closure_mc::against_monte_carlo),
     ("threshold-map", threshold_map::map),
+    ("method-map", method_map::map),
 ];

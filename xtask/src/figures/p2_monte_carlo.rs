@@ -258,6 +258,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         let variance = ensemble(&sde.per)[1].0 - ensemble(&sde.per)[0].0.powi(2);
         if id == "table4" {
             rolling = judge_parametric_roll(report, variance)?;
+            stationary_column(ctx, report, &m, filter, realisations)?;
         }
         ctx.p2_monte_carlo
             .lock()
@@ -279,6 +280,65 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         judge_level(report, &levels)?;
     }
     monte_carlo_figures(ctx, report, &simulated)
+}
+
+/// Table 4's SDE column again under the stationary protocol (docs/assess.md): a 0.5° random
+/// start, a burn-in of 5 × 2/β1, paths doubled from `realisations` until the 95 % half-width
+/// of E[X1²] is 10 %; beside p2's protocol, whose 5° start is in its statistics.
+fn stationary_column(
+    ctx: &Context,
+    report: &mut Report,
+    model: &RollModel,
+    filter: &LinearFilter,
+    realisations: usize,
+) -> anyhow::Result<()> {
+    let template = RollEnsemble::p2(realisations, DURATION_S, 43);
+    let run = pararoll_assess::run_stationary(
+        &template,
+        model,
+        filter,
+        ctx.p2.damping_fn0.beta1_per_s,
+        &[None],
+        &pararoll_assess::StationaryOptions::default(),
+        None,
+    )?;
+    let paper = ctx.reference.p2("/table4_Fn0.00/sde/E[X1^2]").ok();
+    if let Some(m) = run.e_x1_sq {
+        report.quote(
+            "p2.table4.stationary.E[X1^2]",
+            "E[X1^2], SDE, stationary protocol (ours)",
+            "rad²",
+            paper,
+            m.estimate,
+        )?;
+        report.quote(
+            "p2.table4.stationary.E[X1^2].ci95",
+            "half-width of its 95 % interval from the paths",
+            "rad²",
+            None,
+            m.half_width,
+        )?;
+    }
+    report.quote(
+        "p2.table4.stationary.paths",
+        "paths it ran",
+        "—",
+        None,
+        run.ensemble.paths.len() as f64,
+    )?;
+    report.quote(
+        "p2.table4.stationary.burn_in_s",
+        "its burn-in",
+        "s",
+        None,
+        run.burn_in_s,
+    )?;
+    report.text_on_last(&format!(
+        "The SDE column again under the stationary protocol (docs/assess.md: a 0.5° random start, {:.0} s of burn-in, {} paths of 1 h, the 95 % half-width of E[X1²] targeted at 10 %): verdict {:?}. p2's protocol above starts at 5° (p2 §4.2) and samples from the first step.",
+        run.burn_in_s,
+        run.ensemble.paths.len(),
+        run.verdict
+    ))
 }
 
 /// The factor within which our E[X1²] must lie of p2's, in every Monte Carlo column, for

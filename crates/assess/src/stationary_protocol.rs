@@ -1,0 +1,291 @@
+//! The stationary Monte Carlo protocol (docs/assess.md, "Protocols"): the filter starts from
+//! its stationary law and the roll from a small random perturbation; a burn-in of several of
+//! the system's slowest time constants lets the start's memory decay; paths are added until
+//! the 95 % interval of E\[X1²\] from independent paths is narrow enough or a work budget is
+//! spent; a batch-means check over the two halves of every path confirms stationarity. The
+//! outcome is a [`Stationarity`] verdict, never a bare number.
+
+use pararoll_filter::LinearFilter;
+use pararoll_numeric::{MeanInterval, jackknife_interval, mean_interval};
+use pararoll_ship::RollModel;
+use serde::{Deserialize, Serialize};
+
+use crate::AssessError;
+use crate::roll_ensemble::{RollEnsemble, RollEnsembleResult};
+
+/// Confidence of every interval of the protocol.
+pub const INTERVAL_CONFIDENCE: f64 = 0.95;
+
+/// Fewest paths the stationary protocol runs: the intervals come from the spread between
+/// paths, which needs a few of them.
+pub const MIN_PATHS: usize = 8;
+
+/// The decay below which the roll counts as upright: mean E\[φ²\] under this fraction of the
+/// start's variance (the roll has decayed by two orders of magnitude, and p2 eq 20 keeps
+/// φ = 0 for ever once there).
+pub const UPRIGHT_FRACTION_OF_START: f64 = 1e-2;
+
+/// Which Monte Carlo protocol a sea state runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Protocol {
+    /// Stationary statistics: a random small start, a burn-in from the system's time scales,
+    /// an adaptive number of paths and a stationarity check (the default).
+    #[default]
+    Stationary,
+    /// p2 §4.2: roll from 5°, no burn-in, the fixed number of paths, sampled from the start.
+    P2,
+}
+
+/// Settings of the stationary protocol.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StationaryOptions {
+    /// Target relative half-width of the 95 % interval of E\[X1²\], in (0, 1).
+    pub target_half_width: f64,
+    /// Path-steps one sea state may use at most (burn-in included).
+    pub max_path_steps: f64,
+    /// Standard deviation of the random roll start, rad.
+    pub start_spread_rad: f64,
+    /// Burn-in, s; `None`: [`burn_in_s`] from the system's time scales.
+    pub burn_in_s: Option<f64>,
+}
+
+impl Default for StationaryOptions {
+    fn default() -> Self {
+        Self {
+            target_half_width: 0.1,
+            max_path_steps: 1e9,
+            start_spread_rad: 0.5f64.to_radians(),
+            burn_in_s: None,
+        }
+    }
+}
+
+/// Time constants of burn-in: the start's memory decays to e^-5 < 1 %.
+pub const BURN_IN_TIME_CONSTANTS: f64 = 5.0;
+
+/// The longest burn-in chosen from the time scales, s (4 h): near the threshold the upright
+/// state's growth rate goes to 0 and its time scale to infinity; the stationarity check then
+/// decides.
+pub const MAX_BURN_IN_S: f64 = 14_400.0;
+
+/// The burn-in from the system's slowest time scale, s: [`BURN_IN_TIME_CONSTANTS`] times the
+/// largest of the roll decay time 2/β1 and 1/|λ| for each growth rate λ given (the closure's
+/// growth rate about the upright state and at its steady state), capped at [`MAX_BURN_IN_S`].
+pub fn burn_in_s(beta1_per_s: f64, growth_rates_per_s: &[Option<f64>]) -> f64 {
+    let slowest = growth_rates_per_s
+        .iter()
+        .flatten()
+        .filter(|r| r.is_finite() && **r != 0.0)
+        .map(|r| 1.0 / r.abs())
+        .fold(2.0 / beta1_per_s, f64::max);
+    (BURN_IN_TIME_CONSTANTS * slowest).min(MAX_BURN_IN_S)
+}
+
+/// What the protocol concluded about the roll's stationary state.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "verdict", rename_all = "snake_case")]
+pub enum Stationarity {
+    /// Stationary: the interval of E\[X1²\] met its target and the two halves agree.
+    Stationary,
+    /// The roll decayed to upright: the stationary roll is zero, and the E\[X1²\] reported is
+    /// what remained of the start (an upper bound).
+    Upright,
+    /// No stationary statistic could be established within the budget: why, in numbers.
+    NotStationary {
+        /// The reason.
+        reason: String,
+    },
+}
+
+/// A stationary Monte Carlo and its diagnostics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StationaryRun {
+    /// The paths, in index order.
+    pub ensemble: RollEnsembleResult,
+    /// Burn-in of every path, s.
+    pub burn_in_s: f64,
+    /// E\[X1²\] with its interval from independent paths, rad².
+    pub e_x1_sq: Option<MeanInterval>,
+    /// Mean over paths of (second half − first half) of E\[φ²\], rad², with its interval.
+    pub halves_difference: Option<MeanInterval>,
+    /// The verdict.
+    pub verdict: Stationarity,
+}
+
+/// E\[X1²\] of each path (its time average of φ²), rad².
+pub fn path_mean_squares(e: &RollEnsembleResult) -> Vec<f64> {
+    e.paths
+        .iter()
+        .map(|p| p.moments[0].second_moment())
+        .collect()
+}
+
+/// E\[X1²\] with its interval from independent paths, rad².
+pub fn e_x1_sq_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
+    mean_interval(&path_mean_squares(e), INTERVAL_CONFIDENCE)
+}
+
+/// The kurtosis E\[X1⁴\]/E\[X1²\]² of the pooled observations with its jackknife interval over
+/// paths.
+pub fn kurtosis_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
+    let p = &e.paths;
+    let (s2, s4, n): (f64, f64, f64) = p.iter().fold((0.0, 0.0, 0.0), |a, q| {
+        (
+            a.0 + q.roll_powers[2],
+            a.1 + q.roll_powers[4],
+            a.2 + q.roll_powers[0],
+        )
+    });
+    jackknife_interval(p.len(), INTERVAL_CONFIDENCE, |left| {
+        let (mut a, mut b, mut c) = (s2, s4, n);
+        if let Some(i) = left {
+            a -= p[i].roll_powers[2];
+            b -= p[i].roll_powers[4];
+            c -= p[i].roll_powers[0];
+        }
+        (b / c) / (a / c).powi(2)
+    })
+}
+
+/// Runs `template` (its seed, thresholds, steps and observation spacing) under the stationary
+/// protocol: `template.realisations` paths first (at least [`MIN_PATHS`]), doubled until the
+/// target is met or the next doubling would pass the budget. `beta1_per_s` (the linear roll
+/// damping) and `growth_rates_per_s` (the closure's) set the burn-in (see [`burn_in_s`]).
+///
+/// # Errors
+/// [`AssessError::OutOfRange`] for options out of range (named); the errors of
+/// [`RollEnsemble::run_range`]; [`AssessError::TooMuchWork`] when even the first paths do not
+/// fit the budget.
+pub fn run_stationary(
+    template: &RollEnsemble,
+    model: &RollModel,
+    filter: &LinearFilter,
+    beta1_per_s: f64,
+    growth_rates_per_s: &[Option<f64>],
+    options: &StationaryOptions,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+) -> Result<StationaryRun, AssessError> {
+    check_options(options)?;
+    let burn = options
+        .burn_in_s
+        .unwrap_or_else(|| burn_in_s(beta1_per_s, growth_rates_per_s));
+    let steps_per_path = (burn + template.duration_s) / template.dt_s;
+    let mut paths = template.realisations.max(MIN_PATHS);
+    if paths as f64 * steps_per_path > options.max_path_steps {
+        return Err(AssessError::TooMuchWork {
+            what: "path-steps of the stationary protocol's first paths ((burn-in + duration) / dt × paths)",
+            requested: paths as f64 * steps_per_path,
+            limit: options.max_path_steps,
+            hint: "a shorter analysis.duration_s, fewer analysis.realisations, or a larger analysis.max_path_steps",
+        });
+    }
+    let at = |n: usize| RollEnsemble {
+        realisations: n,
+        burn_in_s: burn,
+        start_spread_rad: options.start_spread_rad,
+        initial_roll_rad: 0.0,
+        initial_roll_rate_rad_s: 0.0,
+        ..template.clone()
+    };
+    let mut ensemble = at(paths).run_range(0..paths, model, filter, progress)?;
+    loop {
+        let verdict = judge(&ensemble, options);
+        let next = 2 * paths;
+        let affordable = next as f64 * steps_per_path <= options.max_path_steps;
+        match verdict {
+            Judged::Done(verdict) => return Ok(finish(ensemble, burn, verdict)),
+            Judged::Wider(reason) if !affordable => {
+                return Ok(finish(
+                    ensemble,
+                    burn,
+                    Stationarity::NotStationary {
+                        reason: format!(
+                            "{reason} after {paths} paths of {} s (burn-in {burn:.0} s); the next doubling would pass the budget of {:e} path-steps",
+                            template.duration_s, options.max_path_steps
+                        ),
+                    },
+                ));
+            }
+            Judged::Wider(_) => {
+                ensemble.extend(at(next).run_range(paths..next, model, filter, progress)?);
+                paths = next;
+            }
+        }
+    }
+}
+
+fn check_options(o: &StationaryOptions) -> Result<(), AssessError> {
+    let bad = |name, value, allowed| AssessError::OutOfRange {
+        name,
+        value,
+        allowed,
+    };
+    if !(o.target_half_width > 0.0 && o.target_half_width < 1.0) {
+        return Err(bad("target_half_width", o.target_half_width, "(0, 1)"));
+    }
+    if !(o.max_path_steps.is_finite() && o.max_path_steps > 0.0) {
+        return Err(bad("max_path_steps", o.max_path_steps, "(0, inf)"));
+    }
+    if let Some(b) = o.burn_in_s
+        && !(b.is_finite() && b >= 0.0)
+    {
+        return Err(bad("burn_in_s", b, "[0, inf) s"));
+    }
+    Ok(())
+}
+
+/// What one look at the paths says: done with a verdict, or more paths needed (and why).
+enum Judged {
+    Done(Stationarity),
+    Wider(String),
+}
+
+fn judge(e: &RollEnsembleResult, o: &StationaryOptions) -> Judged {
+    let Some(m) = e_x1_sq_interval(e) else {
+        return Judged::Wider("no interval of E[X1²]".into());
+    };
+    if m.estimate < UPRIGHT_FRACTION_OF_START * o.start_spread_rad.powi(2) {
+        return Judged::Done(Stationarity::Upright);
+    }
+    let rel = m.relative_half_width();
+    if rel > o.target_half_width {
+        return Judged::Wider(format!(
+            "E[X1²] = {:.3e} rad² ± {:.0} % (target {:.0} %)",
+            m.estimate,
+            100.0 * rel,
+            100.0 * o.target_half_width
+        ));
+    }
+    match halves_difference(e) {
+        Some(d) if d.estimate.abs() > d.half_width && d.estimate.abs() > rel * m.estimate => {
+            Judged::Done(Stationarity::NotStationary {
+                reason: format!(
+                    "E[φ²] over the second half of the paths differs from the first by {:.2e} ± {:.2e} rad² (E[X1²] = {:.3e}): the start's memory, or an intermittent state, outlasts the burn-in",
+                    d.estimate, d.half_width, m.estimate
+                ),
+            })
+        }
+        _ => Judged::Done(Stationarity::Stationary),
+    }
+}
+
+/// Mean over paths of (second half − first half) of the mean of φ², with its interval.
+pub fn halves_difference(e: &RollEnsembleResult) -> Option<MeanInterval> {
+    let d: Vec<f64> = e
+        .paths
+        .iter()
+        .map(|p| p.roll_sq_halves[1] - p.roll_sq_halves[0])
+        .collect();
+    mean_interval(&d, INTERVAL_CONFIDENCE)
+}
+
+fn finish(ensemble: RollEnsembleResult, burn_in_s: f64, verdict: Stationarity) -> StationaryRun {
+    StationaryRun {
+        e_x1_sq: e_x1_sq_interval(&ensemble),
+        halves_difference: halves_difference(&ensemble),
+        ensemble,
+        burn_in_s,
+        verdict,
+    }
+}
