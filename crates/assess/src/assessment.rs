@@ -395,7 +395,8 @@ fn operational_risk(
         .chain(failures.iter().map(|f| f.probability))
         .collect();
     let total: f64 = probabilities.iter().sum();
-    let failed: f64 = failures.iter().map(|f| f.probability).sum();
+    // + 0.0: the sum of no terms is −0.0, which would print as "-0".
+    let failed: f64 = failures.iter().map(|f| f.probability).sum::<f64>() + 0.0;
     let failed_fraction = if total > 0.0 { failed / total } else { 0.0 };
     thresholds_deg
         .iter()

@@ -214,7 +214,7 @@ pub struct MonteCarloSummary {
     /// Stationary protocol's verdict (`stationary`, `upright` or `not_stationary` with its
     /// reason); absent under p2's protocol, whose statistics carry the start.
     pub stationarity: Option<crate::Stationarity>,
-    /// Second half minus first half of each path's mean φ², averaged over paths, with its 95 %
+    /// Second half minus first half of each path's mean φ², averaged over paths, with its 99 %
     /// interval, rad²: the batch-means check of stationarity.
     pub halves_difference_rad2: Option<[f64; 3]>,
     /// Whether the closure's E\[X1²\] lies inside the Monte Carlo's 95 % interval (absent

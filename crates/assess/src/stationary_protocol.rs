@@ -149,14 +149,15 @@ pub fn kurtosis_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
 }
 
 /// Runs `template` (its seed, thresholds, steps and observation spacing) under the stationary
-/// protocol: `template.realisations` paths first (at least [`MIN_PATHS`]), doubled until the
-/// target is met or the next doubling would pass the budget. `beta1_per_s` (the linear roll
+/// protocol: `template.realisations` paths first (at least [`MIN_PATHS`], fewer than asked
+/// when the budget cannot pay for them), doubled until the target is met or the next
+/// doubling would pass the budget. `beta1_per_s` (the linear roll
 /// damping) and `growth_rates_per_s` (the closure's) set the burn-in (see [`burn_in_s`]).
 ///
 /// # Errors
 /// [`AssessError::OutOfRange`] for options out of range (named); the errors of
-/// [`RollEnsemble::run_range`]; [`AssessError::TooMuchWork`] when even the first paths do not
-/// fit the budget.
+/// [`RollEnsemble::run_range`]; [`AssessError::TooMuchWork`] when even [`MIN_PATHS`] paths do
+/// not fit the budget.
 pub fn run_stationary(
     template: &RollEnsemble,
     model: &RollModel,
@@ -171,15 +172,21 @@ pub fn run_stationary(
         .burn_in_s
         .unwrap_or_else(|| burn_in_s(beta1_per_s, growth_rates_per_s));
     let steps_per_path = (burn + template.duration_s) / template.dt_s;
-    let mut paths = template.realisations.max(MIN_PATHS);
-    if paths as f64 * steps_per_path > options.max_path_steps {
+    // The first paths: as many as asked (at least MIN_PATHS), fewer if the budget cannot pay
+    // for them (a long burn-in near the threshold).
+    let affordable_paths = (options.max_path_steps / steps_per_path).floor();
+    if (MIN_PATHS as f64) > affordable_paths {
         return Err(AssessError::TooMuchWork {
-            what: "path-steps of the stationary protocol's first paths ((burn-in + duration) / dt × paths)",
-            requested: paths as f64 * steps_per_path,
+            what: "path-steps of the stationary protocol's first paths ((burn-in + duration) / dt × 8 paths)",
+            requested: MIN_PATHS as f64 * steps_per_path,
             limit: options.max_path_steps,
-            hint: "a shorter analysis.duration_s, fewer analysis.realisations, or a larger analysis.max_path_steps",
+            hint: "a shorter analysis.duration_s or burn_in_s, or a larger analysis.max_path_steps",
         });
     }
+    let mut paths = template
+        .realisations
+        .max(MIN_PATHS)
+        .min(affordable_paths as usize);
     let at = |n: usize| RollEnsemble {
         realisations: n,
         burn_in_s: burn,
@@ -270,14 +277,19 @@ fn judge(e: &RollEnsembleResult, o: &StationaryOptions) -> Judged {
     }
 }
 
-/// Mean over paths of (second half − first half) of the mean of φ², with its interval.
+/// Confidence of the two-halves stationarity check: 99 %, because an assessment checks many
+/// sea states and a 95 % check would call one stationary sea state in twenty not stationary.
+pub const HALVES_CHECK_CONFIDENCE: f64 = 0.99;
+
+/// Mean over paths of (second half − first half) of the mean of φ², with its interval at
+/// [`HALVES_CHECK_CONFIDENCE`].
 pub fn halves_difference(e: &RollEnsembleResult) -> Option<MeanInterval> {
     let d: Vec<f64> = e
         .paths
         .iter()
         .map(|p| p.roll_sq_halves[1] - p.roll_sq_halves[0])
         .collect();
-    mean_interval(&d, INTERVAL_CONFIDENCE)
+    mean_interval(&d, HALVES_CHECK_CONFIDENCE)
 }
 
 fn finish(ensemble: RollEnsembleResult, burn_in_s: f64, verdict: Stationarity) -> StationaryRun {

@@ -244,3 +244,59 @@ fn assess_reports_the_protocol_and_the_declustered_rates() {
     assert_eq!((m2.burn_in_s, m2.realisations), (0.0, 8));
     assert!(m2.stationarity.is_none());
 }
+
+/// One path under p2's protocol is a result, not an error: no spread between paths to give
+/// an interval of E[X1²] or a dispersion, so those are absent or Poisson.
+#[test]
+fn a_single_path_under_p2s_protocol_is_a_result() {
+    let text = format!(
+        "{SHIP_TOML}[analysis]\nprotocol = \"p2\"\nrealisations = 1\nduration_s = 60.0\nclosure = 2\nthresholds_deg = [5.0]\n"
+    );
+    let r = Assessment::from_toml_str(&text)
+        .unwrap()
+        .run(std::path::Path::new("."), None)
+        .unwrap();
+    let s = &r.sea_states[0];
+    assert_eq!(s.monte_carlo.realisations, 1);
+    assert!(s.monte_carlo.e_x1_sq_95.is_none());
+    assert_eq!(s.thresholds[0].dispersion, 1.0);
+}
+
+/// A budget that pays for fewer first paths than asked runs as many as it can pay for (at
+/// least 8), instead of failing the sea state; below 8 it is a typed error.
+#[test]
+fn the_first_paths_shrink_to_the_budget() {
+    let steps_per_path = (5.0 * 2.0 / 3.64e-3 + 300.0) / 0.001;
+    let options = StationaryOptions {
+        target_half_width: 0.99,
+        max_path_steps: 12.5 * steps_per_path,
+        ..StationaryOptions::default()
+    };
+    let run = run_stationary(
+        &template(40, 300.0),
+        &model(),
+        &filter(5.0),
+        3.64e-3,
+        &[None],
+        &options,
+        None,
+    )
+    .unwrap();
+    assert_eq!(run.ensemble.paths.len(), 12);
+    let too_small = StationaryOptions {
+        max_path_steps: 7.5 * steps_per_path,
+        ..options
+    };
+    assert!(matches!(
+        run_stationary(
+            &template(40, 300.0),
+            &model(),
+            &filter(5.0),
+            3.64e-3,
+            &[None],
+            &too_small,
+            None
+        ),
+        Err(AssessError::TooMuchWork { .. })
+    ));
+}

@@ -32,23 +32,24 @@ impl PathCountRate {
     /// λ̂ = Σ counts / (paths × `hours_per_path`), with a quasi-Poisson interval: the exact
     /// (Garwood) interval of the effective count Σ counts / φ over the effective exposure
     /// T / φ, φ the over-dispersion of the counts between paths (floored at 1, so the interval
-    /// is never narrower than the Poisson one). With no events the interval is Garwood's
-    /// \[0, −ln(α/2)/T\]: nothing to measure the dispersion by.
+    /// is never narrower than the Poisson one). With no events, or a single path, there is
+    /// nothing to measure the dispersion by: φ = 1 and the interval is the Poisson one (with
+    /// one path it may then be too narrow, which `paths` lets a caller see).
     ///
     /// # Errors
-    /// [`RiskError::TooFewData`] for fewer than 2 paths; [`RiskError::OutOfRange`] for
-    /// `hours_per_path` not > 0 or a confidence outside (0, 1).
+    /// [`RiskError::TooFewData`] for no paths; [`RiskError::OutOfRange`] for `hours_per_path`
+    /// not > 0 or a confidence outside (0, 1).
     pub fn from_path_counts(
         counts: &[usize],
         hours_per_path: f64,
         confidence: f64,
     ) -> Result<Self, RiskError> {
         let paths = counts.len();
-        if paths < 2 {
+        if paths == 0 {
             return Err(RiskError::TooFewData {
                 what: "per-path counts (independent paths)",
-                needed: 2,
-                got: paths,
+                needed: 1,
+                got: 0,
             });
         }
         if !(hours_per_path.is_finite() && hours_per_path > 0.0) {
@@ -162,9 +163,13 @@ mod tests {
     #[test]
     fn bad_input_is_named() {
         assert!(matches!(
-            PathCountRate::from_path_counts(&[1], 1.0, 0.95),
+            PathCountRate::from_path_counts(&[], 1.0, 0.95),
             Err(RiskError::TooFewData { .. })
         ));
+        // One path: no dispersion to measure, the Poisson interval.
+        let one = PathCountRate::from_path_counts(&[4], 2.0, 0.95).unwrap();
+        let g = RateEstimate::from_counts(4, 2.0, 0.95).unwrap();
+        assert_eq!((one.dispersion, one.upper_per_h), (1.0, g.upper_per_h));
         for (h, c) in [(0.0, 0.95), (f64::NAN, 0.95), (1.0, 1.0)] {
             assert!(matches!(
                 PathCountRate::from_path_counts(&[1, 2], h, c),
