@@ -23,7 +23,7 @@ use crate::assessment_result::{
 use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble, RollEnsembleResult};
 use crate::spec::{Assessment, SeaStateSpec};
 use crate::stationary_protocol::{
-    Protocol, Stationarity, StationaryOptions, e_x1_sq_interval, halves_difference,
+    Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,
     kurtosis_interval, run_stationary,
 };
 use crate::{AssessError, RollShip};
@@ -221,8 +221,12 @@ impl Assessment {
                     &template,
                     model,
                     filter,
-                    self.ship.beta1,
-                    &[c.upright_growth_rate_per_s, c.growth_rate_per_s],
+                    &TimeScales {
+                        beta1_per_s: self.ship.beta1,
+                        upright_growth_rate_per_s: c.upright_growth_rate_per_s,
+                        steady_growth_rate_per_s: c.growth_rate_per_s,
+                        steady_e_x1_sq_rad2: c.e_x1_sq_rad2,
+                    },
                     &options,
                     Some(progress),
                 )?;
@@ -282,12 +286,18 @@ impl Assessment {
                 stationarity: run.stationarity.clone(),
                 halves_difference_rad2: halves_difference(mc)
                     .map(|d| [d.estimate, d.bounds()[0], d.bounds()[1]]),
-                closure_within_interval: closure
-                    .e_x1_sq_rad2
-                    .zip(e_x1_sq)
-                    .map(|(c, m)| (c - m.estimate).abs() <= m.half_width),
+                closure_within_interval: within_monte_carlo(
+                    closure.e_x1_sq_rad2,
+                    e_x1_sq,
+                    run.stationarity.as_ref(),
+                ),
             },
-            averaging: averaging_summary(&run.model, &fit.filter, e_x1_sq),
+            averaging: averaging_summary(
+                &run.model,
+                &fit.filter,
+                e_x1_sq,
+                run.stationarity.as_ref(),
+            ),
             closure,
             pdf_type2: pdf.as_ref().map(|f| PdfSummary {
                 d: f.d,
@@ -419,13 +429,32 @@ fn operational_risk(
         .collect()
 }
 
-/// The stationary roll by stochastic averaging, against the Monte Carlo's interval `mc`.
+/// Whether a fast method's E[X1²] `value` agrees with the stationary Monte Carlo: inside its
+/// interval where it rolls, at most its upper bound where it decayed to upright (what is left
+/// of the start); absent without a stationary verdict (p2's protocol carries its start, and a
+/// Monte Carlo that is not stationary is no reference).
+fn within_monte_carlo(
+    value: Option<f64>,
+    mc: Option<pararoll_numeric::MeanInterval>,
+    verdict: Option<&Stationarity>,
+) -> Option<bool> {
+    let (v, m) = (value?, mc?);
+    match verdict? {
+        Stationarity::Stationary => Some((v - m.estimate).abs() <= m.half_width),
+        Stationarity::Upright => Some(v <= m.estimate + m.half_width),
+        Stationarity::NotStationary { .. } => None,
+    }
+}
+
+/// The stationary roll by stochastic averaging, against the Monte Carlo's interval `mc` and
+/// its `verdict` (see [`within_monte_carlo`]).
 fn averaging_summary(
     model: &RollModel,
     filter: &pararoll_filter::LinearFilter,
     mc: Option<pararoll_numeric::MeanInterval>,
+    verdict: Option<&Stationarity>,
 ) -> AveragingSummary {
-    let within = |e: f64| mc.map(|m| (e - m.estimate).abs() <= m.half_width);
+    let within = |e: f64| within_monte_carlo(Some(e), mc, verdict);
     match StochasticAveraging::new(model, filter).and_then(|a| a.stationary()) {
         Ok(AveragedRoll::Upright {
             lyapunov_exponent_per_s,

@@ -188,7 +188,8 @@ pub struct AveragingSummary {
     pub e_x1_sq_rad2: Option<f64>,
     /// The almost-sure growth exponent of the amplitude at A → 0, 1/s.
     pub lyapunov_exponent_per_s: Option<f64>,
-    /// Whether E\[X1²\] lies inside the Monte Carlo's 95 % interval (absent without either).
+    /// Whether E\[X1²\] agrees with the stationary Monte Carlo, as
+    /// [`MonteCarloSummary::closure_within_interval`] says it.
     pub within_interval: Option<bool>,
 }
 
@@ -217,8 +218,10 @@ pub struct MonteCarloSummary {
     /// Second half minus first half of each path's mean φ², averaged over paths, with its 99 %
     /// interval, rad²: the batch-means check of stationarity.
     pub halves_difference_rad2: Option<[f64; 3]>,
-    /// Whether the closure's E\[X1²\] lies inside the Monte Carlo's 95 % interval (absent
-    /// without either): `false` flags a sea state where the fast method cannot be trusted.
+    /// Whether the closure's E\[X1²\] agrees with the stationary Monte Carlo: inside its 95 %
+    /// interval where it rolls, at most its upper bound where it decayed to upright; absent
+    /// without a stationary verdict or a closure value. `false` flags a sea state where the
+    /// fast method cannot be trusted.
     pub closure_within_interval: Option<bool>,
 }
 

@@ -75,8 +75,8 @@ pub use spec::{
 };
 pub use stationary_protocol::{
     BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS,
-    Protocol, Stationarity, StationaryOptions, StationaryRun, burn_in_s, e_x1_sq_interval,
-    halves_difference, kurtosis_interval, path_mean_squares, run_stationary,
+    Protocol, Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s,
+    e_x1_sq_interval, halves_difference, kurtosis_interval, path_mean_squares, run_stationary,
 };
 pub use threshold_map::{
     ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,

@@ -131,7 +131,7 @@ pub struct RollPath {
     /// Σ X1ᵏ over the observations, k = 0…6 (k = 0 counts them).
     pub roll_powers: [f64; 7],
     /// Entries into |φ| > c, one count per threshold (every up-crossing of |φ| through c
-    /// seen at the observations).
+    /// seen at the observations; a path beyond c at its first observation has not crossed).
     pub entries: Vec<usize>,
     /// Exceedance clusters of |φ| > c, one count per threshold (entries declustered by runs of
     /// [`RollEnsemble::decluster_gap_s`]).
@@ -142,7 +142,8 @@ pub struct RollPath {
     /// Mean of φ² over the first and the second half of the observations, rad²: the batch
     /// means of a stationarity check.
     pub roll_sq_halves: [f64; 2],
-    /// Time of the first observation with |φ| > c, s, one per threshold (`None`: never).
+    /// Time of the first entry into |φ| > c, s from the path's start (burn-in included), one
+    /// per threshold (`None`: never).
     pub first_entry_s: Vec<Option<f64>>,
     /// Largest observed |φ|, rad.
     pub max_abs_roll_rad: f64,
@@ -732,6 +733,8 @@ struct PathObserver<'a> {
     last_beyond_s: Vec<f64>,
     /// The run length of the declustering, s.
     gap_s: f64,
+    /// Time of the first observation, s (burn-in included).
+    first_observation_s: f64,
     /// Index of the lowest threshold, whose cluster peaks are kept.
     lowest: Option<usize>,
     /// Σ φ² over each half of the observations, and their counts.
@@ -763,6 +766,7 @@ impl<'a> PathObserver<'a> {
             outside: vec![false; n],
             last_beyond_s: vec![f64::NEG_INFINITY; n],
             gap_s,
+            first_observation_s: (spec.burn_in_steps() + spec.record_every) as f64 * spec.dt_s,
             lowest,
             half_sums: [0.0; 2],
             half_counts: [0; 2],
@@ -813,7 +817,11 @@ impl<'a> PathObserver<'a> {
         for (j, c) in self.spec.thresholds_rad.iter().enumerate() {
             let o = phi.abs() > *c;
             if o {
-                if !self.outside[j] {
+                // Beyond c at the first observation: a cluster already under way when
+                // observation starts, neither an up-crossing nor a cluster that starts in the
+                // observed window (counting it would bias the rate by the clusters' length
+                // over the path's).
+                if !self.outside[j] && t_s != self.first_observation_s {
                     p.entries[j] += 1;
                     p.first_entry_s[j].get_or_insert(t_s);
                     if t_s - self.last_beyond_s[j] > self.gap_s {

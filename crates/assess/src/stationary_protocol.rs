@@ -69,17 +69,43 @@ pub const BURN_IN_TIME_CONSTANTS: f64 = 5.0;
 /// decides.
 pub const MAX_BURN_IN_S: f64 = 14_400.0;
 
-/// The burn-in from the system's slowest time scale, s: [`BURN_IN_TIME_CONSTANTS`] times the
-/// largest of the roll decay time 2/β1 and 1/|λ| for each growth rate λ given (the closure's
-/// growth rate about the upright state and at its steady state), capped at [`MAX_BURN_IN_S`].
-pub fn burn_in_s(beta1_per_s: f64, growth_rates_per_s: &[Option<f64>]) -> f64 {
-    let slowest = growth_rates_per_s
-        .iter()
-        .flatten()
-        .filter(|r| r.is_finite() && **r != 0.0)
-        .map(|r| 1.0 / r.abs())
-        .fold(2.0 / beta1_per_s, f64::max);
-    (BURN_IN_TIME_CONSTANTS * slowest).min(MAX_BURN_IN_S)
+/// The time scales that set the burn-in: the roll's linear damping and what the closure
+/// knows of the roll + filter system (each absent when the closure found none).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TimeScales {
+    /// Linear roll damping β1, 1/s: the roll decays in 2/β1.
+    pub beta1_per_s: f64,
+    /// The largest growth rate of the moments about the upright state, 1/s (> 0: the roll
+    /// grows from a small start at this rate; < 0: it decays).
+    pub upright_growth_rate_per_s: Option<f64>,
+    /// The largest growth rate at the closure's stable steady state, 1/s (< 0: the rate at
+    /// which the moments settle there).
+    pub steady_growth_rate_per_s: Option<f64>,
+    /// The closure's steady E\[X1²\], rad² (the level a growing roll has to reach).
+    pub steady_e_x1_sq_rad2: Option<f64>,
+}
+
+/// The burn-in, s, from the system's slowest time scales: [`BURN_IN_TIME_CONSTANTS`] times the
+/// largest of the roll decay time 2/β1 and of 1/|λ| for a decaying upright state or for the
+/// settling at the steady state; and, when the upright state grows at λ_u > 0 from the start's
+/// variance σ0² (`start_variance_rad2`) to the closure's level E, the growth time
+/// ln(E/σ0²)/λ_u added to the settling (five time constants alone would raise E\[φ²\] only
+/// e⁵ ≈ 150-fold, 0.5° r.m.s. to 6°). Capped at [`MAX_BURN_IN_S`].
+pub fn burn_in_s(scales: &TimeScales, start_variance_rad2: f64) -> f64 {
+    let inverse = |r: Option<f64>| {
+        r.filter(|r| r.is_finite() && *r != 0.0)
+            .map_or(0.0, |r| 1.0 / r.abs())
+    };
+    let settle = BURN_IN_TIME_CONSTANTS * inverse(scales.steady_growth_rate_per_s);
+    let decay = BURN_IN_TIME_CONSTANTS * (2.0 / scales.beta1_per_s);
+    let upright = match scales.upright_growth_rate_per_s {
+        Some(l) if l > 0.0 && l.is_finite() => {
+            let level = scales.steady_e_x1_sq_rad2.unwrap_or(0.0);
+            (level / start_variance_rad2).max(std::f64::consts::E).ln() / l + settle
+        }
+        other => BURN_IN_TIME_CONSTANTS * inverse(other),
+    };
+    decay.max(settle).max(upright).min(MAX_BURN_IN_S)
 }
 
 /// What the protocol concluded about the roll's stationary state.
@@ -151,8 +177,9 @@ pub fn kurtosis_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
 /// Runs `template` (its seed, thresholds, steps and observation spacing) under the stationary
 /// protocol: `template.realisations` paths first (at least [`MIN_PATHS`], fewer than asked
 /// when the budget cannot pay for them), doubled until the target is met or the next
-/// doubling would pass the budget. `beta1_per_s` (the linear roll
-/// damping) and `growth_rates_per_s` (the closure's) set the burn-in (see [`burn_in_s`]).
+/// doubling would pass the budget (or [`crate::MAX_REALISATIONS`] or
+/// [`crate::MAX_PATH_STEPS`]). `scales` set the burn-in (see [`burn_in_s`]). `progress`
+/// counts the paths run so far against those planned so far.
 ///
 /// # Errors
 /// [`AssessError::OutOfRange`] for options out of range (named); the errors of
@@ -162,15 +189,22 @@ pub fn run_stationary(
     template: &RollEnsemble,
     model: &RollModel,
     filter: &LinearFilter,
-    beta1_per_s: f64,
-    growth_rates_per_s: &[Option<f64>],
+    scales: &TimeScales,
     options: &StationaryOptions,
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
 ) -> Result<StationaryRun, AssessError> {
     check_options(options)?;
+    template.validate()?;
+    if template.steps() / template.record_every < 2 {
+        return Err(AssessError::OutOfRange {
+            name: "duration_s",
+            value: template.duration_s,
+            allowed: "at least two observations (2 × record_every × dt_s), for the two halves",
+        });
+    }
     let burn = options
         .burn_in_s
-        .unwrap_or_else(|| burn_in_s(beta1_per_s, growth_rates_per_s));
+        .unwrap_or_else(|| burn_in_s(scales, options.start_spread_rad.powi(2)));
     let steps_per_path = (burn + template.duration_s) / template.dt_s;
     // The first paths: as many as asked (at least MIN_PATHS), fewer if the budget cannot pay
     // for them (a long burn-in near the threshold).
@@ -195,11 +229,21 @@ pub fn run_stationary(
         initial_roll_rate_rad_s: 0.0,
         ..template.clone()
     };
-    let mut ensemble = at(paths).run_range(0..paths, model, filter, progress)?;
+    let offset = |done: usize, planned: usize| {
+        move |d: usize, _: usize| {
+            if let Some(p) = progress {
+                p(done + d, planned);
+            }
+        }
+    };
+    let mut ensemble = at(paths).run_range(0..paths, model, filter, Some(&offset(0, paths)))?;
     loop {
         let verdict = judge(&ensemble, options);
         let next = 2 * paths;
-        let affordable = next as f64 * steps_per_path <= options.max_path_steps;
+        let steps = next as f64 * steps_per_path;
+        let affordable = steps <= options.max_path_steps
+            && steps <= crate::MAX_PATH_STEPS
+            && next <= crate::MAX_REALISATIONS;
         match verdict {
             Judged::Done(verdict) => return Ok(finish(ensemble, burn, verdict)),
             Judged::Wider(reason) if !affordable => {
@@ -215,7 +259,8 @@ pub fn run_stationary(
                 ));
             }
             Judged::Wider(_) => {
-                ensemble.extend(at(next).run_range(paths..next, model, filter, progress)?);
+                let tell = offset(paths, next);
+                ensemble.extend(at(next).run_range(paths..next, model, filter, Some(&tell))?);
                 paths = next;
             }
         }
@@ -230,6 +275,10 @@ fn check_options(o: &StationaryOptions) -> Result<(), AssessError> {
     };
     if !(o.target_half_width > 0.0 && o.target_half_width < 1.0) {
         return Err(bad("target_half_width", o.target_half_width, "(0, 1)"));
+    }
+    // A spread of 0 would leave every path upright for ever (p2 eq 20 keeps φ = 0).
+    if !(o.start_spread_rad > 0.0 && o.start_spread_rad < 0.5) {
+        return Err(bad("start_spread_rad", o.start_spread_rad, "(0, 0.5) rad"));
     }
     if !(o.max_path_steps.is_finite() && o.max_path_steps > 0.0) {
         return Err(bad("max_path_steps", o.max_path_steps, "(0, inf)"));
@@ -256,7 +305,7 @@ fn judge(e: &RollEnsembleResult, o: &StationaryOptions) -> Judged {
         return Judged::Done(Stationarity::Upright);
     }
     let rel = m.relative_half_width();
-    if rel > o.target_half_width {
+    if !(rel <= o.target_half_width) {
         return Judged::Wider(format!(
             "E[X1²] = {:.3e} rad² ± {:.0} % (target {:.0} %)",
             m.estimate,

@@ -10,7 +10,7 @@
 //! ```
 
 use pararoll_assess::{
-    INTERVAL_CONFIDENCE, RollEnsemble, RollShip, StationaryOptions, e_x1_sq_interval,
+    INTERVAL_CONFIDENCE, RollEnsemble, RollShip, StationaryOptions, TimeScales, e_x1_sq_interval,
     run_stationary,
 };
 use pararoll_filter::LinearFilter;
@@ -51,8 +51,10 @@ fn run(paths: usize, duration_s: f64, seed: u64) -> [[f64; 3]; 3] {
         &template,
         &model,
         &filter(),
-        3.64e-3,
-        &[None],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            ..TimeScales::default()
+        },
         &options,
         None,
     )

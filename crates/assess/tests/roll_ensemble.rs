@@ -103,7 +103,9 @@ fn reference_path(spec: &RollEnsemble, index: usize) -> Reference {
         r.max = r.max.max(phi.abs());
         for (j, c) in spec.thresholds_rad.iter().enumerate() {
             let o = phi.abs() > *c;
-            if o && !outside[j] {
+            // Beyond c at the first observation: under way, not an entry.
+            let first = i + 1 == spec.record_every;
+            if o && !outside[j] && !first {
                 r.entries.0[j] += 1;
                 r.entries.1[j].get_or_insert(t_s);
                 if t_s - last[j] > gap {
@@ -115,8 +117,9 @@ fn reference_path(spec: &RollEnsemble, index: usize) -> Reference {
             }
             if o {
                 last[j] = t_s;
-                if lowest == Some(j) {
-                    let p = r.cluster_peaks.last_mut().unwrap();
+                if lowest == Some(j)
+                    && let Some(p) = r.cluster_peaks.last_mut()
+                {
                     *p = p.max(phi.abs());
                 }
             }

@@ -6,7 +6,7 @@
 
 use pararoll_assess::{
     AssessError, Assessment, MIN_PATHS, RollEnsemble, RollShip, Stationarity, StationaryOptions,
-    burn_in_s, kurtosis_interval, run_stationary,
+    TimeScales, burn_in_s, kurtosis_interval, run_stationary,
 };
 use pararoll_filter::LinearFilter;
 use pararoll_ship::RollModel;
@@ -45,10 +45,38 @@ fn template(paths: usize, duration_s: f64) -> RollEnsemble {
 
 #[test]
 fn the_burn_in_follows_the_slowest_time_scale() {
-    // 2/β1 = 549 s unless a growth rate is slower; 5 time constants; capped at 4 h.
-    assert!((burn_in_s(3.64e-3, &[None]) - 5.0 * 2.0 / 3.64e-3).abs() < 1e-9);
-    assert!((burn_in_s(3.64e-3, &[Some(0.03), Some(-0.001)]) - 5000.0).abs() < 1e-9);
-    assert_eq!(burn_in_s(3.64e-3, &[Some(1e-6)]), 14_400.0);
+    let start = 0.5f64.to_radians().powi(2);
+    let only_damping = TimeScales {
+        beta1_per_s: 3.64e-3,
+        ..TimeScales::default()
+    };
+    // 2/β1 = 549 s, 5 time constants.
+    assert!((burn_in_s(&only_damping, start) - 5.0 * 2.0 / 3.64e-3).abs() < 1e-9);
+    // A slowly decaying upright state (below the threshold) sets it: 5/|λ|.
+    let decaying = TimeScales {
+        upright_growth_rate_per_s: Some(-0.001),
+        ..only_damping
+    };
+    assert!((burn_in_s(&decaying, start) - 5000.0).abs() < 1e-9);
+    // A growing upright state: the growth time from the start's variance to the closure's
+    // level, ln(E/σ0²)/λ, plus 5 settling time constants.
+    let growing = TimeScales {
+        upright_growth_rate_per_s: Some(0.002),
+        steady_growth_rate_per_s: Some(-0.004),
+        steady_e_x1_sq_rad2: Some(0.03),
+        ..only_damping
+    };
+    let expected = (0.03 / start).ln() / 0.002 + 5.0 / 0.004;
+    assert!(
+        (burn_in_s(&growing, start) - expected).abs() < 1e-9,
+        "{expected}"
+    );
+    // Near the threshold the cap.
+    let stalled = TimeScales {
+        upright_growth_rate_per_s: Some(-1e-6),
+        ..only_damping
+    };
+    assert_eq!(burn_in_s(&stalled, start), 14_400.0);
 }
 
 #[test]
@@ -61,8 +89,12 @@ fn where_the_ship_rolls_the_target_is_met_and_the_halves_agree() {
         &template(MIN_PATHS, 1800.0),
         &model(),
         &filter(5.0),
-        3.64e-3,
-        &[Some(0.028), Some(-0.005)],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            upright_growth_rate_per_s: Some(0.028),
+            steady_growth_rate_per_s: Some(-0.005),
+            steady_e_x1_sq_rad2: Some(0.029),
+        },
         &options,
         None,
     )
@@ -85,8 +117,12 @@ fn where_the_ship_rolls_the_target_is_met_and_the_halves_agree() {
         &template(MIN_PATHS, 1800.0),
         &model(),
         &filter(5.0),
-        3.64e-3,
-        &[Some(0.028), Some(-0.005)],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            upright_growth_rate_per_s: Some(0.028),
+            steady_growth_rate_per_s: Some(-0.005),
+            steady_e_x1_sq_rad2: Some(0.029),
+        },
         &options,
         None,
     )
@@ -100,8 +136,10 @@ fn far_below_the_threshold_the_roll_decays_to_upright() {
         &template(MIN_PATHS, 600.0),
         &model(),
         &filter(0.5),
-        3.64e-3,
-        &[None],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            ..TimeScales::default()
+        },
         &StationaryOptions::default(),
         None,
     )
@@ -121,8 +159,10 @@ fn a_budget_too_small_for_the_target_is_not_stationary_with_its_numbers() {
         &template(MIN_PATHS, 600.0),
         &model(),
         &filter(5.0),
-        3.64e-3,
-        &[None],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            ..TimeScales::default()
+        },
         &options,
         None,
     )
@@ -145,8 +185,10 @@ fn bad_options_are_named() {
         &template(MIN_PATHS, 60.0),
         &model(),
         &filter(5.0),
-        3.64e-3,
-        &[None],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            ..TimeScales::default()
+        },
         &o,
         None,
     ) {
@@ -276,8 +318,10 @@ fn the_first_paths_shrink_to_the_budget() {
         &template(40, 300.0),
         &model(),
         &filter(5.0),
-        3.64e-3,
-        &[None],
+        &TimeScales {
+            beta1_per_s: 3.64e-3,
+            ..TimeScales::default()
+        },
         &options,
         None,
     )
@@ -292,8 +336,10 @@ fn the_first_paths_shrink_to_the_budget() {
             &template(40, 300.0),
             &model(),
             &filter(5.0),
-            3.64e-3,
-            &[None],
+            &TimeScales {
+                beta1_per_s: 3.64e-3,
+                ..TimeScales::default()
+            },
             &too_small,
             None
         ),

@@ -19,7 +19,7 @@ use pararoll_numeric::{SEA_WATER_DENSITY_KG_M3, bracketed_root, non_negative, po
 pub const MIN_SPACING_RATIO: f64 = 0.1;
 
 /// Tolerance of the shift coefficients b, on which Cb and LCB/Lpp depend with a slope below
-/// about 0.3: both are met to well within 1e-6.
+/// about 0.3: both are met to about 1e-8 (the tests ask 1e-4).
 const COEFFICIENT_TOLERANCE: f64 = 1e-9;
 
 /// A hull whose points can be moved along its length.

@@ -3,7 +3,7 @@
 
 /// A root of `f` in [`low`, `high`], where f(low) and f(high) differ in sign (or one is zero),
 /// to within `x_tolerance` in x or an exact zero. Costs about 8–15 evaluations for a smooth
-/// function; at most 200.
+/// function; `None` if 200 do not reach the tolerance.
 ///
 /// Returns `None` when the bracket is not a bracket: f has the same sign at both ends, an end
 /// value is NaN, an end is not finite, `low > high`, or `x_tolerance` is not > 0.
@@ -64,7 +64,7 @@ pub fn bracketed_root(
             return Some(if fa.abs() < fb.abs() { a } else { b });
         }
     }
-    Some(0.5 * (a + b))
+    None
 }
 
 #[cfg(test)]

@@ -85,8 +85,9 @@ pub fn normal_quantile(p: f64) -> f64 {
 
 /// The Student-t quantile at `p` ∈ (0, 1) with `dof` ≥ 1 degrees of freedom, by the
 /// Cornish–Fisher expansion about the normal quantile (Abramowitz & Stegun 26.7.5), with the
-/// exact closed forms for 1 and 2 degrees of freedom. Error below 2e-3 for dof ≥ 3 at the
-/// 95–99 % levels (tested against tabulated values).
+/// exact closed forms for 1 and 2 degrees of freedom. Relative error below 2e-3 for dof ≥ 3 at
+/// the 95 % level and below 8e-3 at 99 % (2.2e-3 from dof 4; tested against tabulated
+/// values).
 pub fn student_t_quantile(p: f64, dof: usize) -> f64 {
     if !(p > 0.0 && p < 1.0) || dof == 0 {
         return f64::NAN;

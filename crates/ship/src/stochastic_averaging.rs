@@ -110,7 +110,7 @@ pub struct ExcitationThresholds {
 /// if let AveragedRoll::Rolling { mean_square_rad2, .. } = averaging.stationary()? {
 ///     assert!((mean_square_rad2 - 0.0396).abs() < 1e-3);
 /// } else {
-///     panic!("p2's ship rolls at H1/3 = 5 m");
+///     panic!("the C11-class ship rolls at H1/3 = 5 m");
 /// }
 /// # Ok::<(), pararoll_ship::ShipError>(())
 /// ```

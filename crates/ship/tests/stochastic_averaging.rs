@@ -311,7 +311,7 @@ fn p2_thresholds() -> ExcitationThresholds {
     })
 }
 
-/// p2's ship at H1/3 = 5 m (Table 1's gain): measured E[φ²] = 0.0396 rad² (3rd-order closure
+/// The C11-class polynomial ship in p2's sea at H1/3 = 5 m (Table 1's gain): measured E[φ²] = 0.0396 rad² (3rd-order closure
 /// about 0.029, Monte Carlo 0.032 below), mean-square threshold at 0.284 and almost-sure at
 /// 0.401 of the gain (ratio 1.416: the mean shift and ρ3 move it off √2).
 #[test]

@@ -297,8 +297,10 @@ fn stationary_column(
         &template,
         model,
         filter,
-        ctx.p2.damping_fn0.beta1_per_s,
-        &[None],
+        &pararoll_assess::TimeScales {
+            beta1_per_s: ctx.p2.damping_fn0.beta1_per_s,
+            ..Default::default()
+        },
         &pararoll_assess::StationaryOptions::default(),
         None,
     )?;
