@@ -53,11 +53,7 @@ pub fn list_all(report: &mut Report) {
             "p1 Figure 1.10",
             Status::StandIn("the C11-based spring-pendulum stand-in for p1's unpublished effective vessel".to_owned()),
         ),
-        (
-            "p2-table1",
-            "p2 Table 1",
-            Status::Partial("the method is reproduced (a 6th-order filter fitted to the effective-wave spectrum under a stability constraint, and its spectrum matches); the coefficients are not p2's (p2 gives neither its objective nor its band, so they need not agree)".to_owned()),
-        ),
+        ("p2-table1", "p2 Table 1", Status::Partial("the method is reproduced (a 6th-order filter fitted to the effective-wave spectrum under a stability constraint, and its spectrum matches); the coefficients are not p2's (p2 gives neither its objective nor its band, so they need not agree)".to_owned())),
         ("p2-fig1", "p2 Figure 1", Status::Reproduced),
         ("p2-fig2", "p2 Figure 2", Status::Reproduced),
         ("p2-table2", "p2 Table 2", Status::Reproduced),

@@ -110,13 +110,7 @@ impl Assessment {
         }
         let operational =
             operational_risk(&a.thresholds_deg, a.exposure_h, &sea_states, &failures)?;
-        let monte_carlo_path_steps = sea_states
-            .iter()
-            .map(|s| {
-                let m = &s.monte_carlo;
-                m.realisations as f64 * (m.burn_in_s + m.duration_s) / P2_DT_S
-            })
-            .sum();
+        let monte_carlo_path_steps = path_steps_taken(&sea_states);
         Ok(AssessmentResult {
             ship: ShipSummary {
                 restoring_from: provenance.source,
@@ -374,6 +368,18 @@ fn tail_fit(
         .collect();
     let per_path: Vec<usize> = mc.paths.iter().map(|p| p.clusters[j]).collect();
     PeaksOverThreshold::fit(&peaks, u_deg.to_radians(), hours, Some(&per_path)).ok()
+}
+
+/// The path-steps the sea states' Monte Carlos took (realisations × (burn-in + duration) /
+/// dt each).
+fn path_steps_taken(sea_states: &[SeaStateResult]) -> f64 {
+    sea_states
+        .iter()
+        .map(|s| {
+            let m = &s.monte_carlo;
+            m.realisations as f64 * (m.burn_in_s + m.duration_s) / P2_DT_S
+        })
+        .sum()
 }
 
 /// The error of a run whose every sea state failed: nothing to report, so the first sea

@@ -375,6 +375,35 @@ impl RollEnsemble {
         self.run_realisations(&mine, model, filter, progress)
     }
 
+    /// The start of one path from its stream `rng`: the filter's (stationary or at rest), then
+    /// the roll's, with the random spread drawn after the filter so that a spread of 0 leaves
+    /// every earlier result as it was.
+    fn start_state(
+        &self,
+        rng: &mut PathRng,
+        stationary: &StationarySampler,
+        normal: &Ziggurat,
+        omega0: f64,
+    ) -> [f64; 8] {
+        let y0 = match self.filter_start {
+            FilterStart::Stationary => Some(stationary.sample(rng)),
+            FilterStart::AtRest => None,
+        };
+        let (roll, rate, spread) = (
+            self.initial_roll_rad,
+            self.initial_roll_rate_rad_s,
+            self.start_spread_rad,
+        );
+        let (phi0, rate0) = if spread > 0.0 {
+            let z1 = normal.sample(rng);
+            let z2 = normal.sample(rng);
+            (roll + spread * z1, rate + omega0 * spread * z2)
+        } else {
+            (roll, rate)
+        };
+        RollFilterSde::<8>::state(phi0, rate0, y0.as_ref().map_or(&[], |y| y.as_slice()))
+    }
+
     /// The ensemble restricted to the realisations `indices` (ascending, below
     /// `realisations`), in lockstep groups of [`LANES`].
     fn run_realisations(
@@ -389,16 +418,12 @@ impl RollEnsemble {
         let stationary = StationarySampler::new(filter)?;
         let (steps, every, dt) = (self.steps(), self.record_every, self.dt_s);
         let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
-        let arch = self.simd.arch()?;
-        let normal = Ziggurat::new();
-        let (roll, rate) = (self.initial_roll_rad, self.initial_roll_rate_rad_s);
-        let (spread, omega0) = (self.start_spread_rad, model.omega0());
-        let gap_s = self.decluster_gap_for(model);
+        let (arch, normal) = (self.simd.arch()?, Ziggurat::new());
+        let (omega0, gap_s) = (model.omega0(), self.decluster_gap_for(model));
         let lowest_threshold_rad = self
             .thresholds_rad
             .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min);
+            .fold(f64::INFINITY, |a, &c| a.min(c));
         let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
             let first = g * LANES;
             let live = (indices.len() - first).min(LANES);
@@ -407,20 +432,7 @@ impl RollEnsemble {
             let mut paths: [PathRng; LANES] =
                 std::array::from_fn(|l| PathRng::new(self.seed, index(l)));
             let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
-                let y0 = match self.filter_start {
-                    FilterStart::Stationary => Some(stationary.sample(&mut paths[l])),
-                    FilterStart::AtRest => None,
-                };
-                // The random roll start comes after the filter's, from the same stream, so
-                // a spread of 0 leaves every earlier result as it was.
-                let (phi0, rate0) = if spread > 0.0 {
-                    let z1 = normal.sample(&mut paths[l]);
-                    let z2 = normal.sample(&mut paths[l]);
-                    (roll + spread * z1, rate + omega0 * spread * z2)
-                } else {
-                    (roll, rate)
-                };
-                RollFilterSde::<8>::state(phi0, rate0, y0.as_ref().map_or(&[], |y| y.as_slice()))
+                self.start_state(&mut paths[l], &stationary, &normal, omega0)
             });
             let mut observers: Vec<PathObserver> = (0..live)
                 .map(|l| PathObserver::new(self, index(l) == 0, gap_s))
@@ -537,6 +549,23 @@ fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
 }
 
 impl LockstepPaths<'_, '_, '_> {
+    /// `n` Euler–Maruyama steps of the sub-group's W paths in `x`, normals from `rng`.
+    #[inline(always)]
+    fn step<S: pulp::Simd, const W: usize>(
+        &self,
+        simd: S,
+        rng: &mut LaneRng<W>,
+        x: &mut [S::f64s; 8],
+        n: usize,
+    ) {
+        for _ in 0..n {
+            let z = to_vector::<S, W>(self.normal.sample_lanes(rng));
+            *x = self
+                .sde
+                .euler_maruyama_simd(simd, x, z, self.dt, self.sqrt_dt);
+        }
+    }
+
     /// The group in sub-groups of W paths, W the f64 lanes of `S` (the caller's match makes
     /// them equal, so the casts between `[f64; W]` and `S::f64s` hold).
     #[inline(always)]
@@ -562,12 +591,7 @@ impl LockstepPaths<'_, '_, '_> {
             // The burn-in: the same steps, nothing observed (a path that leaves the physical
             // range here is caught at its first observation, where its roll is not finite
             // or beyond π).
-            for _ in 0..self.burn_in_steps {
-                let z = to_vector::<S, W>(self.normal.sample_lanes(&mut rng));
-                x = self
-                    .sde
-                    .euler_maruyama_simd(simd, &x, z, self.dt, self.sqrt_dt);
-            }
+            self.step::<S, W>(simd, &mut rng, &mut x, self.burn_in_steps);
             let half = self.steps / 2;
             let mut done = 0;
             while done < self.steps {
@@ -579,12 +603,7 @@ impl LockstepPaths<'_, '_, '_> {
                 if let Some(t) = trace.filter(|_| sub == 0) {
                     run = run.min(t - done % t);
                 }
-                for _ in 0..run {
-                    let z = to_vector::<S, W>(self.normal.sample_lanes(&mut rng));
-                    x = self
-                        .sde
-                        .euler_maruyama_simd(simd, &x, z, self.dt, self.sqrt_dt);
-                }
+                self.step::<S, W>(simd, &mut rng, &mut x, run);
                 done += run;
                 let phi = to_lanes::<S, W>(x[0]);
                 if done % self.every == 0 {

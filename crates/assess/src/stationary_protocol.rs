@@ -206,21 +206,7 @@ pub fn run_stationary(
         .burn_in_s
         .unwrap_or_else(|| burn_in_s(scales, options.start_spread_rad.powi(2)));
     let steps_per_path = (burn + template.duration_s) / template.dt_s;
-    // The first paths: as many as asked (at least MIN_PATHS), fewer if the budget cannot pay
-    // for them (a long burn-in near the threshold).
-    let affordable_paths = (options.max_path_steps / steps_per_path).floor();
-    if (MIN_PATHS as f64) > affordable_paths {
-        return Err(AssessError::TooMuchWork {
-            what: "path-steps of the stationary protocol's first paths ((burn-in + duration) / dt × 8 paths)",
-            requested: MIN_PATHS as f64 * steps_per_path,
-            limit: options.max_path_steps,
-            hint: "a shorter analysis.duration_s or burn_in_s, or a larger analysis.max_path_steps",
-        });
-    }
-    let mut paths = template
-        .realisations
-        .max(MIN_PATHS)
-        .min(affordable_paths as usize);
+    let mut paths = first_paths(template.realisations, steps_per_path, options)?;
     let at = |n: usize| RollEnsemble {
         realisations: n,
         burn_in_s: burn,
@@ -265,6 +251,25 @@ pub fn run_stationary(
             }
         }
     }
+}
+
+/// The first paths: as many as asked (at least [`MIN_PATHS`]), fewer if the budget cannot
+/// pay for them (a long burn-in near the threshold); an error below [`MIN_PATHS`].
+fn first_paths(
+    asked: usize,
+    steps_per_path: f64,
+    options: &StationaryOptions,
+) -> Result<usize, AssessError> {
+    let affordable = (options.max_path_steps / steps_per_path).floor();
+    if (MIN_PATHS as f64) > affordable {
+        return Err(AssessError::TooMuchWork {
+            what: "path-steps of the stationary protocol's first paths ((burn-in + duration) / dt × 8 paths)",
+            requested: MIN_PATHS as f64 * steps_per_path,
+            limit: options.max_path_steps,
+            hint: "a shorter analysis.duration_s or burn_in_s, or a larger analysis.max_path_steps",
+        });
+    }
+    Ok(asked.max(MIN_PATHS).min(affordable as usize))
 }
 
 fn check_options(o: &StationaryOptions) -> Result<(), AssessError> {

@@ -138,12 +138,27 @@ fn grid_maps(ctx: &Context, report: &mut Report, id: &str) -> anyhow::Result<()>
             ("averaging_relative_error", &avg),
         ],
     )?;
+    let mc_id = draw_grid(ctx, id, &hs, &t01, [mc, k3, avg])?;
+    report.figure_on_last(&mc_id)?;
+    report.figure_on_last(id)?;
+    summarise_grid(report, &r)
+}
+
+/// Draws the grid's maps: the Monte Carlo's r.m.s. roll alone (figure `{id}-mc`, returned) and
+/// the relative errors of K = 3 and of averaging side by side (figure `id`).
+fn draw_grid(
+    ctx: &Context,
+    id: &str,
+    hs: &[f64],
+    t01: &[f64],
+    [mc, k3, avg]: [Vec<Vec<Option<f64>>>; 3],
+) -> anyhow::Result<String> {
     let heat = |title: &str, label: &str, values: Vec<Vec<Option<f64>>>, scale| HeatMap {
         title: title.to_owned(),
         x_label: "T01 [s]".to_owned(),
         y_label: "H1/3 [m]".to_owned(),
-        x: t01.clone(),
-        y: hs.clone(),
+        x: t01.to_vec(),
+        y: hs.to_vec(),
         values,
         colour_label: label.to_owned(),
         scale,
@@ -182,9 +197,7 @@ fn grid_maps(ctx: &Context, report: &mut Report, id: &str) -> anyhow::Result<()>
         columns: 2,
     }
     .render(&ctx.figure_stem(id))?;
-    report.figure_on_last(&mc_id)?;
-    report.figure_on_last(id)?;
-    summarise_grid(report, &r)
+    Ok(mc_id)
 }
 
 /// Writes the grid's maps as a table: one row per (H1/3, T01), NaN for a blank.

@@ -39,9 +39,31 @@ pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             spec.hs_max_m
         ));
     blank_cells(report, &cells, spec.hs_max_m)?;
-    let mut table = CsvTable::new().column("t01_s", t01.clone());
+    let (table, series) = curves(report, &cells, &t01, &froude)?;
+    table.write(&ctx.data_path(id))?;
+    LineChart {
+        title: "Where parametric roll starts: H1/3 threshold (C11-class hull, head seas, K = 3)"
+            .to_owned(),
+        x_label: "ITTC mean period T01 [s]".to_owned(),
+        y_label: "H1/3 threshold [m]".to_owned(),
+        series,
+    }
+    .render(&ctx.figure_stem(id))?;
+    report.figure_on_last(id)?;
+    Ok(())
+}
+
+/// Both thresholds against T01 for each Froude number: the table's columns, the chart's
+/// series, and the mean-square values quoted.
+fn curves(
+    report: &mut Report,
+    cells: &[pararoll_assess::ThresholdCell],
+    t01: &[f64],
+    froude: &[f64],
+) -> anyhow::Result<(CsvTable, Vec<Series>)> {
+    let mut table = CsvTable::new().column("t01_s", t01.to_vec());
     let mut series = Vec::new();
-    for &f in &froude {
+    for &f in froude {
         let hs: Vec<f64> = t01
             .iter()
             .map(|&t| {
@@ -81,17 +103,7 @@ pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             .column(format!("hs_threshold_fn{f}_m"), hs)
             .column(format!("hs_almost_sure_estimate_fn{f}_m"), almost_sure);
     }
-    table.write(&ctx.data_path(id))?;
-    LineChart {
-        title: "Where parametric roll starts: H1/3 threshold (C11-class hull, head seas, K = 3)"
-            .to_owned(),
-        x_label: "ITTC mean period T01 [s]".to_owned(),
-        y_label: "H1/3 threshold [m]".to_owned(),
-        series,
-    }
-    .render(&ctx.figure_stem(id))?;
-    report.figure_on_last(id)?;
-    Ok(())
+    Ok((table, series))
 }
 
 /// States the map's blank cells in its section: those that failed, with their reasons, and
