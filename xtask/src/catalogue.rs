@@ -60,7 +60,7 @@ pub fn list_all(report: &mut Report) {
         ("p2-fig3", "p2 Figure 3", Status::Reproduced),
         ("p2-fig4", "p2 Figure 4", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; sections and flare are the DTC's".to_owned())),
         ("p2-fig5", "p2 Figures 5–7", Status::StandIn("GM variation through the ΔGM curve of the C11-class hull from real lines".to_owned())),
-        ("p2-table3", "p2 Table 3", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; GM set to 1.965 m; the LCB is the DTC's fraction (the C11's is not published)".to_owned())),
+        ("p2-table3", "p2 Table 3", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; GM set to 1.965 m; the LCB is the DTC's fraction (the C11's is not published); checked against the physics it stands in for: the C11's displacement, a crest amidships lowering GM (Fig 4), GZ close to linear (Fig 9; crates/hull/tests/form_transform.rs)".to_owned())),
         (
             "p2-fig8",
             "p2 Figure 8",

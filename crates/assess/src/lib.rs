@@ -46,6 +46,8 @@
 mod assessment;
 mod assessment_result;
 mod error;
+mod group_moments;
+mod path_observer;
 mod roll_ensemble;
 mod roll_histogram;
 mod roll_ship;

@@ -45,6 +45,7 @@
 
 mod axis;
 mod chart;
+mod colour_scale;
 mod error;
 mod heat_map;
 mod output_path;

@@ -9,29 +9,28 @@ use pararoll_plot::{ColourScale, HeatMap, HeatMapPanels};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::p2_restoring;
+use crate::figures::p2_shared::c11_roll_ship;
 use crate::report::Report;
 
 /// The `[ship]` table of the C11-class ship's polynomials (Figs 4 and 9) with p2's damping at
 /// Fn = 0 and roll period.
 pub(crate) fn ship_toml(ctx: &Context) -> anyhow::Result<String> {
-    let r = p2_restoring(ctx)?;
+    let s = c11_roll_ship(ctx)?;
     let list = |v: &[f64]| {
         v.iter()
             .map(|c| format!("{c:?}"))
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let d = ctx.p2.damping_fn0;
     Ok(format!(
         "[ship]\nlpp_m = {:?}\ngm_m = {:?}\ngamma = [{}]\nrho = [{}]\nroll_period_s = {:?}\nbeta1 = {:?}\nbeta3 = {:?}\n",
-        r.ship.perpendiculars().lpp_m(),
-        r.ship.particulars().gm_m,
-        list(&r.gz_fit.coefficients),
-        list(&r.dgm_fit.coefficients),
-        ctx.p2.roll_period_s,
-        d.beta1_per_s,
-        d.beta3_s_per_rad2
+        s.lpp_m,
+        s.gm_m,
+        list(&s.gamma),
+        list(&s.rho),
+        s.roll_period_s,
+        s.beta1_per_s,
+        s.beta3_s_per_rad2
     ))
 }
 

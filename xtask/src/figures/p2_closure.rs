@@ -360,7 +360,7 @@ fn closure_pdf_figure(ctx: &Context, report: &mut Report, k4: &Case) -> anyhow::
         .cloned();
     match (mc, k4.stable_root) {
         (Some(RollMoments { histogram, .. }), true) => {
-            fitted_pdf_figure(
+            let type2_better = fitted_pdf_figure(
                 ctx,
                 report,
                 "p2-fig14",
@@ -371,9 +371,14 @@ fn closure_pdf_figure(ctx: &Context, report: &mut Report, k4: &Case) -> anyhow::
                 &[PdfFamily::Type1, PdfFamily::Type2],
                 "4th-order closure moments",
             )?;
+            let what = "type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments of the C11-class hull (the best order: it carries the 4th cumulant), over the SDE histogram";
             report.set_status(
                 "p2-fig14",
-                Status::StandIn("type 1 and type 2 PDFs fitted to the 4th-order closure's roll moments of the C11-class hull (the best order: it carries the 4th cumulant), over the SDE histogram".to_owned()),
+                if type2_better == Some(false) {
+                    Status::Partial(format!("{what}; p2's finding that type 2 fits better does not hold on our numbers (L1 distances in the section)"))
+                } else {
+                    Status::StandIn(what.to_owned())
+                },
             )?;
         }
         (None, _) => {

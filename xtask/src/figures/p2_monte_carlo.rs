@@ -428,7 +428,7 @@ fn monte_carlo_figures(
     if let Some((sup, sde, variance)) = simulated.first() {
         roll_trace_figure(ctx, report, &sde.per[0].trace)?;
         roll_pdf_figure(ctx, report, sup, sde, *variance)?;
-        fitted_pdf_figure(
+        let type2_better = fitted_pdf_figure(
             ctx,
             report,
             "p2-fig15",
@@ -439,6 +439,12 @@ fn monte_carlo_figures(
             &[PdfFamily::Type1, PdfFamily::Type2],
             "SDE moments",
         )?;
+        if type2_better == Some(false) && *variance > 1f64.to_radians().powi(2) {
+            report.set_status(
+                "p2-fig15",
+                Status::Partial("type 1 and type 2 PDFs fitted to the SDE moments; p2's finding that type 2 fits better does not hold on our numbers (L1 distances in the section)".to_owned()),
+            )?;
+        }
     }
     if let Some((_, sde, variance)) = simulated.get(1) {
         fitted_pdf_figure(
@@ -456,8 +462,9 @@ fn monte_carlo_figures(
     Ok(())
 }
 
-/// p2 Figs 15–16: PDFs of type 1 (eq 25) and type 2 (eq 26) fitted to the SDE's raw moments
-/// of X1 (orders 1–6), beside the SDE histogram.
+/// p2 Figs 14–16: PDFs of type 1 (eq 25) and type 2 (eq 26) fitted to raw moments of X1
+/// (orders 1–6), beside the SDE histogram. Returns whether type 2 lies closer to the histogram
+/// than type 1 (p2's finding), when both are drawn.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn fitted_pdf_figure(
     ctx: &Context,
@@ -469,7 +476,7 @@ pub(crate) fn fitted_pdf_figure(
     variance_rad2: f64,
     families: &[PdfFamily],
     moments_from: &str,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Option<bool>> {
     let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
     let half = (4.0 * sd_deg).max(0.5);
     let bars = histogram.density_per_deg(half, 80);
@@ -527,6 +534,8 @@ pub(crate) fn fitted_pdf_figure(
             which_type_fits_better(&distances)
         ))
         .figure(id);
+    let l1 = |name: &str| distances.iter().find(|d| d.0 == name).map(|d| d.1);
+    let type2_better = l1("type1").zip(l1("type2")).map(|(a, b)| b < a);
     for (name, l1) in distances {
         report.quote(
             &format!("{}.{name}.l1_vs_sde", id.replace('-', ".")),
@@ -536,7 +545,7 @@ pub(crate) fn fitted_pdf_figure(
             l1,
         )?;
     }
-    Ok(())
+    Ok(type2_better)
 }
 
 /// Whether p2's finding, that type 2 fits the roll PDF better than type 1, holds on these

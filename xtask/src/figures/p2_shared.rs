@@ -85,6 +85,22 @@ pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
     ctx.p2_restoring.get().context("restoring cache")
 }
 
+/// The roll model's ship from the C11-class hull's fits (γ of Fig 9, ρ of Fig 4) with p2's
+/// roll period and damping at Fn = 0: the ship of the threshold map, its Monte Carlo check
+/// and the method map.
+pub fn c11_roll_ship(ctx: &Context) -> anyhow::Result<pararoll_assess::RollShip> {
+    let r = p2_restoring(ctx)?;
+    Ok(pararoll_assess::RollShip {
+        lpp_m: r.ship.perpendiculars().lpp_m(),
+        gm_m: r.ship.particulars().gm_m,
+        roll_period_s: ctx.p2.roll_period_s,
+        beta1_per_s: ctx.p2.damping_fn0.beta1_per_s,
+        beta3_s_per_rad2: ctx.p2.damping_fn0.beta3_s_per_rad2,
+        gamma: std::array::from_fn(|i| r.gz_fit.coefficients[i]),
+        rho: r.dgm_fit.coefficients.clone(),
+    })
+}
+
 /// Record length, s (p2 §4.2).
 pub const RECORD_S: f64 = 3600.0;
 /// Sample interval kept, s.

@@ -2,11 +2,11 @@
 //! (Fn = 0), the stationary Monte Carlo on a ladder of H1/3 around the closure's mean-square
 //! threshold, and the H1/3 where it stops decaying to upright; the closure's error stated.
 
-use pararoll_assess::{RollShip, Stationarity, ThresholdMapSpec, threshold_map};
+use pararoll_assess::{Stationarity, ThresholdMapSpec, threshold_map};
 
 use crate::context::Context;
 use crate::figures::method_map::assess;
-use crate::figures::p2_shared::p2_restoring;
+use crate::figures::p2_shared::c11_roll_ship;
 use crate::report::Report;
 
 /// Multiples of the closure's threshold tried by the Monte Carlo.
@@ -20,16 +20,7 @@ fn ladder(ctx: &Context) -> Vec<f64> {
 
 /// The check, in the method map's section.
 pub fn check(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
-    let r = p2_restoring(ctx)?;
-    let ship = RollShip {
-        lpp_m: r.ship.perpendiculars().lpp_m(),
-        gm_m: r.ship.particulars().gm_m,
-        roll_period_s: ctx.p2.roll_period_s,
-        beta1_per_s: ctx.p2.damping_fn0.beta1_per_s,
-        beta3_s_per_rad2: ctx.p2.damping_fn0.beta3_s_per_rad2,
-        gamma: std::array::from_fn(|i| r.gz_fit.coefficients[i]),
-        rho: r.dgm_fit.coefficients.clone(),
-    };
+    let ship = c11_roll_ship(ctx)?;
     let t01: Vec<f64> = if ctx.quick {
         vec![10.0]
     } else {

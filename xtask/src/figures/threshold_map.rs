@@ -1,27 +1,18 @@
 //! Beyond p2: the stochastic threshold map of the C11-class hull — the significant wave height
 //! at which roll turns mean-square unstable, against mean period and speed.
 
-use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
+use pararoll_assess::{ThresholdMapSpec, threshold_map};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::p2_restoring;
+use crate::figures::p2_shared::c11_roll_ship;
 use crate::report::Report;
 use pararoll_plot::{LineChart, Series};
 
 /// The map, through pararoll-assess (the code of `pararoll moments threshold`).
 pub fn map(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "threshold-map";
-    let restoring = p2_restoring(ctx)?;
-    let ship = RollShip {
-        lpp_m: restoring.ship.perpendiculars().lpp_m(),
-        gm_m: restoring.ship.particulars().gm_m,
-        roll_period_s: ctx.p2.roll_period_s,
-        beta1_per_s: ctx.p2.damping_fn0.beta1_per_s,
-        beta3_s_per_rad2: ctx.p2.damping_fn0.beta3_s_per_rad2,
-        gamma: std::array::from_fn(|i| restoring.gz_fit.coefficients[i]),
-        rho: restoring.dgm_fit.coefficients.clone(),
-    };
+    let ship = c11_roll_ship(ctx)?;
     let (t01, froude): (Vec<f64>, Vec<f64>) = if ctx.quick {
         (vec![8.0, 10.0, 12.0], vec![0.0, 0.1])
     } else {
