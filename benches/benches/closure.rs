@@ -4,7 +4,8 @@
 //! included — the user's path of `pararoll moments`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pararoll_closure::{RollFilterCoefficients, SteadySource, SteadyStateOptions};
+use pararoll_closure::{SteadySource, SteadyStateOptions};
+use pararoll_ship::RollFilterCoefficients;
 
 /// The shipped examples/moments_roll_c11_class.toml.
 fn coefficients() -> RollFilterCoefficients {

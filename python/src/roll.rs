@@ -355,7 +355,7 @@ pub fn closure_steady_state<'py>(
             )
         })
         .map_err(value_error)?;
-    let roll = system.position(&[2, 0, 0, 0, 0, 0, 0, 0]);
+    let roll = system.moment_position(&[(0, 2)]);
     let d = PyDict::new(py);
     let moments = PyDict::new(py);
     for (c, v) in system.indices().iter().zip(&steady.moments) {

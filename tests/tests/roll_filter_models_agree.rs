@@ -1,11 +1,11 @@
 //! p2 eq 20 is implemented twice: as a path model (`pararoll_ship::RollFilterSde`, for Monte
-//! Carlo) and as a polynomial SDE (`pararoll_closure::RollFilterCoefficients`, for the moment
+//! Carlo) and as a polynomial SDE (`pararoll_ship::RollFilterCoefficients`, for the moment
 //! equations). Their drifts and diffusions must be the same function of the state.
 
 use nalgebra::DMatrix;
-use pararoll_closure::RollFilterCoefficients;
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::SdeSystem;
+use pararoll_ship::RollFilterCoefficients;
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
 use proptest::prelude::*;
 

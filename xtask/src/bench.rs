@@ -5,9 +5,10 @@ use crate::best_of::best_of;
 use std::process::Command;
 
 use anyhow::Context as _;
-use pararoll_closure::{ClosedMomentSystem, RollFilterCoefficients};
+use pararoll_closure::ClosedMomentSystem;
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_integrate::{SdeScheme, SdeStepper};
+use pararoll_ship::RollFilterCoefficients;
 use pararoll_ship::{RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc, PiersonMoskowitz};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
@@ -26,14 +27,22 @@ pub struct Options {
     pub python: bool,
 }
 
-/// The roll + filter system of the SDE rows, the criterion benches' own.
+/// The roll + filter system of the SDE rows, the criterion benches' own
+/// (`benches/roll_filter_system.toml`).
 fn bench_system() -> anyhow::Result<(LinearFilter, RollModel)> {
-    Ok(pararoll_benches::roll_filter_system()?)
+    #[derive(serde::Deserialize)]
+    struct File {
+        roll_filter: RollFilterCoefficients,
+    }
+    let path = crate::project_root().join("benches/roll_filter_system.toml");
+    let c = toml::from_str::<File>(&std::fs::read_to_string(&path)?)?.roll_filter;
+    Ok((LinearFilter::new(c.alpha.clone(), c.k)?, c.model()?))
 }
 
 fn sde_path_steps_per_s() -> anyhow::Result<f64> {
     let (filter, model) = bench_system()?;
-    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &filter)?;
+    let sde: RollFilterSde<'_, { pararoll_assess::ROLL_FILTER_STATES }> =
+        RollFilterSde::new(&model, &filter)?;
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, 0.001)?;
     let steps = 2_000_000;
     let t = best_of(3, || {

@@ -26,7 +26,7 @@ use crate::stationary_protocol::{
     Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,
     kurtosis_interval, run_stationary,
 };
-use crate::{AssessError, RollShip};
+use crate::{AssessError, FILTER_ORDER, RollShip};
 
 /// Initial roll of the Monte Carlo and, squared, the roll variance of the closure's
 /// consistent start: 5°.
@@ -159,7 +159,7 @@ impl Assessment {
         let a = &self.analysis;
         let spectrum =
             state.encountered_spectrum(ship.lpp_m, self.ship.speed_m_s, self.ship.heading_deg)?;
-        let fit = fit_filter(&spectrum, FitOptions::new(6)).map_err(|e| {
+        let fit = fit_filter(&spectrum, FitOptions::new(FILTER_ORDER)).map_err(|e| {
             let following = self.ship.heading_deg.to_radians().cos() > 0.0;
             if following && self.ship.speed_m_s > 0.0 {
                 AssessError::Config(format!(
@@ -510,7 +510,6 @@ fn closure_summary(
     filter: &pararoll_filter::LinearFilter,
     order: usize,
 ) -> ClosureSummary {
-    let roll_index = [2, 0, 0, 0, 0, 0, 0, 0];
     let found = ship
         .roll_filter_coefficients(filter)
         .consistent_steady_state(
@@ -522,7 +521,7 @@ fn closure_summary(
         Ok((sys, st)) => ClosureSummary {
             order,
             equations: sys.len(),
-            upright_growth_rate_per_s: sys.position(&roll_index).and_then(|i| {
+            upright_growth_rate_per_s: sys.moment_position(&[(0, 2)]).and_then(|i| {
                 st.roots
                     .iter()
                     .find(|r| r.moments[i].abs() < 1e-12)
@@ -540,7 +539,7 @@ fn closure_summary(
                     st.notes.join("; ")
                 ),
             },
-            e_x1_sq_rad2: sys.position(&roll_index).map(|i| st.moments[i]),
+            e_x1_sq_rad2: sys.moment_position(&[(0, 2)]).map(|i| st.moments[i]),
         },
         Err(e) => ClosureSummary {
             order,

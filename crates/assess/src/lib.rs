@@ -70,7 +70,7 @@ pub use roll_ensemble::{
     RollEnsembleResult, RollPath,
 };
 pub use roll_histogram::RollHistogram;
-pub use roll_ship::RollShip;
+pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip};
 pub use ship_restoring::RestoringProvenance;
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,

@@ -11,6 +11,7 @@ use pararoll_integrate::{
 use pararoll_ship::{RollFilterSde, RollModel};
 
 use crate::AssessError;
+use crate::ROLL_FILTER_STATES;
 use crate::group_moments::GroupMoments;
 use crate::path_observer::PathObserver;
 use crate::roll_histogram::RollHistogram;
@@ -385,7 +386,7 @@ impl RollEnsemble {
         stationary: &StationarySampler,
         normal: &Ziggurat,
         omega0: f64,
-    ) -> [f64; 8] {
+    ) -> [f64; ROLL_FILTER_STATES] {
         let y0 = match self.filter_start {
             FilterStart::Stationary => Some(stationary.sample(rng)),
             FilterStart::AtRest => None,
@@ -402,7 +403,11 @@ impl RollEnsemble {
         } else {
             (roll, rate)
         };
-        RollFilterSde::<8>::state(phi0, rate0, y0.as_ref().map_or(&[], |y| y.as_slice()))
+        RollFilterSde::<ROLL_FILTER_STATES>::state(
+            phi0,
+            rate0,
+            y0.as_ref().map_or(&[], |y| y.as_slice()),
+        )
     }
 
     /// The ensemble restricted to the realisations `indices` (ascending, below
@@ -415,7 +420,7 @@ impl RollEnsemble {
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
         self.validate()?;
-        let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
+        let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
         let stationary = StationarySampler::new(filter)?;
         let (steps, every, dt) = (self.steps(), self.record_every, self.dt_s);
         let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
@@ -432,7 +437,7 @@ impl RollEnsemble {
             let index = |l: usize| indices[first + l % live] as u64;
             let mut paths: [PathRng; LANES] =
                 std::array::from_fn(|l| PathRng::new(self.seed, index(l)));
-            let starts: [[f64; 8]; LANES] = std::array::from_fn(|l| {
+            let starts: [[f64; ROLL_FILTER_STATES]; LANES] = std::array::from_fn(|l| {
                 self.start_state(&mut paths[l], &stationary, &normal, omega0)
             });
             let mut observers: Vec<PathObserver> = (0..live)
@@ -494,10 +499,10 @@ impl RollEnsemble {
 /// sub-groups of the level's f64 vector width (8 for AVX-512, 4 for AVX2, 1 for scalar), so
 /// the 8 states of a sub-group stay in vector registers.
 struct LockstepPaths<'s, 'o, 'm> {
-    sde: &'s RollFilterSde<'m, 8>,
+    sde: &'s RollFilterSde<'m, ROLL_FILTER_STATES>,
     normal: Ziggurat,
     paths: &'s [PathRng; LANES],
-    starts: &'s [[f64; 8]; LANES],
+    starts: &'s [[f64; ROLL_FILTER_STATES]; LANES],
     observers: &'o mut [PathObserver<'s>],
     /// Steps before the first observation.
     burn_in_steps: usize,
@@ -556,7 +561,7 @@ impl LockstepPaths<'_, '_, '_> {
         &self,
         simd: S,
         rng: &mut LaneRng<W>,
-        x: &mut [S::f64s; 8],
+        x: &mut [S::f64s; ROLL_FILTER_STATES],
         n: usize,
     ) {
         for _ in 0..n {
@@ -576,7 +581,7 @@ impl LockstepPaths<'_, '_, '_> {
             let mut rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
                 self.paths[(sub + l) % LANES].clone()
             }));
-            let mut x: [S::f64s; 8] = std::array::from_fn(|i| {
+            let mut x: [S::f64s; ROLL_FILTER_STATES] = std::array::from_fn(|i| {
                 to_vector::<S, W>(std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]))
             });
             let live = (self.observers.len() - sub).min(W);

@@ -1,10 +1,17 @@
 //! What the roll model of p2 eqs 18–21 needs of a ship.
 
-use pararoll_closure::RollFilterCoefficients;
 use pararoll_filter::LinearFilter;
-use pararoll_ship::{GmVariation, Restoring, RollModel};
+use pararoll_ship::{GmVariation, Restoring, RollFilterCoefficients, RollModel};
 
 use crate::AssessError;
+
+/// The order of the shaping filter fitted to each sea state's effective-wave spectrum
+/// (p2 eq 7: p2's 6th order).
+pub const FILTER_ORDER: usize = 6;
+
+/// The states of the roll + filter system (p2 eq 20): φ, φ̇ and the [`FILTER_ORDER`] filter
+/// states.
+pub const ROLL_FILTER_STATES: usize = 2 + FILTER_ORDER;
 
 /// A ship as the roll model sees it: length for Grim's effective wave and the Froude number,
 /// calm-water GM, roll period, damping (p2 eq 18), and the restoring polynomials γ (GZ/GM,

@@ -346,8 +346,9 @@ impl Assessment {
         if !(1..=8).contains(&a.closure) {
             bail!("analysis.closure = {}: allowed 1..=4", a.closure);
         }
-        // The roll + filter system has 8 states: order 4 is the highest that fits.
-        if let Err(e) = pararoll_closure::check_equation_count(8, a.closure) {
+        // The equation count of the roll + filter system sets the highest order that fits.
+        if let Err(e) = pararoll_closure::check_equation_count(crate::ROLL_FILTER_STATES, a.closure)
+        {
             bail!("analysis.closure = {}: {e}", a.closure);
         }
         if a.realisations == 0 || a.realisations > crate::MAX_REALISATIONS {

@@ -3,11 +3,11 @@
 
 use rayon::prelude::*;
 
-use pararoll_closure::RollFilterCoefficients;
 use pararoll_filter::{FitOptions, fit_filter};
+use pararoll_ship::RollFilterCoefficients;
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
-use crate::{AssessError, RollShip};
+use crate::{AssessError, FILTER_ORDER, RollShip};
 
 /// Gravitational acceleration, m/s².
 const G: f64 = pararoll_numeric::GRAVITY_M_S2;
@@ -185,7 +185,7 @@ fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCel
     let effective = GrimEffectiveWave::new(sea, s.lpp_m, spec.heading_rad)?;
     let speed = froude * (G * s.lpp_m).sqrt();
     let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
-    let fit = fit_filter(&encounter, FitOptions::new(6))?;
+    let fit = fit_filter(&encounter, FitOptions::new(FILTER_ORDER))?;
     let coefficients = RollFilterCoefficients {
         beta1: s.beta1_per_s,
         beta3: s.beta3_s_per_rad2,

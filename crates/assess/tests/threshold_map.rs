@@ -6,7 +6,7 @@ use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
 fn ship() -> RollShip {
     #[derive(serde::Deserialize)]
     struct File {
-        roll_filter: pararoll_closure::RollFilterCoefficients,
+        roll_filter: pararoll_ship::RollFilterCoefficients,
     }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),

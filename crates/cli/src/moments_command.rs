@@ -8,10 +8,10 @@ use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use nalgebra::DMatrix;
 use pararoll_closure::{
-    ClosedMomentSystem, Polynomial, PolynomialSde, RollFilterCoefficients, RollFilterStart,
-    SteadySource, SteadyStateOptions, moment_name,
+    ClosedMomentSystem, Polynomial, PolynomialSde, SteadySource, SteadyStateOptions, moment_name,
 };
 use pararoll_filter::LinearFilter;
+use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 use serde::Deserialize;
 use serde_json::json;
 

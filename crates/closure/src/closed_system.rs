@@ -271,6 +271,22 @@ impl ClosedMomentSystem {
         self.indices.iter().position(|e| e.as_slice() == c)
     }
 
+    /// The number of state variables of the SDE (the length of every multi-index).
+    pub fn state_dimension(&self) -> usize {
+        self.indices.first().map_or(0, |e| e.len())
+    }
+
+    /// The position of E[Π X_i^{p_i}] for `factors` = (i, p_i) (0-based i), so a caller
+    /// never spells a multi-index of a given state size: `&[(0, 2)]` is E[X1²]. `None` when
+    /// an index is beyond the state or the order is outside 1..=K.
+    pub fn moment_position(&self, factors: &[(usize, u8)]) -> Option<usize> {
+        let mut e = vec![0u8; self.state_dimension()];
+        for &(i, p) in factors {
+            *e.get_mut(i)? += p;
+        }
+        self.position(&e)
+    }
+
     /// The state vector of a Gaussian distribution with the given means and covariance
     /// (cumulants above order 2 zero): a consistent starting point for the transient or for
     /// Newton.

@@ -14,7 +14,9 @@
 //!   counts are 8, 36, 120, 330 per order: 44, 164, 494 equations for K = 2, 3, 4.
 //! - Moment ↔ cumulant conversion of any order: [`moments_from_cumulants`],
 //!   [`cumulants_from_moments`]; multi-indices [`of_order`], [`up_to_order`].
-//! - [`RollFilterCoefficients`]: p2 eq 20 (roll + filter) as a polynomial SDE.
+//! - The crate knows nothing about ships: p2 eq 20 (roll + filter) is built as a
+//!   [`PolynomialSde`] by `pararoll-ship` (its `closure` feature: `RollModel::polynomial_sde`,
+//!   `RollFilterCoefficients`) from the same definition as its path SDE.
 //! - Solving: [`ClosedMomentSystem::transient`] (RK4), [`Transient::average_from`],
 //!   [`ClosedMomentSystem::steady_newton`], [`ClosedMomentSystem::diagnose`], and the steady
 //!   state with its stability, [`ClosedMomentSystem::steady_state`] ([`SteadyStateOptions`] →
@@ -42,7 +44,6 @@ mod closed_system;
 mod error;
 mod multi_index;
 mod polynomial;
-mod roll_filter;
 mod sde;
 mod solve;
 mod steady_state;
@@ -53,7 +54,6 @@ pub use closed_system::{
 pub use error::ClosureError;
 pub use multi_index::{cumulants_from_moments, moments_from_cumulants, of_order, up_to_order};
 pub use polynomial::{Exponents, Polynomial, order};
-pub use roll_filter::{RollFilterCoefficients, RollFilterStart};
 pub use sde::PolynomialSde;
 pub use solve::{Diagnostics, Transient, moment_name};
 pub use steady_state::{Root, RootStart, SteadySource, SteadyState, SteadyStateOptions};

@@ -1,7 +1,7 @@
 //! The continuous linear filter of even order n = 2m (p2 eqs 7–11, 29–32).
 
 use nalgebra::{Complex, DMatrix};
-use pararoll_numeric::{positive, solve_lyapunov};
+use pararoll_numeric::{companion_state_space, companion_stationary_covariance, positive};
 use pararoll_spectra::{SpectralShape, Spectrum};
 
 use crate::FilterError;
@@ -109,7 +109,7 @@ impl LinearFilter {
     /// H(s) at a complex s (p2 eq 9).
     pub fn transfer(&self, s: Complex<f64>) -> Complex<f64> {
         let m = self.order() / 2;
-        let numerator = s.powu(m as u32) * (self.k * std::f64::consts::PI.sqrt());
+        let numerator = s.powu(m as u32) * self.noise_intensity();
         numerator / self.denominator(s)
     }
 
@@ -119,29 +119,26 @@ impl LinearFilter {
             .fold(Complex::new(1.0, 0.0), |acc, &a| acc * s + a)
     }
 
-    /// The state matrix A and noise vector B of dx = A x dt + B dW (p2 eq 8).
+    /// The state matrix A and noise vector B of dx = A x dt + B dW (p2 eq 8), in the observer
+    /// companion form of [`pararoll_numeric::companion_state_space`].
     pub fn state_space(&self) -> (DMatrix<f64>, DMatrix<f64>) {
-        let n = self.order();
-        let mut a = DMatrix::<f64>::zeros(n, n);
-        for i in 0..n {
-            a[(i, 0)] = -self.alpha[i];
-            if i + 1 < n {
-                a[(i, i + 1)] = 1.0;
-            }
-        }
-        let mut b = DMatrix::<f64>::zeros(n, 1);
-        b[(n / 2 - 1, 0)] = self.k * std::f64::consts::PI.sqrt();
-        (a, b)
+        companion_state_space(&self.alpha, self.noise_intensity())
+            .expect("LinearFilter::new admits only even orders >= 2")
     }
 
-    /// The exact stationary covariance P of the state, from A P + P Aᵀ + B Bᵀ = 0.
+    /// The noise intensity k√π entering the state space (p2 eqs 7–8).
+    fn noise_intensity(&self) -> f64 {
+        self.k * std::f64::consts::PI.sqrt()
+    }
+
+    /// The exact stationary covariance P of the state, from A P + P Aᵀ + B Bᵀ = 0
+    /// ([`pararoll_numeric::companion_stationary_covariance`], the one source of it).
     ///
     /// # Errors
     /// [`FilterError::LinearAlgebra`] if the Lyapunov system is singular (it is not for a
     /// stable filter).
     pub fn stationary_covariance(&self) -> Result<DMatrix<f64>, FilterError> {
-        let (a, b) = self.state_space();
-        solve_lyapunov(&a, &(&b * b.transpose()))
+        companion_stationary_covariance(&self.alpha, self.noise_intensity())
             .map_err(|_| FilterError::LinearAlgebra("singular Lyapunov system"))
     }
 

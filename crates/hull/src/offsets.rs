@@ -96,14 +96,8 @@ impl HullOffsets {
 
     /// Half-breadth of a station at height z (linear between points; 0 outside), m.
     pub fn half_breadth_m(&self, station: usize, z_m: f64) -> f64 {
-        let p = &self.stations[station].points;
-        if z_m < p[0].0 || z_m > p[p.len() - 1].0 {
-            return 0.0;
-        }
-        let i = p.partition_point(|q| q.0 <= z_m).clamp(1, p.len() - 1);
-        let (z0, y0) = p[i - 1];
-        let (z1, y1) = p[i];
-        y0 + (y1 - y0) * (z_m - z0) / (z1 - z0)
+        pararoll_numeric::interpolate_points_within(&self.stations[station].points, z_m)
+            .unwrap_or(0.0)
     }
 
     /// Reads offsets from CSV text: optional `#` comment lines and blank lines, then the header

@@ -50,12 +50,14 @@
 #![doc(test(attr(deny(warnings))))]
 
 mod bracketed_root;
+mod companion_filter;
 mod constants;
 mod error;
 #[cfg(feature = "serde")]
 pub mod exact_length;
 mod finite_difference;
 mod levenberg_marquardt;
+mod linear_interpolation;
 mod lyapunov;
 #[cfg(feature = "nelder-mead")]
 mod nelder_mead;
@@ -66,12 +68,16 @@ mod unit_intervals;
 mod validate;
 
 pub use bracketed_root::bracketed_root;
+pub use companion_filter::{
+    companion_noise_row, companion_state_space, companion_stationary_covariance,
+};
 pub use constants::{GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3};
 pub use error::NumericError;
 pub use finite_difference::{
     DifferenceStep, central_difference_jacobian, forward_difference_jacobian,
 };
 pub use levenberg_marquardt::{LeastSquaresFit, LevenbergMarquardt};
+pub use linear_interpolation::{interpolate_held, interpolate_points_within, interpolate_within};
 pub use lyapunov::solve_lyapunov;
 #[cfg(feature = "nelder-mead")]
 pub use nelder_mead::{NelderMeadOptions, NelderMeadResult, nelder_mead};

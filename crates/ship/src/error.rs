@@ -22,6 +22,10 @@ pub enum ShipError {
     /// An integration error.
     #[error(transparent)]
     Integrate(#[from] IntegrateError),
+    /// An error of the moment closure (the `closure` feature).
+    #[cfg(feature = "closure")]
+    #[error(transparent)]
+    Closure(#[from] pararoll_closure::ClosureError),
 }
 
 impl From<pararoll_numeric::OutOfRange> for ShipError {

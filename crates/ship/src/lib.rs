@@ -16,6 +16,15 @@
 //!   (eq 1.6) with the threshold a_lin (eq 1.7) and [`threshold_wave_amplitude_m`] (eq 1.8).
 //! - [`SpringDoublePendulum`] (p1 eqs 1.9–1.12) and [`LinearisedDoublePendulum`] (eq 1.13).
 //! - [`run_to_outcome`]: threshold exceedance and capsize as diagnosed outcomes.
+//!
+//! ## One definition of p2 eq 20
+//! The roll model and its filter are written once, over a [`RollAlgebra`]
+//! ([`RollModel::acceleration_in`], [`RollFilterSde::drift_in`]). Evaluated in
+//! [`ScalarAlgebra`] it is the one-path SDE; in [`LaneAlgebra`] the SIMD lanes of the
+//! ensembles (bit-identical lane by lane); with the `closure` feature, in
+//! `PolynomialAlgebra`, the polynomial Itô SDE the moment closure takes
+//! (`RollModel::polynomial_sde`, `RollFilterCoefficients`). A change to the model reaches all
+//! three by construction.
 //! - With the `serde` feature the models (de)serialise as tables of their parameters
 //!   (`[model]` tables of `pararoll simulate`, docs/simulate.md), validated by their
 //!   constructors on the way in: a value out of range is refused naming the parameter.
@@ -53,7 +62,12 @@ mod mathieu;
 mod outcome;
 mod pendulum;
 mod roll;
+mod roll_algebra;
+#[cfg(feature = "closure")]
+mod roll_filter_coefficients;
 mod roll_lanes;
+#[cfg(feature = "closure")]
+mod roll_polynomial;
 #[cfg(feature = "serde")]
 mod serde_forms;
 mod shaping_filter;
@@ -71,6 +85,11 @@ pub use roll::{
     DrivenRoll, GmVariation, Restoring, RollFilterSde, RollModel, TABLE_ZERO_TOLERANCE,
     check_gz_table,
 };
+pub use roll_algebra::{LaneAlgebra, RollAlgebra, ScalarAlgebra};
+#[cfg(feature = "closure")]
+pub use roll_filter_coefficients::{RollFilterCoefficients, RollFilterStart};
+#[cfg(feature = "closure")]
+pub use roll_polynomial::PolynomialAlgebra;
 pub use shaping_filter::ShapingFilter;
 pub use spring_pendulum::{
     ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,

@@ -3,8 +3,9 @@
 
 use pararoll_integrate::{OdeSystem, SdeSystem};
 
+use crate::roll_algebra::{RollAlgebra, ScalarAlgebra, estrin16, horner};
 use crate::{ShapingFilter, ShipError};
-use pararoll_numeric::{finite, non_negative, positive};
+use pararoll_numeric::{finite, interpolate_held, non_negative, positive};
 
 /// The calm-water restoring curve GZ(φ)/GM as a function of roll φ (rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -34,36 +35,6 @@ pub enum GmVariation {
         /// ΔGM, m.
         delta_gm_m: Vec<f64>,
     },
-}
-
-/// Σ_{i<16} c_i yⁱ by Estrin's scheme, fully unrolled: pairs c_{2i} + c_{2i+1} y, then pairs
-/// of pairs with y², y⁴, y⁸. The same value as Horner's rule to rounding, with a dependency
-/// chain of four multiply-adds instead of sixteen: on the hot path of an ensemble the latency
-/// of Horner's chain, not the arithmetic, sets the speed.
-#[inline(always)]
-pub(crate) fn estrin16(c: &[f64; 16], y: f64) -> f64 {
-    let y2 = y * y;
-    let y4 = y2 * y2;
-    let y8 = y4 * y4;
-    let p = |i: usize| c[2 * i] + c[2 * i + 1] * y;
-    let q0 = p(0) + p(1) * y2;
-    let q1 = p(2) + p(3) * y2;
-    let q2 = p(4) + p(5) * y2;
-    let q3 = p(6) + p(7) * y2;
-    (q0 + q1 * y4) + (q2 + q3 * y4) * y8
-}
-
-fn interpolate(x: &[f64], y: &[f64], v: f64) -> f64 {
-    let last = x.len() - 1;
-    if v <= x[0] {
-        return y[0];
-    }
-    if v >= x[last] {
-        return y[last];
-    }
-    let hi = x.partition_point(|&xi| xi <= v).min(last);
-    let lo = hi - 1;
-    y[lo] + (y[hi] - y[lo]) * (v - x[lo]) / (x[hi] - x[lo])
 }
 
 fn check_table(name: &'static str, x: &[f64], y: &[f64]) -> Result<(), ShipError> {
@@ -114,7 +85,7 @@ pub fn check_gz_table(name: &'static str, heels_rad: &[f64], gz: &[f64]) -> Resu
     }
     let (first, last) = (heels_rad[0], heels_rad[heels_rad.len() - 1]);
     if first <= 0.0 && last >= 0.0 {
-        let at_zero = interpolate(heels_rad, gz, 0.0);
+        let at_zero = interpolate_held(heels_rad, gz, 0.0);
         if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
             return Err(ShipError::OutOfRange {
                 name,
@@ -192,7 +163,7 @@ impl RollModel {
             }
             GmVariation::Table { y_m, delta_gm_m } => {
                 check_table("gm variation table", y_m, delta_gm_m)?;
-                let at_zero = interpolate(y_m, delta_gm_m, 0.0);
+                let at_zero = interpolate_held(y_m, delta_gm_m, 0.0);
                 if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
                     return Err(ShipError::OutOfRange {
                         name: "gm variation table",
@@ -229,42 +200,87 @@ impl RollModel {
     /// GZ(φ)/GM.
     #[inline(always)]
     pub fn gz_over_gm(&self, phi: f64) -> f64 {
-        match &self.restoring {
-            Restoring::OddPolynomial(g) => {
-                // Estrin in φ²: a short dependency chain (see `estrin16`).
-                let p2 = phi * phi;
-                let p4 = p2 * p2;
-                let low = g[0] + g[1] * p2;
-                let high = g[2] + g[3] * p2 + g[4] * p4;
-                phi * (low + high * p4)
-            }
-            Restoring::Table {
-                phi_rad,
-                gz_over_gm,
-            } => phi.signum() * interpolate(phi_rad, gz_over_gm, phi.abs()),
-        }
+        self.gz_over_gm_in(&ScalarAlgebra, &phi)
     }
 
     /// ΔGM(y), m.
     #[inline(always)]
     pub fn delta_gm_m(&self, y: f64) -> f64 {
-        if let Some(c) = &self.gm_fast {
-            return y * estrin16(c, y);
-        }
-        match &self.gm_variation {
-            GmVariation::Polynomial(r) => y * r.iter().rev().fold(0.0, |acc, &c| acc * y + c),
-            GmVariation::Table { y_m, delta_gm_m } => interpolate(y_m, delta_gm_m, y),
+        self.delta_gm_in(&ScalarAlgebra, &y)
+    }
+
+    /// Roll acceleration φ̈ (rad/s²) at (φ, φ̇) for effective-wave elevation y (p2 eqs 20–21).
+    #[inline(always)]
+    pub fn acceleration(&self, phi: f64, phi_dot: f64, y: f64) -> f64 {
+        self.acceleration_in(&ScalarAlgebra, &phi, &phi_dot, &y)
+    }
+
+    /// GZ(φ)/GM in any [`RollAlgebra`] (p2 eq 18): the odd polynomial by Estrin's scheme in φ²
+    /// (a short dependency chain), a table lane by lane (odd-extended, held beyond its end).
+    #[inline(always)]
+    pub fn gz_over_gm_in<A: RollAlgebra>(&self, alg: &A, phi: &A::Value) -> A::Value {
+        match &self.restoring {
+            Restoring::OddPolynomial(g) => {
+                let k = |v: f64| alg.constant(v);
+                let p2 = alg.mul(phi, phi);
+                let p4 = alg.mul(&p2, &p2);
+                let low = alg.add(&k(g[0]), &alg.mul(&k(g[1]), &p2));
+                let high = alg.add(
+                    &alg.add(&k(g[2]), &alg.mul(&k(g[3]), &p2)),
+                    &alg.mul(&k(g[4]), &p4),
+                );
+                alg.mul(phi, &alg.add(&low, &alg.mul(&high, &p4)))
+            }
+            Restoring::Table {
+                phi_rad,
+                gz_over_gm,
+            } => alg.map(phi, |p| {
+                p.signum() * interpolate_held(phi_rad, gz_over_gm, p.abs())
+            }),
         }
     }
 
-    /// Roll acceleration φ̈ at (φ, φ̇) for effective-wave elevation y (p2 eqs 20–21).
+    /// ΔGM(y) (m) in any [`RollAlgebra`] (p2 eq 19): y times the polynomial (Estrin's scheme up
+    /// to 16 coefficients, Horner's rule beyond), or a table lane by lane.
     #[inline(always)]
-    pub fn acceleration(&self, phi: f64, phi_dot: f64, y: f64) -> f64 {
+    pub fn delta_gm_in<A: RollAlgebra>(&self, alg: &A, y: &A::Value) -> A::Value {
+        if let Some(c) = &self.gm_fast {
+            return alg.mul(y, &estrin16(alg, c, y));
+        }
+        match &self.gm_variation {
+            GmVariation::Polynomial(r) => alg.mul(y, &horner(alg, r, y)),
+            GmVariation::Table { y_m, delta_gm_m } => {
+                alg.map(y, |v| interpolate_held(y_m, delta_gm_m, v))
+            }
+        }
+    }
+
+    /// p2 eqs 18–21 once, in any [`RollAlgebra`]: the roll acceleration
+    /// φ̈ = −(β1 φ̇ + β3 φ̇³ + ω0² GZ(φ)/GM) − (ω0²/GM) ΔGM(y) φ (rad/s²) at roll `phi` (rad),
+    /// roll rate `phi_dot` (rad/s) and effective elevation `y` (m). The one-path step, the
+    /// SIMD lanes and the closure's polynomial drift all come from this function.
+    #[inline(always)]
+    pub fn acceleration_in<A: RollAlgebra>(
+        &self,
+        alg: &A,
+        phi: &A::Value,
+        phi_dot: &A::Value,
+        y: &A::Value,
+    ) -> A::Value {
+        let k = |v: f64| alg.constant(v);
         let w2 = self.omega0 * self.omega0;
-        let g = self.beta1 * phi_dot
-            + self.beta3 * phi_dot * phi_dot * phi_dot
-            + w2 * self.gz_over_gm(phi);
-        -g - w2 / self.gm_m * self.delta_gm_m(y) * phi
+        let gz = self.gz_over_gm_in(alg, phi);
+        let dgm = self.delta_gm_in(alg, y);
+        let cube = alg.mul(
+            &alg.mul(&alg.mul(&k(self.beta3), phi_dot), phi_dot),
+            phi_dot,
+        );
+        let damping = alg.add(&alg.mul(&k(self.beta1), phi_dot), &cube);
+        let g = alg.add(&damping, &alg.mul(&k(w2), &gz));
+        alg.sub(
+            &alg.neg(&g),
+            &alg.mul(&alg.mul(&k(w2 / self.gm_m), &dgm), phi),
+        )
     }
 
     /// The vanishing angle: the smallest φ in (0, π] where GZ falls back to zero, found by a
@@ -347,7 +363,7 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
         Ok(Self {
             model,
             alpha,
-            noise: gain * std::f64::consts::PI.sqrt(),
+            noise: noise_intensity(gain),
         })
     }
 
@@ -365,24 +381,64 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
     }
 }
 
+/// The state row the filter's white noise enters: filter state n/2 of a filter of order n
+/// (p2 eq 8), state 2 + n/2 − 1 of the roll + filter system.
+#[inline(always)]
+pub(crate) const fn noise_row(filter_order: usize) -> usize {
+    2 + pararoll_numeric::companion_noise_row(filter_order)
+}
+
+/// The noise intensity k√π of a filter of gain k (p2 eq 7).
+#[inline(always)]
+pub(crate) fn noise_intensity(gain: f64) -> f64 {
+    gain * std::f64::consts::PI.sqrt()
+}
+
+/// p2 eq 20's drift once, in any [`RollAlgebra`]: `out[0]` = X2, `out[1]` = the roll
+/// acceleration of `model` with y = X3, and the filter rows `out[2 + i]` = X_{3+i} − α_i X3
+/// (the last −α_n X3), for the state `x` = (φ, φ̇, filter states) of length 2 + `alpha.len()`.
+#[inline(always)]
+pub(crate) fn roll_filter_drift<A: RollAlgebra>(
+    model: &RollModel,
+    alpha: &[f64],
+    alg: &A,
+    x: &[A::Value],
+    out: &mut [A::Value],
+) {
+    let n = x.len();
+    out[0] = x[1].clone();
+    out[1] = model.acceleration_in(alg, &x[0], &x[1], &x[2]);
+    for i in 2..n {
+        let a = alg.constant(alpha[i - 2]);
+        out[i] = if i + 1 < n {
+            alg.sub(&x[i + 1], &alg.mul(&a, &x[2]))
+        } else {
+            alg.mul(&alg.neg(&a), &x[2])
+        };
+    }
+}
+
+impl<const N: usize> RollFilterSde<'_, N> {
+    /// The drift of p2 eq 20 in any [`RollAlgebra`] (the one definition behind the one-path
+    /// [`SdeSystem::drift`], the SIMD lanes and the closure's polynomial SDE).
+    #[inline(always)]
+    pub fn drift_in<A: RollAlgebra>(&self, alg: &A, x: &[A::Value; N]) -> [A::Value; N] {
+        let mut out = x.clone();
+        roll_filter_drift(self.model, &self.alpha[..N - 2], alg, x, &mut out);
+        out
+    }
+}
+
 impl<const N: usize> SdeSystem<N, 1> for RollFilterSde<'_, N> {
     #[inline(always)]
     fn drift(&self, _t: f64, x: &[f64; N]) -> [f64; N] {
-        let mut a = [0.0; N];
-        a[0] = x[1];
-        a[1] = self.model.acceleration(x[0], x[1], x[2]);
-        let y = x[2];
-        for i in 2..N - 1 {
-            a[i] = x[i + 1] - self.alpha[i - 2] * y;
-        }
-        a[N - 1] = -self.alpha[N - 3] * y;
-        a
+        self.drift_in(&ScalarAlgebra, x)
     }
 
     #[inline(always)]
     fn diffusion_times(&self, _t: f64, _x: &[f64; N], dw: &[f64; 1]) -> [f64; N] {
         let mut b = [0.0; N];
-        b[2 + (N - 2) / 2 - 1] = self.noise * dw[0];
+        b[noise_row(N - 2)] = self.noise * dw[0];
         b
     }
 

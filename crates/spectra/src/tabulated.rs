@@ -1,5 +1,7 @@
 //! A spectrum given as a table, e.g. from measurements or a hindcast.
 
+use pararoll_numeric::interpolate_within;
+
 use crate::{SpectralShape, Spectrum, SpectrumError};
 
 /// A tabulated one-sided spectrum: density values S_i (m²·s/rad) at a strictly increasing grid
@@ -77,16 +79,10 @@ impl TabulatedSpectrum {
 
 impl Spectrum for TabulatedSpectrum {
     fn density(&self, omega_rad_s: f64) -> f64 {
-        let w = &self.omega_rad_s;
-        let (first, last) = (w[0], w[w.len() - 1]);
-        if !(omega_rad_s >= first && omega_rad_s <= last) || omega_rad_s <= 0.0 {
+        if !(omega_rad_s > 0.0) {
             return 0.0;
         }
-        // Index of the first grid point strictly above omega; in 1..len because first <= omega.
-        let hi = w.partition_point(|&x| x <= omega_rad_s).min(w.len() - 1);
-        let lo = hi - 1;
-        let t = (omega_rad_s - w[lo]) / (w[hi] - w[lo]);
-        self.density[lo] + t * (self.density[hi] - self.density[lo])
+        interpolate_within(&self.omega_rad_s, &self.density, omega_rad_s).unwrap_or(0.0)
     }
 
     fn shape(&self) -> SpectralShape {

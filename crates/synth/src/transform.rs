@@ -68,19 +68,7 @@ impl NonMemoryTransform {
     pub fn apply(&self, value: f64) -> f64 {
         match self {
             Self::Polynomial(c) => c.iter().rev().fold(0.0, |acc, &ci| acc * value + ci),
-            Self::Tabulated { x, y } => {
-                let last = x.len() - 1;
-                if value <= x[0] {
-                    return y[0];
-                }
-                if value >= x[last] {
-                    return y[last];
-                }
-                let hi = x.partition_point(|&xi| xi <= value).min(last);
-                let lo = hi - 1;
-                let t = (value - x[lo]) / (x[hi] - x[lo]);
-                y[lo] + t * (y[hi] - y[lo])
-            }
+            Self::Tabulated { x, y } => pararoll_numeric::interpolate_held(x, y, value),
         }
     }
 

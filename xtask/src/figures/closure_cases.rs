@@ -8,10 +8,11 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use pararoll_closure::{
-    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadySource, SteadyStateOptions,
-    cumulants_from_moments, moments_from_cumulants, up_to_order,
+    ClosedMomentSystem, SteadySource, SteadyStateOptions, cumulants_from_moments,
+    moments_from_cumulants, up_to_order,
 };
 use pararoll_filter::LinearFilter;
+use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 use serde::Deserialize;
 
 use crate::context::Context;
@@ -41,7 +42,7 @@ const START_ROLL_DEG: f64 = 5.0;
 
 fn select(sys: &ClosedMomentSystem, m: &[f64]) -> [f64; 6] {
     std::array::from_fn(|i| {
-        let mut e = vec![0u8; 8];
+        let mut e = vec![0u8; sys.state_dimension()];
         e[..3].copy_from_slice(&TABLE_MOMENTS[i].1);
         sys.position(&e).map_or(f64::NAN, |p| m[p])
     })
@@ -58,7 +59,7 @@ fn roll_raw(sys: &ClosedMomentSystem, m: &[f64]) -> [f64; 6] {
     let kappa = cumulants_from_moments(sys.indices(), &low);
     let want: Vec<Vec<u8>> = (1..=6u8)
         .map(|k| {
-            let mut e = vec![0u8; 8];
+            let mut e = vec![0u8; sys.state_dimension()];
             e[0] = k;
             e
         })
@@ -137,7 +138,7 @@ fn consistent_case(c: &RollFilterCoefficients, k: usize, record: bool) -> anyhow
     let case = match c.consistent_steady_state(k, START_ROLL_DEG.to_radians().powi(2), &options) {
         Ok((sys, s)) => {
             // The upright root: no roll (it may also be where the transient ended).
-            let roll = sys.position(&[2, 0, 0, 0, 0, 0, 0, 0]);
+            let roll = sys.moment_position(&[(0, 2)]);
             let upright = s
                 .roots
                 .iter()

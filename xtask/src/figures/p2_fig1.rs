@@ -43,7 +43,10 @@ pub fn effective_wave(ctx: &Context, report: &mut Report) -> anyhow::Result<()> 
         .column("s_6_paper_coefficients_m2s_rad", s6_paper.clone())
         .column(
             "s_sde_welch_interpolated_m2s_rad",
-            omega.iter().map(|&w| interpolate(&sde, w)).collect(),
+            omega
+                .iter()
+                .map(|&w| pararoll_numeric::interpolate_points_within(&sde, w).unwrap_or(0.0))
+                .collect(),
         )
         .write(&ctx.data_path(id))?;
     let zip = |v: &[f64]| omega.iter().copied().zip(v.iter().copied()).collect();
@@ -152,14 +155,4 @@ fn quote_moments(ctx: &Context, report: &mut Report, p2: &P2Filter) -> anyhow::R
         m_eff.peak_rad_s(),
     )?;
     report.quote("p2.fig1.seff.tp_s", "Tp of S_eff", "s", None, m_eff.tp_s())
-}
-
-/// Linear interpolation in sorted (x, y) points; 0 outside.
-fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
-    let i = points.partition_point(|p| p.0 <= x);
-    if i == 0 || i >= points.len() {
-        return 0.0;
-    }
-    let ((x0, y0), (x1, y1)) = (points[i - 1], points[i]);
-    y0 + (y1 - y0) * (x - x0) / (x1 - x0)
 }

@@ -1,10 +1,16 @@
-//! The roll + filter system of p2 eq 20 as a polynomial SDE, from plain coefficients.
+//! The roll + filter system of p2 eq 20 from plain coefficients (polynomial restoring and GM
+//! variation, a filter's α and k), for the moment closure: its polynomial Itô SDE (from the one
+//! definition, [`RollModel::polynomial_sde`]), the starts of its moments, the upright growth
+//! rate and threshold, and the steady state.
 
 use nalgebra::DMatrix;
-
-use crate::{
-    ClosedMomentSystem, ClosureError, Polynomial, PolynomialSde, SteadyState, SteadyStateOptions,
+use pararoll_closure::{
+    ClosedMomentSystem, ClosureError, PolynomialSde, SteadyState, SteadyStateOptions,
 };
+use pararoll_numeric::{companion_stationary_covariance, non_negative, polynomial_roots};
+
+use crate::roll::noise_intensity;
+use crate::{GmVariation, Restoring, RollModel, ShapingFilter, ShipError};
 
 /// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3. With the
 /// `serde` feature it reads the `[roll_filter]` table of a moments TOML (docs/moments.md).
@@ -34,89 +40,64 @@ pub struct RollFilterCoefficients {
     pub k: f64,
 }
 
+impl ShapingFilter for RollFilterCoefficients {
+    fn alpha(&self) -> &[f64] {
+        &self.alpha
+    }
+
+    fn gain(&self) -> f64 {
+        self.k
+    }
+}
+
 impl RollFilterCoefficients {
-    /// Checks the physical ranges: β1, β3 ≥ 0; ω0 > 0 rad/s; GM > 0 m (the upright ship is
-    /// stable in calm water); k ≥ 0; every coefficient finite.
+    /// The roll model of these coefficients (p2 eqs 18–19): odd-polynomial restoring γ,
+    /// polynomial GM variation ρ.
     ///
     /// # Errors
-    /// [`ClosureError::OutOfRange`] naming the coefficient as in the config (`gm_m`, `omega0`).
-    pub fn validate(&self) -> Result<(), ClosureError> {
-        let check = |name: &'static str, v: f64, ok: bool, allowed: &'static str| {
-            if v.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(ClosureError::OutOfRange {
-                    name,
-                    value: v,
-                    allowed,
-                })
-            }
-        };
-        check("beta1", self.beta1, self.beta1 >= 0.0, "[0, inf) 1/s")?;
-        check("beta3", self.beta3, self.beta3 >= 0.0, "[0, inf) s/rad^2")?;
-        check("omega0", self.omega0, self.omega0 > 0.0, "(0, inf) rad/s")?;
-        check(
-            "gm_m",
+    /// The errors of [`RollModel::new`]: [`ShipError::OutOfRange`] naming `beta1`, `beta3`
+    /// (≥ 0), `omega0`, `gm_m` (> 0: an upright ship is stable in calm water), `gamma` or `rho`
+    /// (finite).
+    pub fn model(&self) -> Result<RollModel, ShipError> {
+        RollModel::new(
+            self.beta1,
+            self.beta3,
+            self.omega0,
             self.gm_m,
-            self.gm_m > 0.0,
-            "(0, inf) m (an upright ship)",
-        )?;
-        check("k", self.k, self.k >= 0.0, "[0, inf)")?;
-        for (name, values) in [
-            ("gamma", &self.gamma[..]),
-            ("rho", &self.rho),
-            ("alpha", &self.alpha),
-        ] {
-            if let Some(&v) = values.iter().find(|v| !v.is_finite()) {
-                check(name, v, false, "finite coefficients")?;
-            }
+            Restoring::OddPolynomial(self.gamma),
+            GmVariation::Polynomial(self.rho.clone()),
+        )
+    }
+
+    /// Checks the physical ranges: those of [`RollFilterCoefficients::model`], and k ≥ 0 and
+    /// α finite.
+    ///
+    /// # Errors
+    /// [`ShipError::OutOfRange`] naming the coefficient as in the config (`gm_m`, `omega0`, `k`).
+    pub fn validate(&self) -> Result<(), ShipError> {
+        self.model()?;
+        non_negative("k", self.k)?;
+        if let Some(&a) = self.alpha.iter().find(|v| !v.is_finite()) {
+            return Err(ShipError::OutOfRange {
+                name: "alpha",
+                value: a,
+                allowed: "finite coefficients",
+            });
         }
         Ok(())
     }
-    /// The Itô SDE of p2 eq 20:
+
+    /// The Itô SDE of p2 eq 20 ([`RollModel::polynomial_sde`] of [`RollFilterCoefficients::model`]
+    /// driven by this filter):
     /// dX1 = X2 dt, dX2 = −(β1 X2 + β3 X2³ + ω0² Σ γ X1^{2n−1} + (ω0²/GM) Σ ρ_n X3ⁿ X1) dt,
     /// dX_{2+i} = (X_{3+i} − α_i X3) dt (+ √π k dW in filter state n/2).
     ///
     /// # Errors
-    /// [`ClosureError::Inconsistent`] for an odd or empty filter or non-finite coefficients;
-    /// [`ClosureError::OutOfRange`] for a negative damping, ω0 or GM not > 0, or k < 0.
-    pub fn sde(&self) -> Result<PolynomialSde, ClosureError> {
+    /// The errors of [`RollFilterCoefficients::validate`] and [`RollModel::polynomial_sde`]
+    /// (an odd or empty filter).
+    pub fn sde(&self) -> Result<PolynomialSde, ShipError> {
         self.validate()?;
-        let m = self.alpha.len();
-        if m == 0 || m % 2 == 1 {
-            return Err(ClosureError::Inconsistent(format!(
-                "the filter order must be even and positive, got {m}"
-            )));
-        }
-        let n = 2 + m;
-        let x = |i: usize| Polynomial::variable(n, i);
-        let w2 = self.omega0 * self.omega0;
-        let mut a2 = x(1)
-            .scale(-self.beta1)
-            .add(&x(1).mul(&x(1)).mul(&x(1)).scale(-self.beta3));
-        let mut power = x(0);
-        let x1sq = x(0).mul(&x(0));
-        for g in self.gamma {
-            a2 = a2.add(&power.scale(-w2 * g));
-            power = power.mul(&x1sq);
-        }
-        let mut y_power = x(2);
-        for r in &self.rho {
-            a2 = a2.add(&y_power.mul(&x(0)).scale(-w2 / self.gm_m * r));
-            y_power = y_power.mul(&x(2));
-        }
-        let mut drift = vec![x(1), a2];
-        for i in 0..m {
-            let next = if i + 1 < m {
-                x(3 + i)
-            } else {
-                Polynomial::zero(n)
-            };
-            drift.push(next.add(&x(2).scale(-self.alpha[i])));
-        }
-        let mut b = DMatrix::<f64>::zeros(n, 1);
-        b[(2 + m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * self.k;
-        PolynomialSde::new(drift, b)
+        self.model()?.polynomial_sde(self)
     }
 }
 
@@ -146,19 +127,19 @@ impl RollFilterCoefficients {
     /// The state moments of `sys` (built from [`RollFilterCoefficients::sde`]) for `start`.
     ///
     /// # Errors
-    /// [`ClosureError::OutOfRange`] for a negative or non-finite variance or ε, or a
-    /// non-finite p2 value; [`ClosureError::Inconsistent`] for a covariance of the wrong size
-    /// or one that is not a covariance.
+    /// [`ShipError::OutOfRange`] for a negative or non-finite variance or ε, or a
+    /// non-finite p2 value; [`ShipError::Closure`] for a covariance of the wrong size or one
+    /// that is not a covariance.
     pub fn start(
         &self,
         sys: &ClosedMomentSystem,
         start: &RollFilterStart,
-    ) -> Result<Vec<f64>, ClosureError> {
+    ) -> Result<Vec<f64>, ShipError> {
         let n = 2 + self.alpha.len();
         match start {
             RollFilterStart::AllMoments(v) => {
                 if !v.is_finite() {
-                    return Err(ClosureError::OutOfRange {
+                    return Err(ShipError::OutOfRange {
                         name: "all-moments start",
                         value: *v,
                         allowed: "finite",
@@ -172,14 +153,14 @@ impl RollFilterCoefficients {
                 even_perturbation,
             } => {
                 if !(roll_variance_rad2.is_finite() && *roll_variance_rad2 >= 0.0) {
-                    return Err(ClosureError::OutOfRange {
+                    return Err(ShipError::OutOfRange {
                         name: "roll_variance_rad2",
                         value: *roll_variance_rad2,
                         allowed: "[0, inf), finite",
                     });
                 }
                 if !even_perturbation.is_finite() {
-                    return Err(ClosureError::OutOfRange {
+                    return Err(ShipError::OutOfRange {
                         name: "even_perturbation",
                         value: *even_perturbation,
                         allowed: "finite",
@@ -191,7 +172,8 @@ impl RollFilterCoefficients {
                         "filter covariance is {}×{}, the filter has order {m}",
                         filter_covariance.nrows(),
                         filter_covariance.ncols()
-                    )));
+                    ))
+                    .into());
                 }
                 let mut cov = DMatrix::<f64>::zeros(n, n);
                 cov[(0, 0)] = *roll_variance_rad2;
@@ -222,7 +204,7 @@ impl RollFilterCoefficients {
     /// # Errors
     /// The errors of [`ClosedMomentSystem::new`], [`ClosedMomentSystem::steady_newton`] and
     /// [`ClosedMomentSystem::largest_growth_rate_per_s`].
-    pub fn upright_growth_rate_per_s(&self, order: usize) -> Result<f64, ClosureError> {
+    pub fn upright_growth_rate_per_s(&self, order: usize) -> Result<f64, ShipError> {
         let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
         let upright = self.start(
             &sys,
@@ -232,49 +214,30 @@ impl RollFilterCoefficients {
                 even_perturbation: 0.0,
             },
         )?;
-        sys.largest_growth_rate_per_s(&upright)
+        Ok(sys.largest_growth_rate_per_s(&upright)?)
     }
 
-    /// The stationary covariance of the filter states X3… (n × n), from the filter's own moment
-    /// equations, which are linear and so closed exactly at order 2 (the Lyapunov equation).
+    /// The stationary covariance of the filter states X3… (n × n): the Lyapunov solution of
+    /// [`pararoll_numeric::companion_stationary_covariance`], the one source the filter crate
+    /// uses too.
     ///
     /// # Errors
-    /// [`ClosureError::Inconsistent`] for an odd or empty filter; [`ClosureError::NotConverged`]
-    /// for an unstable filter.
-    pub fn filter_stationary_covariance(&self) -> Result<DMatrix<f64>, ClosureError> {
+    /// [`ShipError::Inconsistent`] for an odd or empty filter, or an unstable one (a pole with
+    /// Re s ≥ 0: it has no stationary law).
+    pub fn filter_stationary_covariance(&self) -> Result<DMatrix<f64>, ShipError> {
         let m = self.alpha.len();
         if m == 0 || m % 2 == 1 {
-            return Err(ClosureError::Inconsistent(format!(
-                "the filter order must be even and positive, got {m}"
-            )));
+            return Err(ShipError::Inconsistent(
+                "the filter order must be even and >= 2",
+            ));
         }
-        let x = |i: usize| Polynomial::variable(m, i);
-        let drift: Vec<Polynomial> = (0..m)
-            .map(|i| {
-                let next = if i + 1 < m {
-                    x(i + 1)
-                } else {
-                    Polynomial::zero(m)
-                };
-                next.add(&x(0).scale(-self.alpha[i]))
-            })
-            .collect();
-        let mut b = DMatrix::zeros(m, 1);
-        b[(m / 2 - 1, 0)] = std::f64::consts::PI.sqrt() * self.k;
-        let sys = ClosedMomentSystem::new(&PolynomialSde::new(drift, b)?, 2)?;
-        let (s, _) = sys.steady_newton(&vec![0.0; sys.len()])?;
-        let mut out = DMatrix::zeros(m, m);
-        for i in 0..m {
-            for j in 0..m {
-                let mut e = vec![0u8; m];
-                e[i] += 1;
-                e[j] += 1;
-                if let Some(p) = sys.position(&e) {
-                    out[(i, j)] = s[p];
-                }
-            }
+        if polynomial_roots(&self.alpha).iter().any(|p| !(p.re < 0.0)) {
+            return Err(ShipError::Inconsistent(
+                "the filter is unstable (a pole with Re s >= 0): it has no stationary covariance",
+            ));
         }
-        Ok(out)
+        companion_stationary_covariance(&self.alpha, noise_intensity(self.k))
+            .map_err(|_| ShipError::Inconsistent("the filter's Lyapunov equation is singular"))
     }
 
     /// The factor s by which the filter gain k (so the wave height, since the spectrum goes as
@@ -284,16 +247,16 @@ impl RollFilterCoefficients {
     /// stable up to `max_scale`; `Some(min_scale)` when it is already unstable there.
     ///
     /// # Errors
-    /// [`ClosureError::OutOfRange`] unless 0 < min_scale < max_scale; the errors of
+    /// [`ShipError::OutOfRange`] unless 0 < min_scale < max_scale; the errors of
     /// [`RollFilterCoefficients::upright_growth_rate_per_s`].
     pub fn upright_threshold_scale(
         &self,
         order: usize,
         min_scale: f64,
         max_scale: f64,
-    ) -> Result<Option<f64>, ClosureError> {
+    ) -> Result<Option<f64>, ShipError> {
         if !(min_scale > 0.0 && max_scale > min_scale && max_scale.is_finite()) {
-            return Err(ClosureError::OutOfRange {
+            return Err(ShipError::OutOfRange {
                 name: "threshold scale range",
                 value: min_scale,
                 allowed: "0 < min_scale < max_scale, finite",
@@ -340,7 +303,7 @@ impl RollFilterCoefficients {
         order: usize,
         roll_variance_rad2: f64,
         options: &SteadyStateOptions,
-    ) -> Result<(ClosedMomentSystem, SteadyState), ClosureError> {
+    ) -> Result<(ClosedMomentSystem, SteadyState), ShipError> {
         let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
         let filter_covariance = self.filter_stationary_covariance()?;
         let start = |v: f64| {

@@ -3,20 +3,39 @@
 //! filter system of p2 eq 20 with restoring fitted to real container-ship lines.
 
 use nalgebra::DMatrix;
-use pararoll_closure::{
-    ClosedMomentSystem, Polynomial, PolynomialSde, RollFilterCoefficients, RollFilterStart,
-    SteadyStateOptions,
-};
+use pararoll_closure::{ClosedMomentSystem, Polynomial, PolynomialSde, SteadyStateOptions};
+use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 
-/// The closure's own filter covariance matches the Lyapunov solver's.
+/// The filter covariance of the closure's start (the Lyapunov solution, one source) is the
+/// steady state of the filter's own second-moment equations in the closure of the whole
+/// roll + filter system: linear rows, so closed exactly at order 2, and another route to it.
 #[test]
-fn filter_covariance_agrees_with_lyapunov() {
+fn filter_covariance_is_the_closures_filter_steady_state() {
     let c = dtc_c11dims();
-    let (a, b) = (
-        c.filter_stationary_covariance().unwrap(),
-        filter_covariance(&c),
-    );
-    assert!((&a - &b).abs().max() < 1e-10 * b.abs().max(), "{a} vs {b}");
+    let lyapunov = c.filter_stationary_covariance().unwrap();
+    let sys = ClosedMomentSystem::new(&c.sde().unwrap(), 2).unwrap();
+    let start = c
+        .start(
+            &sys,
+            &RollFilterStart::Consistent {
+                roll_variance_rad2: 0.0,
+                filter_covariance: lyapunov.clone(),
+                even_perturbation: 0.0,
+            },
+        )
+        .unwrap();
+    let perturbed: Vec<f64> = start.iter().map(|v| v * 1.3).collect();
+    let (steady, _) = sys.steady_newton(&perturbed).unwrap();
+    for i in 0..6 {
+        for j in 0..6 {
+            let got = steady[position(&sys, &[(2 + i, 1), (2 + j, 1)])];
+            let want = lyapunov[(i, j)];
+            assert!(
+                (got - want).abs() < 1e-9 * lyapunov.abs().max(),
+                "P[{i}][{j}]: moments {got}, Lyapunov {want}"
+            );
+        }
+    }
 }
 
 /// p2 eq 20 with the restoring fitted to real container lines, read from the shipped

@@ -2,13 +2,12 @@
 //! container-ship lines (examples/moments_roll_c11_class.toml): every root, its stability,
 //! and the steady roll variance.
 //!
-//! `cargo run --release -p pararoll-closure --example parametric_roll`
+//! `cargo run --release -p pararoll-ship --features closure,serde --example parametric_roll`
 
 use std::time::Instant;
 
-use pararoll_closure::{
-    ClosedMomentSystem, RollFilterCoefficients, RollFilterStart, SteadyStateOptions,
-};
+use pararoll_closure::{ClosedMomentSystem, SteadyStateOptions};
+use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let c = RollFilterCoefficients {
@@ -55,9 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             extra_starts: vec![start(0.0)?],
             ..SteadyStateOptions::default()
         };
-        let roll = sys
-            .position(&[2, 0, 0, 0, 0, 0, 0, 0])
-            .ok_or("no E[X1^2]")?;
+        let roll = sys.moment_position(&[(0, 2)]).ok_or("no E[X1^2]")?;
         match sys.steady_state(&start(5f64.to_radians().powi(2))?, &options) {
             Ok(s) => {
                 println!(
