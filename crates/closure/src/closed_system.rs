@@ -71,6 +71,125 @@ pub fn check_equation_count(n: usize, k: usize) -> Result<(), ClosureError> {
     Ok(())
 }
 
+/// Where the values of a plan come from while it is compiled: the state moments' positions
+/// and the higher moments met so far, numbered in the order they are first asked for.
+struct Sources {
+    k: usize,
+    state: HashMap<Exponents, usize>,
+    s_len: usize,
+    high: HashMap<Exponents, usize>,
+    high_indices: Vec<Exponents>,
+}
+
+impl Sources {
+    /// No higher moments yet; the state moments `indices` of closure order `k`.
+    fn new(indices: &[Exponents], k: usize) -> Self {
+        let state: HashMap<Exponents, usize> = indices
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.clone(), i))
+            .collect();
+        Self {
+            k,
+            state,
+            s_len: indices.len(),
+            high: HashMap::new(),
+            high_indices: Vec::new(),
+        }
+    }
+
+    /// The value slot of moment `c`: 0 for the constant, 1 + s for a state moment, 1 + S + h
+    /// for a higher moment (registered on first use).
+    fn source_of(&mut self, c: &Exponents) -> usize {
+        let o = order(c);
+        if o == 0 {
+            0
+        } else if o <= self.k {
+            1 + self.state[c]
+        } else if let Some(h) = self.high.get(c) {
+            1 + self.s_len + h
+        } else {
+            self.high.insert(c.clone(), self.high_indices.len());
+            self.high_indices.push(c.clone());
+            1 + self.s_len + self.high_indices.len() - 1
+        }
+    }
+
+    /// Terms of m(c) = Σ_d B(c′, d) κ(d + e_i) m(c′ − d) with c′ = c − e_i, i the first
+    /// non-zero exponent of c, over the d ≤ c′ that `keep(d, c′)` accepts.
+    fn recursion_terms(
+        &mut self,
+        c: &Exponents,
+        keep: &dyn Fn(&Exponents, &Exponents) -> bool,
+    ) -> Vec<Product> {
+        let i = c.iter().position(|&v| v > 0).expect("order >= 1");
+        let mut cp = c.clone();
+        cp[i] -= 1;
+        let mut terms = Vec::new();
+        for d in sub_indices(&cp) {
+            if !keep(&d, &cp) {
+                continue;
+            }
+            let mut de = d.clone();
+            de[i] += 1;
+            let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
+            terms.push(Product {
+                coef: multi_binomial(&cp, &d),
+                kappa: self.state[&de],
+                source: self.source_of(&rest),
+            });
+        }
+        terms
+    }
+}
+
+/// A plan of higher moments, their indices and the equations.
+type CompiledPlan = (Vec<Vec<Product>>, Vec<Exponents>, Vec<Vec<(f64, usize)>>);
+
+/// Every higher moment depends only on moments of lower order: reorders the higher moments
+/// by total order (first appearance within an order) and remaps every source to match.
+fn by_total_order(
+    high_plan: Vec<Vec<Product>>,
+    high_indices: Vec<Exponents>,
+    equations: Vec<Vec<(f64, usize)>>,
+    s_len: usize,
+) -> CompiledPlan {
+    let mut by_order: Vec<usize> = (0..high_indices.len()).collect();
+    by_order.sort_by_key(|&h| (order(&high_indices[h]), h));
+    let mut new_of_old = vec![0; high_indices.len()];
+    for (new, &old) in by_order.iter().enumerate() {
+        new_of_old[old] = new;
+    }
+    let remap = |src: usize| {
+        if src > s_len {
+            1 + s_len + new_of_old[src - 1 - s_len]
+        } else {
+            src
+        }
+    };
+    let high_plan: Vec<Vec<Product>> = by_order
+        .iter()
+        .map(|&old| {
+            high_plan[old]
+                .iter()
+                .map(|p| Product {
+                    source: remap(p.source),
+                    ..*p
+                })
+                .collect()
+        })
+        .collect();
+    let high_indices: Vec<Exponents> = by_order
+        .iter()
+        .map(|&old| high_indices[old].clone())
+        .collect();
+    let equations = equations
+        .into_iter()
+        .map(|eq| eq.into_iter().map(|(c, src)| (c, remap(src))).collect())
+        .collect();
+    (high_plan, high_indices, equations)
+}
+
 impl ClosedMomentSystem {
     /// Generates and compiles the closed equations of `sde` at closure order `k`.
     ///
@@ -89,148 +208,34 @@ impl ClosedMomentSystem {
         let n = sde.dimension();
         check_equation_count(n, k)?;
         let indices = up_to_order(n, k);
-        let state: HashMap<Exponents, usize> = indices
-            .iter()
-            .enumerate()
-            .map(|(i, c)| (c.clone(), i))
-            .collect();
-        let s_len = indices.len();
-        let mut high: HashMap<Exponents, usize> = HashMap::new();
-        let mut high_indices: Vec<Exponents> = Vec::new();
-        // Sources: 0 for the constant, 1 + s for a state moment, 1 + S + h for a higher moment.
-        fn source_of(
-            c: &Exponents,
-            k: usize,
-            state: &HashMap<Exponents, usize>,
-            s_len: usize,
-            high: &mut HashMap<Exponents, usize>,
-            high_indices: &mut Vec<Exponents>,
-        ) -> usize {
-            let o = order(c);
-            if o == 0 {
-                0
-            } else if o <= k {
-                1 + state[c]
-            } else if let Some(h) = high.get(c) {
-                1 + s_len + h
-            } else {
-                high.insert(c.clone(), high_indices.len());
-                high_indices.push(c.clone());
-                1 + s_len + high_indices.len() - 1
-            }
-        }
-        /// Terms of m(c) = Σ_d B(c′, d) κ(d + e_i) m(c′ − d) with c′ = c − e_i, i the first
-        /// non-zero exponent of c, over the d ≤ c′ that `keep(d, c′)` accepts.
-        #[allow(clippy::too_many_arguments)]
-        fn recursion_terms(
-            c: &Exponents,
-            keep: &dyn Fn(&Exponents, &Exponents) -> bool,
-            k: usize,
-            state: &HashMap<Exponents, usize>,
-            s_len: usize,
-            high: &mut HashMap<Exponents, usize>,
-            high_indices: &mut Vec<Exponents>,
-        ) -> Vec<Product> {
-            let i = c.iter().position(|&v| v > 0).expect("order >= 1");
-            let mut cp = c.clone();
-            cp[i] -= 1;
-            let mut terms = Vec::new();
-            for d in sub_indices(&cp) {
-                if !keep(&d, &cp) {
-                    continue;
-                }
-                let mut de = d.clone();
-                de[i] += 1;
-                let rest: Exponents = cp.iter().zip(&d).map(|(a, b)| a - b).collect();
-                terms.push(Product {
-                    coef: multi_binomial(&cp, &d),
-                    kappa: state[&de],
-                    source: source_of(&rest, k, state, s_len, high, high_indices),
-                });
-            }
-            terms
-        }
-        let mut equations = Vec::with_capacity(s_len);
+        let mut sources = Sources::new(&indices, k);
+        let mut equations = Vec::with_capacity(sources.s_len);
         for c in &indices {
             let lc = sde.generator(c);
             let eq: Vec<(f64, usize)> = lc
                 .terms()
-                .map(|(e, coef)| {
-                    (
-                        coef,
-                        source_of(e, k, &state, s_len, &mut high, &mut high_indices),
-                    )
-                })
+                .map(|(e, coef)| (coef, sources.source_of(e)))
                 .collect();
             equations.push(eq);
         }
         // Cumulant plan.
-        let mut cumulant_plan = Vec::with_capacity(s_len);
+        let mut cumulant_plan = Vec::with_capacity(sources.s_len);
         for c in &indices {
-            let terms = recursion_terms(
-                c,
-                &|d, cp| d != cp,
-                k,
-                &state,
-                s_len,
-                &mut high,
-                &mut high_indices,
-            );
+            let terms = sources.recursion_terms(c, &|d, cp| d != cp);
             cumulant_plan.push(terms);
         }
         // Higher moments: the recursion m(c' + e_i) = Σ_{d ≤ c', |d| < K} B κ(d + e_i) m(c' − d),
         // which may ask for more higher moments; process until closed.
         let mut high_plan: Vec<Vec<Product>> = Vec::new();
         let mut next = 0;
-        while next < high_indices.len() {
-            let c = high_indices[next].clone();
-            let terms = recursion_terms(
-                &c,
-                &|d, _| order(d) < k,
-                k,
-                &state,
-                s_len,
-                &mut high,
-                &mut high_indices,
-            );
+        while next < sources.high_indices.len() {
+            let c = sources.high_indices[next].clone();
+            let terms = sources.recursion_terms(&c, &|d, _| order(d) < k);
             high_plan.push(terms);
             next += 1;
         }
-        // Every higher moment depends only on moments of lower order: evaluate in order of
-        // total order, remapping the sources.
-        let mut by_order: Vec<usize> = (0..high_indices.len()).collect();
-        by_order.sort_by_key(|&h| (order(&high_indices[h]), h));
-        let mut new_of_old = vec![0; high_indices.len()];
-        for (new, &old) in by_order.iter().enumerate() {
-            new_of_old[old] = new;
-        }
-        let remap = |src: usize| {
-            if src > s_len {
-                1 + s_len + new_of_old[src - 1 - s_len]
-            } else {
-                src
-            }
-        };
-        let high_plan: Vec<Vec<Product>> = by_order
-            .iter()
-            .map(|&old| {
-                high_plan[old]
-                    .iter()
-                    .map(|p| Product {
-                        source: remap(p.source),
-                        ..*p
-                    })
-                    .collect()
-            })
-            .collect();
-        let high_indices: Vec<Exponents> = by_order
-            .iter()
-            .map(|&old| high_indices[old].clone())
-            .collect();
-        let equations = equations
-            .into_iter()
-            .map(|eq| eq.into_iter().map(|(c, src)| (c, remap(src))).collect())
-            .collect();
+        let (high_plan, high_indices, equations) =
+            by_total_order(high_plan, sources.high_indices, equations, sources.s_len);
         Ok(Self {
             order: k,
             indices,

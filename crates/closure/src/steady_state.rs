@@ -153,44 +153,58 @@ impl ClosedMomentSystem {
         initial: &[f64],
         options: &SteadyStateOptions,
     ) -> Result<SteadyState, ClosureError> {
-        let n = self.len();
-        for start in std::iter::once(initial).chain(options.extra_starts.iter().map(Vec::as_slice))
-        {
-            if start.len() != n {
-                return Err(ClosureError::Inconsistent(format!(
-                    "{} start moments for {n} equations",
-                    start.len()
-                )));
+        check_steady_options(self.len(), initial, options)?;
+        let transient = self.run_transient(initial, options)?;
+        let TransientEnd {
+            stationary,
+            spread,
+            t_end,
+            mean,
+            recorded,
+        } = transient;
+        let mut notes = Vec::new();
+        let roots = self.roots_from(&mean, options, &mut notes)?;
+        // The stable root nearest where the transient ended.
+        let nearest = roots
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.stable)
+            .min_by(|a, b| distance(&a.1.moments, &mean).total_cmp(&distance(&b.1.moments, &mean)))
+            .map(|(i, _)| i);
+        note_unstable_transient_root(&roots, &mean, &mut notes);
+        let (moments, source) = match nearest {
+            Some(i) => (roots[i].moments.clone(), SteadySource::Root(i)),
+            None if stationary => {
+                notes.push(
+                    "no stable root found; the stationary transient's window mean is returned"
+                        .to_owned(),
+                );
+                (mean.clone(), SteadySource::StationaryTransient)
             }
-        }
-        let o = options;
-        let bad = |name: &'static str, value: f64, allowed: &'static str| {
-            Err(ClosureError::OutOfRange {
-                name,
-                value,
-                allowed,
-            })
+            None => return Err(no_stable_state(&roots, t_end, spread)),
         };
-        if !(o.dt_s.is_finite() && o.dt_s > 0.0) {
-            return bad("dt_s", o.dt_s, "(0, inf) s");
-        }
-        if !(o.window_s.is_finite() && o.window_s >= 10.0 * o.dt_s) {
-            return bad("window_s", o.window_s, "at least 10 dt_s, finite");
-        }
-        if !(o.max_time_s.is_finite() && o.max_time_s >= o.window_s) {
-            return bad(
-                "duration_s (longest transient)",
-                o.max_time_s,
-                "at least window_s, finite",
-            );
-        }
-        if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
-            return bad("tolerance", o.tolerance, "(0, inf)");
-        }
-        // Samples for the window: about 200 per window.
-        let sample_every = ((o.window_s / o.dt_s) / 200.0).round().max(1.0) as usize;
-        let per_window = ((o.window_s / o.dt_s) as usize / sample_every).max(2);
-        let steps = (o.max_time_s / o.dt_s).round() as usize;
+        Ok(SteadyState {
+            moments,
+            source,
+            roots,
+            transient_end_s: t_end,
+            stationary,
+            window_peak_to_peak: spread,
+            window_mean: mean,
+            transient: recorded,
+            notes,
+        })
+    }
+
+    /// RK4 from `initial` until the moving-window stationarity criterion holds or
+    /// `max_time_s` (s) is reached; a blow-up is an error.
+    fn run_transient(
+        &self,
+        initial: &[f64],
+        o: &SteadyStateOptions,
+    ) -> Result<TransientEnd, ClosureError> {
+        let n = self.len();
+        let (sample_every, per_window, steps) = sampling(o);
         let mut ws = self.workspace();
         let mut scratch = Rk4Scratch::new(n);
         let mut x = initial.to_vec();
@@ -242,10 +256,25 @@ impl ClosedMomentSystem {
             spread = peak_to_peak(&window);
             stationary |= spread <= o.tolerance;
         }
-        let mean = window_mean(&window, &x);
-        let mut notes = Vec::new();
+        Ok(TransientEnd {
+            stationary,
+            spread,
+            t_end,
+            mean: window_mean(&window, &x),
+            recorded,
+        })
+    }
+
+    /// Newton from the window mean `mean` and from each extra start: every distinct root
+    /// with its growth rate (1/s) and admissibility; failed starts go to `notes`.
+    fn roots_from(
+        &self,
+        mean: &[f64],
+        o: &SteadyStateOptions,
+        notes: &mut Vec<String>,
+    ) -> Result<Vec<Root>, ClosureError> {
         let mut roots: Vec<Root> = Vec::new();
-        let starts = std::iter::once((RootStart::Transient, mean.clone())).chain(
+        let starts = std::iter::once((RootStart::Transient, mean.to_vec())).chain(
             o.extra_starts
                 .iter()
                 .enumerate()
@@ -272,74 +301,113 @@ impl ClosedMomentSystem {
                 diagnostics,
             });
         }
-        // The stable root nearest where the transient ended.
-        let nearest = roots
-            .iter()
-            .enumerate()
-            .filter(|(_, r)| r.stable)
-            .min_by(|a, b| distance(&a.1.moments, &mean).total_cmp(&distance(&b.1.moments, &mean)))
-            .map(|(i, _)| i);
-        let from_transient = roots.iter().position(|r| r.start == RootStart::Transient);
-        if let Some(i) = from_transient {
-            let r = &roots[i];
-            let far = distance(&r.moments, &mean) > 0.1;
-            if !r.stable && far {
-                notes.push(format!(
-                    "Newton from the transient's end fell to a root {} away from it, which is unstable (growth rate {:.3e} 1/s); it is not the steady state",
-                    fmt_distance(distance(&r.moments, &mean)),
-                    r.largest_growth_rate_per_s
-                ));
-            }
-        }
-        let (moments, source) = match nearest {
-            Some(i) => (roots[i].moments.clone(), SteadySource::Root(i)),
-            None if stationary => {
-                notes.push(
-                    "no stable root found; the stationary transient's window mean is returned"
-                        .to_owned(),
-                );
-                (mean.clone(), SteadySource::StationaryTransient)
-            }
-            None => {
-                let found: Vec<String> = roots
-                    .iter()
-                    .map(|r| {
-                        format!(
-                            "root from {:?}: growth rate {:.3e} 1/s{}",
-                            r.start,
-                            r.largest_growth_rate_per_s,
-                            if r.diagnostics.covariance_not_psd
-                                || !r.diagnostics.negative_variances.is_empty()
-                            {
-                                ", inadmissible moments"
-                            } else {
-                                ""
-                            }
-                        )
-                    })
-                    .collect();
-                return Err(ClosureError::NoStableState(format!(
-                    "the transient is not stationary after {t_end} s (peak-to-peak {spread:.2e} over the last window) and {}",
-                    if found.is_empty() {
-                        "Newton found no root".to_owned()
-                    } else {
-                        found.join("; ")
-                    }
-                )));
-            }
-        };
-        Ok(SteadyState {
-            moments,
-            source,
-            roots,
-            transient_end_s: t_end,
-            stationary,
-            window_peak_to_peak: spread,
-            window_mean: mean,
-            transient: recorded,
-            notes,
-        })
+        Ok(roots)
     }
+}
+
+/// How the transient ended: the stationarity verdict, the last window's relative
+/// peak-to-peak, the end time (s), the window mean and the recorded samples.
+struct TransientEnd {
+    stationary: bool,
+    spread: f64,
+    t_end: f64,
+    mean: Vec<f64>,
+    recorded: Option<(Vec<f64>, Vec<Vec<f64>>)>,
+}
+
+/// The transient's sampling: steps between window samples (about 200 per window), samples
+/// per window, and steps in the longest transient.
+fn sampling(o: &SteadyStateOptions) -> (usize, usize, usize) {
+    let sample_every = ((o.window_s / o.dt_s) / 200.0).round().max(1.0) as usize;
+    let per_window = ((o.window_s / o.dt_s) as usize / sample_every).max(2);
+    let steps = (o.max_time_s / o.dt_s).round() as usize;
+    (sample_every, per_window, steps)
+}
+
+/// Checks the starts' lengths against `n` equations and the options' ranges.
+fn check_steady_options(
+    n: usize,
+    initial: &[f64],
+    o: &SteadyStateOptions,
+) -> Result<(), ClosureError> {
+    for start in std::iter::once(initial).chain(o.extra_starts.iter().map(Vec::as_slice)) {
+        if start.len() != n {
+            return Err(ClosureError::Inconsistent(format!(
+                "{} start moments for {n} equations",
+                start.len()
+            )));
+        }
+    }
+    let bad = |name: &'static str, value: f64, allowed: &'static str| {
+        Err(ClosureError::OutOfRange {
+            name,
+            value,
+            allowed,
+        })
+    };
+    if !(o.dt_s.is_finite() && o.dt_s > 0.0) {
+        return bad("dt_s", o.dt_s, "(0, inf) s");
+    }
+    if !(o.window_s.is_finite() && o.window_s >= 10.0 * o.dt_s) {
+        return bad("window_s", o.window_s, "at least 10 dt_s, finite");
+    }
+    if !(o.max_time_s.is_finite() && o.max_time_s >= o.window_s) {
+        return bad(
+            "duration_s (longest transient)",
+            o.max_time_s,
+            "at least window_s, finite",
+        );
+    }
+    if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
+        return bad("tolerance", o.tolerance, "(0, inf)");
+    }
+    Ok(())
+}
+
+/// Notes when Newton from the transient's end fell to an unstable root far (> 10 %
+/// relative) from the window mean `mean`.
+fn note_unstable_transient_root(roots: &[Root], mean: &[f64], notes: &mut Vec<String>) {
+    let from_transient = roots.iter().position(|r| r.start == RootStart::Transient);
+    if let Some(i) = from_transient {
+        let r = &roots[i];
+        let far = distance(&r.moments, mean) > 0.1;
+        if !r.stable && far {
+            notes.push(format!(
+                "Newton from the transient's end fell to a root {} away from it, which is unstable (growth rate {:.3e} 1/s); it is not the steady state",
+                fmt_distance(distance(&r.moments, mean)),
+                r.largest_growth_rate_per_s
+            ));
+        }
+    }
+}
+
+/// The error when no root is stable and the transient (ended at `t_end` s with relative
+/// peak-to-peak `spread`) is not stationary, listing every root found.
+fn no_stable_state(roots: &[Root], t_end: f64, spread: f64) -> ClosureError {
+    let found: Vec<String> = roots
+        .iter()
+        .map(|r| {
+            format!(
+                "root from {:?}: growth rate {:.3e} 1/s{}",
+                r.start,
+                r.largest_growth_rate_per_s,
+                if r.diagnostics.covariance_not_psd || !r.diagnostics.negative_variances.is_empty()
+                {
+                    ", inadmissible moments"
+                } else {
+                    ""
+                }
+            )
+        })
+        .collect();
+    ClosureError::NoStableState(format!(
+        "the transient is not stationary after {t_end} s (peak-to-peak {spread:.2e} over the last window) and {}",
+        if found.is_empty() {
+            "Newton found no root".to_owned()
+        } else {
+            found.join("; ")
+        }
+    ))
 }
 
 /// Relative distance |a − b| / (1 + |b|), Euclidean.
@@ -354,10 +422,12 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
     d / (1e-12 + s)
 }
 
+/// A relative distance as a percentage, for notes.
 fn fmt_distance(d: f64) -> String {
     format!("{:.0} % (relative)", 100.0 * d)
 }
 
+/// The mean of the window's states (`last` when the window is empty).
 fn window_mean(window: &VecDeque<Vec<f64>>, last: &[f64]) -> Vec<f64> {
     if window.is_empty() {
         return last.to_vec();

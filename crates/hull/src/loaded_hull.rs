@@ -268,53 +268,23 @@ impl<H: Hydrostatics> LoadedHull<H> {
         wave: Option<RegularWave>,
         start: (f64, f64),
     ) -> Result<(FreeSurface, Immersion), HullError> {
-        let target = self.calm.volume_m3;
-        let lcg = self.calm.lcb_m;
         let (x0, x1) = self.hull.x_extent_m();
-        let length = x1 - x0;
-        let residual = |z0: f64, th: f64| -> ([f64; 2], Immersion, FreeSurface) {
-            let w = FreeSurface {
-                heel_rad,
-                zeta0_m: z0,
-                trim_rad: th,
-                x_ref_m: lcg,
-                wave,
-            };
-            let im = self.hull.immersion(&w);
-            (
-                [
-                    (im.volume_m3 - target) / target,
-                    (im.moment_x_m4 - lcg * im.volume_m3) / (target * length),
-                ],
-                im,
-                w,
-            )
+        let eq = Equilibrium {
+            hull: &self.hull,
+            heel_rad,
+            wave,
+            target: self.calm.volume_m3,
+            lcg: self.calm.lcb_m,
+            length: x1 - x0,
         };
         let (mut z0, mut th) = start;
-        let (mut r, mut im, mut w) = residual(z0, th);
+        let (mut r, mut im, mut w) = eq.residual(z0, th);
         for _ in 0..60 {
             let norm = r[0].hypot(r[1]);
             if norm < 1e-11 {
                 return Ok((w, im));
             }
-            let j = match im.jacobian {
-                Some(d) => [
-                    [d[0][0] / target, d[0][1] / target],
-                    [
-                        (d[1][0] - lcg * d[0][0]) / (target * length),
-                        (d[1][1] - lcg * d[0][1]) / (target * length),
-                    ],
-                ],
-                None => {
-                    let (dz, dt) = (1e-4, 1e-7);
-                    let (rz, _, _) = residual(z0 + dz, th);
-                    let (rt, _, _) = residual(z0, th + dt);
-                    [
-                        [(rz[0] - r[0]) / dz, (rt[0] - r[0]) / dt],
-                        [(rz[1] - r[1]) / dz, (rt[1] - r[1]) / dt],
-                    ]
-                }
-            };
+            let j = eq.jacobian(&im, r, z0, th);
             let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
             if !(det.abs() > 0.0) || !det.is_finite() {
                 return Err(HullError::NoEquilibrium {
@@ -327,7 +297,7 @@ impl<H: Hydrostatics> LoadedHull<H> {
             // Backtracking: halve the step until the residual falls.
             let mut lambda = 1.0;
             loop {
-                let (rn, imn, wn) = residual(z0 + lambda * sz, th + lambda * st);
+                let (rn, imn, wn) = eq.residual(z0 + lambda * sz, th + lambda * st);
                 if rn[0].hypot(rn[1]) < norm || lambda < 1e-4 {
                     z0 += lambda * sz;
                     th += lambda * st;
@@ -461,5 +431,65 @@ impl<H: Hydrostatics> LoadedHull<H> {
                 Ok((a, self.gm_m(Some(&wave))? - calm))
             })
             .collect()
+    }
+}
+
+/// The floating-position problem of [`LoadedHull`]'s Newton solve: at heel `heel_rad` in
+/// `wave`, the displacement `target` (m³) with its centre at `lcg` (m), moments scaled by
+/// the hull's `length` (m).
+struct Equilibrium<'a, H> {
+    hull: &'a H,
+    heel_rad: f64,
+    wave: Option<RegularWave>,
+    target: f64,
+    lcg: f64,
+    length: f64,
+}
+
+impl<H: Hydrostatics> Equilibrium<'_, H> {
+    /// The scaled residuals (volume, longitudinal moment) at sinkage `z0` (m at the LCG) and
+    /// trim `th` (rad), with the immersion and the free surface there.
+    fn residual(&self, z0: f64, th: f64) -> ([f64; 2], Immersion, FreeSurface) {
+        let (target, lcg, length) = (self.target, self.lcg, self.length);
+        let w = FreeSurface {
+            heel_rad: self.heel_rad,
+            zeta0_m: z0,
+            trim_rad: th,
+            x_ref_m: lcg,
+            wave: self.wave,
+        };
+        let im = self.hull.immersion(&w);
+        (
+            [
+                (im.volume_m3 - target) / target,
+                (im.moment_x_m4 - lcg * im.volume_m3) / (target * length),
+            ],
+            im,
+            w,
+        )
+    }
+
+    /// The residuals' Jacobian in (z0, th) at residual `r`: from the immersion's own
+    /// derivatives when it has them, else by forward differences (10⁻⁴ m, 10⁻⁷ rad).
+    fn jacobian(&self, im: &Immersion, r: [f64; 2], z0: f64, th: f64) -> [[f64; 2]; 2] {
+        let (target, lcg, length) = (self.target, self.lcg, self.length);
+        match im.jacobian {
+            Some(d) => [
+                [d[0][0] / target, d[0][1] / target],
+                [
+                    (d[1][0] - lcg * d[0][0]) / (target * length),
+                    (d[1][1] - lcg * d[0][1]) / (target * length),
+                ],
+            ],
+            None => {
+                let (dz, dt) = (1e-4, 1e-7);
+                let (rz, _, _) = self.residual(z0 + dz, th);
+                let (rt, _, _) = self.residual(z0, th + dt);
+                [
+                    [(rz[0] - r[0]) / dz, (rt[0] - r[0]) / dt],
+                    [(rz[1] - r[1]) / dz, (rt[1] - r[1]) / dt],
+                ]
+            }
+        }
     }
 }

@@ -147,20 +147,7 @@ impl DormandPrince {
         events: &[EventFn<'_, N>],
         keep_dense: bool,
     ) -> Result<DpSolution<N>, IntegrateError> {
-        check_step("rel_tol", self.rel_tol)?;
-        check_step("abs_tol", self.abs_tol)?;
-        if !(t_end_s > t0_s && t_end_s.is_finite() && t0_s.is_finite()) {
-            return Err(IntegrateError::OutOfRange {
-                name: "t_end_s",
-                value: t_end_s,
-                allowed: "finite and > t0_s",
-            });
-        }
-        let max_step = if self.max_step_s.is_nan() {
-            f64::INFINITY
-        } else {
-            self.max_step_s
-        };
+        let max_step = self.check(t0_s, t_end_s)?;
         let (mut t, mut x) = (t0_s, x0);
         let mut f = system.rhs(t, &x);
         let mut h = (0.01 * (t_end_s - t0_s)).min(max_step);
@@ -186,65 +173,19 @@ impl DormandPrince {
             if h <= 1e-14 * t.abs().max(1.0) {
                 return Err(IntegrateError::StepSizeUnderflow { t_s: t, step_s: h });
             }
-            let mut k = [[0.0; N]; 7];
-            k[0] = f;
-            for s in 1..7 {
-                let xs: [f64; N] = std::array::from_fn(|i| {
-                    x[i] + h * (0..s).map(|j| A[s][j] * k[j][i]).sum::<f64>()
-                });
-                k[s] = system.rhs(t + C[s] * h, &xs);
-            }
-            let x_new: [f64; N] =
-                std::array::from_fn(|i| x[i] + h * (0..6).map(|j| A[6][j] * k[j][i]).sum::<f64>());
-            let err = (0..N)
-                .map(|i| {
-                    let e = h * (0..7).map(|j| E[j] * k[j][i]).sum::<f64>();
-                    let scale = self.abs_tol + self.rel_tol * x[i].abs().max(x_new[i].abs());
-                    (e / scale).powi(2)
-                })
-                .sum::<f64>()
-                / N.max(1) as f64;
-            let err = err.sqrt();
-            if !err.is_finite() || !all_finite(&x_new) {
-                h *= 0.2;
-                solution.rejected += 1;
-                if !all_finite(&x) {
-                    return Err(IntegrateError::NonFiniteState { t_s: t });
+            let (step, factor) = match self.trial(system, t, &x, f, h)? {
+                Trial::Rejected(next_h) => {
+                    h = next_h;
+                    solution.rejected += 1;
+                    continue;
                 }
-                continue;
-            }
-            let factor = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                Trial::Accepted(step, factor) => (step, factor),
             };
-            if err > 1.0 {
-                h *= factor.min(1.0);
-                solution.rejected += 1;
-                continue;
-            }
-            let f_new = k[6];
-            let step = DenseStep {
-                t0_s: t,
-                h_s: h,
-                x0: x,
-                x1: x_new,
-                f0: f,
-                f1: f_new,
-            };
+            let (x_new, f_new) = (step.x1, step.f1);
             solution.accepted += 1;
             // Events: a sign change over the step is located on the dense output.
             let g_new: Vec<f64> = events.iter().map(|e| e(t + h, &x_new)).collect();
-            let mut first: Option<(usize, f64)> = None;
-            for (i, e) in events.iter().enumerate() {
-                if g[i] == 0.0 || g[i].signum() == g_new[i].signum() && g_new[i] != 0.0 {
-                    continue;
-                }
-                let te = locate(|s| e(s, &step.eval(s)), t, t + h, g[i]);
-                if first.is_none_or(|(_, tf)| te < tf) {
-                    first = Some((i, te));
-                }
-            }
+            let first = first_event(events, &g, &g_new, &step);
             if keep_dense {
                 solution.dense.push(step);
             }
@@ -264,6 +205,133 @@ impl DormandPrince {
         solution.x = x;
         Ok(solution)
     }
+
+    /// One attempted step of size `h` (s) from (`t`, `x`) with slope `f`: rejected with the
+    /// step to retry, or accepted with its dense step and the factor for the next step size.
+    fn trial<S: OdeSystem<N> + ?Sized, const N: usize>(
+        &self,
+        system: &S,
+        t: f64,
+        x: &[f64; N],
+        f: [f64; N],
+        h: f64,
+    ) -> Result<Trial<N>, IntegrateError> {
+        let (k, x_new) = stages(system, t, x, f, h);
+        let err = self.error_norm(h, &k, x, &x_new);
+        if !err.is_finite() || !all_finite(&x_new) {
+            if !all_finite(x) {
+                return Err(IntegrateError::NonFiniteState { t_s: t });
+            }
+            return Ok(Trial::Rejected(h * 0.2));
+        }
+        let factor = if err == 0.0 {
+            5.0
+        } else {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+        };
+        if err > 1.0 {
+            return Ok(Trial::Rejected(h * factor.min(1.0)));
+        }
+        let step = DenseStep {
+            t0_s: t,
+            h_s: h,
+            x0: *x,
+            x1: x_new,
+            f0: f,
+            f1: k[6],
+        };
+        Ok(Trial::Accepted(step, factor))
+    }
+
+    /// Checks the tolerances and that `t_end_s` > `t0_s` (s, both finite); returns the largest
+    /// step, s (infinite when `max_step_s` is NaN).
+    fn check(&self, t0_s: f64, t_end_s: f64) -> Result<f64, IntegrateError> {
+        check_step("rel_tol", self.rel_tol)?;
+        check_step("abs_tol", self.abs_tol)?;
+        if !(t_end_s > t0_s && t_end_s.is_finite() && t0_s.is_finite()) {
+            return Err(IntegrateError::OutOfRange {
+                name: "t_end_s",
+                value: t_end_s,
+                allowed: "finite and > t0_s",
+            });
+        }
+        Ok(if self.max_step_s.is_nan() {
+            f64::INFINITY
+        } else {
+            self.max_step_s
+        })
+    }
+
+    /// The RMS over components of the step's error estimate scaled by
+    /// abs_tol + rel_tol max(|x|, |x_new|) (dimensionless; ≤ 1 accepts the step).
+    fn error_norm<const N: usize>(
+        &self,
+        h: f64,
+        k: &[[f64; N]; 7],
+        x: &[f64; N],
+        x_new: &[f64; N],
+    ) -> f64 {
+        let err = (0..N)
+            .map(|i| {
+                let e = h * (0..7).map(|j| E[j] * k[j][i]).sum::<f64>();
+                let scale = self.abs_tol + self.rel_tol * x[i].abs().max(x_new[i].abs());
+                (e / scale).powi(2)
+            })
+            .sum::<f64>()
+            / N.max(1) as f64;
+        err.sqrt()
+    }
+}
+
+/// What became of one attempted step.
+enum Trial<const N: usize> {
+    /// Rejected: retry with this step, s.
+    Rejected(f64),
+    /// Accepted: the step and the factor for the next step size.
+    Accepted(DenseStep<N>, f64),
+}
+
+/// The seven stage slopes of one step of size `h` (s) from (`t`, `x`) with slope `f` there,
+/// and the fifth-order solution at t + h.
+fn stages<S: OdeSystem<N> + ?Sized, const N: usize>(
+    system: &S,
+    t: f64,
+    x: &[f64; N],
+    f: [f64; N],
+    h: f64,
+) -> ([[f64; N]; 7], [f64; N]) {
+    let mut k = [[0.0; N]; 7];
+    k[0] = f;
+    for s in 1..7 {
+        let xs: [f64; N] =
+            std::array::from_fn(|i| x[i] + h * (0..s).map(|j| A[s][j] * k[j][i]).sum::<f64>());
+        k[s] = system.rhs(t + C[s] * h, &xs);
+    }
+    let x_new: [f64; N] =
+        std::array::from_fn(|i| x[i] + h * (0..6).map(|j| A[6][j] * k[j][i]).sum::<f64>());
+    (k, x_new)
+}
+
+/// The earliest sign change of any event over `step` (event values `g` at its start and
+/// `g_new` at its end): the event's index and its time, s.
+fn first_event<const N: usize>(
+    events: &[EventFn<'_, N>],
+    g: &[f64],
+    g_new: &[f64],
+    step: &DenseStep<N>,
+) -> Option<(usize, f64)> {
+    let (t, h) = (step.t0_s, step.h_s);
+    let mut first: Option<(usize, f64)> = None;
+    for (i, e) in events.iter().enumerate() {
+        if g[i] == 0.0 || g[i].signum() == g_new[i].signum() && g_new[i] != 0.0 {
+            continue;
+        }
+        let te = locate(|s| e(s, &step.eval(s)), t, t + h, g[i]);
+        if first.is_none_or(|(_, tf)| te < tf) {
+            first = Some((i, te));
+        }
+    }
+    first
 }
 
 /// The first root of `g` in (a, b] given g(a) = `ga`, by the Illinois method.

@@ -325,6 +325,8 @@ fn gk15<G: Fn(f64, f64) -> f64>(
 
 const MAX_EVALUATIONS: usize = 2_000_000;
 
+/// Adaptive Gauss–Kronrod on the pieces `maps` (each over s in [0, 1]): the worst piece is
+/// bisected until the summed error meets the tolerance or round-off limits it.
 fn adaptive<G: Fn(f64, f64) -> f64>(
     g: &G,
     maps: &[Map],
@@ -332,25 +334,10 @@ fn adaptive<G: Fn(f64, f64) -> f64>(
     abs_tol: f64,
 ) -> Result<Integral, NumericError> {
     let mut heap = BinaryHeap::new();
-    let mut evaluations = 0;
-    let (mut total, mut total_error, mut total_floor) = (0.0, 0.0, 0.0);
+    let (mut total, mut total_error, mut total_floor) = first_panels(g, maps, &mut heap)?;
+    let mut evaluations = 15 * maps.len();
     // Pieces too small to split further: their error is final.
     let mut frozen_error = 0.0;
-    for (i, &map) in maps.iter().enumerate() {
-        let (value, error, floor) = gk15(g, map, 0.0, 1.0)?;
-        evaluations += 15;
-        total += value;
-        total_error += error;
-        total_floor += floor;
-        heap.push(Piece {
-            map: i,
-            s0: 0.0,
-            s1: 1.0,
-            value,
-            error,
-            floor,
-        });
-    }
     loop {
         // Converged, or limited by round-off that no subdivision can remove.
         let allowed = (rel_tol * total.abs())
@@ -378,28 +365,11 @@ fn adaptive<G: Fn(f64, f64) -> f64>(
             }
             continue;
         }
-        let (v1, e1, f1) = gk15(g, maps[worst.map], worst.s0, mid)?;
-        let (v2, e2, f2) = gk15(g, maps[worst.map], mid, worst.s1)?;
+        let [dv, de, df] = bisect(g, maps[worst.map], &worst, mid, &mut heap)?;
         evaluations += 30;
-        total += v1 + v2 - worst.value;
-        total_error += e1 + e2 - worst.error;
-        total_floor += f1 + f2 - worst.floor;
-        heap.push(Piece {
-            map: worst.map,
-            s0: worst.s0,
-            s1: mid,
-            value: v1,
-            error: e1,
-            floor: f1,
-        });
-        heap.push(Piece {
-            map: worst.map,
-            s0: mid,
-            s1: worst.s1,
-            value: v2,
-            error: e2,
-            floor: f2,
-        });
+        total += dv;
+        total_error += de;
+        total_floor += df;
     }
     Err(NumericError::QuadratureNotConverged {
         tolerance: rel_tol,
@@ -407,6 +377,65 @@ fn adaptive<G: Fn(f64, f64) -> f64>(
         error_estimate: total_error,
         evaluations,
     })
+}
+
+/// One GK15 panel on each of `maps` over s in [0, 1], pushed onto `heap`: the summed
+/// (value, error, round-off floor).
+fn first_panels<G: Fn(f64, f64) -> f64>(
+    g: &G,
+    maps: &[Map],
+    heap: &mut BinaryHeap<Piece>,
+) -> Result<(f64, f64, f64), NumericError> {
+    let (mut total, mut total_error, mut total_floor) = (0.0, 0.0, 0.0);
+    for (i, &map) in maps.iter().enumerate() {
+        let (value, error, floor) = gk15(g, map, 0.0, 1.0)?;
+        total += value;
+        total_error += error;
+        total_floor += floor;
+        heap.push(Piece {
+            map: i,
+            s0: 0.0,
+            s1: 1.0,
+            value,
+            error,
+            floor,
+        });
+    }
+    Ok((total, total_error, total_floor))
+}
+
+/// Splits `worst` (on `map`) at `mid` into two GK15 panels pushed onto `heap`: the change
+/// in (value, error, round-off floor), each the halves' sum minus the whole's.
+fn bisect<G: Fn(f64, f64) -> f64>(
+    g: &G,
+    map: Map,
+    worst: &Piece,
+    mid: f64,
+    heap: &mut BinaryHeap<Piece>,
+) -> Result<[f64; 3], NumericError> {
+    let (v1, e1, f1) = gk15(g, map, worst.s0, mid)?;
+    let (v2, e2, f2) = gk15(g, map, mid, worst.s1)?;
+    heap.push(Piece {
+        map: worst.map,
+        s0: worst.s0,
+        s1: mid,
+        value: v1,
+        error: e1,
+        floor: f1,
+    });
+    heap.push(Piece {
+        map: worst.map,
+        s0: mid,
+        s1: worst.s1,
+        value: v2,
+        error: e2,
+        floor: f2,
+    });
+    Ok([
+        v1 + v2 - worst.value,
+        e1 + e2 - worst.error,
+        f1 + f2 - worst.floor,
+    ])
 }
 
 #[cfg(test)]

@@ -104,87 +104,92 @@ impl ExtremeFit {
             });
         }
         match model {
-            ExtremeModel::Gev | ExtremeModel::Gumbel => {
-                if data.len() < 10 {
-                    return Err(RiskError::TooFewData {
-                        what: "block maxima",
-                        needed: 10,
-                        got: data.len(),
-                    });
-                }
-                let n = data.len() as f64;
-                let mean = data.iter().sum::<f64>() / n;
-                let sd = (data.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
-                check_spread("block maxima", sd, mean)?;
-                let sigma0 = sd * 6f64.sqrt() / std::f64::consts::PI;
-                let mu0 = mean - 0.5772 * sigma0;
-                if model == ExtremeModel::Gumbel {
-                    let f = |p: &[f64]| gev_nll(data, p[0], p[1].exp(), 0.0);
-                    let p = minimise(&f, &[mu0, sigma0.ln()], &[0.1 * sd, 0.1], 2000)?;
-                    let g = |q: &[f64]| gev_nll(data, q[0], q[1], 0.0);
-                    return Self::finish(
-                        model,
-                        p[0],
-                        p[1].exp(),
-                        0.0,
-                        &g,
-                        &[p[0], p[1].exp()],
-                        data.len(),
-                        1.0,
-                        -f(&p),
-                    );
-                }
-                let f = |p: &[f64]| gev_nll(data, p[0], p[1].exp(), p[2]);
-                let p = minimise(&f, &[mu0, sigma0.ln(), 0.05], &[0.1 * sd, 0.1, 0.05], 4000)?;
-                let g = |q: &[f64]| gev_nll(data, q[0], q[1], q[2]);
-                Self::finish(
-                    model,
-                    p[0],
-                    p[1].exp(),
-                    p[2],
-                    &g,
-                    &[p[0], p[1].exp(), p[2]],
-                    data.len(),
-                    1.0,
-                    -f(&p),
-                )
-            }
-            ExtremeModel::Gpd => {
-                let u = threshold.ok_or(RiskError::OutOfRange {
-                    name: "threshold",
-                    value: f64::NAN,
-                    allowed: "a finite threshold for GPD",
-                })?;
-                let y: Vec<f64> = data.iter().filter(|v| **v > u).map(|v| v - u).collect();
-                if y.len() < 10 {
-                    return Err(RiskError::TooFewData {
-                        what: "excesses over the threshold",
-                        needed: 10,
-                        got: y.len(),
-                    });
-                }
-                let mean = y.iter().sum::<f64>() / y.len() as f64;
-                let sd = (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
-                    / (y.len() as f64 - 1.0))
-                    .sqrt();
-                check_spread("excesses over the threshold", sd, mean)?;
-                let f = |p: &[f64]| gpd_nll(&y, p[0].exp(), p[1]);
-                let p = minimise(&f, &[mean.ln(), 0.05], &[0.1, 0.05], 4000)?;
-                let g = |q: &[f64]| gpd_nll(&y, q[0], q[1]);
-                let frac = y.len() as f64 / data.len() as f64;
-                Self::finish(
-                    model,
-                    u,
-                    p[0].exp(),
-                    p[1],
-                    &g,
-                    &[p[0].exp(), p[1]],
-                    y.len(),
-                    frac,
-                    -f(&p),
-                )
-            }
+            ExtremeModel::Gev | ExtremeModel::Gumbel => Self::fit_block_maxima(model, data),
+            ExtremeModel::Gpd => Self::fit_gpd(data, threshold),
         }
+    }
+
+    /// GEV or Gumbel (`model`) by maximum likelihood on the block maxima `data` (finite).
+    fn fit_block_maxima(model: ExtremeModel, data: &[f64]) -> Result<Self, RiskError> {
+        if data.len() < 10 {
+            return Err(RiskError::TooFewData {
+                what: "block maxima",
+                needed: 10,
+                got: data.len(),
+            });
+        }
+        let n = data.len() as f64;
+        let mean = data.iter().sum::<f64>() / n;
+        let sd = (data.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        check_spread("block maxima", sd, mean)?;
+        let sigma0 = sd * 6f64.sqrt() / std::f64::consts::PI;
+        let mu0 = mean - 0.5772 * sigma0;
+        if model == ExtremeModel::Gumbel {
+            let f = |p: &[f64]| gev_nll(data, p[0], p[1].exp(), 0.0);
+            let p = minimise(&f, &[mu0, sigma0.ln()], &[0.1 * sd, 0.1], 2000)?;
+            let g = |q: &[f64]| gev_nll(data, q[0], q[1], 0.0);
+            return Self::finish(
+                model,
+                p[0],
+                p[1].exp(),
+                0.0,
+                &g,
+                &[p[0], p[1].exp()],
+                data.len(),
+                1.0,
+                -f(&p),
+            );
+        }
+        let f = |p: &[f64]| gev_nll(data, p[0], p[1].exp(), p[2]);
+        let p = minimise(&f, &[mu0, sigma0.ln(), 0.05], &[0.1 * sd, 0.1, 0.05], 4000)?;
+        let g = |q: &[f64]| gev_nll(data, q[0], q[1], q[2]);
+        Self::finish(
+            model,
+            p[0],
+            p[1].exp(),
+            p[2],
+            &g,
+            &[p[0], p[1].exp(), p[2]],
+            data.len(),
+            1.0,
+            -f(&p),
+        )
+    }
+
+    /// GPD by maximum likelihood on the excesses of `data` (finite) over `threshold`.
+    fn fit_gpd(data: &[f64], threshold: Option<f64>) -> Result<Self, RiskError> {
+        let u = threshold.ok_or(RiskError::OutOfRange {
+            name: "threshold",
+            value: f64::NAN,
+            allowed: "a finite threshold for GPD",
+        })?;
+        let y: Vec<f64> = data.iter().filter(|v| **v > u).map(|v| v - u).collect();
+        if y.len() < 10 {
+            return Err(RiskError::TooFewData {
+                what: "excesses over the threshold",
+                needed: 10,
+                got: y.len(),
+            });
+        }
+        let mean = y.iter().sum::<f64>() / y.len() as f64;
+        let sd =
+            (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (y.len() as f64 - 1.0)).sqrt();
+        check_spread("excesses over the threshold", sd, mean)?;
+        let f = |p: &[f64]| gpd_nll(&y, p[0].exp(), p[1]);
+        let p = minimise(&f, &[mean.ln(), 0.05], &[0.1, 0.05], 4000)?;
+        let g = |q: &[f64]| gpd_nll(&y, q[0], q[1]);
+        let frac = y.len() as f64 / data.len() as f64;
+        Self::finish(
+            ExtremeModel::Gpd,
+            u,
+            p[0].exp(),
+            p[1],
+            &g,
+            &[p[0].exp(), p[1]],
+            y.len(),
+            frac,
+            -f(&p),
+        )
     }
 
     #[allow(clippy::too_many_arguments)]

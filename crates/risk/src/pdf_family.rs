@@ -107,38 +107,8 @@ impl FittedPdf {
         weights: &[f64],
         kind: FitObjective,
     ) -> Result<Self, RiskError> {
-        if moments.len() < 2 {
-            return Err(RiskError::TooFewData {
-                what: "moments",
-                needed: 2,
-                got: moments.len(),
-            });
-        }
-        if moments.len() > 6
-            || weights.len() != moments.len()
-            || moments.iter().chain(weights).any(|v| !v.is_finite())
-        {
-            return Err(RiskError::OutOfRange {
-                name: "moments/weights",
-                value: moments.len() as f64,
-                allowed: "2 to 6 finite moments with one finite weight each",
-            });
-        }
+        check_moments(moments, weights)?;
         let m2 = moments[1];
-        if !(m2 > moments[0] * moments[0]) {
-            return Err(RiskError::OutOfRange {
-                name: "E[X^2]",
-                value: m2,
-                allowed: "> E[X]^2 (a positive variance)",
-            });
-        }
-        if moments.len() >= 4 && moments[3] < m2 * m2 {
-            return Err(RiskError::OutOfRange {
-                name: "E[X^4]",
-                value: moments[3],
-                allowed: ">= E[X^2]^2",
-            });
-        }
         let s = m2.sqrt();
         // p2's raw J_n is s^n times the standardised one.
         let weights: Vec<f64> = weights
@@ -149,69 +119,18 @@ impl FittedPdf {
                 FitObjective::Standardised => *w,
             })
             .collect();
-        let weights = weights.as_slice();
         let target: Vec<f64> = moments
             .iter()
             .enumerate()
             .map(|(i, m)| m / s.powi(i as i32 + 1))
             .collect();
-        let objective = |theta: &[f64]| -> f64 {
-            let d = [theta[0], theta[1], theta[2], theta[3].exp()];
-            let m = standard_moments(family, &d);
-            if !(m[0] > 0.0 && m[0].is_finite()) {
-                return f64::INFINITY;
-            }
-            target
-                .iter()
-                .zip(weights)
-                .enumerate()
-                .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t).abs())
-                .sum()
+        let problem = Standardised {
+            family,
+            target: &target,
+            weights: &weights,
         };
-        // Start from the standard Gaussian: d2 = ½ and a small quartic term.
-        // Nelder–Mead restarted from its own best point until it stops improving: the
-        // |J| objective is not smooth and one simplex often stalls.
-        let mut theta = vec![0.0, 0.5, 0.0, (1e-3f64).ln()];
-        let mut value = objective(&theta);
-        for _ in 0..8 {
-            let next = minimise(&objective, &theta, &[0.1, 0.1, 0.05, 0.5], 3000)?;
-            let v = objective(&next);
-            let improved = v < value * (1.0 - 1e-6);
-            if v < value {
-                theta = next;
-                value = v;
-            }
-            if !improved {
-                break;
-            }
-        }
-        // Polish: Levenberg–Marquardt on the residuals J_n (smooth, unlike |J_n|); kept only if
-        // it scores better on p2's objective.
-        let residuals = |th: &[f64]| -> Option<Vec<f64>> {
-            let d = [th[0], th[1], th[2], th[3].exp()];
-            let m = standard_moments(family, &d);
-            (m[0] > 0.0 && m[0].is_finite()).then(|| {
-                target
-                    .iter()
-                    .zip(weights)
-                    .enumerate()
-                    .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t))
-                    .collect()
-            })
-        };
-        // From the Nelder–Mead point and from Gaussian starts shifted towards the skewness.
-        let skew = target.get(2).copied().unwrap_or(0.0);
-        for start in [
-            theta.clone(),
-            vec![0.0, 0.5, 0.0, (1e-3f64).ln()],
-            vec![-0.5 * skew, 0.5, 0.1 * skew, (0.05f64).ln()],
-        ] {
-            let polished = levenberg_marquardt(&residuals, start);
-            if objective(&polished) < objective(&theta) {
-                theta = polished;
-            }
-        }
-        let best = objective(&theta);
+        let theta = problem.search()?;
+        let best = problem.objective(&theta);
         if !best.is_finite() {
             return Err(RiskError::Fit(format!(
                 "no density of this family matches these moments (objective {best:e})"
@@ -284,4 +203,119 @@ fn levenberg_marquardt(r: &dyn Fn(&[f64]) -> Option<Vec<f64>>, theta: Vec<f64>) 
         },
     };
     lm.minimise(&mut |th| r(th), theta).theta
+}
+
+/// Checks the moments and weights of [`FittedPdf::fit_with`]: 2 to 6 finite moments with a
+/// finite weight each, a positive variance and E\[X⁴\] ≥ E\[X²\]².
+fn check_moments(moments: &[f64], weights: &[f64]) -> Result<(), RiskError> {
+    if moments.len() < 2 {
+        return Err(RiskError::TooFewData {
+            what: "moments",
+            needed: 2,
+            got: moments.len(),
+        });
+    }
+    if moments.len() > 6
+        || weights.len() != moments.len()
+        || moments.iter().chain(weights).any(|v| !v.is_finite())
+    {
+        return Err(RiskError::OutOfRange {
+            name: "moments/weights",
+            value: moments.len() as f64,
+            allowed: "2 to 6 finite moments with one finite weight each",
+        });
+    }
+    let m2 = moments[1];
+    if !(m2 > moments[0] * moments[0]) {
+        return Err(RiskError::OutOfRange {
+            name: "E[X^2]",
+            value: m2,
+            allowed: "> E[X]^2 (a positive variance)",
+        });
+    }
+    if moments.len() >= 4 && moments[3] < m2 * m2 {
+        return Err(RiskError::OutOfRange {
+            name: "E[X^4]",
+            value: moments[3],
+            allowed: ">= E[X^2]^2",
+        });
+    }
+    Ok(())
+}
+
+/// The fit in the standardised variable: the family, the standardised target moments and
+/// the weights of their J_n; θ = (d1, d2, d3, ln d4).
+struct Standardised<'a> {
+    family: PdfFamily,
+    target: &'a [f64],
+    weights: &'a [f64],
+}
+
+impl Standardised<'_> {
+    /// p2's objective Σ w_n |J_n| at θ (infinite when the density is not integrable).
+    fn objective(&self, theta: &[f64]) -> f64 {
+        let d = [theta[0], theta[1], theta[2], theta[3].exp()];
+        let m = standard_moments(self.family, &d);
+        if !(m[0] > 0.0 && m[0].is_finite()) {
+            return f64::INFINITY;
+        }
+        self.target
+            .iter()
+            .zip(self.weights)
+            .enumerate()
+            .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t).abs())
+            .sum()
+    }
+
+    /// The weighted residuals w_n J_n at θ (`None` when the density is not integrable).
+    fn residuals(&self, th: &[f64]) -> Option<Vec<f64>> {
+        let d = [th[0], th[1], th[2], th[3].exp()];
+        let m = standard_moments(self.family, &d);
+        (m[0] > 0.0 && m[0].is_finite()).then(|| {
+            self.target
+                .iter()
+                .zip(self.weights)
+                .enumerate()
+                .map(|(i, (t, w))| w * (m[i + 1] / m[0] - t))
+                .collect()
+        })
+    }
+
+    /// The best θ found: Nelder–Mead restarts, then Levenberg–Marquardt polishes.
+    fn search(&self) -> Result<Vec<f64>, RiskError> {
+        let objective = |theta: &[f64]| self.objective(theta);
+        // Start from the standard Gaussian: d2 = ½ and a small quartic term.
+        // Nelder–Mead restarted from its own best point until it stops improving: the
+        // |J| objective is not smooth and one simplex often stalls.
+        let mut theta = vec![0.0, 0.5, 0.0, (1e-3f64).ln()];
+        let mut value = objective(&theta);
+        for _ in 0..8 {
+            let next = minimise(&objective, &theta, &[0.1, 0.1, 0.05, 0.5], 3000)?;
+            let v = objective(&next);
+            let improved = v < value * (1.0 - 1e-6);
+            if v < value {
+                theta = next;
+                value = v;
+            }
+            if !improved {
+                break;
+            }
+        }
+        // Polish: Levenberg–Marquardt on the residuals J_n (smooth, unlike |J_n|); kept only if
+        // it scores better on p2's objective.
+        let residuals = |th: &[f64]| self.residuals(th);
+        // From the Nelder–Mead point and from Gaussian starts shifted towards the skewness.
+        let skew = self.target.get(2).copied().unwrap_or(0.0);
+        for start in [
+            theta.clone(),
+            vec![0.0, 0.5, 0.0, (1e-3f64).ln()],
+            vec![-0.5 * skew, 0.5, 0.1 * skew, (0.05f64).ln()],
+        ] {
+            let polished = levenberg_marquardt(&residuals, start);
+            if objective(&polished) < objective(&theta) {
+                theta = polished;
+            }
+        }
+        Ok(theta)
+    }
 }
