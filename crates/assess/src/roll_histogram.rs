@@ -90,6 +90,16 @@ impl RollHistogram {
     }
 }
 
+/// The histogram as an observer of the experiment runner ([`pararoll_integrate::run_path`]):
+/// the roll is state 0 of every roll model (φ, then φ̇, …).
+impl<const N: usize> pararoll_integrate::Observer<N> for RollHistogram {
+    #[inline(always)]
+    fn observe(&mut self, _step: usize, _t_s: f64, x: &[f64; N]) -> bool {
+        self.add(x[0]);
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

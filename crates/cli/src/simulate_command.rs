@@ -5,10 +5,14 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use clap::Args;
-use pararoll_assess::{AssessError, FilterStart, Observables, RollEnsemble, SimdLevel};
+use pararoll_assess::{
+    AssessError, FILTER_ORDER, FilterStart, Observables, ROLL_FILTER_STATES, RollEnsemble,
+    SimdLevel,
+};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{
-    OdeSystem, PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat, rk4_step,
+    BlowUp, Ensemble, FirstPassage, LargestAbs, OdeSystem, PathStep, Rk4Path, Rows, SdePath,
+    SdeScheme, SdeStepper, StateMoments, TimeGrid, run_path,
 };
 use pararoll_ship::{DrivenRoll, RollFilterSde, RollModel};
 use serde::Serialize;
@@ -111,65 +115,63 @@ impl Realisation {
     }
 }
 
-struct Tracker {
-    roll: RunningMoments,
-    max_roll: f64,
-    exceedance: Option<f64>,
-    blew_up: Option<f64>,
-    threshold: f64,
-    rows: Vec<(f64, Vec<f64>)>,
-    keep_rows: bool,
-    every: usize,
+/// What a realisation observes (p2's observation grid, t = k · `record_every` · `dt_s`,
+/// k ≥ 1): the blow-up guard first, the roll's moments, its largest value, its first passage
+/// beyond `threshold_deg`, and the rows (with the start) for CSV output.
+type Observed<const N: usize> = (
+    BlowUp,
+    StateMoments,
+    LargestAbs,
+    FirstPassage,
+    Option<Rows<N>>,
+);
+
+/// One realisation of `model` from `x0`: the experiment described (its observers on the
+/// grid of `cfg`) and its result read; the library's runner steps it.
+fn realisation<const N: usize>(
+    index: usize,
+    model: &mut impl PathStep<N>,
+    x0: [f64; N],
+    cfg: &SimulateConfig,
+    roll: usize,
+    guard: BlowUp,
+) -> anyhow::Result<Realisation> {
+    let grid = TimeGrid::new(cfg.duration_s, cfg.dt_s, cfg.record_every)?;
+    let mut observed: Observed<N> = (
+        guard,
+        StateMoments::new(roll),
+        LargestAbs::new(roll),
+        FirstPassage::new(roll, cfg.threshold_deg.to_radians()),
+        (cfg.output == OutputKind::Csv).then(Rows::new),
+    );
+    run_path(model, x0, &grid, &mut observed);
+    let (guard, moments, largest, passage, rows) = observed;
+    Ok(Realisation {
+        realisation: index,
+        rows: rows.map_or_else(Vec::new, |r| {
+            r.into_rows()
+                .into_iter()
+                .map(|(t, x)| (t, x.to_vec()))
+                .collect()
+        }),
+        roll_mean_rad: moments.moments().mean(),
+        roll_variance_rad2: moments.moments().variance(),
+        max_roll_deg: largest.value().to_degrees(),
+        first_exceedance_s: passage.at_s(),
+        blew_up_at_s: guard.at_s(),
+    })
 }
 
-impl Tracker {
-    fn observe(&mut self, step: usize, t: f64, x: &[f64], roll_index: usize) -> bool {
-        if x.iter().any(|v| !v.is_finite()) {
-            self.blew_up = Some(t);
-            return false;
-        }
-        let roll = x[roll_index];
-        self.roll.push(roll);
-        self.max_roll = self.max_roll.max(roll.abs());
-        if self.exceedance.is_none() && roll.abs() >= self.threshold {
-            self.exceedance = Some(t);
-        }
-        if self.keep_rows && step.is_multiple_of(self.every) {
-            self.rows.push((t, x.to_vec()));
-        }
-        true
-    }
-
-    fn finish(self, realisation: usize) -> Realisation {
-        Realisation {
-            realisation,
-            rows: self.rows,
-            roll_mean_rad: self.roll.mean(),
-            roll_variance_rad2: self.roll.variance(),
-            max_roll_deg: self.max_roll.to_degrees(),
-            first_exceedance_s: self.exceedance,
-            blew_up_at_s: self.blew_up,
-        }
-    }
-}
-
+/// One deterministic realisation of the ODE `system` by RK4, stopped where its state turns
+/// non-finite.
 fn run_ode<S: OdeSystem<N>, const N: usize>(
     system: &S,
     x0: [f64; N],
     cfg: &SimulateConfig,
-    roll_index: usize,
-    mut tracker: Tracker,
-) -> Realisation {
-    let steps = (cfg.duration_s / cfg.dt_s).round() as usize;
-    let mut x = x0;
-    tracker.observe(0, 0.0, &x, roll_index);
-    for i in 1..=steps {
-        x = rk4_step(system, (i - 1) as f64 * cfg.dt_s, &x, cfg.dt_s);
-        if !tracker.observe(i, i as f64 * cfg.dt_s, &x, roll_index) {
-            break;
-        }
-    }
-    tracker.finish(0)
+    roll: usize,
+) -> anyhow::Result<Realisation> {
+    let mut model = Rk4Path::new(system, cfg.dt_s)?;
+    realisation(0, &mut model, x0, cfg, roll, BlowUp::non_finite())
 }
 
 /// The simulation file read and checked before any work: every number finite, the time
@@ -177,20 +179,20 @@ fn run_ode<S: OdeSystem<N>, const N: usize>(
 pub(crate) fn checked_config(text: &str) -> anyhow::Result<SimulateConfig> {
     pararoll_assess::reject_non_finite(text)?;
     let cfg: SimulateConfig = toml::from_str(text)?;
-    if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
-        bail!("duration_s = {} must be finite and > 0", cfg.duration_s);
+    // The time grid's own bounds (dt_s, duration_s, record_every), checked where they live.
+    let grid = TimeGrid::new(cfg.duration_s, cfg.dt_s, cfg.record_every)?;
+    if cfg.realisations == 0 {
+        bail!("realisations must be at least 1");
     }
-    if !(cfg.dt_s.is_finite() && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.duration_s) {
-        bail!(
-            "dt_s = {} must be finite, > 0 and at most duration_s",
-            cfg.dt_s
-        );
-    }
-    if cfg.record_every == 0 || cfg.realisations == 0 {
-        bail!("record_every and realisations must be at least 1");
-    }
-    if (cfg.duration_s / cfg.dt_s) > 1e9 {
+    if grid.steps() > 1_000_000_000 {
         bail!("more than 1e9 steps: raise dt_s or shorten duration_s");
+    }
+    if cfg.record_every > grid.steps() {
+        bail!(
+            "record_every = {} is more than the {} steps of duration_s / dt_s: nothing would be observed",
+            cfg.record_every,
+            grid.steps()
+        );
     }
     // The work and the memory asked for, before any of it is done.
     let path_steps = cfg.realisations as f64 * (cfg.duration_s / cfg.dt_s);
@@ -228,22 +230,6 @@ impl SimulateCommand {
     }
 }
 
-impl Tracker {
-    /// A tracker of the roll statistics and rows `cfg` asks for.
-    fn for_config(cfg: &SimulateConfig) -> Self {
-        Tracker {
-            roll: RunningMoments::new(),
-            max_roll: 0.0,
-            exceedance: None,
-            blew_up: None,
-            threshold: cfg.threshold_deg.to_radians(),
-            rows: Vec::new(),
-            keep_rows: cfg.output == OutputKind::Csv,
-            every: cfg.record_every,
-        }
-    }
-}
-
 /// One deterministic realisation; refused when the file asks for more than one.
 fn deterministic(cfg: &SimulateConfig, r: Realisation) -> anyhow::Result<Vec<Realisation>> {
     if cfg.realisations > 1 {
@@ -253,7 +239,12 @@ fn deterministic(cfg: &SimulateConfig, r: Realisation) -> anyhow::Result<Vec<Rea
 }
 
 /// The names of a model's states, in row order.
-type StateNames = Vec<&'static str>;
+type StateNames = Vec<String>;
+
+/// State names from literals.
+fn names(literals: &[&str]) -> StateNames {
+    literals.iter().map(|n| n.to_string()).collect()
+}
 
 /// Runs the model of `cfg`: its state names and one result per realisation (of the shard,
 /// with one).
@@ -261,17 +252,16 @@ fn simulate(
     cfg: &SimulateConfig,
     shard: Option<(usize, usize)>,
 ) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
-    let tracker = || Tracker::for_config(cfg);
     Ok(match &cfg.model {
         ModelConfig::Mathieu(t) => {
             let m = t.model;
             let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
-            let r = run_ode(&sys, t.cli.initial, cfg, 0, tracker());
-            (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+            let r = run_ode(&sys, t.cli.initial, cfg, 0)?;
+            (names(&["phi_rad", "phi_dot_rad_s"]), deterministic(cfg, r)?)
         }
         ModelConfig::ParametricPendulum(t) => {
-            let r = run_ode(&t.model, t.cli.initial, cfg, 0, tracker());
-            (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+            let r = run_ode(&t.model, t.cli.initial, cfg, 0)?;
+            (names(&["phi_rad", "phi_dot_rad_s"]), deterministic(cfg, r)?)
         }
         ModelConfig::SpringPendulum(_) | ModelConfig::SpringDoublePendulum(_) => {
             simulate_spring_pendulum(cfg)?
@@ -285,8 +275,8 @@ fn simulate(
                         model,
                         excitation: move |t: f64| a * (w * t).cos(),
                     };
-                    let r = run_ode(&sys, initial, cfg, 0, tracker());
-                    (vec!["phi_rad", "phi_dot_rad_s"], deterministic(cfg, r)?)
+                    let r = run_ode(&sys, initial, cfg, 0)?;
+                    (names(&["phi_rad", "phi_dot_rad_s"]), deterministic(cfg, r)?)
                 }
                 ExcitationConfig::Filter(filter) => {
                     simulate_roll_filter(cfg, shard, model, filter, initial)?
@@ -300,26 +290,25 @@ fn simulate(
 fn simulate_spring_pendulum(
     cfg: &SimulateConfig,
 ) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
-    let tracker = Tracker::for_config(cfg);
     Ok(match &cfg.model {
         ModelConfig::SpringPendulum(t) => {
-            let r = run_ode(&t.model, t.cli.initial, cfg, 2, tracker);
+            let r = run_ode(&t.model, t.cli.initial, cfg, 2)?;
             (
-                vec!["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"],
+                names(&["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"]),
                 deterministic(cfg, r)?,
             )
         }
         ModelConfig::SpringDoublePendulum(t) => {
-            let r = run_ode(&t.model, t.cli.initial, cfg, 2, tracker);
+            let r = run_ode(&t.model, t.cli.initial, cfg, 2)?;
             (
-                vec![
+                names(&[
                     "z_m",
                     "z_dot_m_s",
                     "phi1_rad",
                     "phi1_dot_rad_s",
                     "phi2_rad",
                     "phi2_dot_rad_s",
-                ],
+                ]),
                 deterministic(cfg, r)?,
             )
         }
@@ -327,17 +316,13 @@ fn simulate_spring_pendulum(
     })
 }
 
-/// The state names of the roll + filter system's rows.
-const ROLL_FILTER_NAMES: [&str; 8] = [
-    "phi_rad",
-    "phi_dot_rad_s",
-    "y1_m",
-    "y2",
-    "y3",
-    "y4",
-    "y5",
-    "y6",
-];
+/// The state names of the roll + filter system's rows: φ, φ̇ and the filter states
+/// (y1 = the effective elevation, m).
+fn roll_filter_names() -> StateNames {
+    let mut names: StateNames = vec!["phi_rad".into(), "phi_dot_rad_s".into(), "y1_m".into()];
+    names.extend((2..=FILTER_ORDER).map(|i| format!("y{i}")));
+    names
+}
 
 /// The roll model driven by p2's 6th-order filter: the 8-state Itô system of p2 eq 20 as an
 /// ensemble by Euler–Maruyama, the filter starting at rest. Summary output runs the library's
@@ -352,9 +337,9 @@ fn simulate_roll_filter(
     filter: &LinearFilter,
     initial: [f64; 2],
 ) -> anyhow::Result<(StateNames, Vec<Realisation>)> {
-    if filter.order() != 6 {
+    if filter.order() != FILTER_ORDER {
         bail!(
-            "model.excitation: the roll + filter SDE is built for p2's 6th-order filter; got order {}",
+            "model.excitation: the roll + filter SDE is built for p2's {FILTER_ORDER}th-order filter; got order {}",
             filter.order()
         );
     }
@@ -362,7 +347,7 @@ fn simulate_roll_filter(
         OutputKind::Summary => roll_filter_summary(cfg, shard, model, filter, initial)?,
         OutputKind::Csv => roll_filter_rows(cfg, model, filter, initial)?,
     };
-    Ok((ROLL_FILTER_NAMES.to_vec(), results))
+    Ok((roll_filter_names(), results))
 }
 
 /// The summary of each realisation from the lockstep ensemble, observed every `record_every`
@@ -422,34 +407,33 @@ fn roll_filter_summary(
         .collect())
 }
 
-/// Every `record_every`-th state of each realisation, stepping each path alone from its own
-/// stream with the ensemble's normals (`PathRng`, `Ziggurat`).
+/// Every `record_every`-th state of each realisation, each path stepped alone by the
+/// library's runner from its own stream with the ensemble's normals ([`SdePath`]), stopped as
+/// the ensemble stops a path (|roll| > 180° or a non-finite state).
 fn roll_filter_rows(
     cfg: &SimulateConfig,
     model: &RollModel,
     filter: &LinearFilter,
     initial: [f64; 2],
 ) -> anyhow::Result<Vec<Realisation>> {
-    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(model, filter)?;
+    let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, cfg.dt_s)?;
-    let normal = Ziggurat::new();
-    let steps = (cfg.duration_s / cfg.dt_s) as usize;
-    Ok((0..cfg.realisations)
-        .map(|index| {
-            let mut rng = PathRng::new(cfg.seed, index as u64);
-            let mut tr = Tracker::for_config(cfg);
-            let mut x = RollFilterSde::<8>::state(initial[0], initial[1], &[]);
-            tr.observe(0, 0.0, &x, 0);
-            for i in 1..=steps {
-                let z = [normal.sample(&mut rng)];
-                x = stepper.step_with_normals(&sde, (i - 1) as f64 * cfg.dt_s, &x, &z);
-                if !tr.observe(i, i as f64 * cfg.dt_s, &x, 0) {
-                    break;
-                }
-            }
-            tr.finish(index)
-        })
-        .collect())
+    let x0 = RollFilterSde::<ROLL_FILTER_STATES>::state(initial[0], initial[1], &[]);
+    let ensemble = Ensemble {
+        realisations: cfg.realisations,
+        seed: cfg.seed,
+    };
+    ensemble
+        .run(
+            |index, _| {
+                let mut path = SdePath::new(&sde, stepper, cfg.seed, index as u64);
+                let guard = BlowUp::beyond(0, std::f64::consts::PI);
+                realisation(index, &mut path, x0, cfg, 0, guard)
+            },
+            None,
+        )
+        .into_iter()
+        .collect()
 }
 
 /// `--shard` needs summary output of an ensemble (a roll model with a filter excitation).
@@ -472,7 +456,7 @@ fn write_output(
     cfg: &SimulateConfig,
     text: &str,
     shard: Option<(usize, usize)>,
-    names: &[&str],
+    names: &[String],
     results: &[Realisation],
 ) -> anyhow::Result<()> {
     match cfg.output {

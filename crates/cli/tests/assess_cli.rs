@@ -151,7 +151,7 @@ fn polynomial_route_reproduces_the_offsets_route_and_scatter_expands() {
         by_offsets["sea_states"][0]["closure"]
     );
     // A scatter diagram: zero cells are skipped, probabilities carried over.
-    let scatter = "[scatter]\nkind = \"ittc\"\nhs_m = [3.0, 5.0]\nperiod_s = [8.0, 10.0]\nprobability = [[0.5, 0.0], [0.2, 0.3]]\n[analysis]\nrealisations = 1\nduration_s = 60.0\nthresholds_deg = [10.0]\n";
+    let scatter = "[scatter]\nkind = \"ittc\"\nhs_m = [3.0, 5.0]\nperiod_s = [8.0, 10.0]\nprobability = [[0.5, 0.0], [0.2, 0.3]]\n[analysis]\nprotocol = \"p2\"\nrealisations = 1\nduration_s = 60.0\nthresholds_deg = [10.0]\n";
     let polynomials = format!(
         "[ship]\nlpp_m = 262.0\ngm_m = 1.965\ngamma = {}\nrho = {}\n{damping}\n",
         list(&ship["gamma"]),
@@ -201,7 +201,10 @@ fn a_failed_run_leaves_earlier_output_untouched() {
     let polynomials =
         std::fs::read_to_string(root.join("examples/assess_scatter_polynomials.toml"))
             .unwrap()
-            .replace("realisations = ", "realisations = 1 #")
+            .replace(
+                "realisations = ",
+                "# p2's protocol: these tests are about files, not statistics.\nprotocol = \"p2\"\nrealisations = 1 #",
+            )
             .replace("duration_s = ", "duration_s = 60.0 #");
     let good = dir.join("good.toml");
     std::fs::write(&good, &polynomials).unwrap();
@@ -298,7 +301,10 @@ fn out_never_deletes_the_users_files() {
     let config = dir.join("ship.toml");
     let text = std::fs::read_to_string(root.join("examples/assess_scatter_polynomials.toml"))
         .unwrap()
-        .replace("realisations = ", "realisations = 1 #")
+        .replace(
+                "realisations = ",
+                "# p2's protocol: these tests are about files, not statistics.\nprotocol = \"p2\"\nrealisations = 1 #",
+            )
         .replace("duration_s = ", "duration_s = 60.0 #");
     std::fs::write(&config, &text).unwrap();
     let theirs = dir.join("theirs");

@@ -278,7 +278,8 @@ fn nonsense_is_an_error_not_exit_zero() {
         "assess_scatter_polynomials.toml",
         &[
             ("beta3 = 4.25", "beta3 = 1e308"),
-            ("realisations = 4", "realisations = 1"),
+            // p2's protocol: a short run is enough to blow up.
+            ("realisations = 4", "protocol = \"p2\"\nrealisations = 1"),
             ("duration_s = 600.0", "duration_s = 60.0"),
         ],
         "stiff.toml",
@@ -445,7 +446,8 @@ fn errors_name_the_cause_and_the_flag() {
         &[
             ("heading_deg = 180.0", "heading_deg = 0.0"),
             ("speed_m_s = 0.0", "speed_m_s = 5.0"),
-            ("realisations = ", "realisations = 2 #"),
+            // p2's protocol: the fit's flag is the point here, not the statistics.
+            ("realisations = ", "protocol = \"p2\"\nrealisations = 2 #"),
             ("duration_s = ", "duration_s = 600.0 #"),
         ],
         "following.toml",

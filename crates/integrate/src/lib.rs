@@ -17,6 +17,11 @@
 //! - Random streams for SIMD ensembles: [`PathRng`] (one path's xoshiro256++, the stream of
 //!   [`realisation_rng`]) and [`LaneRng`] (W of them in lanes); [`Ziggurat`] standard normals
 //!   from either, lane by lane identical to the one-path draws.
+//! - Experiments: [`run_path`] steps one path of a model ([`PathStep`]: [`Rk4Path`] for an
+//!   ODE, [`SdePath`] for an Itô SDE with the path's own normals) on a [`TimeGrid`] and shows
+//!   the observations to an [`Observer`]; observers are plug-ins and tuples of them observe
+//!   together ([`BlowUp`], [`StateMoments`], [`RawPowers`], [`SignalMoments`],
+//!   [`LargestAbs`], [`FirstPassage`], [`StateHistogram`], [`Rows`]), so a new statistic needs no new stepping loop.
 //! - Streaming statistics: [`RunningMoments`] (and [`RunningMomentsLanes`] for the paths of
 //!   one SIMD vector), [`StreamingHistogram`], [`Extremes`] (the first three from
 //!   `pararoll-numeric`, re-exported).
@@ -42,8 +47,10 @@
 mod dormand_prince;
 mod ensemble;
 mod error;
+mod experiment;
 mod moments_lanes;
 mod normal;
+mod observers;
 mod ode;
 mod path_rng;
 mod rk4;
@@ -53,8 +60,14 @@ mod simd_level;
 pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
+pub use experiment::{
+    MAX_GRID_STEPS, Observer, PathEnd, PathStep, Rk4Path, SdePath, TimeGrid, run_path,
+};
 pub use moments_lanes::RunningMomentsLanes;
 pub use normal::Ziggurat;
+pub use observers::{
+    BlowUp, FirstPassage, LargestAbs, RawPowers, Rows, SignalMoments, StateHistogram, StateMoments,
+};
 pub use ode::OdeSystem;
 pub use pararoll_numeric::{Extremes, RunningMoments, StreamingHistogram};
 pub use path_rng::{LaneRng, PathRng};

@@ -186,7 +186,15 @@ impl RollModel {
             beta1: non_negative("beta1", beta1)?,
             beta3: non_negative("beta3", beta3)?,
             omega0: positive("omega0", omega0)?,
-            gm_m: positive("gm_m", gm_m)?,
+            gm_m: if gm_m.is_finite() && gm_m > 0.0 {
+                gm_m
+            } else {
+                return Err(ShipError::OutOfRange {
+                    name: "gm_m",
+                    value: gm_m,
+                    allowed: "(0, inf) m, finite: an upright ship (GM > 0 is stable in calm water)",
+                });
+            },
             restoring,
             gm_variation,
         })

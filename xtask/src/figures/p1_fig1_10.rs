@@ -3,7 +3,7 @@
 //! own GM variation, both for the C11-class hull from the DTC's real lines.
 
 use pararoll_integrate::Ensemble;
-use pararoll_integrate::rk4_step;
+use pararoll_integrate::{BlowUp, FirstPassage, PathEnd, PathStep, Rk4Path, TimeGrid, run_path};
 use pararoll_risk::{
     RateEstimate, WaitingTime, paper_corrected_rate, paper_corrected_risk,
     probability_of_exceedance,
@@ -39,27 +39,30 @@ enum Model {
     Roll1Dof,
 }
 
-/// Waiting time to the first |roll| > threshold, from RK4 steps of `h` by `step` on (t, x).
+/// Waiting time to the first |roll| ≥ threshold (or a blown-up state) of `model` from `x0`,
+/// observed every step `h` by the library's runner, censored at [`MAX_DURATION_H`].
 fn first_passage<const N: usize>(
-    mut x: [f64; N],
+    model: &mut impl PathStep<N>,
+    x0: [f64; N],
     roll: usize,
     h: f64,
-    step: impl Fn(f64, &[f64; N]) -> [f64; N],
-) -> WaitingTime {
+) -> anyhow::Result<WaitingTime> {
     let steps = (MAX_DURATION_H * 3600.0 / h) as usize - 1;
-    for i in 0..steps {
-        x = step(i as f64 * h, &x);
-        if !x[roll].is_finite() || x[roll].abs().to_degrees() > THRESHOLD_DEG {
-            return WaitingTime {
-                duration_h: (i + 1) as f64 * h / 3600.0,
-                event: true,
-            };
-        }
-    }
-    WaitingTime {
-        duration_h: MAX_DURATION_H,
-        event: false,
-    }
+    let grid = TimeGrid::new(steps as f64 * h, h, 1)?;
+    let mut observed = (
+        BlowUp::non_finite(),
+        FirstPassage::stopping(roll, THRESHOLD_DEG.to_radians()),
+    );
+    Ok(match run_path(model, x0, &grid, &mut observed) {
+        PathEnd::Stopped { t_s, .. } => WaitingTime {
+            duration_h: t_s / 3600.0,
+            event: true,
+        },
+        PathEnd::Completed => WaitingTime {
+            duration_h: MAX_DURATION_H,
+            event: false,
+        },
+    })
 }
 
 /// Fig 1.10.
@@ -117,9 +120,12 @@ fn simulate_wind_speeds(ctx: &Context, v: &StandIn, sims: usize) -> anyhow::Resu
                     model: &v.model,
                     floor_acceleration: floor,
                 };
-                let a = first_passage([0.01, 0.0, 1f64.to_radians(), 0.0], 2, h, |t, x| {
-                    rk4_step(&pendulum, t, x, h)
-                });
+                let a = first_passage(
+                    &mut Rk4Path::new(&pendulum, h)?,
+                    [0.01, 0.0, 1f64.to_radians(), 0.0],
+                    2,
+                    h,
+                )?;
                 let y = wave
                     .filtered(|om| grim.transfer(om))?
                     .sample_fft(0.0, &grid, n)?;
@@ -127,9 +133,12 @@ fn simulate_wind_speeds(ctx: &Context, v: &StandIn, sims: usize) -> anyhow::Resu
                     model: &roll,
                     excitation: |t: f64| y[((t / FORCE_DT_S).round() as usize).min(n - 1)],
                 };
-                let b = first_passage([1f64.to_radians(), 0.0], 0, h, |t, x| {
-                    rk4_step(&driven, t, x, h)
-                });
+                let b = first_passage(
+                    &mut Rk4Path::new(&driven, h)?,
+                    [1f64.to_radians(), 0.0],
+                    0,
+                    h,
+                )?;
                 Ok([a, b])
             },
             None,

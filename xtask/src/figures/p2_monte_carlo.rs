@@ -6,7 +6,9 @@
 
 use pararoll_assess::{RollEnsemble, RollHistogram};
 use pararoll_filter::LinearFilter;
-use pararoll_integrate::{Ensemble, RunningMoments, rk4_step};
+use pararoll_integrate::{
+    Ensemble, RawPowers, Rk4Path, RunningMoments, SignalMoments, StateMoments, TimeGrid, run_path,
+};
 use pararoll_plot::{LineChart, Series};
 use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
@@ -38,14 +40,6 @@ pub(crate) struct Run {
 pub(crate) struct Runs {
     per: Vec<Run>,
     histogram: RollHistogram,
-}
-
-fn add_powers(powers: &mut [f64; 7], x: f64) {
-    let mut v = 1.0;
-    for p in powers.iter_mut() {
-        *p += v;
-        v *= x;
-    }
 }
 
 pub(crate) fn roll_moments(all: &Runs) -> RollMoments {
@@ -91,7 +85,7 @@ fn raw_moments(all: &Runs) -> Vec<f64> {
 }
 
 /// Per realisation: time averages of X1, X1², X2, X2², X3, X3² over the hour.
-fn averages(m: &[RunningMoments; 3]) -> [f64; 6] {
+fn averages(m: [&RunningMoments; 3]) -> [f64; 6] {
     [
         m[0].mean(),
         m[0].second_moment(),
@@ -149,28 +143,28 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 model,
                 excitation: |t: f64| y[((t / grid_dt).round() as usize).min(y.len() - 1)],
             };
-            let mut x = [5f64.to_radians(), 0.0];
-            let mut m = [
-                RunningMoments::new(),
-                RunningMoments::new(),
-                RunningMoments::new(),
-            ];
-            let mut histogram = RollHistogram::default();
-            let mut powers = [0.0; 7];
             let steps = (DURATION_S / dt) as usize;
-            for i in 0..steps {
-                x = rk4_step(&sys, i as f64 * dt, &x, dt);
-                m[0].push(x[0]);
-                m[1].push(x[1]);
-                m[2].push(y[2 * (i + 1)]);
-                histogram.add(x[0]);
-                add_powers(&mut powers, x[0]);
-            }
+            let grid = TimeGrid::new(steps as f64 * dt, dt, 1)?;
+            let mut observed = (
+                StateMoments::new(0),
+                StateMoments::new(1),
+                SignalMoments::new(&sys.excitation),
+                RollHistogram::default(),
+                RawPowers::<7>::new(0),
+            );
+            run_path(
+                &mut Rk4Path::new(&sys, dt)?,
+                [5f64.to_radians(), 0.0],
+                &grid,
+                &mut observed,
+            );
+            let (roll, rate, wave, histogram, powers) = observed;
+            let m = [roll.moments(), rate.moments(), wave.moments()];
             Ok((
                 Run {
-                    averages: averages(&m),
+                    averages: averages(m),
                     trace: Vec::new(),
-                    powers,
+                    powers: powers.sums(),
                 },
                 histogram,
             ))
@@ -206,7 +200,7 @@ pub(crate) fn sde_runs(
         .paths
         .into_iter()
         .map(|p| Run {
-            averages: averages(&p.moments),
+            averages: averages(p.moments.each_ref()),
             trace: p.trace,
             powers: p.roll_powers,
         })
