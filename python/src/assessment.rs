@@ -9,7 +9,7 @@
 
 use std::path::PathBuf;
 
-use pararoll_assess::Assessment;
+use pararoll_assess::{Assessment, ResolvedInputs};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -235,7 +235,10 @@ pub fn assess<'py>(
         )));
     };
     let result = py
-        .detach(move || spec.run(&base_dir, None))
+        .detach(move || {
+            let files = ResolvedInputs::read_with(&spec.ship, |p| std::fs::read(base_dir.join(p)))?;
+            spec.run(&files, None)
+        })
         .map_err(assess_error)?;
     let text = serde_json::to_string(&result).map_err(value_error)?;
     py.import("json")?.call_method1("loads", (text,))

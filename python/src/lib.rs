@@ -10,6 +10,7 @@ mod assessment;
 mod errors;
 mod filter;
 mod hull;
+mod mesh_preset;
 mod risk;
 mod roll;
 mod spectrum;
@@ -25,8 +26,8 @@ fn _pararoll(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<filter::Filter>()?;
     m.add_function(wrap_pyfunction!(filter::fit_filter, m)?)?;
     m.add_class::<hull::LoadedHull>()?;
-    m.add_class::<hull::MeshPreset>()?;
-    m.add("DTC", hull::MeshPreset::dtc())?;
+    m.add_class::<mesh_preset::MeshPreset>()?;
+    m.add("DTC", mesh_preset::MeshPreset::dtc())?;
     m.add_class::<roll::RollShip>()?;
     m.add_function(wrap_pyfunction!(roll::roll_ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(roll::closure_steady_state, m)?)?;

@@ -11,7 +11,6 @@ mod catalogue;
 mod context;
 mod csv_table;
 mod figures;
-#[cfg(test)]
 mod golden;
 mod record_moments;
 mod reference;

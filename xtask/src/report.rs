@@ -300,7 +300,6 @@ impl Report {
     }
 
     /// The summary keys and their meanings.
-    #[cfg(test)]
     pub fn meanings(&self) -> &BTreeMap<String, String> {
         &self.meanings
     }

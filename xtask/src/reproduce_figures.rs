@@ -23,6 +23,12 @@ pub struct Options {
     /// Output directory [default: target/reproduction].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// With `--quick` and every item: fail unless every number of summary.json is its
+    /// golden value (xtask/golden/quick-summary.json, to the tolerances of
+    /// docs/reproduction.md), every key is documented there, and the report's files are
+    /// written (what `.ci/run` runs).
+    #[arg(long)]
+    pub check: bool,
 }
 
 /// Builds every selected item in turn, one line each on stderr (id, status as judged from the
@@ -68,6 +74,9 @@ fn build_items(
 /// marked in the report and the rest go on: the finished items are written, and the run then
 /// returns an error naming the failed ones.
 pub fn run(options: &Options) -> anyhow::Result<Report> {
+    if options.check && (!options.quick || options.only.is_some()) {
+        bail!("--check needs --quick and every item (the golden copy is of the whole quick run)");
+    }
     let selected: Vec<_> = figures::ALL
         .iter()
         .filter(|(id, _)| options.only.as_deref().is_none_or(|p| id.starts_with(p)))
@@ -133,53 +142,71 @@ pub fn run(options: &Options) -> anyhow::Result<Report> {
             failed.join(", ")
         );
     }
+    if options.check {
+        check_quick_output(&report, &out)?;
+    }
     Ok(report)
+}
+
+/// The checks of `--check` on a quick run's output in `dir`: every summary key documented
+/// in docs/reproduction.md, every number at its golden value (value stability), the report's
+/// files written.
+fn check_quick_output(report: &Report, dir: &std::path::Path) -> anyhow::Result<()> {
+    let docs = std::fs::read_to_string(crate::project_root().join("docs/reproduction.md"))?;
+    let missing: Vec<&String> = report
+        .meanings()
+        .keys()
+        .filter(|k| !docs.contains(&format!("`{k}`")))
+        .collect();
+    if !missing.is_empty() {
+        bail!("summary keys not documented in docs/reproduction.md: {missing:?}");
+    }
+    let read = |path: &std::path::Path| -> anyhow::Result<std::collections::BTreeMap<String, f64>> {
+        let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
+        Ok(serde_json::from_str(&text)?)
+    };
+    let golden = crate::project_root().join("xtask/golden/quick-summary.json");
+    let moved = crate::golden::differences(&read(&golden)?, &read(&dir.join("summary.json"))?);
+    if !moved.is_empty() {
+        bail!(
+            "the quick reproduction's numbers moved from {} (update it in the same commit and say why):\n{}",
+            golden.display(),
+            moved.join("\n")
+        );
+    }
+    for f in [
+        "REPORT.md",
+        "summary.json",
+        "fig/p2-fig1.png",
+        "fig/p2-fig1.svg",
+        "data/p2-fig1.csv",
+    ] {
+        if !dir.join(f).is_file() {
+            bail!("{f} missing from {}", dir.display());
+        }
+    }
+    eprintln!("checked: every key documented, every number at its golden value, the files written");
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Every summary.json key must be documented in docs/reproduction.md.
+    /// The golden copy is of the whole quick run: `--check` on anything else is refused
+    /// before any work. (The check itself runs in `.ci/run`: `reproduce-figures --quick
+    /// --check`.)
     #[test]
-    fn every_summary_key_is_documented() {
-        let dir = std::env::temp_dir().join(format!("pararoll-repro-{}", std::process::id()));
-        let report = run(&Options {
-            quick: true,
-            only: None,
-            out: Some(dir.clone()),
-        })
-        .unwrap();
-        let docs =
-            std::fs::read_to_string(crate::project_root().join("docs/reproduction.md")).unwrap();
-        let missing: Vec<&String> = report
-            .meanings()
-            .keys()
-            .filter(|k| !docs.contains(&format!("`{k}`")))
-            .collect();
-        assert!(missing.is_empty(), "undocumented keys: {missing:?}");
-        // Value stability: every number against the committed golden copy.
-        let read = |path: &std::path::Path| -> std::collections::BTreeMap<String, f64> {
-            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-        };
-        let golden = crate::project_root().join("xtask/golden/quick-summary.json");
-        let moved = crate::golden::differences(&read(&golden), &read(&dir.join("summary.json")));
-        assert!(
-            moved.is_empty(),
-            "the quick reproduction's numbers moved from {} (update it in the same commit and say why):
-{}",
-            golden.display(),
-            moved.join("\n")
-        );
-        for f in [
-            "REPORT.md",
-            "summary.json",
-            "fig/p2-fig1.png",
-            "fig/p2-fig1.svg",
-            "data/p2-fig1.csv",
-        ] {
-            assert!(dir.join(f).is_file(), "{f} missing");
+    fn check_needs_the_whole_quick_run() {
+        for (quick, only) in [(false, None), (true, Some("p1".to_owned()))] {
+            let e = run(&Options {
+                quick,
+                only,
+                out: None,
+                check: true,
+            })
+            .unwrap_err();
+            assert!(e.to_string().contains("--check needs --quick"), "{e}");
         }
-        let _ = std::fs::remove_dir_all(dir);
     }
 }

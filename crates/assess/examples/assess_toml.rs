@@ -28,7 +28,7 @@ thresholds_deg = [10.0, 20.0]
 
 fn main() -> Result<(), pararoll_assess::AssessError> {
     let spec = Assessment::from_toml_str(SPEC)?;
-    let result = spec.run(std::path::Path::new("."), None)?;
+    let result = spec.run(&pararoll_assess::ResolvedInputs::none(), None)?;
     let s = &result.sea_states[0];
     println!(
         "E[φ²]: Monte Carlo {:.4} rad², closure K=3 {:?} ({})",

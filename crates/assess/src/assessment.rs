@@ -3,7 +3,6 @@
 //! Monte Carlo of the 8-state SDE, the type-2 PDF and the Poisson rates of roll beyond each
 //! threshold; then the operational rate over the sea states and the risk over the exposure.
 
-use std::path::Path;
 use std::time::Instant;
 
 use rayon::prelude::*;
@@ -26,7 +25,7 @@ use crate::stationary_protocol::{
     Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,
     kurtosis_interval, run_stationary,
 };
-use crate::{AssessError, FILTER_ORDER, RollShip};
+use crate::{AssessError, FILTER_ORDER, ResolvedInputs, RollShip};
 
 /// Initial roll of the Monte Carlo and, squared, the roll variance of the closure's
 /// consistent start: 5°.
@@ -39,8 +38,10 @@ const CONFIDENCE: f64 = 0.95;
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
 impl Assessment {
-    /// Runs the chain. `base` is the folder against which `ship.offsets` and `ship.mesh`
-    /// resolve (the assessment file's); `progress` is told of every realisation.
+    /// Runs the chain. `inputs` holds the contents of the hull file the spec names
+    /// (`ship.offsets` or `ship.mesh`), read by the shell ([`ResolvedInputs::read_with`];
+    /// [`ResolvedInputs::none`] for a ship given by tables or polynomials); `progress` is told
+    /// of every realisation.
     ///
     /// # Errors
     /// [`AssessError::Config`] for the spec (as [`Assessment::validate`]) and the ship;
@@ -52,7 +53,7 @@ impl Assessment {
     /// state counted with a rate of zero), marked so, with the failed share of the weight.
     pub fn run(
         &self,
-        base: &Path,
+        inputs: &ResolvedInputs,
         progress: Option<Progress<'_>>,
     ) -> Result<AssessmentResult, AssessError> {
         self.validate()?;
@@ -60,7 +61,7 @@ impl Assessment {
         let a = &self.analysis;
         let states = self.all_sea_states()?;
         self.path_steps(states.len())?;
-        let (ship, provenance) = self.ship.roll_ship(base)?;
+        let (ship, provenance) = self.ship.roll_ship(inputs)?;
         let model = ship.roll_model()?;
         let total = states.len() * a.realisations;
         // The fits and closures of all sea states at once (each is serial), then the Monte

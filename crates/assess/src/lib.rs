@@ -10,7 +10,9 @@
 //!   [`Assessment::run`] → [`AssessmentResult`]: per sea state Grim's effective wave in
 //!   encounter frequency (p2 eqs 2–6), the 6th-order filter (eqs 7–11), the closure moments
 //!   (eqs 13–24), the Monte Carlo of the 8-state SDE (eq 20), the type-2 PDF (eqs 26–28) and
-//!   Poisson rates (p1 eq 1.31); over the sea states the operational rate and risk.
+//!   Poisson rates (p1 eq 1.31); over the sea states the operational rate and risk. The crate
+//!   opens no file: the hull file a spec names is read by the shell into [`ResolvedInputs`]
+//!   ([`ResolvedInputs::read_with`] takes the shell's reader).
 //! - [`RollShip`]: what the roll model of p2 eqs 18–21 needs of a ship, and the one place that
 //!   turns it into the path model ([`RollShip::roll_model`]) and the polynomial SDE
 //!   ([`RollShip::roll_filter_coefficients`]); [`ShipSpec::roll_ship`] makes it from a hull,
@@ -48,6 +50,7 @@ mod assessment_result;
 mod error;
 mod group_moments;
 mod path_observer;
+mod resolved_inputs;
 mod roll_ensemble;
 mod roll_histogram;
 mod roll_ship;
@@ -65,6 +68,7 @@ pub use assessment_result::{
 };
 pub use error::AssessError;
 pub use pararoll_integrate::SimdLevel;
+pub use resolved_inputs::ResolvedInputs;
 pub use roll_ensemble::{
     FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, Observables, P2_DT_S, RollEnsemble,
     RollEnsembleResult, RollPath,

@@ -572,18 +572,33 @@ impl LockstepPaths<'_, '_, '_> {
         }
     }
 
+    /// The random streams and start states of the sub-group of W paths from path `sub` (lanes
+    /// past the group's paths repeat its first ones).
+    #[inline(always)]
+    fn sub_group_start<S: pulp::Simd, const W: usize>(
+        &self,
+        sub: usize,
+    ) -> (LaneRng<W>, [S::f64s; ROLL_FILTER_STATES]) {
+        let rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
+            self.paths[(sub + l) % LANES].clone()
+        }));
+        let x = std::array::from_fn(|i| {
+            to_vector::<S, W>(std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]))
+        });
+        (rng, x)
+    }
+
     /// The group in sub-groups of W paths, W the f64 lanes of `S` (the caller's match makes
-    /// them equal, so the casts between `[f64; W]` and `S::f64s` hold).
+    /// them equal, so the casts between `[f64; W]` and `S::f64s` hold). Between observations
+    /// it steps up to the next observation or trace point by remainders: counting down to the
+    /// next point instead was measured slower (4.2 against 3.7 ns per path-step observed every
+    /// 20 steps, the state spilled to the stack in the stepping loop). The vectors, the skip
+    /// of the threshold checks and the burn-in are described where they are set up.
     #[inline(always)]
     fn run<S: pulp::Simd, const W: usize, const ALL: bool>(self, simd: S) {
         let trace = self.observers[0].trace_every;
         for sub in (0..self.observers.len()).step_by(W) {
-            let mut rng = LaneRng::<W>::from_paths(&std::array::from_fn(|l| {
-                self.paths[(sub + l) % LANES].clone()
-            }));
-            let mut x: [S::f64s; ROLL_FILTER_STATES] = std::array::from_fn(|i| {
-                to_vector::<S, W>(std::array::from_fn(|l| self.starts[(sub + l) % LANES][i]))
-            });
+            let (mut rng, mut x) = self.sub_group_start::<S, W>(sub);
             let live = (self.observers.len() - sub).min(W);
             // The moments and roll powers of the sub-group's paths in vectors, as long as
             // every live path stays inside |φ| ≤ π; from the first that leaves, each path is
@@ -601,10 +616,7 @@ impl LockstepPaths<'_, '_, '_> {
             let half = self.steps / 2;
             let mut done = 0;
             while done < self.steps {
-                // Steps up to the next observation or trace point, then those. (Counting down
-                // to the next point instead of taking remainders was measured slower: 4.2
-                // against 3.7 ns per path-step observed every 20 steps, the state spilled to
-                // the stack in the stepping loop.)
+                // Steps up to the next observation or trace point, then those.
                 let mut run = (self.every - done % self.every).min(self.steps - done);
                 if let Some(t) = trace.filter(|_| sub == 0) {
                     run = run.min(t - done % t);

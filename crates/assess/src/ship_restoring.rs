@@ -11,7 +11,7 @@ use pararoll_hull::{
 use serde::Serialize;
 
 use crate::spec::{MeshScale, ShipSpec};
-use crate::{AssessError, RollShip};
+use crate::{AssessError, ResolvedInputs, RollShip};
 
 /// Highest power of the ΔGM polynomial ρ (p2 eq 19).
 const RHO_ORDER: usize = 12;
@@ -56,7 +56,7 @@ fn not_with_hull(ship: &ShipSpec) -> Result<(), AssessError> {
 
 fn from_hull(
     ship: &ShipSpec,
-    base: &Path,
+    inputs: &ResolvedInputs,
 ) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
     not_with_hull(ship)?;
     let scale = match ship.mesh_scale {
@@ -70,12 +70,13 @@ fn from_hull(
         scale,
         origin_m: ship.mesh_origin_m.unwrap_or([0.0; 3]),
     };
-    let hull = HullGeometry::read(
-        ship.offsets.as_ref().map(|p| base.join(p)).as_deref(),
-        ship.mesh.as_ref().map(|p| base.join(p)).as_deref(),
-        &options,
-        "ship.offsets, ship.mesh",
-    )?;
+    let Some(source) = inputs.hull() else {
+        return config(
+            "ship.offsets, ship.mesh: the hull file was not read (ResolvedInputs::read_with)"
+                .into(),
+        );
+    };
+    let hull = HullGeometry::from_source(source, &options)?;
     let Some(draught) = ship.draught_m else {
         return config("ship.draught_m: required with ship.offsets or ship.mesh".into());
     };
@@ -181,16 +182,19 @@ impl ShipSpec {
             .collect()
     }
 
-    /// The roll model's ship from whichever restoring source the spec gives; `base` is the
-    /// folder against which `offsets` and `mesh` are resolved (the assessment file's).
+    /// The roll model's ship from whichever restoring source the spec gives; `inputs` holds
+    /// the contents of the hull file it names (`offsets` or `mesh`), read by the shell.
     ///
     /// # Errors
     /// [`AssessError::Config`] for a missing or conflicting field, named by its path
     /// (`ship.gm_m`, `ship.gz_table`, …); [`AssessError::Hull`] for a hull that cannot be read
     /// or loaded, naming the file.
-    pub fn roll_ship(&self, base: &Path) -> Result<(RollShip, RestoringProvenance), AssessError> {
+    pub fn roll_ship(
+        &self,
+        inputs: &ResolvedInputs,
+    ) -> Result<(RollShip, RestoringProvenance), AssessError> {
         let (gamma, rho, gm, provenance) = if self.offsets.is_some() || self.mesh.is_some() {
-            from_hull(self, base)?
+            from_hull(self, inputs)?
         } else {
             self.without_hull()?
         };

@@ -24,8 +24,7 @@ fn a_hull_and_the_polynomials_it_fits_give_the_same_bits() {
     let by_offsets = Assessment::from_toml_str(&format!(
         "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 18.12\n{damping}\n{rest}"
     ))
-    .unwrap()
-    .run(&examples(), None)
+    .map(|a| run_with_examples(&a))
     .unwrap();
     let ship = &by_offsets.ship;
     assert_eq!(ship.restoring_from, "sections");
@@ -37,8 +36,7 @@ fn a_hull_and_the_polynomials_it_fits_give_the_same_bits() {
         list(&ship.gamma),
         list(&ship.rho),
     ))
-    .unwrap()
-    .run(&examples(), None)
+    .map(|a| run_with_examples(&a))
     .unwrap();
     assert_eq!(by_polynomials.ship.restoring_from, "polynomials");
     assert_eq!(by_polynomials.ship.gamma, ship.gamma);
@@ -89,4 +87,12 @@ fn the_filter_in_the_monte_carlo_keeps_its_lyapunov_variance() {
         "interval {} of {exact}",
         sd / n.sqrt()
     );
+}
+
+/// The assessment run with the files it names read from the examples folder.
+fn run_with_examples(a: &Assessment) -> pararoll_assess::AssessmentResult {
+    let files =
+        pararoll_assess::ResolvedInputs::read_with(&a.ship, |p| std::fs::read(examples().join(p)))
+            .unwrap();
+    a.run(&files, None).unwrap()
 }

@@ -252,7 +252,7 @@ fn assess_reports_the_protocol_and_the_declustered_rates() {
     );
     let r = Assessment::from_toml_str(&text)
         .unwrap()
-        .run(std::path::Path::new("."), None)
+        .run(&pararoll_assess::ResolvedInputs::none(), None)
         .unwrap();
     let s = &r.sea_states[0];
     let mc = &s.monte_carlo;
@@ -280,7 +280,7 @@ fn assess_reports_the_protocol_and_the_declustered_rates() {
     // p2's protocol, explicitly: from 5°, no burn-in, no verdict.
     let p2 = Assessment::from_toml_str(&text.replace("seed = 3", "seed = 3\nprotocol = \"p2\""))
         .unwrap()
-        .run(std::path::Path::new("."), None)
+        .run(&pararoll_assess::ResolvedInputs::none(), None)
         .unwrap();
     let m2 = &p2.sea_states[0].monte_carlo;
     assert_eq!((m2.burn_in_s, m2.realisations), (0.0, 8));
@@ -296,7 +296,7 @@ fn a_single_path_under_p2s_protocol_is_a_result() {
     );
     let r = Assessment::from_toml_str(&text)
         .unwrap()
-        .run(std::path::Path::new("."), None)
+        .run(&pararoll_assess::ResolvedInputs::none(), None)
         .unwrap();
     let s = &r.sea_states[0];
     assert_eq!(s.monte_carlo.realisations, 1);

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Args;
-use pararoll_assess::Assessment;
+use pararoll_assess::{Assessment, ResolvedInputs};
 use pararoll_plot::StagedDir;
 
 use crate::assess_figure::render_roll_pdf;
@@ -50,7 +50,8 @@ impl AssessCommand {
             bar.set_position(done as u64);
         };
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let result = spec.run(base, Some(&tell))?;
+        let files = ResolvedInputs::read_with(&spec.ship, |p| std::fs::read(base.join(p)))?;
+        let result = spec.run(&files, Some(&tell))?;
         bar.finish_and_clear();
         warn_of(&result);
         let mut json = serde_json::to_value(&result)?;

@@ -170,7 +170,7 @@ proptest! {
             && spec.ship.mesh.is_none()
             && spec.ship.offsets.is_none()
         {
-            let _ = spec.ship.roll_ship(std::path::Path::new("."));
+            let _ = spec.ship.roll_ship(&pararoll_assess::ResolvedInputs::none());
         }
     }
 

@@ -97,11 +97,12 @@ pub(crate) struct HullSource {
 impl HullSource {
     /// The hull read from its file, and its perpendiculars.
     pub(crate) fn read(&self) -> anyhow::Result<(HullGeometry, Perpendiculars)> {
-        let hull = HullGeometry::read(
+        let hull = HullGeometry::read_with(
             self.offsets.as_deref(),
             self.mesh.as_deref(),
             &self.mesh_args.options()?,
             "--offsets, --mesh",
+            |p| std::fs::read(p),
         )?;
         let perp = Perpendiculars::new(self.ap_x_m, self.lpp_m).context("--lpp-m, --ap-x-m")?;
         Ok((hull, perp))
@@ -411,8 +412,13 @@ impl SliceArgs {
             points,
             write,
         } = self;
-        let geometry =
-            pararoll_hull::HullGeometry::read(None, Some(&mesh), &mesh_args.options()?, "--mesh")?;
+        let geometry = pararoll_hull::HullGeometry::read_with(
+            None,
+            Some(&mesh),
+            &mesh_args.options()?,
+            "--mesh",
+            |p| std::fs::read(p),
+        )?;
         let HullGeometry::Mesh(m) = geometry else {
             bail!("--mesh: expected a mesh");
         };

@@ -1,6 +1,6 @@
 //! The hull a command reads: offsets CSV or an STL mesh (optionally gzip-compressed), with
-//! the mesh's axes, scale and origin. Reading is the hull crate's (`HullGeometry::read`); this
-//! names the flags.
+//! the mesh's axes, scale and origin. Parsing is the hull crate's (`HullGeometry::read_with`,
+//! given `std::fs::read`); this names the flags.
 
 use anyhow::Context;
 use pararoll_hull::{Axis, MeshOptions};

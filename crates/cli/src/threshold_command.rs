@@ -42,7 +42,9 @@ impl ThresholdCommand {
         let cfg: Assessment = toml::from_str(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let (ship, provenance) = cfg.ship.roll_ship(base)?;
+        let files =
+            pararoll_assess::ResolvedInputs::read_with(&cfg.ship, |p| std::fs::read(base.join(p)))?;
+        let (ship, provenance) = cfg.ship.roll_ship(&files)?;
         let lpp_m = ship.lpp_m;
         let spec = ThresholdMapSpec {
             closure_order: self.closure,

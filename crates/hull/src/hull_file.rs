@@ -1,5 +1,7 @@
-//! Reading a hull from files: an offsets CSV or an STL mesh (optionally gzip-compressed), and
-//! the mesh's axis order from its written form (`x,-y,z`).
+//! A hull from a file's contents: an offsets CSV or an STL mesh (optionally gzip-compressed),
+//! read by the caller, and the mesh's axis order from its written form (`x,-y,z`). The crate
+//! opens no path: the shells read the file (or hand over their reader) and the bytes come
+//! with the file's name.
 
 use std::path::Path;
 
@@ -32,42 +34,95 @@ impl Axis {
     }
 }
 
+/// A hull file's contents as the caller read them, with the name its errors are to carry
+/// (the path as the user wrote it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HullSource<'a> {
+    /// An offsets CSV ([`HullOffsets::from_csv`]).
+    Offsets {
+        /// The file's name, for errors.
+        name: &'a str,
+        /// Its bytes (UTF-8 text).
+        bytes: &'a [u8],
+    },
+    /// An STL mesh, binary or ASCII, optionally gzip-compressed
+    /// ([`HullMesh::from_stl_bytes`]).
+    Mesh {
+        /// The file's name, for errors.
+        name: &'a str,
+        /// Its bytes.
+        bytes: &'a [u8],
+    },
+}
+
 impl HullGeometry {
-    /// Reads sections from an offsets CSV ([`HullOffsets::from_csv`]) or a mesh from an STL
-    /// file ([`HullMesh::from_stl_bytes`] with `options`); exactly one path must be given.
-    /// `what` names the two inputs in the caller's words for the error.
+    /// The hull of whichever of `offsets` (a CSV) and `mesh` (an STL file) is given, read
+    /// through the caller's `read` (e.g. `std::fs::read`: the shell does the I/O) and parsed by
+    /// [`HullGeometry::from_source`]. `what` names the two inputs in the caller's words.
     ///
     /// # Errors
-    /// [`HullError::ExactlyOneFile`] for none or both, [`HullError::Io`] when a file cannot be
-    /// read, [`HullError::InFile`] (naming the file) when its content is not a valid hull.
-    pub fn read(
+    /// [`HullError::ExactlyOneFile`] for none or both, [`HullError::Io`] naming the file when
+    /// `read` fails, and the errors of [`HullGeometry::from_source`].
+    pub fn read_with(
         offsets: Option<&Path>,
         mesh: Option<&Path>,
         options: &MeshOptions,
         what: &str,
+        mut read: impl FnMut(&Path) -> std::io::Result<Vec<u8>>,
     ) -> Result<Self, HullError> {
-        let io = |path: &Path, e: std::io::Error| HullError::Io {
-            path: path.display().to_string(),
-            reason: e.to_string(),
+        let (path, is_offsets) = match (offsets, mesh) {
+            (Some(p), None) => (p, true),
+            (None, Some(p)) => (p, false),
+            _ => return Err(HullError::ExactlyOneFile { what: what.into() }),
         };
-        let in_file = |path: &Path, e: HullError| HullError::InFile {
-            path: path.display().to_string(),
+        let name = path.display().to_string();
+        let bytes = read(path).map_err(|e| HullError::Io {
+            path: name.clone(),
+            reason: e.to_string(),
+        })?;
+        let source = if is_offsets {
+            HullSource::Offsets {
+                name: &name,
+                bytes: &bytes,
+            }
+        } else {
+            HullSource::Mesh {
+                name: &name,
+                bytes: &bytes,
+            }
+        };
+        Self::from_source(source, options)
+    }
+
+    /// Sections from an offsets CSV or a mesh from an STL file (with `options`), from the
+    /// file's contents.
+    ///
+    /// # Errors
+    /// [`HullError::InFile`] naming the file when its content is not a valid hull (or an
+    /// offsets file is not UTF-8).
+    pub fn from_source(source: HullSource<'_>, options: &MeshOptions) -> Result<Self, HullError> {
+        let in_file = |name: &str, e: HullError| HullError::InFile {
+            path: name.to_owned(),
             source: Box::new(e),
         };
-        match (offsets, mesh) {
-            (Some(path), None) => {
-                let text = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
+        match source {
+            HullSource::Offsets { name, bytes } => {
+                let text = std::str::from_utf8(bytes).map_err(|e| {
+                    in_file(
+                        name,
+                        HullError::Parse {
+                            line: 0,
+                            reason: format!("not UTF-8 text ({e})"),
+                        },
+                    )
+                })?;
                 Ok(Self::Sections(
-                    HullOffsets::from_csv(&text).map_err(|e| in_file(path, e))?,
+                    HullOffsets::from_csv(text).map_err(|e| in_file(name, e))?,
                 ))
             }
-            (None, Some(path)) => {
-                let bytes = std::fs::read(path).map_err(|e| io(path, e))?;
-                Ok(Self::Mesh(
-                    HullMesh::from_stl_bytes(&bytes, options).map_err(|e| in_file(path, e))?,
-                ))
-            }
-            _ => Err(HullError::ExactlyOneFile { what: what.into() }),
+            HullSource::Mesh { name, bytes } => Ok(Self::Mesh(
+                HullMesh::from_stl_bytes(bytes, options).map_err(|e| in_file(name, e))?,
+            )),
         }
     }
 }
@@ -87,12 +142,33 @@ mod tests {
     }
 
     #[test]
-    fn reading_names_the_file_and_needs_exactly_one() {
+    fn errors_name_the_file() {
         let o = MeshOptions::default();
+        let bad = HullSource::Offsets {
+            name: "hulls/ship.csv",
+            bytes: b"x_m,z_m,half_breadth_m\n0,nonsense,1\n",
+        };
+        let e = HullGeometry::from_source(bad, &o).unwrap_err();
+        assert!(e.to_string().starts_with("hulls/ship.csv:"), "{e}");
+        let not_text = HullSource::Offsets {
+            name: "a.csv",
+            bytes: &[0xff, 0xfe],
+        };
+        let e = HullGeometry::from_source(not_text, &o).unwrap_err();
+        assert!(e.to_string().contains("UTF-8"), "{e}");
+        let mesh = HullSource::Mesh {
+            name: "m.stl",
+            bytes: b"not a mesh",
+        };
+        let e = HullGeometry::from_source(mesh, &o).unwrap_err();
+        assert!(e.to_string().starts_with("m.stl:"), "{e}");
+        // Through a reader: the I/O error names the file, and exactly one file is needed.
         let missing = Path::new("/nonexistent/hull.csv");
-        let e = HullGeometry::read(Some(missing), None, &o, "offsets or mesh").unwrap_err();
+        let fail = |_: &Path| Err(std::io::Error::from(std::io::ErrorKind::NotFound));
+        let e =
+            HullGeometry::read_with(Some(missing), None, &o, "offsets or mesh", fail).unwrap_err();
         assert!(e.to_string().starts_with("/nonexistent/hull.csv:"), "{e}");
-        let e = HullGeometry::read(None, None, &o, "offsets or mesh").unwrap_err();
+        let e = HullGeometry::read_with(None, None, &o, "offsets or mesh", fail).unwrap_err();
         assert_eq!(e.to_string(), "offsets or mesh: give exactly one");
     }
 }

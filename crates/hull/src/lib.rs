@@ -75,6 +75,7 @@ pub use form_transform::{
     FormCoefficients, FormTarget, FormTransform, HalfBodyShift, MIN_SPACING_RATIO, SectionShift,
     ShiftSections, lackenby_transform,
 };
+pub use hull_file::HullSource;
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};
 pub use loaded_hull::{

@@ -51,7 +51,7 @@ pub(crate) fn assess(
     toml.push_str(&format!(
         "\n[analysis]\n{analysis}\nmax_path_steps = {budget:e}\n"
     ));
-    Ok(Assessment::from_toml_str(&toml)?.run(std::path::Path::new("."), None)?)
+    Ok(Assessment::from_toml_str(&toml)?.run(&pararoll_assess::ResolvedInputs::none(), None)?)
 }
 
 /// The Monte Carlo's E[X1²] when it is stationary (rolling), 0 when it decayed to upright,

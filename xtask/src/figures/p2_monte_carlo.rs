@@ -483,29 +483,16 @@ pub(crate) fn fitted_pdf_figure(
     let mut notes = Vec::new();
     let mut distances = Vec::new();
     for family in families {
-        let name = match family {
-            PdfFamily::Type1 => "type1",
-            PdfFamily::Type2 => "type2",
-        };
-        let fit = FittedPdf::fit_with(*family, raw, &[1.0; 6], FitObjective::P2Raw)?;
-        let per_deg: Vec<f64> = x
-            .iter()
-            .map(|d| fit.density(d.to_radians()) * std::f64::consts::PI / 180.0)
-            .collect();
-        let l1: f64 = per_deg
-            .iter()
-            .zip(&bars)
-            .map(|(f, b)| (f - b.1).abs() * width)
-            .sum();
-        distances.push((name, l1));
+        let curve = FamilyCurve::fit(*family, raw, &x, &bars, width)?;
+        distances.push((curve.name, curve.l1));
         notes.push(format!(
-            "{name}: L1 distance to the histogram {l1:.3}, fit objective {:.2e}",
-            fit.objective
+            "{}: L1 distance to the histogram {:.3}, fit objective {:.2e}",
+            curve.name, curve.l1, curve.objective
         ));
-        table = table.column(format!("pdf_{name}_per_deg"), per_deg.clone());
+        table = table.column(format!("pdf_{}_per_deg", curve.name), curve.per_deg.clone());
         series.push(Series::line(
-            format!("{name} fitted to {moments_from}"),
-            x.iter().copied().zip(per_deg).collect(),
+            format!("{} fitted to {moments_from}", curve.name),
+            x.iter().copied().zip(curve.per_deg).collect(),
         ));
     }
     table.write(&ctx.data_path(id))?;
@@ -540,6 +527,49 @@ pub(crate) fn fitted_pdf_figure(
         )?;
     }
     Ok(type2_better)
+}
+
+/// One family's PDF fitted to the raw moments, on the histogram's bars.
+struct FamilyCurve {
+    name: &'static str,
+    /// The density at the bars' centres, 1/deg.
+    per_deg: Vec<f64>,
+    /// Σ |f − histogram| × bar width.
+    l1: f64,
+    objective: f64,
+}
+
+impl FamilyCurve {
+    /// `family` fitted to `raw` (E[X1ᵏ], k = 1…6) with p2's objective, evaluated at the bar
+    /// centres `x` (deg), and its L1 distance to the histogram `bars` of width `width` (deg).
+    fn fit(
+        family: PdfFamily,
+        raw: &[f64],
+        x: &[f64],
+        bars: &[(f64, f64)],
+        width: f64,
+    ) -> anyhow::Result<Self> {
+        let name = match family {
+            PdfFamily::Type1 => "type1",
+            PdfFamily::Type2 => "type2",
+        };
+        let fit = FittedPdf::fit_with(family, raw, &[1.0; 6], FitObjective::P2Raw)?;
+        let per_deg: Vec<f64> = x
+            .iter()
+            .map(|d| fit.density(d.to_radians()) * std::f64::consts::PI / 180.0)
+            .collect();
+        let l1: f64 = per_deg
+            .iter()
+            .zip(bars)
+            .map(|(f, b)| (f - b.1).abs() * width)
+            .sum();
+        Ok(Self {
+            name,
+            per_deg,
+            l1,
+            objective: fit.objective,
+        })
+    }
 }
 
 /// Whether p2's finding, that type 2 fits the roll PDF better than type 1, holds on these
