@@ -9,9 +9,6 @@ use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
 use crate::{AssessError, FILTER_ORDER, RollShip};
 
-/// Gravitational acceleration, m/s².
-const G: f64 = pararoll_numeric::GRAVITY_M_S2;
-
 /// A map over ITTC sea states of unit height: each cell's effective wave (Grim, Lpp), its
 /// encounter spectrum at the Froude number, the 6th-order filter fitted to it, and then the
 /// wave-height factor at which the growth rate of the closed moment equations about the upright
@@ -183,7 +180,7 @@ fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCel
     let s = &spec.ship;
     let sea = Ittc::new(1.0, t01_s)?;
     let effective = GrimEffectiveWave::new(sea, s.lpp_m, spec.heading_rad)?;
-    let speed = froude * (G * s.lpp_m).sqrt();
+    let speed = pararoll_spectra::speed_from_froude_m_s(froude, s.lpp_m);
     let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
     let fit = fit_filter(&encounter, FitOptions::new(FILTER_ORDER))?;
     let coefficients = RollFilterCoefficients {

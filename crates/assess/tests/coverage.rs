@@ -10,26 +10,18 @@
 //! ```
 
 use pararoll_assess::{
-    INTERVAL_CONFIDENCE, RollEnsemble, RollShip, StationaryOptions, TimeScales, e_x1_sq_interval,
+    INTERVAL_CONFIDENCE, RollEnsemble, StationaryOptions, TimeScales, e_x1_sq_interval,
     run_stationary,
 };
-use pararoll_filter::LinearFilter;
 use pararoll_risk::{PathCountRate, RateEstimate};
 
-fn ship() -> RollShip {
-    RollShip {
-        lpp_m: 262.0,
-        gm_m: 1.965,
-        roll_period_s: 25.1,
-        beta1_per_s: 3.64e-3,
-        beta3_s_per_rad2: 4.25,
-        gamma: [1.0, 0.961, -1.625, 0.367, 0.0202],
-        rho: vec![0.610, 0.031, -0.0030, -0.00013],
-    }
-}
+mod common;
 
-fn filter() -> LinearFilter {
-    LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459).unwrap()
+use common::c11_polynomial_ship as ship;
+
+/// p2's Table 1 filter at its 5 m.
+fn filter() -> pararoll_filter::LinearFilter {
+    common::table1_filter(5.0)
 }
 
 /// E[X1²] (rad²), the cluster rate beyond 10° and the raw entry rate with its naive Poisson

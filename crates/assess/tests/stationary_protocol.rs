@@ -5,32 +5,14 @@
 //! declustered rates and intervals reach `assess`'s result.
 
 use pararoll_assess::{
-    AssessError, Assessment, MIN_PATHS, RollEnsemble, RollShip, Stationarity, StationaryOptions,
-    TimeScales, burn_in_s, kurtosis_interval, run_stationary,
+    AssessError, Assessment, MIN_PATHS, RollEnsemble, Stationarity, StationaryOptions, TimeScales,
+    burn_in_s, kurtosis_interval, run_stationary,
 };
-use pararoll_filter::LinearFilter;
 use pararoll_ship::RollModel;
 
-fn ship() -> RollShip {
-    RollShip {
-        lpp_m: 262.0,
-        gm_m: 1.965,
-        roll_period_s: 25.1,
-        beta1_per_s: 3.64e-3,
-        beta3_s_per_rad2: 4.25,
-        gamma: [1.0, 0.961, -1.625, 0.367, 0.0202],
-        rho: vec![0.610, 0.031, -0.0030, -0.00013],
-    }
-}
+mod common;
 
-/// p2's Table 1 filter at H1/3 = `hs_m` (the gain goes as H1/3; p2's is for 5 m).
-fn filter(hs_m: f64) -> LinearFilter {
-    LinearFilter::new(
-        vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
-        0.0459 * hs_m / 5.0,
-    )
-    .unwrap()
-}
+use common::{c11_polynomial_ship as ship, table1_filter as filter};
 
 fn model() -> RollModel {
     ship().roll_model().unwrap()
@@ -85,20 +67,23 @@ fn where_the_ship_rolls_the_target_is_met_and_the_halves_agree() {
         target_half_width: 0.2,
         ..StationaryOptions::default()
     };
-    let run = run_stationary(
-        &template(MIN_PATHS, 1800.0),
-        &model(),
-        &filter(5.0),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            upright_growth_rate_per_s: Some(0.028),
-            steady_growth_rate_per_s: Some(-0.005),
-            steady_e_x1_sq_rad2: Some(0.029),
-        },
-        &options,
-        None,
-    )
-    .unwrap();
+    let rolling = || {
+        run_stationary(
+            &template(MIN_PATHS, 1800.0),
+            &model(),
+            &filter(5.0),
+            &TimeScales {
+                beta1_per_s: 3.64e-3,
+                upright_growth_rate_per_s: Some(0.028),
+                steady_growth_rate_per_s: Some(-0.005),
+                steady_e_x1_sq_rad2: Some(0.029),
+            },
+            &options,
+            None,
+        )
+        .unwrap()
+    };
+    let run = rolling();
     assert_eq!(run.verdict, Stationarity::Stationary, "{:?}", run.e_x1_sq);
     assert!((run.burn_in_s - 5.0 * 2.0 / 3.64e-3).abs() < 1e-9);
     let m = run.e_x1_sq.unwrap();
@@ -113,21 +98,7 @@ fn where_the_ship_rolls_the_target_is_met_and_the_halves_agree() {
         "{k:?}"
     );
     // A function of the seed: the same run again is the same bits.
-    let again = run_stationary(
-        &template(MIN_PATHS, 1800.0),
-        &model(),
-        &filter(5.0),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            upright_growth_rate_per_s: Some(0.028),
-            steady_growth_rate_per_s: Some(-0.005),
-            steady_e_x1_sq_rad2: Some(0.029),
-        },
-        &options,
-        None,
-    )
-    .unwrap();
-    assert_eq!(again, run);
+    assert_eq!(rolling(), run);
 }
 
 #[test]

@@ -161,7 +161,7 @@ fn mean_square(e_phi2_rad2: f64) -> String {
 
 /// Speed (with its Froude number on `lpp_m`) and heading, in words.
 fn voyage(ship: &ShipSpec, lpp_m: f64) -> String {
-    let froude = ship.speed_m_s / (pararoll_numeric::GRAVITY_M_S2 * lpp_m).sqrt();
+    let froude = pararoll_spectra::froude_number(ship.speed_m_s, lpp_m);
     let froude = if froude.is_finite() {
         format!(" (Fn {froude:.3})")
     } else {

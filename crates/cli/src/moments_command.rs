@@ -8,9 +8,8 @@ use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use nalgebra::DMatrix;
 use pararoll_closure::{
-    ClosedMomentSystem, Polynomial, PolynomialSde, SteadySource, SteadyStateOptions, moment_name,
+    ClosedMomentSystem, PolynomialSde, SteadySource, SteadyStateOptions, moment_name,
 };
-use pararoll_filter::LinearFilter;
 use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 use serde::Deserialize;
 use serde_json::json;
@@ -71,7 +70,7 @@ pub(crate) struct MomentsConfig {
     /// The old all-moments field: no longer a start (see `[start]`); read to say so.
     initial_moment: Option<f64>,
     start: Option<StartConfig>,
-    sde: Option<SdeConfig>,
+    sde: Option<PolynomialSde>,
     roll_filter: Option<RollFilterCoefficients>,
 }
 
@@ -113,34 +112,13 @@ fn default_roll_variance() -> f64 {
     5f64.to_radians().powi(2)
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct SdeConfig {
-    variables: usize,
-    diffusion: Vec<Vec<f64>>,
-    drift: Vec<DriftRow>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct DriftRow {
-    terms: Vec<Term>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Term {
-    coef: f64,
-    powers: Vec<u8>,
-}
-
 /// The moments file read and its SDE built: `[sde]` (general polynomial) or `[roll_filter]`
 /// (p2 eq 20), every number finite and every coefficient in its range.
 pub(crate) fn parse_config(text: &str) -> anyhow::Result<(MomentsConfig, PolynomialSde)> {
     pararoll_assess::reject_non_finite(text)?;
     let cfg: MomentsConfig = toml::from_str(text)?;
     let sde = match (&cfg.sde, &cfg.roll_filter) {
-        (Some(s), None) => general_sde(s)?,
+        (Some(s), None) => s.clone(),
         (None, Some(c)) => c.sde()?,
         _ => bail!("give exactly one of [sde] or [roll_filter]"),
     };
@@ -325,36 +303,6 @@ fn stable_json(
     }))
 }
 
-/// The `[sde]` table as a polynomial SDE.
-fn general_sde(s: &SdeConfig) -> anyhow::Result<PolynomialSde> {
-    if s.drift.len() != s.variables || s.diffusion.len() != s.variables {
-        bail!(
-            "sde: `drift` and `diffusion` need one row per variable ({})",
-            s.variables
-        );
-    }
-    let cols = s.diffusion.first().map_or(0, Vec::len);
-    if cols == 0 || s.diffusion.iter().any(|r| r.len() != cols) {
-        bail!("sde.diffusion: every row needs the same, non-zero number of columns");
-    }
-    let mut drift = Vec::new();
-    for (i, row) in s.drift.iter().enumerate() {
-        let mut p = Polynomial::zero(s.variables);
-        for (j, t) in row.terms.iter().enumerate() {
-            if t.powers.len() != s.variables {
-                bail!(
-                    "sde.drift[{i}].terms[{j}].powers: need {} exponents",
-                    s.variables
-                );
-            }
-            p.add_term(t.powers.clone(), t.coef);
-        }
-        drift.push(p);
-    }
-    let b = DMatrix::from_fn(s.variables, cols, |i, j| s.diffusion[i][j]);
-    Ok(PolynomialSde::new(drift, b)?)
-}
-
 /// The initial moments, and for [roll_filter] the upright state as a further Newton start.
 fn initial_moments(
     sys: &ClosedMomentSystem,
@@ -363,9 +311,7 @@ fn initial_moments(
     roll_filter: Option<&RollFilterCoefficients>,
 ) -> anyhow::Result<(Vec<f64>, Option<Vec<f64>>)> {
     let filter_covariance = |c: &RollFilterCoefficients| -> anyhow::Result<DMatrix<f64>> {
-        LinearFilter::new(c.alpha.clone(), c.k)
-            .context("roll_filter.alpha, roll_filter.k")?
-            .stationary_covariance()
+        c.filter_stationary_covariance()
             .context("roll_filter: the filter's stationary covariance")
     };
     let upright = match roll_filter {

@@ -281,8 +281,8 @@ impl ClosedMomentSystem {
         self.indices.first().map_or(0, |e| e.len())
     }
 
-    /// The position of E[Π X_i^{p_i}] for `factors` = (i, p_i) (0-based i), so a caller
-    /// never spells a multi-index of a given state size: `&[(0, 2)]` is E[X1²]. `None` when
+    /// The position of E\[Π X_i^{p_i}\] for `factors` = (i, p_i) (0-based i), so a caller
+    /// never spells a multi-index of a given state size: `&[(0, 2)]` is E\[X1²\]. `None` when
     /// an index is beyond the state or the order is outside 1..=K.
     pub fn moment_position(&self, factors: &[(usize, u8)]) -> Option<usize> {
         let mut e = vec![0u8; self.state_dimension()];

@@ -45,6 +45,8 @@ mod error;
 mod multi_index;
 mod polynomial;
 mod sde;
+#[cfg(feature = "serde")]
+mod sde_table;
 mod solve;
 mod steady_state;
 

@@ -6,8 +6,15 @@ use crate::ClosureError;
 use crate::polynomial::{Exponents, Polynomial};
 
 /// dX = a(X) dt + B(X) dW (Itô) with polynomial drift a and a diffusion matrix B (n × m)
-/// that is constant or polynomial in the state (multiplicative noise).
+/// that is constant or polynomial in the state (multiplicative noise). With the `serde`
+/// feature it reads the `[sde]` table of a moments TOML, checked on the way in
+/// (docs/moments.md).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize),
+    serde(try_from = "crate::sde_table::SdeTable")
+)]
 pub struct PolynomialSde {
     drift: Vec<Polynomial>,
     /// Q = B Bᵀ, n × n polynomials.

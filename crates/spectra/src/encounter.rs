@@ -3,6 +3,17 @@
 use crate::{G_M_S2, SpectralShape, Spectrum, SpectrumError};
 use pararoll_numeric::{finite, non_negative};
 
+/// Ship speed U = Fn √(g Lpp), m/s, at Froude number `froude` on the length between
+/// perpendiculars `lpp_m` (m): the one conversion of the workspace.
+pub fn speed_from_froude_m_s(froude: f64, lpp_m: f64) -> f64 {
+    froude * (G_M_S2 * lpp_m).sqrt()
+}
+
+/// The Froude number Fn = U / √(g Lpp) of speed `speed_m_s` (m/s) on `lpp_m` (m).
+pub fn froude_number(speed_m_s: f64, lpp_m: f64) -> f64 {
+    speed_m_s / (G_M_S2 * lpp_m).sqrt()
+}
+
 /// Encounter frequency ωe = ω − ω² U cos χ / g of p2 eq 4, rad/s, for deep water.
 ///
 /// `heading_rad` χ is measured from the wave direction (π = head seas, 0 = following seas).

@@ -57,7 +57,7 @@ mod two_parameter;
 
 pub use cumulative::CumulativeEnergy;
 pub use discretisation::{Discretisation, DiscretisationMethod, UNIFORM_DEFAULT_TRUNCATION};
-pub use encounter::{EncounterSpectrum, encounter_frequency};
+pub use encounter::{EncounterSpectrum, encounter_frequency, froude_number, speed_from_froude_m_s};
 pub use error::SpectrumError;
 pub use grim::GrimEffectiveWave;
 pub use hertz::density_per_hz;

@@ -68,7 +68,7 @@ fn monte_carlo_moments(ctx: &Context) -> anyhow::Result<BTreeMap<String, RollMom
         )?;
         mc.insert(
             "shared".to_owned(),
-            crate::figures::p2_monte_carlo::roll_moments(&runs),
+            crate::figures::p2_monte_carlo::roll_moments(&runs)?,
         );
     }
     Ok(mc)

@@ -22,6 +22,8 @@ use crate::figures::p2_shared::{p2_filter, p2_filter_fn004, p2_restoring};
 use crate::report::{Report, Status};
 use crate::shared_results::RollMoments;
 use crate::study::Damping;
+use pararoll_assess::INTERVAL_CONFIDENCE;
+use pararoll_numeric::{jackknife_interval, mean_interval};
 
 const DURATION_S: f64 = 3600.0;
 /// Spacing of the roll trace kept from realisation 0 of the SDE for Fig 12, s.
@@ -42,37 +44,36 @@ pub(crate) struct Runs {
     histogram: RollHistogram,
 }
 
-pub(crate) fn roll_moments(all: &Runs) -> RollMoments {
+/// E[X1²], E[X1⁴] and the kurtosis of an ensemble with their 95 % intervals from the
+/// realisations as independent units (pararoll-numeric's Student-t interval of a mean, and
+/// its jackknife for the kurtosis): the intervals `assess` gives, by the same code.
+pub(crate) fn roll_moments(all: &Runs) -> anyhow::Result<RollMoments> {
     let runs = &all.per;
     let r = runs.len();
     let per = |k: usize| -> Vec<f64> { runs.iter().map(|x| x.powers[k] / x.powers[0]).collect() };
-    let mean_ci = |v: &[f64]| {
-        let m = v.iter().sum::<f64>() / v.len() as f64;
-        let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() as f64 - 1.0).max(1.0);
-        (m, 1.96 * (var / v.len() as f64).sqrt())
-    };
     let (e2, e4) = (per(2), per(4));
-    let (m2, m4) = (mean_ci(&e2), mean_ci(&e4));
-    let kurt = |a: f64, b: f64| b / (a * a);
-    let full = kurt(m2.0, m4.0);
-    let leave_out: Vec<f64> = (0..r)
-        .map(|i| {
-            let n = (r - 1).max(1) as f64;
-            let a = (m2.0 * r as f64 - e2[i]) / n;
-            let b = (m4.0 * r as f64 - e4[i]) / n;
-            kurt(a, b)
-        })
-        .collect();
-    let jm = leave_out.iter().sum::<f64>() / r as f64;
-    let jvar =
-        (r as f64 - 1.0) / r as f64 * leave_out.iter().map(|k| (k - jm).powi(2)).sum::<f64>();
-    RollMoments {
-        ex2: m2,
-        ex4: m4,
-        kurtosis: (full, 1.96 * jvar.sqrt()),
+    let too_few = || anyhow::anyhow!("{r} realisation(s): an interval needs at least 2");
+    let interval = |v: &[f64]| {
+        mean_interval(v, INTERVAL_CONFIDENCE)
+            .map(|m| (m.estimate, m.half_width))
+            .ok_or_else(too_few)
+    };
+    let (s2, s4) = (e2.iter().sum::<f64>(), e4.iter().sum::<f64>());
+    let kurtosis = jackknife_interval(r, INTERVAL_CONFIDENCE, |left_out| {
+        let (n, a, b) = match left_out {
+            None => (r as f64, s2, s4),
+            Some(i) => ((r - 1) as f64, s2 - e2[i], s4 - e4[i]),
+        };
+        (b / n) / (a / n).powi(2)
+    })
+    .ok_or_else(too_few)?;
+    Ok(RollMoments {
+        ex2: interval(&e2)?,
+        ex4: interval(&e4)?,
+        kurtosis: (kurtosis.estimate, kurtosis.half_width),
         realisations: r,
         histogram: all.histogram.clone(),
-    }
+    })
 }
 
 /// E[X1ᵏ], k = 1…6, over all samples of all realisations.
@@ -96,18 +97,18 @@ fn averages(m: [&RunningMoments; 3]) -> [f64; 6] {
     ]
 }
 
-/// Mean over realisations and the half-width of its 95 % interval.
-fn ensemble(per: &[Run]) -> [(f64, f64); 6] {
-    let r = per.len() as f64;
-    std::array::from_fn(|i| {
-        let mean = per.iter().map(|p| p.averages[i]).sum::<f64>() / r;
-        let var = per
-            .iter()
-            .map(|p| (p.averages[i] - mean).powi(2))
-            .sum::<f64>()
-            / (r - 1.0).max(1.0);
-        (mean, 1.96 * (var / r).sqrt())
-    })
+/// Mean over realisations of each time average and the half-width of its 95 % interval,
+/// the realisations the independent units (pararoll-numeric's Student-t interval).
+fn ensemble(per: &[Run]) -> anyhow::Result<[(f64, f64); 6]> {
+    let mut out = [(0.0, 0.0); 6];
+    for (i, o) in out.iter_mut().enumerate() {
+        let units: Vec<f64> = per.iter().map(|p| p.averages[i]).collect();
+        let m = mean_interval(&units, INTERVAL_CONFIDENCE).ok_or_else(|| {
+            anyhow::anyhow!("{} realisation(s): an interval needs at least 2", per.len())
+        })?;
+        *o = (m.estimate, m.half_width);
+    }
+    Ok(out)
 }
 
 /// The roll model of p2 eq 18 for the C11-class hull with p2's `damping` and roll period.
@@ -249,7 +250,8 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
-        let variance = ensemble(&sde.per)[1].0 - ensemble(&sde.per)[0].0.powi(2);
+        let moments = ensemble(&sde.per)?;
+        let variance = moments[1].0 - moments[0].0.powi(2);
         if id == "table4" {
             rolling = judge_parametric_roll(report, variance)?;
             stationary_column(ctx, report, &m, filter, realisations)?;
@@ -257,7 +259,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         ctx.p2_monte_carlo
             .lock()
             .map_err(|_| anyhow::anyhow!("Monte Carlo cache poisoned"))?
-            .insert(fn_key.to_owned(), roll_moments(&sde));
+            .insert(fn_key.to_owned(), roll_moments(&sde)?);
         quote_runs(
             ctx,
             report,
@@ -266,7 +268,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         )?;
         for (kind, runs) in [("superposition", &sup), ("sde", &sde)] {
             let paper = ctx.reference.p2(&format!("/{table}/{kind}/E[X1^2]"))?;
-            levels.push((format!("{id} {kind}"), ensemble(&runs.per)[1].0 / paper));
+            levels.push((format!("{id} {kind}"), ensemble(&runs.per)?[1].0 / paper));
         }
         simulated.push((sup, sde, variance));
     }
@@ -388,7 +390,7 @@ fn quote_runs(
     kinds: [(&str, &Runs); 2],
 ) -> anyhow::Result<()> {
     for (kind, runs) in kinds {
-        for (i, (mean, half)) in ensemble(&runs.per).iter().enumerate() {
+        for (i, (mean, half)) in ensemble(&runs.per)?.iter().enumerate() {
             let name = TABLE_MOMENTS[i].0;
             let unit = TABLE_MOMENT_UNITS[i];
             let key = format!("p2.{id}.{kind}.{name}");
@@ -629,26 +631,22 @@ fn roll_trace_figure(ctx: &Context, report: &mut Report, trace: &[f64]) -> anyho
 /// interval (jackknife over realisations): above 3 heavy-tailed and sharply peaked as p2
 /// describes, below 3 lighter-tailed than a Gaussian, within the interval of 3 Gaussian-like;
 /// and whether every route is heavy-tailed.
-fn tail_shape(routes: &[(&str, &Runs)]) -> (String, bool) {
-    let heavy = routes.iter().all(|(_, runs)| {
-        let (k, half) = roll_moments(runs).kurtosis;
-        k - half > 3.0
-    });
-    let parts: Vec<String> = routes
-        .iter()
-        .map(|(name, runs)| {
-            let (k, half) = roll_moments(runs).kurtosis;
-            let reading = if k - half > 3.0 {
-                "heavier-tailed and more sharply peaked than a Gaussian, as p2 describes"
-            } else if k + half < 3.0 {
-                "lighter-tailed than a Gaussian (the bounded roll of a sustained parametric state), not p2's sharply peaked shape"
-            } else {
-                "not distinguishable from a Gaussian's 3"
-            };
-            format!("{name} kurtosis {k:.2} ± {half:.2}: {reading}")
-        })
-        .collect();
-    (format!("Here: {}.", parts.join("; ")), heavy)
+fn tail_shape(routes: &[(&str, &Runs)]) -> anyhow::Result<(String, bool)> {
+    let mut heavy = true;
+    let mut parts = Vec::new();
+    for (name, runs) in routes {
+        let (k, half) = roll_moments(runs)?.kurtosis;
+        heavy &= k - half > 3.0;
+        let reading = if k - half > 3.0 {
+            "heavier-tailed and more sharply peaked than a Gaussian, as p2 describes"
+        } else if k + half < 3.0 {
+            "lighter-tailed than a Gaussian (the bounded roll of a sustained parametric state), not p2's sharply peaked shape"
+        } else {
+            "not distinguishable from a Gaussian's 3"
+        };
+        parts.push(format!("{name} kurtosis {k:.2} ± {half:.2}: {reading}"));
+    }
+    Ok((format!("Here: {}.", parts.join("; ")), heavy))
 }
 
 /// p2 Fig 13: PDF of X1 from the SDE and from superposition, with the Gaussian of the SDE's
@@ -662,7 +660,7 @@ fn roll_pdf_figure(
 ) -> anyhow::Result<()> {
     let id = "p2-fig13";
     let (sup, sde) = (&sup_runs.histogram, &sde_runs.histogram);
-    let (shape, heavy) = tail_shape(&[("SDE", sde_runs), ("superposition", sup_runs)]);
+    let (shape, heavy) = tail_shape(&[("SDE", sde_runs), ("superposition", sup_runs)])?;
     let sd_deg = variance_rad2.max(0.0).sqrt().to_degrees();
     let half = (4.0 * sd_deg).max(0.5);
     let a = sde.density_per_deg(half, 80);

@@ -7,7 +7,6 @@ use std::time::Instant;
 use anyhow::Context as _;
 use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter};
 use pararoll_hull::{DtcParticulars, HullMesh, RestoringSampling};
-use pararoll_numeric::GRAVITY_M_S2;
 use pararoll_spectra::{Discretisation, EncounterSpectrum, GrimEffectiveWave};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 use rand::SeedableRng;
@@ -143,7 +142,7 @@ pub fn p2_filter_fn004(ctx: &Context) -> anyhow::Result<&P2EncounterFilter> {
         return Ok(f);
     }
     let lpp = ctx.p2.effective_wave_length_m;
-    let speed = 0.04 * (GRAVITY_M_S2 * lpp).sqrt();
+    let speed = pararoll_spectra::speed_from_froude_m_s(0.04, lpp);
     let encounter =
         EncounterSpectrum::new(GrimEffectiveWave::new(ctx.p2.sea()?, lpp, PI)?, speed, PI)?;
     let fit = fit_filter(&encounter, FitOptions::new(6))?;
