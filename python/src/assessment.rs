@@ -236,7 +236,7 @@ pub fn assess<'py>(
     };
     let result = py
         .detach(move || {
-            let files = ResolvedInputs::read_with(&spec.ship, |p| std::fs::read(base_dir.join(p)))?;
+            let files = ResolvedInputs::read_with(&spec.ship, &base_dir, |p| std::fs::read(p))?;
             spec.run(&files, None)
         })
         .map_err(assess_error)?;

@@ -1,6 +1,8 @@
-//! p2 eq 20 is implemented twice: as a path model (`pararoll_ship::RollFilterSde`, for Monte
-//! Carlo) and as a polynomial SDE (`pararoll_ship::RollFilterCoefficients`, for the moment
-//! equations). Their drifts and diffusions must be the same function of the state.
+//! p2 eq 20 is defined once (`RollModel::acceleration_in`, `RollFilterSde::drift_in`) and
+//! evaluated two ways: as a path model (`pararoll_ship::RollFilterSde`, for Monte Carlo) and
+//! as a polynomial SDE (`pararoll_ship::RollFilterCoefficients`, for the moment equations).
+//! Their drifts and diffusions must be the same function of the state; this holds the two
+//! evaluations (and the coefficients' route into them) to each other.
 
 use nalgebra::DMatrix;
 use pararoll_filter::LinearFilter;

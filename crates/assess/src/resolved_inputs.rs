@@ -21,7 +21,7 @@ pub struct ResolvedInputs {
 struct ResolvedHull {
     /// Offsets (true) or a mesh.
     offsets: bool,
-    /// The path as the spec wrote it, for errors.
+    /// The path as resolved, for errors.
     name: String,
     bytes: Vec<u8>,
 }
@@ -32,14 +32,16 @@ impl ResolvedInputs {
         Self::default()
     }
 
-    /// Reads the files `ship` names through `read`, which gets each path as the spec wrote it
-    /// and returns the file's bytes (the shell's: e.g. `|p| std::fs::read(base.join(p))`).
+    /// Reads the files `ship` names, resolved against `base` (the spec's folder), through
+    /// the shell's `read`, which gets each resolved path and returns the file's bytes (e.g.
+    /// `|p| std::fs::read(p)`: the I/O is the shell's). Errors name the resolved path.
     ///
     /// # Errors
     /// [`AssessError::Hull`] with [`HullError::ExactlyOneFile`] when both `ship.offsets` and
     /// `ship.mesh` are given, or [`HullError::Io`] naming the file when `read` fails.
     pub fn read_with(
         ship: &ShipSpec,
+        base: &Path,
         mut read: impl FnMut(&Path) -> std::io::Result<Vec<u8>>,
     ) -> Result<Self, AssessError> {
         let (offsets, path) = match (&ship.offsets, &ship.mesh) {
@@ -53,8 +55,9 @@ impl ResolvedInputs {
                 .into());
             }
         };
+        let path = base.join(path);
         let name = path.display().to_string();
-        let bytes = read(path).map_err(|e| HullError::Io {
+        let bytes = read(&path).map_err(|e| HullError::Io {
             path: name.clone(),
             reason: e.to_string(),
         })?;

@@ -215,7 +215,7 @@ fn check(
 impl RollEnsemble {
     /// Observed steps per path (after the burn-in).
     pub fn steps(&self) -> usize {
-        (self.duration_s / self.dt_s) as usize
+        pararoll_integrate::whole_steps(self.duration_s, self.dt_s)
     }
 
     /// Unobserved steps of the burn-in per path.

@@ -84,6 +84,5 @@ fn the_shipped_mesh_example_still_reads_and_loads() {
 
 /// The files the spec names, read from the examples folder.
 fn files(a: &pararoll_assess::Assessment) -> pararoll_assess::ResolvedInputs {
-    pararoll_assess::ResolvedInputs::read_with(&a.ship, |p| std::fs::read(examples().join(p)))
-        .unwrap()
+    pararoll_assess::ResolvedInputs::read_with(&a.ship, &examples(), |p| std::fs::read(p)).unwrap()
 }

@@ -19,8 +19,9 @@ fn list(v: &[f64]) -> String {
 
 #[test]
 fn a_hull_and_the_polynomials_it_fits_give_the_same_bits() {
+    // p2's protocol: the routes to the restoring are the point, not the statistics.
     let damping = "roll_period_s = 25.1\nbeta1 = 3.64e-3\nbeta3 = 4.25\n";
-    let rest = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n\n[analysis]\nrealisations = 3\nduration_s = 120.0\nseed = 11\nthresholds_deg = [5.0]\n";
+    let rest = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n\n[analysis]\nprotocol = \"p2\"\nrealisations = 3\nduration_s = 120.0\nseed = 11\nthresholds_deg = [5.0]\n";
     let by_offsets = Assessment::from_toml_str(&format!(
         "[ship]\noffsets = \"c11_class_offsets.csv\"\nlpp_m = 262.0\ndraught_m = 11.5\nkg_m = 18.12\n{damping}\n{rest}"
     ))
@@ -92,7 +93,7 @@ fn the_filter_in_the_monte_carlo_keeps_its_lyapunov_variance() {
 /// The assessment run with the files it names read from the examples folder.
 fn run_with_examples(a: &Assessment) -> pararoll_assess::AssessmentResult {
     let files =
-        pararoll_assess::ResolvedInputs::read_with(&a.ship, |p| std::fs::read(examples().join(p)))
+        pararoll_assess::ResolvedInputs::read_with(&a.ship, &examples(), |p| std::fs::read(p))
             .unwrap();
     a.run(&files, None).unwrap()
 }

@@ -50,7 +50,7 @@ impl AssessCommand {
             bar.set_position(done as u64);
         };
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let files = ResolvedInputs::read_with(&spec.ship, |p| std::fs::read(base.join(p)))?;
+        let files = ResolvedInputs::read_with(&spec.ship, base, |p| std::fs::read(p))?;
         let result = spec.run(&files, Some(&tell))?;
         bar.finish_and_clear();
         warn_of(&result);

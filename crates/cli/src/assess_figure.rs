@@ -24,13 +24,7 @@ pub fn render_roll_pdf(
         .collect();
     let gaussian: Vec<(f64, f64)> = grid
         .iter()
-        .map(|&x| {
-            let z = x / sd_deg.max(1e-12);
-            (
-                x,
-                (-0.5 * z * z).exp() / (sd_deg.max(1e-12) * (std::f64::consts::TAU).sqrt()),
-            )
-        })
+        .map(|&x| (x, pararoll_numeric::normal_density(x, sd_deg.max(1e-12))))
         .collect();
     let mut series = vec![
         Series {

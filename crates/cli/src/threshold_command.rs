@@ -43,7 +43,7 @@ impl ThresholdCommand {
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let base = self.config.parent().unwrap_or(Path::new("."));
         let files =
-            pararoll_assess::ResolvedInputs::read_with(&cfg.ship, |p| std::fs::read(base.join(p)))?;
+            pararoll_assess::ResolvedInputs::read_with(&cfg.ship, base, |p| std::fs::read(p))?;
         let (ship, provenance) = cfg.ship.roll_ship(&files)?;
         let lpp_m = ship.lpp_m;
         let spec = ThresholdMapSpec {

@@ -18,7 +18,7 @@ fn encountered(
 ) -> EncounterSpectrum<GrimEffectiveWave<Ittc>> {
     let sea = Ittc::new(1.0, t01_s).unwrap();
     let effective = GrimEffectiveWave::new(sea, LPP_M, heading_rad).unwrap();
-    let speed = froude * (pararoll_numeric::GRAVITY_M_S2 * LPP_M).sqrt();
+    let speed = pararoll_spectra::speed_from_froude_m_s(froude, LPP_M);
     EncounterSpectrum::new(effective, speed, heading_rad).unwrap()
 }
 

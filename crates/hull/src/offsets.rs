@@ -94,8 +94,12 @@ impl HullOffsets {
         self.stations[self.stations.len() - 1].x_m - self.stations[0].x_m
     }
 
-    /// Half-breadth of a station at height z (linear between points; 0 outside), m.
+    /// Half-breadth of a station at height z (linear between points; 0 outside; NaN for a
+    /// NaN z), m.
     pub fn half_breadth_m(&self, station: usize, z_m: f64) -> f64 {
+        if z_m.is_nan() {
+            return f64::NAN;
+        }
         pararoll_numeric::interpolate_points_within(&self.stations[station].points, z_m)
             .unwrap_or(0.0)
     }

@@ -114,6 +114,12 @@ impl<S: SdeSystem<N, 1> + ?Sized, const N: usize> PathStep<N> for SdePath<'_, S>
     }
 }
 
+/// The whole steps of `dt_s` in `duration_s`: ⌊duration_s / dt_s⌋ (the one definition the
+/// runner and the lockstep ensembles share; 0 for a non-finite or negative ratio).
+pub fn whole_steps(duration_s: f64, dt_s: f64) -> usize {
+    (duration_s / dt_s) as usize
+}
+
 /// The most steps a [`TimeGrid`] may have (a path of 1e12 steps takes hours of one core).
 pub const MAX_GRID_STEPS: f64 = 1e12;
 
@@ -127,7 +133,7 @@ pub struct TimeGrid {
 }
 
 impl TimeGrid {
-    /// The grid of `duration_s` (rounded to whole steps of `dt_s`), observed every
+    /// The grid of the [`whole_steps`] of `dt_s` in `duration_s`, observed every
     /// `observe_every` steps.
     ///
     /// # Errors
@@ -144,6 +150,27 @@ impl TimeGrid {
                 allowed: "(0, duration_s] s",
             });
         }
+        if !(duration_s / dt_s <= MAX_GRID_STEPS) {
+            return Err(IntegrateError::OutOfRange {
+                name: "duration_s / dt_s",
+                value: duration_s / dt_s,
+                allowed: "at most 1e12 steps",
+            });
+        }
+        Self::from_steps(whole_steps(duration_s, dt_s), dt_s, observe_every)
+    }
+
+    /// The grid of `steps` steps of `dt_s`, observed every `observe_every` steps.
+    ///
+    /// # Errors
+    /// [`IntegrateError::OutOfRange`] naming `dt_s` (finite, > 0), `observe_every` (≥ 1) or
+    /// `steps` (at most [`MAX_GRID_STEPS`]).
+    pub fn from_steps(
+        steps: usize,
+        dt_s: f64,
+        observe_every: usize,
+    ) -> Result<Self, IntegrateError> {
+        let dt_s = crate::error::check_step("dt_s", dt_s)?;
         if observe_every == 0 {
             return Err(IntegrateError::OutOfRange {
                 name: "observe_every",
@@ -151,17 +178,16 @@ impl TimeGrid {
                 allowed: "at least 1 step",
             });
         }
-        let steps = (duration_s / dt_s).round();
-        if !(steps <= MAX_GRID_STEPS) {
+        if !(steps as f64 <= MAX_GRID_STEPS) {
             return Err(IntegrateError::OutOfRange {
-                name: "duration_s / dt_s",
-                value: steps,
+                name: "steps",
+                value: steps as f64,
                 allowed: "at most 1e12 steps",
             });
         }
         Ok(Self {
             dt_s,
-            steps: steps as usize,
+            steps,
             observe_every,
         })
     }
@@ -357,6 +383,9 @@ mod tests {
         assert_eq!(name(TimeGrid::new(f64::NAN, 0.1, 1)), "duration_s");
         assert_eq!(name(TimeGrid::new(1.0, 0.1, 0)), "observe_every");
         assert_eq!(name(TimeGrid::new(1e9, 1e-6, 1)), "duration_s / dt_s");
+        // Whole steps, as the lockstep ensembles count them: 0.3 / 0.1 is 2.999… → 2.
+        assert_eq!(TimeGrid::new(0.3, 0.1, 1).unwrap().steps(), 2);
+        assert_eq!(TimeGrid::from_steps(3, 0.1, 1).unwrap().steps(), 3);
     }
 
     proptest! {
@@ -364,7 +393,7 @@ mod tests {
         /// observed states (the naive reference: the rows after the start).
         #[test]
         fn observations_are_every_kth_step(steps in 1usize..400, every in 1usize..30) {
-            let grid = TimeGrid::new(steps as f64 * 0.05, 0.05, every).unwrap();
+            let grid = TimeGrid::from_steps(steps, 0.05, every).unwrap();
             let mut obs = (Rows::new(), StateMoments::new(0));
             let end = run_path(&mut Rk4Path::new(&oscillator, 0.05).unwrap(), [1.0, 0.0], &grid, &mut obs);
             prop_assert_eq!(end, PathEnd::Completed);

@@ -61,7 +61,7 @@ pub use dormand_prince::{DenseStep, DormandPrince, DpSolution, EventFn};
 pub use ensemble::{Ensemble, realisation_rng};
 pub use error::IntegrateError;
 pub use experiment::{
-    MAX_GRID_STEPS, Observer, PathEnd, PathStep, Rk4Path, SdePath, TimeGrid, run_path,
+    MAX_GRID_STEPS, Observer, PathEnd, PathStep, Rk4Path, SdePath, TimeGrid, run_path, whole_steps,
 };
 pub use moments_lanes::RunningMomentsLanes;
 pub use normal::Ziggurat;

@@ -87,6 +87,7 @@ pub use quadrature::{
 };
 pub use statistics::{Extremes, RunningMoments, StreamingHistogram};
 pub use unit_intervals::{
-    MeanInterval, jackknife_interval, mean_interval, normal_quantile, student_t_quantile,
+    MeanInterval, jackknife_interval, mean_interval, normal_density, normal_quantile,
+    student_t_quantile,
 };
 pub use validate::{OutOfRange, at_least, count_at_least, finite, non_negative, positive};

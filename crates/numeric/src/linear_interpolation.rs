@@ -59,12 +59,12 @@ fn within_by(
     Some(y0 + (y1 - y0) * (v - x0) / (x1 - x0))
 }
 
-/// [`interpolate_within`], held at the ends beyond them: y_0 below x_0, y_last above x_last
-/// (and y_0 for NaN, so the value stays finite for a finite table). An empty table gives 0.
+/// [`interpolate_within`], held at the ends beyond them: y_0 below x_0, y_last above x_last;
+/// NaN for a NaN `v` (it propagates, as arithmetic would) and for an empty or mismatched table.
 #[inline]
 pub fn interpolate_held(x: &[f64], y: &[f64], v: f64) -> f64 {
-    if x.is_empty() || y.len() != x.len() {
-        return 0.0;
+    if x.is_empty() || y.len() != x.len() || v.is_nan() {
+        return f64::NAN;
     }
     let last = x.len() - 1;
     if v >= x[last] {
@@ -95,7 +95,8 @@ mod tests {
         assert_eq!(interpolate_within(&x, &y, f64::NAN), None);
         assert_eq!(interpolate_held(&x, &y, -5.0), 0.3);
         assert_eq!(interpolate_held(&x, &y, 5.0), 1.1);
-        assert_eq!(interpolate_held(&[], &[], 1.0), 0.0);
+        assert!(interpolate_held(&[], &[], 1.0).is_nan());
+        assert!(interpolate_held(&x, &y, f64::NAN).is_nan());
     }
 
     proptest! {

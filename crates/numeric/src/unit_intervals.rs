@@ -29,6 +29,16 @@ impl MeanInterval {
     }
 }
 
+/// The density of N(0, sd²) at `x`: exp(−z²/2) / (sd √(2π)), z = x / sd, in the inverse unit
+/// of `x` (the Gaussian beside a roll histogram); NaN unless `sd` is finite and > 0.
+pub fn normal_density(x: f64, sd: f64) -> f64 {
+    if !(sd.is_finite() && sd > 0.0) {
+        return f64::NAN;
+    }
+    let z = x / sd;
+    (-0.5 * z * z).exp() / (sd * std::f64::consts::TAU.sqrt())
+}
+
 /// The standard normal quantile at `p` ∈ (0, 1), by Acklam's rational approximation
 /// (relative error below 1.2e-9); NaN outside (0, 1).
 // The coefficients are Acklam's as published, digits beyond f64 included.
@@ -164,6 +174,19 @@ pub fn jackknife_interval(
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn the_normal_density_is_the_closed_form_and_integrates_to_one() {
+        // φ(0) = 1/√(2π), φ(1) = e^(−1/2)/√(2π) for sd 1; scaling by sd.
+        assert!((normal_density(0.0, 1.0) - 0.398_942_280_401_432_7).abs() < 1e-15);
+        assert!((normal_density(1.0, 1.0) - 0.241_970_724_519_143_37).abs() < 1e-15);
+        assert!((normal_density(2.0, 2.0) - 0.5 * normal_density(1.0, 1.0)).abs() < 1e-15);
+        let mass: f64 = (-800..=800)
+            .map(|i| normal_density(f64::from(i) * 0.01, 0.7) * 0.01)
+            .sum();
+        assert!((mass - 1.0).abs() < 1e-9, "{mass}");
+        assert!(normal_density(1.0, 0.0).is_nan() && normal_density(1.0, f64::NAN).is_nan());
+    }
 
     #[test]
     fn quantiles_match_tables() {

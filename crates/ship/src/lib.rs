@@ -16,6 +16,9 @@
 //!   (eq 1.6) with the threshold a_lin (eq 1.7) and [`threshold_wave_amplitude_m`] (eq 1.8).
 //! - [`SpringDoublePendulum`] (p1 eqs 1.9–1.12) and [`LinearisedDoublePendulum`] (eq 1.13).
 //! - [`run_to_outcome`]: threshold exceedance and capsize as diagnosed outcomes.
+//! - With the `serde` feature the models (de)serialise as tables of their parameters
+//!   (`[model]` tables of `pararoll simulate`, docs/simulate.md), validated by their
+//!   constructors on the way in: a value out of range is refused naming the parameter.
 //!
 //! ## One definition of p2 eq 20
 //! The roll model and its filter are written once, over a [`RollAlgebra`]
@@ -25,9 +28,6 @@
 //! `PolynomialAlgebra`, the polynomial Itô SDE the moment closure takes
 //! (`RollModel::polynomial_sde`, `RollFilterCoefficients`). A change to the model reaches all
 //! three by construction.
-//! - With the `serde` feature the models (de)serialise as tables of their parameters
-//!   (`[model]` tables of `pararoll simulate`, docs/simulate.md), validated by their
-//!   constructors on the way in: a value out of range is refused naming the parameter.
 //!
 //! ## Stability
 //! - Ince–Strutt charts [`chart_aq`], [`chart_ratio_p`]; [`floquet_threshold`] and the 1-DOF

@@ -229,13 +229,12 @@ impl RollModel {
     pub fn gz_over_gm_in<A: RollAlgebra>(&self, alg: &A, phi: &A::Value) -> A::Value {
         match &self.restoring {
             Restoring::OddPolynomial(g) => {
-                let k = |v: f64| alg.constant(v);
                 let p2 = alg.mul(phi, phi);
                 let p4 = alg.mul(&p2, &p2);
-                let low = alg.add(&k(g[0]), &alg.mul(&k(g[1]), &p2));
+                let low = alg.add(&alg.constant(g[0]), &alg.mul(&alg.constant(g[1]), &p2));
                 let high = alg.add(
-                    &alg.add(&k(g[2]), &alg.mul(&k(g[3]), &p2)),
-                    &alg.mul(&k(g[4]), &p4),
+                    &alg.add(&alg.constant(g[2]), &alg.mul(&alg.constant(g[3]), &p2)),
+                    &alg.mul(&alg.constant(g[4]), &p4),
                 );
                 alg.mul(phi, &alg.add(&low, &alg.mul(&high, &p4)))
             }
@@ -275,19 +274,18 @@ impl RollModel {
         phi_dot: &A::Value,
         y: &A::Value,
     ) -> A::Value {
-        let k = |v: f64| alg.constant(v);
         let w2 = self.omega0 * self.omega0;
         let gz = self.gz_over_gm_in(alg, phi);
         let dgm = self.delta_gm_in(alg, y);
         let cube = alg.mul(
-            &alg.mul(&alg.mul(&k(self.beta3), phi_dot), phi_dot),
+            &alg.mul(&alg.mul(&alg.constant(self.beta3), phi_dot), phi_dot),
             phi_dot,
         );
-        let damping = alg.add(&alg.mul(&k(self.beta1), phi_dot), &cube);
-        let g = alg.add(&damping, &alg.mul(&k(w2), &gz));
+        let damping = alg.add(&alg.mul(&alg.constant(self.beta1), phi_dot), &cube);
+        let g = alg.add(&damping, &alg.mul(&alg.constant(w2), &gz));
         alg.sub(
             &alg.neg(&g),
-            &alg.mul(&alg.mul(&k(w2 / self.gm_m), &dgm), phi),
+            &alg.mul(&alg.mul(&alg.constant(w2 / self.gm_m), &dgm), phi),
         )
     }
 
@@ -351,7 +349,8 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
     /// `pararoll_filter::LinearFilter` with the `filter` feature).
     ///
     /// # Errors
-    /// [`ShipError::Inconsistent`] unless N = 2 + filter order; [`ShipError::OutOfRange`] for
+    /// [`ShipError::Inconsistent`] unless N = 2 + filter order and the order is even and
+    /// ≥ 2; [`ShipError::OutOfRange`] for
     /// a non-finite coefficient or a gain that is not finite and > 0.
     pub fn new<F: ShapingFilter + ?Sized>(
         model: &'a RollModel,
@@ -360,6 +359,11 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
         if N != 2 + filter.order() {
             return Err(ShipError::Inconsistent(
                 "the state size must be 2 + the filter order",
+            ));
+        }
+        if filter.order() == 0 || filter.order() % 2 == 1 {
+            return Err(ShipError::Inconsistent(
+                "the filter order must be even and >= 2",
             ));
         }
         for &a in filter.alpha() {

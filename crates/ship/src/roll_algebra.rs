@@ -123,31 +123,39 @@ impl<S: Simd> RollAlgebra for LaneAlgebra<S> {
 /// Σ_{i<16} c_i yⁱ by Estrin's scheme in any algebra, fully unrolled: pairs c_{2i} + c_{2i+1} y,
 /// then pairs of pairs with y², y⁴, y⁸. The same value as Horner's rule to rounding, with a
 /// dependency chain of four multiply-adds instead of sixteen: on the hot path of an ensemble
-/// the latency of Horner's chain, not the arithmetic, sets the speed.
+/// the latency of Horner's chain, not the arithmetic, sets the speed. (No closures here: a
+/// closure does not inherit the SIMD target features of its caller, and where it is not
+/// inlined, as at opt-level 2, each vector operation becomes a call.)
 #[inline(always)]
 pub(crate) fn estrin16<A: RollAlgebra>(alg: &A, c: &[f64; 16], y: &A::Value) -> A::Value {
     let y2 = alg.mul(y, y);
     let y4 = alg.mul(&y2, &y2);
     let y8 = alg.mul(&y4, &y4);
-    let p = |i: usize| {
-        alg.add(
-            &alg.constant(c[2 * i]),
-            &alg.mul(&alg.constant(c[2 * i + 1]), y),
-        )
-    };
-    let pair = |a: usize| alg.add(&p(a), &alg.mul(&p(a + 1), &y2));
-    let (q0, q1, q2, q3) = (pair(0), pair(2), pair(4), pair(6));
+    let q0 = estrin_quad(alg, &c[0..4], y, &y2);
+    let q1 = estrin_quad(alg, &c[4..8], y, &y2);
+    let q2 = estrin_quad(alg, &c[8..12], y, &y2);
+    let q3 = estrin_quad(alg, &c[12..16], y, &y2);
     alg.add(
         &alg.add(&q0, &alg.mul(&q1, &y4)),
         &alg.mul(&alg.add(&q2, &alg.mul(&q3, &y4)), &y8),
     )
 }
 
+/// (c0 + c1 y) + (c2 + c3 y) y² of Estrin's scheme.
+#[inline(always)]
+fn estrin_quad<A: RollAlgebra>(alg: &A, c: &[f64], y: &A::Value, y2: &A::Value) -> A::Value {
+    let low = alg.add(&alg.constant(c[0]), &alg.mul(&alg.constant(c[1]), y));
+    let high = alg.add(&alg.constant(c[2]), &alg.mul(&alg.constant(c[3]), y));
+    alg.add(&low, &alg.mul(&high, y2))
+}
+
 /// Σ_{i<N} c_i yⁱ by Horner's rule from the highest coefficient, starting from 0:
 /// (…((0·y + c_{N−1}) y + c_{N−2}) …) y + c_0.
 #[inline(always)]
 pub(crate) fn horner<A: RollAlgebra>(alg: &A, c: &[f64], y: &A::Value) -> A::Value {
-    c.iter().rev().fold(alg.constant(0.0), |acc, &ci| {
-        alg.add(&alg.mul(&acc, y), &alg.constant(ci))
-    })
+    let mut acc = alg.constant(0.0);
+    for &ci in c.iter().rev() {
+        acc = alg.add(&alg.mul(&acc, y), &alg.constant(ci));
+    }
+    acc
 }

@@ -43,21 +43,22 @@ impl<const N: usize> RollFilterSde<'_, N> {
         dt_s: f64,
         sqrt_dt: f64,
     ) -> [S::f64s; N] {
-        let (add, mul, k) = (
-            |a, b| simd.add_f64s(a, b),
-            |a, b| simd.mul_f64s(a, b),
-            |v: f64| simd.splat_f64s(v),
-        );
         let rate = self.drift_in(&LaneAlgebra(simd), x);
         let kicked = noise_row(N - 2);
-        let zero = k(0.0);
-        let dt = k(dt_s);
-        let kick = mul(k(self.noise), mul(k(sqrt_dt), z));
+        let zero = simd.splat_f64s(0.0);
+        let dt = simd.splat_f64s(dt_s);
+        let kick = simd.mul_f64s(
+            simd.splat_f64s(self.noise),
+            simd.mul_f64s(simd.splat_f64s(sqrt_dt), z),
+        );
         // Every row adds its noise term, +0.0 where no noise enters, as the one-path step.
-        std::array::from_fn(|i| {
+        // (A loop, not a closure: see `estrin16`.)
+        let mut out = [zero; N];
+        for i in 0..N {
             let noise = if i == kicked { kick } else { zero };
-            add(add(x[i], mul(rate[i], dt)), noise)
-        })
+            out[i] = simd.add_f64s(simd.add_f64s(x[i], simd.mul_f64s(rate[i], dt)), noise);
+        }
+        out
     }
 }
 

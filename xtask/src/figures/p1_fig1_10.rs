@@ -48,7 +48,7 @@ fn first_passage<const N: usize>(
     h: f64,
 ) -> anyhow::Result<WaitingTime> {
     let steps = (MAX_DURATION_H * 3600.0 / h) as usize - 1;
-    let grid = TimeGrid::new(steps as f64 * h, h, 1)?;
+    let grid = TimeGrid::from_steps(steps, h, 1)?;
     let mut observed = (
         BlowUp::non_finite(),
         FirstPassage::stopping(roll, THRESHOLD_DEG.to_radians()),

@@ -52,7 +52,11 @@ pub(crate) fn roll_moments(all: &Runs) -> anyhow::Result<RollMoments> {
     let r = runs.len();
     let per = |k: usize| -> Vec<f64> { runs.iter().map(|x| x.powers[k] / x.powers[0]).collect() };
     let (e2, e4) = (per(2), per(4));
-    let too_few = || anyhow::anyhow!("{r} realisation(s): an interval needs at least 2");
+    let too_few = || {
+        anyhow::anyhow!(
+            "no 95 % interval from {r} realisation(s): it needs at least 2, each with finite moments"
+        )
+    };
     let interval = |v: &[f64]| {
         mean_interval(v, INTERVAL_CONFIDENCE)
             .map(|m| (m.estimate, m.half_width))
@@ -104,7 +108,10 @@ fn ensemble(per: &[Run]) -> anyhow::Result<[(f64, f64); 6]> {
     for (i, o) in out.iter_mut().enumerate() {
         let units: Vec<f64> = per.iter().map(|p| p.averages[i]).collect();
         let m = mean_interval(&units, INTERVAL_CONFIDENCE).ok_or_else(|| {
-            anyhow::anyhow!("{} realisation(s): an interval needs at least 2", per.len())
+            anyhow::anyhow!(
+                "no 95 % interval from {} realisation(s): it needs at least 2, each with finite averages",
+                per.len()
+            )
         })?;
         *o = (m.estimate, m.half_width);
     }
@@ -145,7 +152,7 @@ fn superposition_runs<S: pararoll_spectra::Spectrum>(
                 excitation: |t: f64| y[((t / grid_dt).round() as usize).min(y.len() - 1)],
             };
             let steps = (DURATION_S / dt) as usize;
-            let grid = TimeGrid::new(steps as f64 * dt, dt, 1)?;
+            let grid = TimeGrid::from_steps(steps, dt, 1)?;
             let mut observed = (
                 StateMoments::new(0),
                 StateMoments::new(1),
@@ -677,10 +684,7 @@ fn roll_pdf_figure(
         .sum();
     let gaussian: Vec<f64> = a
         .iter()
-        .map(|(x, _)| {
-            let z = x / sd_deg.max(1e-12);
-            (-0.5 * z * z).exp() / (sd_deg.max(1e-12) * std::f64::consts::TAU.sqrt())
-        })
+        .map(|(x, _)| pararoll_numeric::normal_density(*x, sd_deg.max(1e-12)))
         .collect();
     let x: Vec<f64> = a.iter().map(|p| p.0).collect();
     CsvTable::new()

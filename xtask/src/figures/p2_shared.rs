@@ -117,7 +117,7 @@ pub fn p2_filter(ctx: &Context) -> anyhow::Result<&P2Filter> {
     let r = &ctx.reference;
     let sea = ctx.p2.sea()?;
     let effective = GrimEffectiveWave::new(sea, ctx.p2.effective_wave_length_m, PI)?;
-    let options = FitOptions::new(6);
+    let options = FitOptions::new(pararoll_assess::FILTER_ORDER);
     let start = Instant::now();
     let fit = fit_filter(&effective, options)?;
     let fit_seconds = start.elapsed().as_secs_f64();
@@ -145,7 +145,7 @@ pub fn p2_filter_fn004(ctx: &Context) -> anyhow::Result<&P2EncounterFilter> {
     let speed = pararoll_spectra::speed_from_froude_m_s(0.04, lpp);
     let encounter =
         EncounterSpectrum::new(GrimEffectiveWave::new(ctx.p2.sea()?, lpp, PI)?, speed, PI)?;
-    let fit = fit_filter(&encounter, FitOptions::new(6))?;
+    let fit = fit_filter(&encounter, FitOptions::new(pararoll_assess::FILTER_ORDER))?;
     let _ = ctx
         .p2_filter_fn004
         .set(P2EncounterFilter { encounter, fit });

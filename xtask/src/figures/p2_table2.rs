@@ -102,7 +102,7 @@ pub fn densities(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let x = sup.centres();
     let gauss: Vec<f64> = x
         .iter()
-        .map(|v| (-0.5 * v * v / variance).exp() / (2.0 * std::f64::consts::PI * variance).sqrt())
+        .map(|v| pararoll_numeric::normal_density(*v, variance.sqrt()))
         .collect();
     CsvTable::new()
         .column("eta_m", x.clone())
