@@ -10,14 +10,13 @@
 //! ```
 
 use pararoll_assess::{
-    INTERVAL_CONFIDENCE, RollEnsemble, StationaryOptions, TimeScales, e_x1_sq_interval,
-    run_stationary,
+    INTERVAL_CONFIDENCE, RollEnsemble, StationaryOptions, e_x1_sq_interval, run_stationary,
 };
 use pararoll_risk::{PathCountRate, RateEstimate};
 
 mod common;
 
-use common::c11_polynomial_ship as ship;
+use common::{c11_polynomial_ship as ship, damping_only};
 
 /// p2's Table 1 filter at its 5 m.
 fn filter() -> pararoll_filter::LinearFilter {
@@ -43,10 +42,7 @@ fn run(paths: usize, duration_s: f64, seed: u64) -> [[f64; 3]; 3] {
         &template,
         &model,
         &filter(),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            ..TimeScales::default()
-        },
+        &damping_only(),
         &options,
         None,
     )

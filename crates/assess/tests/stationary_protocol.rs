@@ -12,7 +12,15 @@ use pararoll_ship::RollModel;
 
 mod common;
 
-use common::{c11_polynomial_ship as ship, table1_filter as filter};
+use common::{c11_polynomial_ship as ship, damping_only, table1_filter as filter};
+
+/// The assessment of `text` (a ship given by polynomials: no files).
+fn assess(text: &str) -> pararoll_assess::AssessmentResult {
+    Assessment::from_toml_str(text)
+        .unwrap()
+        .run(&pararoll_assess::ResolvedInputs::none(), None)
+        .unwrap()
+}
 
 fn model() -> RollModel {
     ship().roll_model().unwrap()
@@ -107,10 +115,7 @@ fn far_below_the_threshold_the_roll_decays_to_upright() {
         &template(MIN_PATHS, 600.0),
         &model(),
         &filter(0.5),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            ..TimeScales::default()
-        },
+        &damping_only(),
         &StationaryOptions::default(),
         None,
     )
@@ -130,10 +135,7 @@ fn a_budget_too_small_for_the_target_is_not_stationary_with_its_numbers() {
         &template(MIN_PATHS, 600.0),
         &model(),
         &filter(5.0),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            ..TimeScales::default()
-        },
+        &damping_only(),
         &options,
         None,
     )
@@ -156,10 +158,7 @@ fn bad_options_are_named() {
         &template(MIN_PATHS, 60.0),
         &model(),
         &filter(5.0),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            ..TimeScales::default()
-        },
+        &damping_only(),
         &o,
         None,
     ) {
@@ -221,10 +220,7 @@ fn assess_reports_the_protocol_and_the_declustered_rates() {
     let text = format!(
         "{SHIP_TOML}[analysis]\nrealisations = 8\nduration_s = 1800.0\nclosure = 2\nthresholds_deg = [5.0, 10.0]\ntarget_half_width = 0.5\nseed = 3\n"
     );
-    let r = Assessment::from_toml_str(&text)
-        .unwrap()
-        .run(&pararoll_assess::ResolvedInputs::none(), None)
-        .unwrap();
+    let r = assess(&text);
     let s = &r.sea_states[0];
     let mc = &s.monte_carlo;
     assert_eq!(mc.protocol, pararoll_assess::Protocol::Stationary);
@@ -249,10 +245,7 @@ fn assess_reports_the_protocol_and_the_declustered_rates() {
     // At 5° this ship rolls in bursts: fewer clusters than entries.
     assert!(s.thresholds[0].clusters < s.thresholds[0].mc_entries);
     // p2's protocol, explicitly: from 5°, no burn-in, no verdict.
-    let p2 = Assessment::from_toml_str(&text.replace("seed = 3", "seed = 3\nprotocol = \"p2\""))
-        .unwrap()
-        .run(&pararoll_assess::ResolvedInputs::none(), None)
-        .unwrap();
+    let p2 = assess(&text.replace("seed = 3", "seed = 3\nprotocol = \"p2\""));
     let m2 = &p2.sea_states[0].monte_carlo;
     assert_eq!((m2.burn_in_s, m2.realisations), (0.0, 8));
     assert!(m2.stationarity.is_none());
@@ -265,10 +258,7 @@ fn a_single_path_under_p2s_protocol_is_a_result() {
     let text = format!(
         "{SHIP_TOML}[analysis]\nprotocol = \"p2\"\nrealisations = 1\nduration_s = 60.0\nclosure = 2\nthresholds_deg = [5.0]\n"
     );
-    let r = Assessment::from_toml_str(&text)
-        .unwrap()
-        .run(&pararoll_assess::ResolvedInputs::none(), None)
-        .unwrap();
+    let r = assess(&text);
     let s = &r.sea_states[0];
     assert_eq!(s.monte_carlo.realisations, 1);
     assert!(s.monte_carlo.e_x1_sq_95.is_none());
@@ -289,10 +279,7 @@ fn the_first_paths_shrink_to_the_budget() {
         &template(40, 300.0),
         &model(),
         &filter(5.0),
-        &TimeScales {
-            beta1_per_s: 3.64e-3,
-            ..TimeScales::default()
-        },
+        &damping_only(),
         &options,
         None,
     )
@@ -307,10 +294,7 @@ fn the_first_paths_shrink_to_the_budget() {
             &template(40, 300.0),
             &model(),
             &filter(5.0),
-            &TimeScales {
-                beta1_per_s: 3.64e-3,
-                ..TimeScales::default()
-            },
+            &damping_only(),
             &too_small,
             None
         ),

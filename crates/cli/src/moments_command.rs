@@ -310,20 +310,24 @@ fn initial_moments(
     start: &StartConfig,
     roll_filter: Option<&RollFilterCoefficients>,
 ) -> anyhow::Result<(Vec<f64>, Option<Vec<f64>>)> {
-    let filter_covariance = |c: &RollFilterCoefficients| -> anyhow::Result<DMatrix<f64>> {
-        c.filter_stationary_covariance()
-            .context("roll_filter: the filter's stationary covariance")
-    };
-    let upright = match roll_filter {
-        Some(c) => Some(c.start(
+    // The filter's stationary covariance, once: the upright start and the consistent one
+    // share it.
+    let covariance = roll_filter
+        .map(|c| {
+            c.filter_stationary_covariance()
+                .context("roll_filter: the filter's stationary covariance")
+        })
+        .transpose()?;
+    let upright = match (roll_filter, &covariance) {
+        (Some(c), Some(p)) => Some(c.start(
             sys,
             &RollFilterStart::Consistent {
                 roll_variance_rad2: 0.0,
-                filter_covariance: filter_covariance(c)?,
+                filter_covariance: p.clone(),
                 even_perturbation: 0.0,
             },
         )?),
-        None => None,
+        _ => None,
     };
     let initial = match start {
         StartConfig::AllMoments { value } => vec![*value; sys.len()],
@@ -344,7 +348,7 @@ fn initial_moments(
             roll_variance_rad2,
             even_perturbation,
         } => {
-            let Some(c) = roll_filter else {
+            let (Some(c), Some(p)) = (roll_filter, &covariance) else {
                 bail!(
                     "start.kind = \"consistent\": only with [roll_filter] (use \"gaussian\" for [sde])"
                 );
@@ -353,7 +357,7 @@ fn initial_moments(
                 sys,
                 &RollFilterStart::Consistent {
                     roll_variance_rad2: *roll_variance_rad2,
-                    filter_covariance: filter_covariance(c)?,
+                    filter_covariance: p.clone(),
                     even_perturbation: *even_perturbation,
                 },
             )

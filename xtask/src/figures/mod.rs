@@ -17,6 +17,7 @@ mod p2_fig17;
 mod p2_fig2;
 mod p2_hull;
 pub mod p2_monte_carlo;
+pub mod p2_roll_pdfs;
 pub mod p2_shared;
 mod p2_table1;
 mod p2_table2;

@@ -8,7 +8,7 @@ use pararoll_risk::PdfFamily;
 use crate::context::Context;
 use crate::csv_table::CsvTable;
 use crate::figures::closure_cases::{TABLE_MOMENT_UNITS, TABLE_MOMENTS, case, closure_results};
-use crate::figures::p2_monte_carlo::fitted_pdf_figure;
+use crate::figures::p2_roll_pdfs::fitted_pdf_figure;
 use crate::report::{Report, Status};
 use crate::shared_results::{Case, RollMoments};
 use crate::study::P2Study;

@@ -2,7 +2,7 @@
 //! coefficients pararoll fits to the C11-class hull, examples/assess_scatter_polynomials.toml)
 //! and p2's Table 1 filter.
 
-use pararoll_assess::RollShip;
+use pararoll_assess::{RollShip, TimeScales};
 use pararoll_filter::LinearFilter;
 
 /// The C11-class polynomial ship: 262 m, GM 1.965 m, T = 25.1 s, p2's damping at Fn = 0.
@@ -25,4 +25,13 @@ pub fn table1_filter(hs_m: f64) -> LinearFilter {
         0.0459 * hs_m / 5.0,
     )
     .unwrap()
+}
+
+/// The time scales of the ship's roll damping alone (β1 = p2's 3.64e-3 1/s): no closure
+/// growth rates, so the burn-in is 5 × 2/β1.
+pub fn damping_only() -> TimeScales {
+    TimeScales {
+        beta1_per_s: 3.64e-3,
+        ..TimeScales::default()
+    }
 }
