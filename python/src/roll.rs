@@ -108,12 +108,7 @@ impl RollShip {
         rho_order: usize,
     ) -> PyResult<Self> {
         let lpp_m = hull.inner.perpendiculars().lpp_m();
-        let gm_m = hull.inner.particulars().gm_m;
-        if !(gm_m > 0.0) {
-            return Err(value_error(format!(
-                "hull: GM = {gm_m:.3} m: allowed a positive GM (an upright ship)"
-            )));
-        }
+        // GM > 0 (an upright ship) is checked once, by the hull's fit, before it samples.
         let sampling = RestoringSampling {
             rho_order,
             ..RestoringSampling::p2(lpp_m)
@@ -273,7 +268,6 @@ pub fn roll_ensemble<'py>(
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
         simd: pararoll_assess::SimdLevel::Best,
-        observables: pararoll_assess::Observables::All,
     };
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();

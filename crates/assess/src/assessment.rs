@@ -19,7 +19,8 @@ use crate::assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
-use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble, RollEnsembleResult};
+use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble};
+use crate::roll_ensemble_result::RollEnsembleResult;
 use crate::spec::{Assessment, SeaStateSpec};
 use crate::stationary_protocol::{
     Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,

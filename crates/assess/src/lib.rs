@@ -17,10 +17,16 @@
 //!   turns it into the path model ([`RollShip::roll_model`]) and the polynomial SDE
 //!   ([`RollShip::roll_filter_coefficients`]); [`ShipSpec::roll_ship`] makes it from a hull,
 //!   tables or polynomials.
-//! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system with its observers
-//!   (moments, histogram, threshold entries, extremes), streaming and bit-identical for any
-//!   thread count; [`RollHistogram`]. Its threshold entries are also declustered into
-//!   exceedance clusters, with their peaks kept for a tail fit.
+//! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system in SIMD lanes, streaming
+//!   and bit-identical for any thread count and sharding ([`Realisations`]), observed by
+//!   plug-ins: any [`LaneObserver`] or tuple of them ([`RollEnsemble::fold_with`],
+//!   [`RollEnsemble::run_with`]), each instance monomorphised into the stepping loop. The
+//!   standard set ([`RollPathObservers`], what [`RollEnsemble::run`] keeps in a
+//!   [`RollPath`]): [`RollSummaryObserver`] (the roll's moments, largest value, half-path
+//!   mean squares), [`StateMomentsObserver`], [`RollPowersObserver`],
+//!   [`RollHistogramObserver`] ([`RollHistogram`]), [`ThresholdObserver`] (entries, declustered
+//!   exceedance clusters with their peaks for a tail fit, first entries) and
+//!   [`RollTraceObserver`].
 //! - [`run_stationary`]: the stationary protocol ([`Protocol`], [`StationaryOptions`] →
 //!   [`StationaryRun`] with a [`Stationarity`] verdict): a random small start, a burn-in from
 //!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
@@ -48,17 +54,20 @@
 mod assessment;
 mod assessment_result;
 mod error;
-mod group_moments;
-mod path_observer;
+mod lane_observer;
+mod moment_observers;
 mod resolved_inputs;
 mod roll_ensemble;
+mod roll_ensemble_result;
 mod roll_histogram;
 mod roll_ship;
+mod roll_trace_observer;
 mod sea_state;
 mod ship_restoring;
 mod spec;
 mod stationary_protocol;
 mod threshold_map;
+mod threshold_observer;
 mod toml_numbers;
 
 pub use assessment::Progress;
@@ -67,14 +76,22 @@ pub use assessment_result::{
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
 pub use error::AssessError;
+pub use lane_observer::{LaneObservation, LaneObserver};
+pub use moment_observers::{
+    RollPowersObserver, RollSummary, RollSummaryGroup, RollSummaryObserver, StateMomentsObserver,
+};
 pub use pararoll_integrate::SimdLevel;
+/// The SIMD library of [`LaneObserver`]'s vectors (`pulp::Simd`), re-exported so that a
+/// plug-in observer uses the same version.
+pub use pulp;
 pub use resolved_inputs::ResolvedInputs;
 pub use roll_ensemble::{
-    FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, Observables, P2_DT_S, RollEnsemble,
-    RollEnsembleResult, RollPath,
+    FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, P2_DT_S, Realisations, RollEnsemble,
 };
-pub use roll_histogram::RollHistogram;
+pub use roll_ensemble_result::{RollEnsembleResult, RollPath, RollPathObservers};
+pub use roll_histogram::{RollHistogram, RollHistogramObserver};
 pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip};
+pub use roll_trace_observer::RollTraceObserver;
 pub use ship_restoring::RestoringProvenance;
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
@@ -88,4 +105,5 @@ pub use threshold_map::{
     ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,
     estimated_cell_seconds, threshold_map,
 };
+pub use threshold_observer::{ThresholdGroup, ThresholdLane, ThresholdObserver, ThresholdPath};
 pub use toml_numbers::{first_non_finite, reject_non_finite};

@@ -1,20 +1,21 @@
 //! The Monte Carlo of the roll + filter system (p2 eq 20): an ensemble of 8-state Itô paths by
-//! Euler–Maruyama, each observed at a fixed spacing for its moments, its roll histogram, its
-//! entries into |φ| > c and its largest roll, and folded in index order in streaming memory.
+//! Euler–Maruyama in SIMD lanes, each observed at a fixed spacing by plug-in observers
+//! ([`LaneObserver`]: by default its moments, roll histogram, entries into |φ| > c and largest
+//! roll), and folded in index order in streaming memory.
 
 use std::f64::consts::PI;
 
 use pararoll_filter::{LinearFilter, StationarySampler};
-use pararoll_integrate::{
-    Ensemble, LaneRng, PathRng, RunningMoments, SdeScheme, SdeStepper, SimdLevel, Ziggurat,
-};
+use pararoll_integrate::{Ensemble, LaneRng, PathRng, SdeScheme, SdeStepper, SimdLevel, Ziggurat};
 use pararoll_ship::{RollFilterSde, RollModel};
 
-use crate::AssessError;
-use crate::ROLL_FILTER_STATES;
-use crate::group_moments::GroupMoments;
-use crate::path_observer::PathObserver;
-use crate::roll_histogram::RollHistogram;
+use crate::lane_observer::{LaneObservation, LaneObserver, to_lanes, to_vector};
+use crate::moment_observers::{RollPowersObserver, RollSummaryObserver, StateMomentsObserver};
+use crate::roll_ensemble_result::{RollEnsembleResult, RollPathObservers};
+use crate::roll_histogram::RollHistogramObserver;
+use crate::roll_trace_observer::RollTraceObserver;
+use crate::threshold_observer::ThresholdObserver;
+use crate::{AssessError, ROLL_FILTER_STATES};
 
 /// Most path-steps (realisations × steps) one ensemble may ask for: about an hour of one core.
 pub const MAX_PATH_STEPS: f64 = 2e11;
@@ -36,20 +37,6 @@ pub enum FilterStart {
     /// Every filter state at 0: the excitation builds up from rest over the filter's
     /// correlation time (tens of seconds for p2's filter).
     AtRest,
-}
-
-/// Which statistics the observations of a [`RollEnsemble`] keep. The roll's moments, its
-/// largest value, the threshold entries and the trace are always kept.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Observables {
-    /// Everything: also the moments of X2 (roll rate) and X3 (effective elevation), the roll
-    /// powers Σ X1ᵏ and the pooled roll histogram (the default).
-    #[default]
-    All,
-    /// Only what is always kept: the moments of X2 and X3 stay empty, the roll powers zero and
-    /// the histogram empty. For a caller that needs only the roll statistics (`pararoll
-    /// simulate`'s summary): the rest is most of the cost when every step is observed.
-    RollOnly,
 }
 
 /// An ensemble of roll + filter paths: the filter starts as `filter_start` says (by default
@@ -96,8 +83,6 @@ pub struct RollEnsemble {
     pub trace_every: Option<usize>,
     /// SIMD instructions to step with; the result is the same bits at every level.
     pub simd: SimdLevel,
-    /// Which statistics the observations keep (default all).
-    pub observables: Observables,
 }
 
 impl RollEnsemble {
@@ -119,79 +104,7 @@ impl RollEnsemble {
             thresholds_rad: Vec::new(),
             trace_every: None,
             simd: SimdLevel::Best,
-            observables: Observables::All,
         }
-    }
-}
-
-/// What one path leaves behind.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RollPath {
-    /// Running moments of the observed X1 (roll, rad), X2 (roll rate, rad/s) and X3 (the
-    /// filter's first state, the effective elevation, m).
-    pub moments: [RunningMoments; 3],
-    /// Σ X1ᵏ over the observations, k = 0…6 (k = 0 counts them).
-    pub roll_powers: [f64; 7],
-    /// Entries into |φ| > c, one count per threshold (every up-crossing of |φ| through c
-    /// seen at the observations; a path beyond c at its first observation has not crossed).
-    pub entries: Vec<usize>,
-    /// Exceedance clusters of |φ| > c, one count per threshold (entries declustered by runs of
-    /// [`RollEnsemble::decluster_gap_s`]).
-    pub clusters: Vec<usize>,
-    /// The largest |φ| of each cluster over the lowest threshold, rad, in time order (empty
-    /// without thresholds): the peaks over threshold of a tail fit.
-    pub cluster_peaks_rad: Vec<f64>,
-    /// Mean of φ² over the first and the second half of the observations, rad²: the batch
-    /// means of a stationarity check.
-    pub roll_sq_halves: [f64; 2],
-    /// Time of the first entry into |φ| > c, s from the path's start (burn-in included), one
-    /// per threshold (`None`: never).
-    pub first_entry_s: Vec<Option<f64>>,
-    /// Largest observed |φ|, rad.
-    pub max_abs_roll_rad: f64,
-    /// The roll trace of realisation 0, rad (empty otherwise).
-    pub trace: Vec<f64>,
-}
-
-/// The ensemble's paths in index order and the pooled histogram of roll.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RollEnsembleResult {
-    /// One summary per realisation.
-    pub paths: Vec<RollPath>,
-    /// Histogram of the observed roll over all paths.
-    pub histogram: RollHistogram,
-}
-
-impl RollEnsembleResult {
-    /// E\[X1ᵏ\], k = 1…6, over all observations of all paths (rad^k).
-    pub fn raw_roll_moments(&self) -> [f64; 6] {
-        let count: f64 = self.paths.iter().map(|p| p.roll_powers[0]).sum();
-        std::array::from_fn(|k| {
-            self.paths.iter().map(|p| p.roll_powers[k + 1]).sum::<f64>() / count
-        })
-    }
-
-    /// Entries into |φ| > c over all paths, for threshold `j`.
-    pub fn entries(&self, j: usize) -> usize {
-        self.paths
-            .iter()
-            .map(|p| p.entries.get(j).copied().unwrap_or(0))
-            .sum()
-    }
-
-    /// Exceedance clusters of |φ| > c over all paths, for threshold `j`.
-    pub fn clusters(&self, j: usize) -> usize {
-        self.paths
-            .iter()
-            .map(|p| p.clusters.get(j).copied().unwrap_or(0))
-            .sum()
-    }
-
-    /// Appends the paths of `other` (later realisations of the same ensemble) and pools its
-    /// histogram.
-    pub fn extend(&mut self, other: RollEnsembleResult) {
-        self.histogram.merge(&other.histogram);
-        self.paths.extend(other.paths);
     }
 }
 
@@ -307,24 +220,35 @@ impl RollEnsemble {
         Ok(())
     }
 
-    /// Runs the ensemble of `model` driven by `filter` (the 8-state system of p2 eq 20),
-    /// [`LANES`] paths at a time in lockstep (SIMD, dispatched at run time to the widest
-    /// instructions the CPU has). Every path keeps its own generator, so the result is
-    /// bit-identical for any thread count, any lane width and any dispatch level, and equal to
-    /// stepping each path alone. `progress(done, total)` after each group of paths.
+    /// The standard observers of [`RollEnsemble::run`] for `model`: the roll's summary, the
+    /// moments of X2 and X3, the roll's power sums, the histogram, the thresholds and the trace.
+    pub fn observers(&self, model: &RollModel) -> RollPathObservers {
+        (
+            RollSummaryObserver,
+            StateMomentsObserver::RATE_AND_ELEVATION,
+            RollPowersObserver,
+            RollHistogramObserver,
+            ThresholdObserver::new(self, model),
+            RollTraceObserver,
+        )
+    }
+
+    /// Runs the ensemble of `model` driven by `filter` (the 8-state system of p2 eq 20) with
+    /// the standard observers ([`RollEnsemble::observers`]), [`LANES`] paths at a time in
+    /// lockstep (SIMD, dispatched at run time to the widest instructions the CPU has). Every
+    /// path keeps its own generator, so the result is bit-identical for any thread count, any
+    /// lane width and any dispatch level, and equal to stepping each path alone.
+    /// `progress(done, total)` after each group of paths.
     ///
     /// # Errors
-    /// As [`RollEnsemble::validate`]; [`AssessError::Ship`] or [`AssessError::Filter`] for a
-    /// filter that is not 6th order or not stable; [`AssessError::BlownUp`] when a path
-    /// leaves |φ| ≤ π (or turns non-finite) at an observation.
+    /// As [`RollEnsemble::fold_with`].
     pub fn run(
         &self,
         model: &RollModel,
         filter: &LinearFilter,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
-        let all: Vec<usize> = (0..self.realisations).collect();
-        self.run_realisations(&all, model, filter, progress)
+        self.run_standard(&Realisations::All, model, filter, progress)
     }
 
     /// As [`RollEnsemble::run`] for the realisations `shard`, `shard + shards`, … only (the
@@ -332,7 +256,7 @@ impl RollEnsemble {
     /// the result's paths are in that order. The histogram pools the shard's paths.
     ///
     /// # Errors
-    /// As [`RollEnsemble::run`]; [`AssessError::OutOfRange`] unless shard < shards.
+    /// As [`RollEnsemble::fold_with`].
     pub fn run_shard(
         &self,
         shard: usize,
@@ -341,15 +265,8 @@ impl RollEnsemble {
         filter: &LinearFilter,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
-        if shard >= shards {
-            return Err(AssessError::OutOfRange {
-                name: "shard",
-                value: shard as f64,
-                allowed: "below the number of shards",
-            });
-        }
-        let mine: Vec<usize> = (shard..self.realisations).step_by(shards).collect();
-        self.run_realisations(&mine, model, filter, progress)
+        let which = Realisations::Shard { shard, shards };
+        self.run_standard(&which, model, filter, progress)
     }
 
     /// As [`RollEnsemble::run`] for the realisations `range` only (within `0..realisations`),
@@ -357,8 +274,7 @@ impl RollEnsemble {
     /// it has already run.
     ///
     /// # Errors
-    /// As [`RollEnsemble::run`]; [`AssessError::OutOfRange`] for a range beyond
-    /// `realisations` or empty.
+    /// As [`RollEnsemble::fold_with`].
     pub fn run_range(
         &self,
         range: std::ops::Range<usize>,
@@ -366,15 +282,145 @@ impl RollEnsemble {
         filter: &LinearFilter,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
-        if range.is_empty() || range.end > self.realisations {
-            return Err(AssessError::OutOfRange {
-                name: "realisation range end",
-                value: range.end as f64,
-                allowed: "a non-empty range within 0..realisations",
+        self.run_standard(&Realisations::Range(range), model, filter, progress)
+    }
+
+    fn run_standard(
+        &self,
+        which: &Realisations,
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Result<RollEnsembleResult, AssessError> {
+        let observers = self.observers(model);
+        let empty = RollEnsembleResult::empty();
+        self.fold_with(
+            which,
+            &observers,
+            model,
+            filter,
+            progress,
+            empty,
+            |acc, _, p| acc.push(p),
+        )
+    }
+
+    /// Runs the realisations `which` of the ensemble with the observers `observer` (a
+    /// [`LaneObserver`], or a tuple of them) and returns each path's result in index order.
+    /// For a large ensemble whose per-path results are big, [`RollEnsemble::fold_with`] folds
+    /// them as they come instead.
+    ///
+    /// # Errors
+    /// As [`RollEnsemble::fold_with`].
+    pub fn run_with<O: LaneObserver>(
+        &self,
+        which: &Realisations,
+        observer: &O,
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    ) -> Result<Vec<O::Path>, AssessError> {
+        self.fold_with(
+            which,
+            observer,
+            model,
+            filter,
+            progress,
+            Vec::new(),
+            |acc, _, p| acc.push(p),
+        )
+    }
+
+    /// Runs the realisations `which` of the ensemble of `model` driven by `filter` with the
+    /// observers `observer`, in lockstep groups of [`LANES`] paths, and folds each path's
+    /// result into `accumulator` in index order, `fold(accumulator, realisation, result)`, a
+    /// block of paths at a time (streaming memory). Bit-identical for any thread count, lane
+    /// width, dispatch level and sharding, as long as the observers' results depend on their
+    /// own path only.
+    ///
+    /// # Errors
+    /// As [`RollEnsemble::validate`]; [`AssessError::OutOfRange`] for a shard not below the
+    /// number of shards, or a range that is empty or beyond `realisations`;
+    /// [`AssessError::Ship`] or [`AssessError::Filter`] for a filter that is not 6th order or
+    /// not stable; [`AssessError::BlownUp`] when a path leaves |φ| ≤ π (or turns non-finite) at
+    /// an observation, naming the lowest such realisation (the fold's results are dropped).
+    #[allow(clippy::too_many_arguments)]
+    pub fn fold_with<O: LaneObserver, A>(
+        &self,
+        which: &Realisations,
+        observer: &O,
+        model: &RollModel,
+        filter: &LinearFilter,
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+        accumulator: A,
+        mut fold: impl FnMut(&mut A, usize, O::Path),
+    ) -> Result<A, AssessError> {
+        self.validate()?;
+        let indices = which.indices(self.realisations)?;
+        let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
+        let stationary = StationarySampler::new(filter)?;
+        let lockstep = Lockstep {
+            sde: &sde,
+            normal: Ziggurat::new(),
+            burn_in_steps: self.burn_in_steps(),
+            steps: self.steps(),
+            every: self.record_every,
+            trace_every: self.trace_every,
+            dt: self.dt_s,
+            sqrt_dt: SdeStepper::new(SdeScheme::EulerMaruyama, self.dt_s)?
+                .dt_s()
+                .sqrt(),
+        };
+        let arch = self.simd.arch()?;
+        let omega0 = model.omega0();
+        let group = |g: usize, _: &mut _| -> Vec<(O::Path, Option<f64>)> {
+            let first = g * LANES;
+            let live = (indices.len() - first).min(LANES);
+            // Lanes past the live ones repeat a live path; their results are dropped.
+            let index = |l: usize| indices[first + l % live];
+            let mut paths: [PathRng; LANES] =
+                std::array::from_fn(|l| PathRng::new(self.seed, index(l) as u64));
+            let starts: [[f64; ROLL_FILTER_STATES]; LANES] = std::array::from_fn(|l| {
+                self.start_state(&mut paths[l], &stationary, &lockstep.normal, omega0)
             });
+            arch.dispatch(LockstepPaths {
+                lockstep: &lockstep,
+                observer,
+                paths: &paths,
+                starts: &starts,
+                realisations: &indices[first..first + live],
+            })
+        };
+        let mut blown: Option<(usize, f64)> = None;
+        let total = indices.len();
+        let tell = |groups_done: usize, _: usize| {
+            if let Some(p) = progress {
+                p((groups_done * LANES).min(total), total);
+            }
+        };
+        let folded = Ensemble {
+            realisations: total.div_ceil(LANES),
+            seed: self.seed,
         }
-        let mine: Vec<usize> = range.collect();
-        self.run_realisations(&mine, model, filter, progress)
+        .run_folded(
+            BLOCK / LANES,
+            accumulator,
+            group,
+            |acc, g, paths| {
+                for (l, (p, failed)) in paths.into_iter().enumerate() {
+                    let realisation = indices[g * LANES + l];
+                    if let Some(t_s) = failed {
+                        blown.get_or_insert((realisation, t_s));
+                    }
+                    fold(acc, realisation, p);
+                }
+            },
+            Some(&tell),
+        );
+        match blown {
+            Some((realisation, t_s)) => Err(AssessError::BlownUp { realisation, t_s }),
+            None => Ok(folded),
+        }
     }
 
     /// The start of one path from its stream `rng`: the filter's (stationary or at rest), then
@@ -409,152 +455,94 @@ impl RollEnsemble {
             y0.as_ref().map_or(&[], |y| y.as_slice()),
         )
     }
+}
 
-    /// The ensemble restricted to the realisations `indices` (ascending, below
-    /// `realisations`), in lockstep groups of [`LANES`].
-    fn run_realisations(
-        &self,
-        indices: &[usize],
-        model: &RollModel,
-        filter: &LinearFilter,
-        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
-    ) -> Result<RollEnsembleResult, AssessError> {
-        self.validate()?;
-        let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
-        let stationary = StationarySampler::new(filter)?;
-        let (steps, every, dt) = (self.steps(), self.record_every, self.dt_s);
-        let sqrt_dt = SdeStepper::new(SdeScheme::EulerMaruyama, dt)?.dt_s().sqrt();
-        let (arch, normal) = (self.simd.arch()?, Ziggurat::new());
-        let (omega0, gap_s) = (model.omega0(), self.decluster_gap_for(model));
-        let lowest_threshold_rad = self
-            .thresholds_rad
-            .iter()
-            .fold(f64::INFINITY, |a, &c| a.min(c));
-        let group = |g: usize, _: &mut _| -> Vec<(RollPath, RollHistogram, Option<f64>)> {
-            let first = g * LANES;
-            let live = (indices.len() - first).min(LANES);
-            // Lanes past the live ones repeat a live path; their results are dropped.
-            let index = |l: usize| indices[first + l % live] as u64;
-            let mut paths: [PathRng; LANES] =
-                std::array::from_fn(|l| PathRng::new(self.seed, index(l)));
-            let starts: [[f64; ROLL_FILTER_STATES]; LANES] = std::array::from_fn(|l| {
-                self.start_state(&mut paths[l], &stationary, &normal, omega0)
-            });
-            let mut observers: Vec<PathObserver> = (0..live)
-                .map(|l| PathObserver::new(self, index(l) == 0, gap_s))
-                .collect();
-            arch.dispatch(LockstepPaths {
-                sde: &sde,
-                normal,
-                paths: &paths,
-                starts: &starts,
-                observers: &mut observers,
-                burn_in_steps: self.burn_in_steps(),
-                steps,
-                every,
-                lowest_threshold_rad,
-                dt,
-                sqrt_dt,
-            });
-            observers.into_iter().map(PathObserver::finish).collect()
-        };
-        let mut blown: Option<(usize, f64)> = None;
-        let total = indices.len();
-        let tell = |groups_done: usize, _: usize| {
-            if let Some(p) = progress {
-                p((groups_done * LANES).min(total), total);
+/// Which realisations of a [`RollEnsemble`] a run steps; realisation i is the same path in
+/// every selection.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Realisations {
+    /// All of them, `0..realisations`.
+    All,
+    /// `shard`, `shard + shards`, … (the partial ensemble of one of `shards` batch jobs).
+    Shard {
+        /// This job's index, below `shards`.
+        shard: usize,
+        /// Number of jobs.
+        shards: usize,
+    },
+    /// A non-empty range within `0..realisations` (an adaptive protocol's added paths).
+    Range(std::ops::Range<usize>),
+}
+
+impl Realisations {
+    /// The selected realisations of an ensemble of `realisations`, ascending.
+    fn indices(&self, realisations: usize) -> Result<Vec<usize>, AssessError> {
+        match self {
+            Self::All => Ok((0..realisations).collect()),
+            Self::Shard { shard, shards } if shard < shards => {
+                Ok((*shard..realisations).step_by(*shards).collect())
             }
-        };
-        let folded = Ensemble {
-            realisations: total.div_ceil(LANES),
-            seed: self.seed,
-        }
-        .run_folded(
-            BLOCK / LANES,
-            RollEnsembleResult {
-                paths: Vec::with_capacity(total),
-                histogram: RollHistogram::default(),
-            },
-            group,
-            |acc, g, paths| {
-                for (l, (p, h, failed)) in paths.into_iter().enumerate() {
-                    if let Some(t_s) = failed {
-                        blown.get_or_insert((indices[g * LANES + l], t_s));
-                    }
-                    acc.histogram.merge(&h);
-                    acc.paths.push(p);
-                }
-            },
-            Some(&tell),
-        );
-        match blown {
-            Some((realisation, t_s)) => Err(AssessError::BlownUp { realisation, t_s }),
-            None => Ok(folded),
+            Self::Shard { shard, .. } => Err(AssessError::OutOfRange {
+                name: "shard",
+                value: *shard as f64,
+                allowed: "below the number of shards",
+            }),
+            Self::Range(r) if !r.is_empty() && r.end <= realisations => Ok(r.clone().collect()),
+            Self::Range(r) => Err(AssessError::OutOfRange {
+                name: "realisation range end",
+                value: r.end as f64,
+                allowed: "a non-empty range within 0..realisations",
+            }),
         }
     }
 }
 
-/// A group of up to [`LANES`] paths stepped to the end, written as a [`pulp::WithSimd`] whose
-/// body is inlined into each dispatch level's `#[target_feature]` function. The paths go in
-/// sub-groups of the level's f64 vector width (8 for AVX-512, 4 for AVX2, 1 for scalar), so
-/// the 8 states of a sub-group stay in vector registers.
-struct LockstepPaths<'s, 'o, 'm> {
+/// What every group of a run shares: the system, the normals and the time grid.
+struct Lockstep<'s, 'm> {
     sde: &'s RollFilterSde<'m, ROLL_FILTER_STATES>,
     normal: Ziggurat,
-    paths: &'s [PathRng; LANES],
-    starts: &'s [[f64; ROLL_FILTER_STATES]; LANES],
-    observers: &'o mut [PathObserver<'s>],
     /// Steps before the first observation.
     burn_in_steps: usize,
     /// Observed steps.
     steps: usize,
+    /// Steps between observations.
     every: usize,
-    /// The smallest of the spec's thresholds, rad (+∞ without any).
-    lowest_threshold_rad: f64,
+    /// Steps between trace points of realisation 0 (`None`: no trace).
+    trace_every: Option<usize>,
     dt: f64,
     sqrt_dt: f64,
 }
 
-impl pulp::WithSimd for LockstepPaths<'_, '_, '_> {
-    type Output = ();
+/// A group of up to [`LANES`] paths stepped to the end and observed by `observer`, written as
+/// a [`pulp::WithSimd`] whose body is inlined into each dispatch level's `#[target_feature]`
+/// function. The paths go in sub-groups of the level's f64 vector width (8 for AVX-512, 4 for
+/// AVX2, 1 for scalar), so the 8 states of a sub-group stay in vector registers.
+struct LockstepPaths<'s, 'm, O> {
+    lockstep: &'s Lockstep<'s, 'm>,
+    observer: &'s O,
+    paths: &'s [PathRng; LANES],
+    starts: &'s [[f64; ROLL_FILTER_STATES]; LANES],
+    /// The group's live paths' realisations (the first `live` lanes).
+    realisations: &'s [usize],
+}
+
+impl<O: LaneObserver> pulp::WithSimd for LockstepPaths<'_, '_, O> {
+    /// Each live path's result and the time it left |φ| ≤ π, if it did.
+    type Output = Vec<(O::Path, Option<f64>)>;
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) {
-        // The observables as a constant of each instance, so that the stepping loop of
-        // either has no branch on them (a branch there was measured to cost 1.6 ns per
-        // path-step at one observation per step).
-        let all = self.observers[0].spec.observables == Observables::All;
-        match (S::F64_LANES, all) {
-            (8, true) => self.run::<S, 8, true>(simd),
-            (8, false) => self.run::<S, 8, false>(simd),
-            (4, true) => self.run::<S, 4, true>(simd),
-            (4, false) => self.run::<S, 4, false>(simd),
-            (2, true) => self.run::<S, 2, true>(simd),
-            (2, false) => self.run::<S, 2, false>(simd),
-            (1, true) => self.run::<S, 1, true>(simd),
-            (1, false) => self.run::<S, 1, false>(simd),
-            (_, true) => self.run::<pulp::Scalar, 1, true>(pulp::Scalar),
-            (_, false) => self.run::<pulp::Scalar, 1, false>(pulp::Scalar),
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> Self::Output {
+        match S::F64_LANES {
+            8 => self.run::<S, 8>(simd),
+            4 => self.run::<S, 4>(simd),
+            2 => self.run::<S, 2>(simd),
+            1 => self.run::<S, 1>(simd),
+            _ => self.run::<pulp::Scalar, 1>(pulp::Scalar),
         }
     }
 }
 
-/// W lanes as one vector of `S` (W equal to its f64 lanes).
-#[inline(always)]
-fn to_vector<S: pulp::Simd, const W: usize>(lanes: [f64; W]) -> S::f64s {
-    pulp::bytemuck::pod_read_unaligned(pulp::bytemuck::cast_slice(&lanes))
-}
-
-/// The W lanes of one vector of `S` (W equal to its f64 lanes).
-#[inline(always)]
-fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
-    let mut lanes = [0.0; W];
-    pulp::bytemuck::cast_slice_mut::<f64, u8>(&mut lanes)
-        .copy_from_slice(pulp::bytemuck::bytes_of(&v));
-    lanes
-}
-
-impl LockstepPaths<'_, '_, '_> {
+impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
     /// `n` Euler–Maruyama steps of the sub-group's W paths in `x`, normals from `rng`.
     #[inline(always)]
     fn step<S: pulp::Simd, const W: usize>(
@@ -564,11 +552,10 @@ impl LockstepPaths<'_, '_, '_> {
         x: &mut [S::f64s; ROLL_FILTER_STATES],
         n: usize,
     ) {
+        let l = self.lockstep;
         for _ in 0..n {
-            let z = to_vector::<S, W>(self.normal.sample_lanes(rng));
-            *x = self
-                .sde
-                .euler_maruyama_simd(simd, x, z, self.dt, self.sqrt_dt);
+            let z = to_vector::<S, W>(l.normal.sample_lanes(rng));
+            *x = l.sde.euler_maruyama_simd(simd, x, z, l.dt, l.sqrt_dt);
         }
     }
 
@@ -592,88 +579,70 @@ impl LockstepPaths<'_, '_, '_> {
     /// them equal, so the casts between `[f64; W]` and `S::f64s` hold). Between observations
     /// it steps up to the next observation or trace point by remainders: counting down to the
     /// next point instead was measured slower (4.2 against 3.7 ns per path-step observed every
-    /// 20 steps, the state spilled to the stack in the stepping loop). The vectors, the skip
-    /// of the threshold checks and the burn-in are described where they are set up.
+    /// 20 steps, the state spilled to the stack in the stepping loop). The burn-in takes the
+    /// same steps with nothing observed: a path that leaves the physical range there is caught
+    /// at its first observation, where its roll is not finite or beyond π. From the first
+    /// observation at which a live path is outside |φ| ≤ π, the sub-group is only stepped, to
+    /// find when its other paths leave (the run fails, and the observers' results are
+    /// dropped).
     #[inline(always)]
-    fn run<S: pulp::Simd, const W: usize, const ALL: bool>(self, simd: S) {
-        let trace = self.observers[0].trace_every;
-        for sub in (0..self.observers.len()).step_by(W) {
+    fn run<S: pulp::Simd, const W: usize>(self, simd: S) -> Vec<(O::Path, Option<f64>)> {
+        let l = self.lockstep;
+        let mut results = Vec::with_capacity(self.realisations.len());
+        for sub in (0..self.realisations.len()).step_by(W) {
             let (mut rng, mut x) = self.sub_group_start::<S, W>(sub);
-            let live = (self.observers.len() - sub).min(W);
-            // The moments and roll powers of the sub-group's paths in vectors, as long as
-            // every live path stays inside |φ| ≤ π; from the first that leaves, each path is
-            // observed alone (the vectors handed over first).
-            let mut vectors = Some(GroupMoments::new(simd));
-            // Whether a live path of the sub-group was beyond a threshold at the last
-            // observation: until one is, or one's roll passes the smallest threshold, the
-            // per-path threshold checks are skipped (they would change nothing).
-            let mut beyond_any = false;
-            let lowest = self.lowest_threshold_rad;
-            // The burn-in: the same steps, nothing observed (a path that leaves the physical
-            // range here is caught at its first observation, where its roll is not finite
-            // or beyond π).
-            self.step::<S, W>(simd, &mut rng, &mut x, self.burn_in_steps);
-            let half = self.steps / 2;
+            let live = (self.realisations.len() - sub).min(W);
+            let mut group = self
+                .observer
+                .start(simd, &self.realisations[sub..sub + live]);
+            let trace = l
+                .trace_every
+                .filter(|_| sub == 0 && self.realisations[0] == 0);
+            let mut left_at_s = [None; W];
+            let mut intact = true;
+            self.step::<S, W>(simd, &mut rng, &mut x, l.burn_in_steps);
+            let half = l.steps / 2;
             let mut done = 0;
-            while done < self.steps {
+            while done < l.steps {
                 // Steps up to the next observation or trace point, then those.
-                let mut run = (self.every - done % self.every).min(self.steps - done);
-                if let Some(t) = trace.filter(|_| sub == 0) {
+                let mut run = (l.every - done % l.every).min(l.steps - done);
+                if let Some(t) = trace {
                     run = run.min(t - done % t);
                 }
                 self.step::<S, W>(simd, &mut rng, &mut x, run);
                 done += run;
                 let phi = to_lanes::<S, W>(x[0]);
-                if done % self.every == 0 {
-                    let t_s = (self.burn_in_steps + done) as f64 * self.dt;
-                    let second = done > half;
-                    // Lanes past the live ones repeat live paths, so the largest |φ| over all
-                    // lanes is that of the live ones (used only when every one is inside).
+                if done % l.every == 0 {
+                    let t_s = (l.burn_in_steps + done) as f64 * l.dt;
                     let inside = phi[..live]
                         .iter()
                         .fold(true, |all, p| all & (p.abs() <= PI));
-                    let peak = simd.reduce_max_f64s(simd.abs_f64s(x[0]));
-                    match &mut vectors {
-                        Some(g) if inside => {
-                            g.push(simd, [x[0], x[1], x[2]], ALL, second);
-                            let observers = &mut self.observers[sub..sub + live];
-                            if ALL {
-                                let map = observers[0].histogram.position_map();
-                                let (degrees, position) =
-                                    GroupMoments::histogram_positions(simd, x[0], map);
-                                let (degrees, position) =
-                                    (to_lanes::<S, W>(degrees), to_lanes::<S, W>(position));
-                                for (l, o) in observers.iter_mut().enumerate() {
-                                    o.histogram.add_degrees_at(degrees[l], position[l]);
-                                }
-                            }
-                            if beyond_any || peak > lowest {
-                                beyond_any = false;
-                                for (o, p) in observers.iter_mut().zip(phi) {
-                                    beyond_any |= o.observe_thresholds(p, t_s);
-                                }
-                            }
-                        }
-                        _ => {
-                            if let Some(g) = vectors.take() {
-                                g.hand_over(&mut self.observers[sub..sub + live]);
-                            }
-                            let rate = to_lanes::<S, W>(x[1]);
-                            let y = to_lanes::<S, W>(x[2]);
-                            for l in 0..live {
-                                self.observers[sub + l].observe(phi[l], rate[l], y[l], t_s, second);
+                    if inside && intact {
+                        let at = LaneObservation {
+                            state: &x,
+                            roll_rad: phi,
+                            live,
+                            t_s,
+                            second_half: done > half,
+                        };
+                        self.observer.observe(simd, &mut group, &at);
+                    } else if !inside {
+                        intact = false;
+                        for (left, p) in left_at_s.iter_mut().zip(&phi[..live]) {
+                            if !(p.abs() <= PI) {
+                                left.get_or_insert(t_s);
                             }
                         }
                     }
                 }
-                if sub == 0 && trace.is_some_and(|t| done % t == 0) {
-                    self.observers[0].trace(phi[0]);
+                if intact && trace.is_some_and(|t| done % t == 0) {
+                    self.observer.trace(&mut group, phi[0]);
                 }
             }
-            if let Some(g) = vectors {
-                g.hand_over(&mut self.observers[sub..sub + live]);
-            }
+            let paths = self.observer.finish(group, live);
+            results.extend(paths.into_iter().zip(left_at_s));
         }
+        results
     }
 }
 

@@ -100,6 +100,51 @@ impl<const N: usize> pararoll_integrate::Observer<N> for RollHistogram {
     }
 }
 
+/// The pooled roll histogram as an observer of the lockstep ensemble
+/// ([`crate::RollEnsemble::fold_with`]): each path's own [`RollHistogram`], its bin positions
+/// computed in SIMD lanes.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RollHistogramObserver;
+
+impl crate::LaneObserver for RollHistogramObserver {
+    type Group<S: pulp::Simd> = Vec<RollHistogram>;
+    type Path = RollHistogram;
+
+    fn start<S: pulp::Simd>(&self, _: S, realisations: &[usize]) -> Vec<RollHistogram> {
+        vec![RollHistogram::default(); realisations.len()]
+    }
+
+    #[inline(always)]
+    fn observe<S: pulp::Simd, const W: usize>(
+        &self,
+        simd: S,
+        histograms: &mut Vec<RollHistogram>,
+        at: &crate::LaneObservation<'_, S, W>,
+    ) {
+        let Some(first) = histograms.first() else {
+            return;
+        };
+        let (degrees_per_rad, lower_deg, width_deg) = first.position_map();
+        let degrees = simd.mul_f64s(at.state[0], simd.splat_f64s(degrees_per_rad));
+        let position = simd.div_f64s(
+            simd.sub_f64s(degrees, simd.splat_f64s(lower_deg)),
+            simd.splat_f64s(width_deg),
+        );
+        let (degrees, position) = (at.lanes_of(degrees), at.lanes_of(position));
+        for (l, h) in histograms.iter_mut().enumerate() {
+            h.add_degrees_at(degrees[l], position[l]);
+        }
+    }
+
+    fn finish<S: pulp::Simd>(
+        &self,
+        histograms: Vec<RollHistogram>,
+        _: usize,
+    ) -> Vec<RollHistogram> {
+        histograms
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,10 @@
 //! same way. Bit-identical, for a group that is not full, for 1 and 2 threads, with a trace
 //! whose spacing is not the observations'.
 
-use pararoll_assess::{FilterStart, Observables, RollEnsemble, RollHistogram, SimdLevel};
+use pararoll_assess::{
+    FilterStart, Realisations, RollEnsemble, RollHistogram, RollSummaryObserver, RollTraceObserver,
+    SimdLevel, StateMomentsObserver, ThresholdObserver,
+};
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{GmVariation, Restoring, RollFilterSde, RollModel};
@@ -255,36 +258,69 @@ fn a_random_start_a_burn_in_and_the_clusters_are_the_paths_alone() {
     assert!(spec.run_range(5..14, &m, &f, None).is_err());
 }
 
-/// Keeping only the roll statistics changes none of them: the roll's moments, largest value,
-/// threshold entries and trace are the full run's bit for bit, and the rest stays empty.
+/// Observers are plug-ins: a run with only the roll's summary and the thresholds keeps the
+/// standard run's values of those bit for bit (each observer sees its own path only), and a
+/// tuple's results come in index order for a shard as for the whole ensemble.
 #[test]
-fn roll_only_observation_keeps_the_roll_statistics_unchanged() {
-    let full = RollEnsemble {
+fn a_subset_of_observers_keeps_the_standard_runs_values() {
+    let spec = RollEnsemble {
         thresholds_rad: vec![3f64.to_radians()],
         trace_every: Some(50),
         record_every: 1,
         ..RollEnsemble::p2(11, 20.0, 9)
     };
-    let lean = RollEnsemble {
-        observables: Observables::RollOnly,
-        ..full.clone()
-    };
-    let (a, b) = (
-        full.run(&model(), &filter(), None).unwrap(),
-        lean.run(&model(), &filter(), None).unwrap(),
-    );
-    for (p, q) in a.paths.iter().zip(&b.paths) {
-        assert_eq!(p.moments[0], q.moments[0]);
-        assert_eq!(p.max_abs_roll_rad.to_bits(), q.max_abs_roll_rad.to_bits());
+    let (m, f) = (model(), filter());
+    let full = spec.run(&m, &f, None).unwrap();
+    let lean = (RollSummaryObserver, ThresholdObserver::new(&spec, &m));
+    let all = spec
+        .run_with(&Realisations::All, &lean, &m, &f, None)
+        .unwrap();
+    assert_eq!(all.len(), 11);
+    for (p, (summary, thresholds)) in full.paths.iter().zip(&all) {
+        assert_eq!(p.moments[0], summary.moments);
         assert_eq!(
-            (&p.entries, &p.first_entry_s),
-            (&q.entries, &q.first_entry_s)
+            p.max_abs_roll_rad.to_bits(),
+            summary.max_abs_roll_rad.to_bits()
         );
-        assert_eq!(p.trace, q.trace);
-        assert_eq!((q.moments[1].count(), q.moments[2].count()), (0, 0));
-        assert_eq!(q.roll_powers, [0.0; 7]);
-        assert!(p.moments[1].count() > 0 && p.roll_powers[0] > 0.0);
+        assert_eq!(p.roll_sq_halves, summary.roll_sq_halves);
+        assert_eq!(
+            (&p.entries, &p.first_entry_s, &p.clusters),
+            (
+                &thresholds.entries,
+                &thresholds.first_entry_s,
+                &thresholds.clusters
+            )
+        );
     }
-    assert_eq!(b.histogram.total(), 0);
-    assert!(a.histogram.total() > 0);
+    let shard = Realisations::Shard {
+        shard: 1,
+        shards: 3,
+    };
+    let part = spec.run_with(&shard, &lean, &m, &f, None).unwrap();
+    let expected: Vec<_> = all.iter().skip(1).step_by(3).cloned().collect();
+    assert_eq!(part, expected);
+    // Realisation 0's trace, from the trace observer alone.
+    let trace = spec
+        .run_with(&Realisations::Range(0..2), &RollTraceObserver, &m, &f, None)
+        .unwrap();
+    assert_eq!(trace[0], full.paths[0].trace);
+    assert!(!trace[0].is_empty() && trace[1].is_empty());
+}
+
+/// The moments of any states, here the filter's last, against the same moments computed from
+/// the ensemble's standard result where they overlap (X2, X3).
+#[test]
+fn state_moments_observe_the_states_they_name() {
+    let spec = RollEnsemble::p2(9, 10.0, 4);
+    let (m, f) = (model(), filter());
+    let full = spec.run(&m, &f, None).unwrap();
+    let observer = StateMomentsObserver::new([2, 1, 7]).unwrap();
+    let got = spec
+        .run_with(&Realisations::All, &observer, &m, &f, None)
+        .unwrap();
+    for (p, [y, rate, last]) in full.paths.iter().zip(&got) {
+        assert_eq!((p.moments[1], p.moments[2]), (*rate, *y));
+        assert!(last.count() == y.count() && last.variance() > 0.0);
+    }
+    assert!(StateMomentsObserver::new([8]).is_err());
 }

@@ -6,8 +6,8 @@ use std::path::PathBuf;
 use anyhow::{Context, bail};
 use clap::Args;
 use pararoll_assess::{
-    AssessError, FILTER_ORDER, FilterStart, Observables, ROLL_FILTER_STATES, RollEnsemble,
-    SimdLevel,
+    AssessError, FILTER_ORDER, FilterStart, ROLL_FILTER_STATES, Realisations, RollEnsemble,
+    RollSummaryObserver, SimdLevel, ThresholdObserver,
 };
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{
@@ -374,15 +374,16 @@ fn roll_filter_summary(
         thresholds_rad: vec![cfg.threshold_deg.to_radians()],
         trace_every: None,
         simd: SimdLevel::Best,
-        // The summary reports the roll's moments, largest value and first exceedance only.
-        observables: Observables::RollOnly,
+    };
+    // The summary reports the roll's moments, largest value and first exceedance only.
+    let observers = (RollSummaryObserver, ThresholdObserver::new(&spec, model));
+    let which = match shard {
+        Some((shard, shards)) => Realisations::Shard { shard, shards },
+        None => Realisations::All,
     };
     let bar = crate::progress::bar(cfg.realisations, "realisations");
     let tell = |done: usize, _: usize| bar.set_position(done as u64);
-    let result = match shard {
-        Some((i, n)) => spec.run_shard(i, n, model, filter, Some(&tell)),
-        None => spec.run(model, filter, Some(&tell)),
-    };
+    let result = spec.run_with(&which, &observers, model, filter, Some(&tell));
     bar.finish_and_clear();
     let result = result.map_err(|e| match e {
         AssessError::BlownUp { realisation, t_s } => anyhow::anyhow!(
@@ -392,16 +393,15 @@ fn roll_filter_summary(
     })?;
     let (first, step) = shard.unwrap_or((0, 1));
     Ok(result
-        .paths
         .iter()
         .enumerate()
-        .map(|(k, p)| Realisation {
+        .map(|(k, (roll, thresholds))| Realisation {
             realisation: first + k * step,
             rows: Vec::new(),
-            roll_mean_rad: p.moments[0].mean(),
-            roll_variance_rad2: p.moments[0].variance(),
-            max_roll_deg: p.max_abs_roll_rad.to_degrees(),
-            first_exceedance_s: p.first_entry_s[0],
+            roll_mean_rad: roll.moments.mean(),
+            roll_variance_rad2: roll.moments.variance(),
+            max_roll_deg: roll.max_abs_roll_rad.to_degrees(),
+            first_exceedance_s: thresholds.first_entry_s[0],
             blew_up_at_s: None,
         })
         .collect())
