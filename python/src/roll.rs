@@ -269,6 +269,7 @@ pub fn roll_ensemble<'py>(
         trace_every: None,
         simd: pararoll_assess::SimdLevel::Best,
     };
+    let exposure_h = ensemble.exposure_h();
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();
     let result = py
@@ -278,7 +279,7 @@ pub fn roll_ensemble<'py>(
     let d = PyDict::new(py);
     d.set_item("raw_roll_moments", PyArray1::from_slice(py, &raw))?;
     d.set_item("e_x1_sq_rad2", raw[1])?;
-    d.set_item("kurtosis", raw[3] / (raw[1] * raw[1]))?;
+    d.set_item("kurtosis", result.roll_kurtosis())?;
     let entries: Vec<usize> = (0..thresholds_deg.len())
         .map(|j| result.entries(j))
         .collect();
@@ -289,7 +290,7 @@ pub fn roll_ensemble<'py>(
     d.set_item("clusters", clusters)?;
     let per_path: Vec<Vec<usize>> = result.paths.iter().map(|p| p.clusters.clone()).collect();
     d.set_item("clusters_per_path", per_path)?;
-    d.set_item("exposure_h", realisations as f64 * duration_s / 3600.0)?;
+    d.set_item("exposure_h", exposure_h)?;
     let max_deg: Vec<f64> = result
         .paths
         .iter()

@@ -277,7 +277,7 @@ impl Assessment {
                 burn_in_s: run.burn_in_s,
                 e_x1_sq_rad2: raw[1],
                 e_x1_sq_95: e_x1_sq.map(|m| m.bounds()),
-                kurtosis: raw[3] / (raw[1] * raw[1]),
+                kurtosis: mc.roll_kurtosis(),
                 kurtosis_95: kurtosis_interval(mc).map(|m| m.bounds()),
                 stationarity: run.stationarity.clone(),
                 halves_difference_rad2: halves_difference(mc)

@@ -14,8 +14,8 @@ pub enum AssessError {
         /// The allowed range, in words.
         allowed: &'static str,
     },
-    /// The assessment text is not valid TOML of the assessment's shape.
-    #[error("invalid assessment file: {0}")]
+    /// The text of an assessment or a simulation is not valid TOML of its shape.
+    #[error("invalid TOML: {0}")]
     Toml(String),
     /// A field of the assessment out of its range or in conflict with another; the message
     /// starts with the field's path in the file (`ship.gm_m`, `sea_states[2].hs`, …).

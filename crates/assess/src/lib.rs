@@ -32,6 +32,12 @@
 //!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
 //!   independent paths ([`e_x1_sq_interval`]) meets its target, and a two-halves check;
 //!   [`kurtosis_interval`] by the jackknife over paths.
+//! - [`SimulationSpec`]: one simulation of a model of either paper (p1's Mathieu equation,
+//!   parametric pendulum, spring-pendulum and spring–double pendulum; p2's roll model under a
+//!   regular wave or the 6th-order filter), read and checked from TOML
+//!   ([`SimulationSpec::from_toml_str`], docs/simulate.md) and run by [`SimulationSpec::run`]
+//!   → [`Simulation`]: each model's experiment described to the runners
+//!   (`pararoll_integrate::run_path`, [`RollEnsemble`]), what `pararoll simulate` prints.
 //! - [`reject_non_finite`]: TOML's `nan` and `inf` refused by path, for every config reader.
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
@@ -64,6 +70,8 @@ mod roll_ship;
 mod roll_trace_observer;
 mod sea_state;
 mod ship_restoring;
+mod simulation;
+mod simulation_spec;
 mod spec;
 mod stationary_protocol;
 mod threshold_map;
@@ -93,6 +101,11 @@ pub use roll_histogram::{RollHistogram, RollHistogramObserver};
 pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip};
 pub use roll_trace_observer::RollTraceObserver;
 pub use ship_restoring::RestoringProvenance;
+pub use simulation::{SimulatedRealisation, Simulation};
+pub use simulation_spec::{
+    ExcitationSpec, MAX_RECORDED_ROWS, ModelSpec, ModelTable, RollKeys, SimulationKeys,
+    SimulationOutput, SimulationSpec, Start,
+};
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
 };

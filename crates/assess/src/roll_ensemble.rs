@@ -131,6 +131,12 @@ impl RollEnsemble {
         pararoll_integrate::whole_steps(self.duration_s, self.dt_s)
     }
 
+    /// The observed exposure of the whole ensemble, h: realisations × `duration_s` (the
+    /// burn-in excluded), the time over which its threshold entries are counted.
+    pub fn exposure_h(&self) -> f64 {
+        self.realisations as f64 * self.duration_s / 3600.0
+    }
+
     /// Unobserved steps of the burn-in per path.
     pub fn burn_in_steps(&self) -> usize {
         (self.burn_in_s / self.dt_s).round() as usize

@@ -79,6 +79,13 @@ impl RollEnsembleResult {
         })
     }
 
+    /// The roll's kurtosis E\[X1⁴\] / E\[X1²\]² over all observations of all paths (3 for a
+    /// Gaussian roll; p2 Table 6).
+    pub fn roll_kurtosis(&self) -> f64 {
+        let raw = self.raw_roll_moments();
+        raw[3] / (raw[1] * raw[1])
+    }
+
     /// Entries into |φ| > c over all paths, for threshold `j`.
     pub fn entries(&self, j: usize) -> usize {
         self.paths

@@ -183,7 +183,7 @@ proptest! {
     #[test]
     fn simulation_files(edits in proptest::collection::vec(mutation(), 0..6), which in 0usize..2) {
         let base = ["simulate_roll_filter.toml", "simulate_pendulum.toml"][which];
-        let _ = crate::simulate_command::checked_config(&mutate(&example(base), &edits));
+        let _ = pararoll_assess::SimulationSpec::from_toml_str(&mutate(&example(base), &edits));
     }
 
     #[test]

@@ -23,7 +23,6 @@ mod progress;
 mod risk_command;
 mod series_csv;
 mod simulate_command;
-mod simulate_config;
 mod spectrum_args;
 mod spectrum_command;
 mod synth_command;

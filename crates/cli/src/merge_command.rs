@@ -7,7 +7,7 @@ use anyhow::{Context, bail};
 use clap::Args;
 use serde_json::Value;
 
-use crate::simulate_command::Realisation;
+use pararoll_assess::SimulatedRealisation;
 
 /// `pararoll merge PART.json…`.
 #[derive(Debug, Args)]
@@ -63,12 +63,13 @@ impl MergeCommand {
                 bail!("{}: `realisations` is not a list", path.display());
             };
             for (k, r) in realisations.iter().enumerate() {
-                let parsed: Realisation = serde_json::from_value(r.clone()).with_context(|| {
-                    format!(
-                        "{}: realisations[{k}] is not a realisation record",
-                        path.display()
-                    )
-                })?;
+                let parsed: SimulatedRealisation =
+                    serde_json::from_value(r.clone()).with_context(|| {
+                        format!(
+                            "{}: realisations[{k}] is not a realisation record",
+                            path.display()
+                        )
+                    })?;
                 parsed
                     .validate(total)
                     .map_err(|e| anyhow::anyhow!("{}: realisations[{k}]: {e}", path.display()))?;
