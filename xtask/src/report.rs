@@ -385,51 +385,33 @@ fn significant(x: f64) -> String {
 mod tests {
     use super::*;
 
-    /// The sections a full run opens, in the order it opens them (figures::ALL, each item
-    /// with the sections it writes).
-    const OPENED: [&str; 35] = [
-        "p1-fig1.2",
-        "p1-ince-strutt",
-        "p1-fig1.5",
-        "p1-sdpm-energy",
-        "p1-fig1.7a",
-        "p1-fig1.7b",
-        "p1-fig1.8",
-        "p1-fig1.8-hs",
-        "p1-fig1.8-1.9-ship",
-        "p1-fig1.10",
-        "p2-table1",
-        "p2-fig1",
-        "p2-fig2",
-        "p2-table2",
-        "p2-fig3",
-        "hull-dtc",
-        "p2-fig4",
-        "p2-fig5",
-        "p2-table3",
-        "p2-fig8",
-        "p2-fig9",
-        "p2-table4",
-        "p2-fig12",
-        "p2-fig13",
-        "p2-fig15",
-        "p2-fig16",
-        "p2-table5",
-        "p2-table6",
-        "p2-fig10",
-        "p2-fig14",
-        "p2-fig17",
-        "p2-table7",
-        "p2-closure-mc",
-        "threshold-map",
-        "method-map",
-    ];
+    /// The sections a full run opens, in the order it opens them: each item of
+    /// `figures::ALL` in its order, followed by the sections it opens beyond its own
+    /// (`figures::ALSO_OPENS`).
+    fn opened() -> Vec<&'static str> {
+        use crate::figures::{ALL, ALSO_OPENS};
+        for (id, _) in ALSO_OPENS {
+            assert!(
+                ALL.iter().any(|(a, _)| a == id),
+                "{id} is not in figures::ALL"
+            );
+        }
+        ALL.iter()
+            .flat_map(|(id, _)| {
+                let also = ALSO_OPENS
+                    .iter()
+                    .find(|(a, _)| a == id)
+                    .map_or(&[][..], |(_, more)| *more);
+                std::iter::once(*id).chain(also.iter().copied())
+            })
+            .collect()
+    }
 
     #[test]
     fn sections_are_printed_in_the_papers_order() {
         let mut report = Report::new("quick");
         crate::catalogue::list_all(&mut report);
-        for id in OPENED {
+        for id in opened() {
             report.section(id, &format!("title of {id}"));
         }
         let expected = [

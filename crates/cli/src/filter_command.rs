@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use anyhow::{Context, bail};
+use anyhow::Context;
 use clap::{Args, Subcommand, ValueEnum};
-use pararoll_filter::{FitOptions, LinearFilter, Recording, Start, fit_filter};
+use pararoll_filter::{FitOptions, LinearFilter, RecordPlan, SimulationScheme, Start, fit_filter};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
@@ -176,65 +176,22 @@ impl SimulateArgs {
             )
         })?;
         let filter = LinearFilter::new(c.alpha, c.k)?;
-        if !(self.duration.is_finite() && self.duration > 0.0) {
-            bail!("--duration {} s must be finite and > 0", self.duration);
-        }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
-            bail!("--dt {} s must be finite and > 0", self.dt);
-        }
-        let samples = (self.duration / self.dt).floor();
-        if samples > pararoll_filter::MAX_SAMPLES as f64 {
-            bail!(
-                "--duration {} s at --dt {} s is {samples:.3e} samples: allowed at most {:.0e} (a longer --dt, or several runs with other --seed)",
-                self.duration,
-                self.dt,
-                pararoll_filter::MAX_SAMPLES as f64
-            );
-        }
-        let x = self.record(&filter, samples as usize)?;
+        let (scheme, flags) = match self.scheme {
+            Scheme::Exact => (SimulationScheme::Exact, "--duration, --dt"),
+            Scheme::EulerMaruyama => (
+                SimulationScheme::EulerMaruyama {
+                    em_step_s: self.em_step,
+                },
+                "--duration, --dt, --em-step",
+            ),
+        };
+        let plan = RecordPlan::new(self.duration, self.dt, scheme).context(flags)?;
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(self.seed);
+        let x = filter.simulate_record(&plan, Start::Stationary, &mut rng)?;
         writeln!(out, "t_s,x1")?;
         for (j, v) in x.iter().enumerate() {
-            writeln!(out, "{},{}", (j + 1) as f64 * self.dt, v)?;
+            writeln!(out, "{},{}", plan.time_s(j), v)?;
         }
         Ok(())
-    }
-
-    /// `samples` outputs every `--dt` s from the stationary state, by the chosen scheme.
-    fn record(&self, filter: &LinearFilter, samples: usize) -> anyhow::Result<Vec<f64>> {
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(self.seed);
-        Ok(match self.scheme {
-            Scheme::Exact => filter.exact_discretisation(self.dt)?.simulate(
-                filter,
-                samples,
-                Start::Stationary,
-                &mut rng,
-            )?,
-            Scheme::EulerMaruyama => {
-                if !(self.em_step.is_finite() && self.em_step > 0.0) {
-                    bail!("--em-step {} s: allowed finite and > 0", self.em_step);
-                }
-                let every = (self.dt / self.em_step).round().max(1.0) as usize;
-                if ((every as f64 * self.em_step) / self.dt - 1.0).abs() > 1e-9 {
-                    bail!("--dt must be a whole multiple of --em-step");
-                }
-                let Some(steps) = samples.checked_mul(every).filter(|s| *s as f64 <= 1e11) else {
-                    bail!(
-                        "--duration {} s at --em-step {} s is {:.3e} steps: allowed at most 1e11 (a longer --em-step or a shorter --duration)",
-                        self.duration,
-                        self.em_step,
-                        samples as f64 * every as f64
-                    );
-                };
-                filter.simulate_euler_maruyama(
-                    Recording {
-                        dt_s: self.em_step,
-                        steps,
-                        record_every: every,
-                    },
-                    Start::Stationary,
-                    &mut rng,
-                )?
-            }
-        })
     }
 }

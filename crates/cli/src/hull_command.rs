@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use pararoll_hull::{
-    C11Particulars, HullGeometry, LoadedHull, Perpendiculars, RegularWave, Stability, c11_standin,
-    fit_gz_over_gm, fit_polynomial_without_constant,
+    C11Particulars, GmWaveSampling, HeelGrid, HullGeometry, LoadedHull, Perpendiculars, Stability,
+    c11_standin,
 };
 
 use crate::{hull_input, hull_transform};
@@ -270,24 +270,6 @@ pub(crate) struct TransformArgs {
     pub(crate) write: PathBuf,
 }
 
-/// Most heel angles one GZ curve may have (the hull crate's cap: a 0.01° step over 0–100°).
-const MAX_HEELS: f64 = pararoll_hull::MAX_CURVE_POINTS as f64;
-
-fn steps(to: f64, step: f64) -> anyhow::Result<Vec<f64>> {
-    if !(to.is_finite() && to > 0.0 && to <= 180.0) {
-        bail!("--to-deg {to}: allowed (0, 180] degrees");
-    }
-    if !(step.is_finite() && step > 0.0 && to / step <= MAX_HEELS) {
-        bail!(
-            "--step-deg {step:e}: allowed a step that gives at most {MAX_HEELS} heels up to --to-deg {to} (>= {} degrees)",
-            to / MAX_HEELS
-        );
-    }
-    Ok((0..=((to / step + 1e-9).floor() as usize))
-        .map(|i| i as f64 * step)
-        .collect())
-}
-
 impl HullCommand {
     /// Runs the verb, writing to `out`.
     pub fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
@@ -321,30 +303,22 @@ fn particulars(l: &Loading, out: &mut dyn Write) -> anyhow::Result<()> {
 
 impl GzArgs {
     fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
-        let GzArgs {
-            loading,
-            to_deg,
-            step_deg,
-            json,
-        } = self;
-        let ship = loading.load()?;
-        let heels_deg = steps(to_deg, step_deg)?;
-        let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-        let gz = ship.gz_curve(&heels, None)?;
-        if json {
-            let gm = ship.particulars().gm_m;
-            let fit = fit_gz_over_gm(&heels, &gz, gm)?;
+        let grid = HeelGrid::new(self.to_deg, self.step_deg).context("--to-deg, --step-deg")?;
+        let ship = self.loading.load()?;
+        let scan = ship.gz_scan(&grid)?;
+        if self.json {
+            let fit = scan.gamma_fit()?;
             serde_json::to_writer_pretty(
                 &mut *out,
                 &json!({
-                    "heel_deg": heels_deg, "gz_m": gz, "gm_m": gm,
+                    "heel_deg": scan.heels_deg, "gz_m": scan.gz_m, "gm_m": scan.gm_m,
                     "fit": { "gamma": fit.coefficients, "of": "GZ/GM = sum gamma_(2n-1) phi^(2n-1), phi in rad, gamma_1 = 1 (GZ'(0) = GM)", "rms_residual": fit.rms_residual, "max_residual": fit.max_residual },
                 }),
             )?;
             writeln!(out)?;
         } else {
             writeln!(out, "heel_deg,gz_m")?;
-            for (h, g) in heels_deg.iter().zip(&gz) {
+            for (h, g) in scan.heels_deg.iter().zip(&scan.gz_m) {
                 writeln!(out, "{h},{g}")?;
             }
         }
@@ -354,47 +328,17 @@ impl GzArgs {
 
 impl GmWaveArgs {
     fn run(self, out: &mut dyn Write) -> anyhow::Result<()> {
-        let GmWaveArgs {
-            loading,
-            height,
-            lambda,
-            order,
-        } = self;
-        if !(1..=24).contains(&order) {
-            bail!("--order {order}: allowed 1 to 24 (the highest power of the ΔGM polynomial)");
-        }
-        let ship = loading.load()?;
-        if !(height.is_finite() && height > 0.0) {
-            bail!("--height {height} m must be finite and > 0");
-        }
-        let lambda = lambda.unwrap_or_else(|| ship.perpendiculars().lpp_m());
-        let x0 = ship.perpendiculars().aft_x_m();
-        let crest: Vec<f64> = (0..=40)
-            .map(|i| x0 + lambda * f64::from(i) / 40.0)
-            .collect();
-        let gm: Vec<f64> = crest
-            .iter()
-            .map(|&c| {
-                ship.gm_m(Some(&RegularWave {
-                    length_m: lambda,
-                    height_m: height,
-                    crest_x_m: c,
-                }))
-            })
-            .collect::<Result<_, _>>()?;
-        let a_max = 0.5 * height;
-        let elevations: Vec<f64> = (0..=40)
-            .map(|i| -a_max + 2.0 * a_max * f64::from(i) / 40.0)
-            .collect();
-        let dgm = ship.delta_gm_curve(&elevations, lambda)?;
-        let (a, d): (Vec<f64>, Vec<f64>) = dgm.into_iter().unzip();
-        let fit = fit_polynomial_without_constant(&a, &d, order)?;
+        let sampling = GmWaveSampling::new(self.height, self.lambda, self.order)
+            .context("--height, --lambda, --order")?;
+        let ship = self.loading.load()?;
+        let scan = ship.gm_wave_scan(&sampling)?;
+        let fit = &scan.rho_fit;
         serde_json::to_writer_pretty(
             &mut *out,
             &json!({
-                "wave_length_m": lambda, "wave_height_m": height, "gm_calm_m": ship.gm_m(None)?,
-                "crest_x_m": crest, "gm_m": gm,
-                "elevation_m": a, "delta_gm_m": d,
+                "wave_length_m": scan.wave_length_m, "wave_height_m": scan.wave_height_m, "gm_calm_m": scan.gm_calm_m,
+                "crest_x_m": scan.crest_x_m, "gm_m": scan.gm_m,
+                "elevation_m": scan.elevations_m, "delta_gm_m": scan.delta_gm_m,
                 "fit": { "rho": fit.coefficients, "of": "delta GM = sum rho_n y^n, n = 1..order, y the effective elevation amidships (trough positive)", "rms_residual_m": fit.rms_residual, "max_residual_m": fit.max_residual },
             }),
         )?;

@@ -238,7 +238,7 @@ fn derived_sizes_are_refused_before_any_allocation() {
             "--order",
             "0",
         ],
-        &["--order 0"],
+        &["--order", "`order` = 0"],
     );
 }
 

@@ -190,10 +190,18 @@ fn sizes_and_orders_out_of_range_are_refused_with_the_flag() {
     };
     let out = run(&["hull", "gm-wave", "--height", "4", "--order", "0"]);
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--order 0"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--order") && stderr.contains("`order` = 0"),
+        "{stderr}"
+    );
     let out = run(&["hull", "gz", "--step-deg", "1e-308"]);
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--step-deg 1e-308"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--step-deg") && stderr.contains("`step_deg` = 1e-308"),
+        "{stderr}"
+    );
 }
 
 /// A closed box [x0, x0 + l] × [−b/2, b/2] × [z0, z0 + d] as an ASCII STL file in a fresh

@@ -50,6 +50,40 @@ pub enum FilterError {
         /// Upper edge, rad/s.
         upper_rad_s: f64,
     },
+    /// A record with more samples than one simulation returns ([`crate::MAX_SAMPLES`]).
+    #[error(
+        "`duration_s` = {duration_s} s at `dt_s` = {dt_s} s is {samples:.3e} samples: allowed at most 1e8 (a longer dt_s, or several records with other seeds)"
+    )]
+    TooManySamples {
+        /// Record length, s.
+        duration_s: f64,
+        /// Output interval, s.
+        dt_s: f64,
+        /// Samples asked for, ⌊duration_s / dt_s⌋.
+        samples: f64,
+    },
+    /// A record that takes more Euler–Maruyama steps than one simulation takes (1e11).
+    #[error(
+        "`duration_s` = {duration_s} s at `em_step_s` = {em_step_s} s is {steps:.3e} Euler–Maruyama steps: allowed at most 1e11 (a longer em_step_s or a shorter duration_s)"
+    )]
+    TooManySteps {
+        /// Record length, s.
+        duration_s: f64,
+        /// Euler–Maruyama step, s.
+        em_step_s: f64,
+        /// Steps asked for.
+        steps: f64,
+    },
+    /// An output interval that is not a whole number of Euler–Maruyama steps.
+    #[error(
+        "`dt_s` = {dt_s} s is not a whole multiple of `em_step_s` = {em_step_s} s: allowed dt_s = k em_step_s for a whole k >= 1 (to 1e-9)"
+    )]
+    NotWholeMultiple {
+        /// Output interval, s.
+        dt_s: f64,
+        /// Euler–Maruyama step, s.
+        em_step_s: f64,
+    },
     /// A linear-algebra step failed (a singular system or a covariance that is not positive
     /// definite).
     #[error("linear algebra failed: {0}")]

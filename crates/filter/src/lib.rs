@@ -11,7 +11,9 @@
 //!   29–32): spectrum (it implements [`pararoll_spectra::Spectrum`]), transfer function,
 //!   poles (p2 eq 11), state space (p2 eq 8), exact stationary covariance (Lyapunov).
 //! - Simulation: [`LinearFilter::simulate_euler_maruyama`] and the exact discretisation
-//!   [`LinearFilter::exact_discretisation`] (Van Loan).
+//!   [`LinearFilter::exact_discretisation`] (Van Loan); a whole record checked once, its
+//!   duration, interval and Euler–Maruyama step, by [`RecordPlan`] ([`SimulationScheme`])
+//!   and run by [`LinearFilter::simulate_record`].
 //! - Fitting: [`fit_filter`] with [`FitOptions`] under the stability constraint, and
 //!   [`fit_objective`] to score any filter the same way.
 //! - [`poles_of`]: the roots of a denominator as [`Pole`]s (the linear algebra itself,
@@ -41,6 +43,7 @@ mod fit;
 mod linear_filter;
 mod poles;
 mod quadratic_factors;
+mod record_plan;
 #[cfg(feature = "serde")]
 mod serde_forms;
 mod simulation;
@@ -53,5 +56,6 @@ pub use fit::{
 };
 pub use linear_filter::LinearFilter;
 pub use poles::{Pole, poles_of};
+pub use record_plan::{RecordPlan, SimulationScheme};
 pub use simulation::{ExactDiscretisation, MAX_SAMPLES, Recording, Start};
 pub use stationary_sampler::StationarySampler;

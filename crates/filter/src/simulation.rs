@@ -55,7 +55,7 @@ impl Recording {
 /// allocation.
 pub const MAX_SAMPLES: usize = 100_000_000;
 /// Most Euler–Maruyama steps one simulation takes.
-const MAX_STEPS: f64 = 1e11;
+pub(crate) const MAX_STEPS: f64 = 1e11;
 
 fn check_samples(samples: usize) -> Result<(), FilterError> {
     if samples > MAX_SAMPLES {

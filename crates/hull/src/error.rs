@@ -16,6 +16,18 @@ pub enum HullError {
         /// The allowed range, in words.
         allowed: &'static str,
     },
+    /// A sampling grid's parameter outside a range that depends on the grid's other
+    /// parameters: a heel step against the largest heel, so that the curve keeps within
+    /// [`crate::MAX_CURVE_POINTS`] points ([`crate::HeelGrid::new`]).
+    #[error("parameter `{name}` = {value:e} is out of range: allowed {allowed}")]
+    InvalidGrid {
+        /// Name of the parameter, with its unit (`step_deg`).
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The allowed range for this grid, in words.
+        allowed: String,
+    },
     /// A loading or perpendiculars that do not fit the hull's own geometry: Lpp against the
     /// hull's length, the perpendiculars against its ends, the keel against the baseline, the
     /// draught against the depth, and Cb, beam and LCB against physical ranges.

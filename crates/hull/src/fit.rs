@@ -16,8 +16,13 @@ pub struct PolynomialFit {
     pub max_residual: f64,
 }
 
+/// Most terms one least-squares fit takes (the scaled Vandermonde matrix's conditioning):
+/// the highest power of [`fit_polynomial_without_constant`], the terms of
+/// [`fit_odd_polynomial`].
+pub const MAX_FIT_TERMS: usize = 24;
+
 fn fit_powers(x: &[f64], y: &[f64], powers: &[i32]) -> Result<PolynomialFit, HullError> {
-    if powers.is_empty() || powers.len() > 24 {
+    if powers.is_empty() || powers.len() > MAX_FIT_TERMS {
         return Err(HullError::OutOfRange {
             name: "polynomial order (terms)",
             value: powers.len() as f64,

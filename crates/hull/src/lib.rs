@@ -21,9 +21,14 @@
 //!   against the depth, LCB, Cb and beam against physical ranges, port–starboard symmetry:
 //!   [`HullError::AgainstGeometry`], [`HullError::Asymmetric`]); waves are limited to
 //!   [`MAX_WAVE_STEEPNESS`].
-//! - Fits: [`fit_gz_over_gm`] (γ of p2 eq 18 with γ1 = 1), [`fit_odd_polynomial`], [`fit_polynomial_without_constant`], and the roll model's
+//! - Fits: [`fit_gz_over_gm`] (γ of p2 eq 18 with γ1 = 1), [`fit_odd_polynomial`], [`fit_polynomial_without_constant`] (at most
+//!   [`MAX_FIT_TERMS`] terms), and the roll model's
 //!   restoring from a loaded hull, [`LoadedHull::restoring_fit`] ([`RestoringSampling`] →
 //!   [`RestoringFit`]).
+//! - Scans, their grids checked where they enter: [`LoadedHull::gz_scan`] (a [`HeelGrid`] →
+//!   [`GzScan`], with [`GzScan::gamma_fit`]) and [`LoadedHull::gm_wave_scan`] (a
+//!   [`GmWaveSampling`] → [`GmWaveScan`]: GM against crest position over one wave length,
+//!   ΔGM against elevation and its fit ρ), what `pararoll hull gz` and `hull gm-wave` print.
 //! - Form variation: [`lackenby_transform`] moves sections along the length to a target Cb
 //!   and LCB ([`FormTarget`]), on offsets or a mesh ([`ShiftSections`]); affine scaling is
 //!   [`HullMesh::scaled`].
@@ -51,6 +56,8 @@ mod error;
 mod fit;
 mod form_transform;
 mod froude_krylov;
+mod gm_wave_scan;
+mod gz_scan;
 mod hull_file;
 mod hull_geometry;
 mod hydrostatics;
@@ -70,11 +77,16 @@ mod stl_write;
 pub use c11_standin::{C11Particulars, c11_standin};
 pub use dtc::DtcParticulars;
 pub use error::{Axis, HullError, MeshError};
-pub use fit::{PolynomialFit, fit_gz_over_gm, fit_odd_polynomial, fit_polynomial_without_constant};
+pub use fit::{
+    MAX_FIT_TERMS, PolynomialFit, fit_gz_over_gm, fit_odd_polynomial,
+    fit_polynomial_without_constant,
+};
 pub use form_transform::{
     FormCoefficients, FormTarget, FormTransform, HalfBodyShift, MIN_SPACING_RATIO, SectionShift,
     ShiftSections, lackenby_transform,
 };
+pub use gm_wave_scan::{GM_WAVE_SCAN_POINTS, GmWaveSampling, GmWaveScan};
+pub use gz_scan::{GzScan, HeelGrid, MAX_GRID_HEEL_DEG};
 pub use hull_file::HullSource;
 pub use hull_geometry::HullGeometry;
 pub use hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, Waterplane};

@@ -62,3 +62,15 @@ pub const ALL: &[(&str, Build)] = &[
     ("threshold-map", threshold_map::map),
     ("method-map", method_map::map),
 ];
+
+/// The sections a builder of [`ALL`] opens beyond the one its id names, in the order it opens
+/// them (the report's order test runs a full run's sections from [`ALL`] with these).
+#[cfg(test)]
+pub const ALSO_OPENS: &[(&str, &[&str])] = &[
+    (
+        "p2-table4",
+        &["p2-fig12", "p2-fig13", "p2-fig15", "p2-fig16"],
+    ),
+    ("p2-table5", &["p2-table6"]),
+    ("p2-fig10", &["p2-fig14"]),
+];
