@@ -26,6 +26,10 @@
 //!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
 //!   independent paths ([`e_x1_sq_interval`]) meets its target, and a two-halves check;
 //!   [`kurtosis_interval`] by the jackknife over paths.
+//! - [`SpringPendulumVessel`]: p1's heave–roll spring-pendulum (p1 eqs 1.5–1.8) with its
+//!   parameters and its heave force from a hull mesh, for a vessel whose effective parameters
+//!   are not public (the stand-in of p1 Figs 1.5, 1.8–1.10); [`RollShip::roll_model_with_hull_gm`],
+//!   the 1-DOF roll with the hull's own ΔGM curve as a table.
 //! - [`reject_non_finite`]: TOML's `nan` and `inf` refused by path, for every config reader.
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
@@ -57,6 +61,7 @@ mod roll_ship;
 mod sea_state;
 mod ship_restoring;
 mod spec;
+mod spring_pendulum_vessel;
 mod stationary_protocol;
 mod threshold_map;
 mod toml_numbers;
@@ -79,6 +84,7 @@ pub use ship_restoring::RestoringProvenance;
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
 };
+pub use spring_pendulum_vessel::SpringPendulumVessel;
 pub use stationary_protocol::{
     BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS,
     Protocol, Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s,

@@ -1,6 +1,7 @@
 //! What the roll model of p2 eqs 18–21 needs of a ship.
 
 use pararoll_filter::LinearFilter;
+use pararoll_hull::{Hydrostatics, LoadedHull};
 use pararoll_ship::{GmVariation, Restoring, RollFilterCoefficients, RollModel};
 
 use crate::AssessError;
@@ -126,6 +127,40 @@ impl RollShip {
         )?)
     }
 
+    /// The roll model of p2 eq 18 with `hull`'s own GM variation as a table instead of the
+    /// polynomial ρ of eq 19: ΔGM of `hull` (its [`LoadedHull::delta_gm_curve`] in waves of
+    /// length [`RollShip::lpp_m`]) at the effective elevations `elevations_m` (m, trough
+    /// positive, increasing), interpolated between them and held beyond them
+    /// ([`GmVariation::Table`]). For seas steeper than a polynomial fit's range (p1's PM seas
+    /// reach past the ±6 m of p2's fit).
+    ///
+    /// # Errors
+    /// [`AssessError::Hull`] from the ΔGM curve (an elevation too steep for a wave of length
+    /// Lpp, more than the curve's limit of points) and [`AssessError::Ship`] for a table or
+    /// parameters the model rejects.
+    pub fn roll_model_with_hull_gm<H: Hydrostatics>(
+        &self,
+        hull: &LoadedHull<H>,
+        elevations_m: &[f64],
+    ) -> Result<RollModel, AssessError> {
+        let delta_gm_m: Vec<f64> = hull
+            .delta_gm_curve(elevations_m, self.lpp_m)?
+            .into_iter()
+            .map(|p| p.1)
+            .collect();
+        Ok(RollModel::new(
+            self.beta1_per_s,
+            self.beta3_s_per_rad2,
+            self.omega0_rad_s(),
+            self.gm_m,
+            Restoring::OddPolynomial(self.gamma),
+            GmVariation::Table {
+                y_m: elevations_m.to_vec(),
+                delta_gm_m,
+            },
+        )?)
+    }
+
     /// The same model coupled with `filter` as the polynomial Itô system of p2 eq 20, for the
     /// moment equations: the drift agrees with [`RollShip::roll_model`] driven by the filter
     /// (tested in the workspace's `roll_filter_models_agree`).
@@ -140,5 +175,62 @@ impl RollShip {
             alpha: filter.alpha().to_vec(),
             k: filter.k(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pararoll_hull::{HullOffsets, Perpendiculars, Station};
+
+    /// A 100 m × 20 m × 12 m hull with flared ends, floating at 6 m draught with GM 2 m.
+    fn flared_hull() -> LoadedHull<HullOffsets> {
+        let stations = (0..=10)
+            .map(|i| {
+                let end = (f64::from(i) - 5.0).abs() / 5.0;
+                Station {
+                    x_m: 10.0 * f64::from(i),
+                    points: vec![(0.0, 10.0 - 6.0 * end), (12.0, 10.0 - 2.0 * end)],
+                }
+            })
+            .collect();
+        let hull = HullOffsets::new(stations).unwrap();
+        let perpendiculars = Perpendiculars::new(0.0, 100.0).unwrap();
+        LoadedHull::with_gm(hull, perpendiculars, 6.0, 2.0, 1025.0).unwrap()
+    }
+
+    fn ship() -> RollShip {
+        RollShip {
+            lpp_m: 100.0,
+            gm_m: 2.0,
+            roll_period_s: 15.0,
+            beta1_per_s: 0.01,
+            beta3_s_per_rad2: 0.1,
+            gamma: [1.0, -0.2, 0.0, 0.0, 0.0],
+            rho: vec![0.1],
+        }
+    }
+
+    #[test]
+    fn the_hull_gm_model_carries_the_hulls_delta_gm_curve_held_beyond() {
+        let hull = flared_hull();
+        let y = [-2.0, -1.0, 0.0, 1.0, 2.0];
+        let model = ship().roll_model_with_hull_gm(&hull, &y).unwrap();
+        let curve = hull.delta_gm_curve(&y, 100.0).unwrap();
+        for (yi, (a, dgm)) in y.iter().zip(&curve) {
+            assert_eq!(yi, a);
+            assert_eq!(model.delta_gm_m(*yi), *dgm);
+        }
+        // Held beyond the table, and the rest of the model is the polynomial one's.
+        assert_eq!(model.delta_gm_m(5.0), curve[4].1);
+        assert_eq!(model.delta_gm_m(-5.0), curve[0].1);
+        let poly = ship().roll_model().unwrap();
+        assert_eq!(model.omega0(), poly.omega0());
+        assert_eq!(model.gz_over_gm(0.3), poly.gz_over_gm(0.3));
+        // A wave too steep for Lpp is the hull's error.
+        assert!(matches!(
+            ship().roll_model_with_hull_gm(&hull, &[0.0, 10.0]),
+            Err(AssessError::Hull(_))
+        ));
     }
 }

@@ -21,7 +21,9 @@
 //!   ODE, [`SdePath`] for an Itô SDE with the path's own normals) on a [`TimeGrid`] and shows
 //!   the observations to an [`Observer`]; observers are plug-ins and tuples of them observe
 //!   together ([`BlowUp`], [`StateMoments`], [`RawPowers`], [`SignalMoments`],
-//!   [`LargestAbs`], [`FirstPassage`], [`StateHistogram`], [`Rows`]), so a new statistic needs no new stepping loop.
+//!   [`LargestAbs`], [`LargestAbsOf`], [`FirstPassage`], [`UpCrossings`], [`StateHistogram`],
+//!   [`Rows`], and [`Every`] to thin one of them), so a new statistic needs no new stepping
+//!   loop.
 //! - Streaming statistics: [`RunningMoments`] (and [`RunningMomentsLanes`] for the paths of
 //!   one SIMD vector), [`StreamingHistogram`], [`Extremes`] (the first three from
 //!   `pararoll-numeric`, re-exported).
@@ -66,7 +68,8 @@ pub use experiment::{
 pub use moments_lanes::RunningMomentsLanes;
 pub use normal::Ziggurat;
 pub use observers::{
-    BlowUp, FirstPassage, LargestAbs, RawPowers, Rows, SignalMoments, StateHistogram, StateMoments,
+    BlowUp, Every, FirstPassage, LargestAbs, LargestAbsOf, RawPowers, Rows, SignalMoments,
+    StateHistogram, StateMoments, UpCrossings,
 };
 pub use ode::OdeSystem;
 pub use pararoll_numeric::{Extremes, RunningMoments, StreamingHistogram};

@@ -12,6 +12,10 @@
 //! from independent units (paths or batch means), never from correlated samples:
 //! [`mean_interval`] (Student t) and [`jackknife_interval`].
 //!
+//! Linear interpolation, one definition: [`interpolate_within`] (and
+//! [`interpolate_points_within`], [`interpolate_held`]) in a table of increasing abscissae by
+//! bisection, [`interpolate_uniform`] in O(1) on a uniform grid.
+//!
 //! Small linear algebra: [`solve_lyapunov`] (the stationary covariance of a linear SDE) and
 //! [`polynomial_roots`] (companion-matrix eigenvalues); [`bracketed_root`], a scalar root inside a
 //! sign-change bracket.
@@ -77,7 +81,9 @@ pub use finite_difference::{
     DifferenceStep, central_difference_jacobian, forward_difference_jacobian,
 };
 pub use levenberg_marquardt::{LeastSquaresFit, LevenbergMarquardt};
-pub use linear_interpolation::{interpolate_held, interpolate_points_within, interpolate_within};
+pub use linear_interpolation::{
+    interpolate_held, interpolate_points_within, interpolate_uniform, interpolate_within,
+};
 pub use lyapunov::solve_lyapunov;
 #[cfg(feature = "nelder-mead")]
 pub use nelder_mead::{NelderMeadOptions, NelderMeadResult, nelder_mead};

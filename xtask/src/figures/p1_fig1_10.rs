@@ -2,6 +2,7 @@
 //! that stop at 20° or after 10 h: p1's spring-pendulum and the 1-DOF roll with the hull's
 //! own GM variation, both for the C11-class hull from the DTC's real lines.
 
+use pararoll_assess::SpringPendulumVessel;
 use pararoll_integrate::Ensemble;
 use pararoll_integrate::{BlowUp, FirstPassage, PathEnd, PathStep, Rk4Path, TimeGrid, run_path};
 use pararoll_risk::{
@@ -14,7 +15,7 @@ use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p1_vessel::{StandIn, roll_model_for_p1, stand_in};
+use crate::figures::p1_vessel::{describe, roll_model_for_p1, stand_in};
 use crate::figures::p2_shared::p2_restoring;
 use crate::report::{Report, Status};
 use pararoll_plot::{LineChart, Series};
@@ -80,7 +81,7 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
         .section(id, "p1 Figure 1.10 — risk of roll beyond 20° against wind speed (two models of the C11-class hull)")
         .text(&format!(
             "{} Beside it, in the same seas (the same random components), the 1-DOF roll of p2 eq 18 with the same hull's own restoring: its calm GZ fit and its ΔGM curve over ±10 m of effective elevation (a table, held beyond), driven by Grim's effective wave for Lpp in head seas at zero speed, with p2's damping at Fn = 0, from 1° roll. For each wind speed, {sims} simulations (p1: 100; `--quick` fewer), each with its own random PM spectrum (500 frequencies from S/σ², fixed amplitudes; the forcing on the 0.1 s FFT grid) from 0.01 m heave and 1° roll, stopped when the roll exceeds {THRESHOLD_DEG}° or after {MAX_DURATION_H} h (RK4, 0.2 s). Risk over {MAX_DURATION_H} h exposure by p1 eq 1.31 from the censored-exponential MLE with its exact 95 % interval, and by p1's own correction (rate minus one event per {MAX_DURATION_H} h, plus the smallest observed event fraction: {}). Whatever comes out is reported; nothing is tuned.",
-            v.description,
+            describe(&v),
             added_text.join(", ")
         ))
         .figure(id);
@@ -93,7 +94,11 @@ pub fn risk_against_wind(ctx: &Context, report: &mut Report) -> anyhow::Result<(
 type WindRow = (Model, f64, RateEstimate, f64, usize);
 
 /// `sims` simulations of both models at each wind speed, in the same random seas.
-fn simulate_wind_speeds(ctx: &Context, v: &StandIn, sims: usize) -> anyhow::Result<Vec<WindRow>> {
+fn simulate_wind_speeds(
+    ctx: &Context,
+    v: &SpringPendulumVessel,
+    sims: usize,
+) -> anyhow::Result<Vec<WindRow>> {
     let roll = roll_model_for_p1(ctx)?;
     let lpp = p2_restoring(ctx)?.ship.perpendiculars().lpp_m();
     let n = (MAX_DURATION_H * 3600.0 / FORCE_DT_S) as usize;
@@ -113,11 +118,11 @@ fn simulate_wind_speeds(ctx: &Context, v: &StandIn, sims: usize) -> anyhow::Resu
                 let bins = Discretisation::random_frequencies(&sea, 500, rng)?;
                 let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
                 let force = wave
-                    .filtered(|om| v.transfer(om) / v.heave_mass_kg)?
+                    .filtered(|om| v.heave_transfer_n_per_m(om) / v.heave_mass_kg())?
                     .sample_fft(0.0, &grid, n)?;
                 let floor = |t: f64| force[((t / FORCE_DT_S).round() as usize).min(n - 1)];
                 let pendulum = ForcedSpringPendulum {
-                    model: &v.model,
+                    model: v.model(),
                     floor_acceleration: floor,
                 };
                 let a = first_passage(

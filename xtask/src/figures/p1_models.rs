@@ -2,9 +2,11 @@
 //! with the 1-DOF threshold, and the spring–double pendulum's energy exchange.
 
 use pararoll_numeric::GRAVITY_M_S2;
-use std::ops::ControlFlow;
 
-use pararoll_integrate::rk4_integrate;
+use pararoll_integrate::{
+    BlowUp, Every, IntegrateError, LargestAbs, LargestAbsOf, Rk4Path, Rows, TimeGrid, UpCrossings,
+    run_path,
+};
 use pararoll_ship::{
     ParametricPendulum, SpringDoublePendulum, chart_ratio_p, floquet_threshold, one_dof_threshold,
 };
@@ -19,6 +21,15 @@ const MU_OVER_OMEGA0: f64 = 0.02;
 /// GM modulation p = GM_a/GM_m of Fig 1.2 (above the threshold 4μ/ω0 = 0.08).
 const MODULATION: f64 = 0.3;
 
+/// `Ok` unless the path's guard saw a state that is not finite (then the error names its
+/// time, as the runner's stop left it).
+pub(crate) fn finite_path(guard: &BlowUp) -> anyhow::Result<()> {
+    match guard.at_s() {
+        Some(t_s) => Err(IntegrateError::NonFiniteState { t_s }.into()),
+        None => Ok(()),
+    }
+}
+
 /// Fig 1.2: roll of the parametric pendulum at ω = 2ω0 with GM(t).
 pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.2";
@@ -32,33 +43,22 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         2.0 * omega0,
     )?;
     let dt = 0.05;
-    let (mut t, mut roll, mut gm) = (vec![0.0], vec![1.0], vec![p.gm_ratio(0.0)]);
-    let mut crossings = Vec::new();
-    let mut last = 1f64.to_radians();
-    rk4_integrate(
-        &p,
-        0.0,
-        [1f64.to_radians(), 0.0],
-        dt,
-        (800.0 / dt) as usize,
-        |time, x| {
-            if last < 0.0 && x[0] >= 0.0 {
-                crossings.push(time);
-            }
-            last = x[0];
-            t.push(time);
-            roll.push(x[0].to_degrees());
-            gm.push(p.gm_ratio(time));
-            ControlFlow::Continue(())
-        },
-    )?;
-    let late: Vec<f64> = crossings.iter().copied().filter(|c| *c > 400.0).collect();
-    let roll_period = if late.len() >= 2 {
-        (late[late.len() - 1] - late[0]) / (late.len() - 1) as f64
-    } else {
-        f64::NAN
-    };
-    let max_roll = roll.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+    let mut observed = (
+        BlowUp::non_finite(),
+        UpCrossings::new(0, 0.0),
+        LargestAbs::with_start(0),
+        Rows::new(),
+    );
+    let grid = TimeGrid::new(800.0, dt, 1)?;
+    let x0 = [1f64.to_radians(), 0.0];
+    run_path(&mut Rk4Path::new(&p, dt)?, x0, &grid, &mut observed);
+    finite_path(&observed.0)?;
+    let (_, crossings, largest, rows) = observed;
+    let t: Vec<f64> = rows.rows().iter().map(|r| r.0).collect();
+    let roll: Vec<f64> = rows.rows().iter().map(|r| r.1[0].to_degrees()).collect();
+    let gm: Vec<f64> = t.iter().map(|&time| p.gm_ratio(time)).collect();
+    let roll_period = crossings.mean_period_s(400.0).unwrap_or(f64::NAN);
+    let max_roll = largest.value().to_degrees();
     resonant_roll_chart(ctx, id, &t, &roll, &gm, max_roll)?;
     report
         .section(id, "p1 Figure 1.2 — roll in the resonant state")
@@ -218,39 +218,20 @@ pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
     let x0 = [0.5, 0.0, 0.01, 0.0, 0.2, 0.0];
     let e0 = sdp.energies(&x0)[3];
     let dt = 0.005;
-    let (mut t, mut e) = (vec![0.0], vec![sdp.energies(&x0)]);
-    let mut worst_drift: f64 = 0.0;
-    rk4_integrate(&sdp, 0.0, x0, dt, (400.0 / dt) as usize, |time, x| {
-        let en = sdp.energies(x);
-        worst_drift = worst_drift.max((en[3] / e0 - 1.0).abs());
-        if ((time / dt).round() as usize).is_multiple_of(20) {
-            t.push(time);
-            e.push(en);
-        }
-        ControlFlow::Continue(())
-    })?;
-    let column = |k: usize| e.iter().map(|v| v[k]).collect::<Vec<f64>>();
-    let (heave, roll, pitch) = (column(0), column(1), column(2));
-    CsvTable::new()
-        .column("t_s", t.clone())
-        .column("heave_energy_j", heave.clone())
-        .column("roll_energy_j", roll.clone())
-        .column("pitch_energy_j", pitch.clone())
-        .write(&ctx.data_path(id))?;
-    let zip = |v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
-    LineChart {
-        title: "Spring–double pendulum: energy from heave and pitch into roll (ω_heave = 2ω_roll)"
-            .to_owned(),
-        x_label: "t [s]".to_owned(),
-        y_label: "energy [J]".to_owned(),
-        series: vec![
-            Series::line("heave", zip(&heave)),
-            Series::line("roll", zip(&roll)),
-            Series::line("pitch", zip(&pitch)),
-        ],
-    }
-    .render(&ctx.figure_stem(id))?;
-    let max_roll_share = roll.iter().fold(0.0f64, |m, r| m.max(*r)) / e0;
+    let mut observed = (
+        BlowUp::non_finite(),
+        LargestAbsOf::new(|x: &[f64; 6]| sdp.energies(x)[3] / e0 - 1.0),
+        Every::new(20, Rows::new())?,
+    );
+    let grid = TimeGrid::new(400.0, dt, 1)?;
+    run_path(&mut Rk4Path::new(&sdp, dt)?, x0, &grid, &mut observed);
+    finite_path(&observed.0)?;
+    let worst_drift = observed.1.value();
+    let rows = observed.2.into_inner().into_rows();
+    let t: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    let e: Vec<[f64; 4]> = rows.iter().map(|r| sdp.energies(&r.1)).collect();
+    energy_chart(ctx, id, &t, &e)?;
+    let max_roll_share = e.iter().fold(0.0f64, |m, en| m.max(en[1])) / e0;
     report
         .section(
             id,
@@ -279,5 +260,31 @@ pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
         None,
         worst_drift,
     )?;
+    Ok(())
+}
+
+/// The energy exchange's data and chart: heave, roll and pitch energy (J) against time.
+fn energy_chart(ctx: &Context, id: &str, t: &[f64], e: &[[f64; 4]]) -> anyhow::Result<()> {
+    let column = |k: usize| e.iter().map(|v| v[k]).collect::<Vec<f64>>();
+    let (heave, roll, pitch) = (column(0), column(1), column(2));
+    CsvTable::new()
+        .column("t_s", t.to_vec())
+        .column("heave_energy_j", heave.clone())
+        .column("roll_energy_j", roll.clone())
+        .column("pitch_energy_j", pitch.clone())
+        .write(&ctx.data_path(id))?;
+    let zip = |v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
+    LineChart {
+        title: "Spring–double pendulum: energy from heave and pitch into roll (ω_heave = 2ω_roll)"
+            .to_owned(),
+        x_label: "t [s]".to_owned(),
+        y_label: "energy [J]".to_owned(),
+        series: vec![
+            Series::line("heave", zip(&heave)),
+            Series::line("roll", zip(&roll)),
+            Series::line("pitch", zip(&pitch)),
+        ],
+    }
+    .render(&ctx.figure_stem(id))?;
     Ok(())
 }

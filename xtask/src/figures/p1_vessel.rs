@@ -1,15 +1,11 @@
-//! p1 Figures 1.5, 1.8 and 1.9 with a spring-pendulum stand-in vessel built from the C11
-//! particulars of p2 Table 3 (MARIN's vessels X, Y, Z and p1's effective parameters are not
-//! public).
+//! p1 Figures 1.5, 1.8 and 1.9 with a spring-pendulum stand-in vessel built by the library
+//! ([`SpringPendulumVessel`]) from the C11-class hull of p2 Table 3 (MARIN's vessels X, Y, Z
+//! and p1's effective parameters are not public); this module describes the experiments and
+//! words the description.
 
-use pararoll_numeric::GRAVITY_M_S2;
-use std::ops::ControlFlow;
-
-use pararoll_integrate::rk4_integrate;
-use pararoll_ship::{
-    DrivenRoll, ForcedSpringPendulum, GmVariation, Restoring, RollModel, SpringPendulum,
-    equivalent_pendulum_length_m, threshold_wave_amplitude_m,
-};
+use pararoll_assess::SpringPendulumVessel;
+use pararoll_integrate::{BlowUp, Every, LargestAbs, Rk4Path, Rows, TimeGrid, run_path};
+use pararoll_ship::{DrivenRoll, ForcedSpringPendulum, RollModel, threshold_wave_amplitude_m};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, PiersonMoskowitz, encounter_frequency};
 use pararoll_synth::{AmplitudeRule, Superposition};
 use rand::SeedableRng;
@@ -17,137 +13,72 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_shared::p2_restoring;
+use crate::figures::p1_models::finite_path;
+use crate::figures::p2_shared::{c11_roll_ship, p2_restoring};
 use crate::report::Report;
 use crate::report::Status;
 use pararoll_plot::{LineChart, Series};
 
-const RHO: f64 = pararoll_numeric::SEA_WATER_DENSITY_KG_M3;
-/// Roll radius of gyration as a fraction of the beam (a common estimate).
-const GYRATION_OVER_BEAM: f64 = 0.4;
-/// Heave damping ratio assumed.
-const HEAVE_DAMPING_RATIO: f64 = 0.2;
-/// Wave frequencies of the tabulated heave force, rad/s (0 to 4 by 0.005).
-const TRANSFER_DOMEGA: f64 = 0.005;
-const TRANSFER_POINTS: usize = 801;
+/// The rows of Figs 1.8–1.9 every 5 steps of 0.1 s.
+const ROW_EVERY: usize = 5;
+/// The 1-DOF roll stops past 60°: past capsize the model has no meaning.
+const ONE_DOF_STOP_DEG: f64 = 60.0;
 
-/// The stand-in and the facts it was built from.
-pub(crate) struct StandIn {
-    pub(crate) model: SpringPendulum,
-    /// Heave force per unit wave amplitude on [`TRANSFER_DOMEGA`] steps from ω = 0, N/m.
-    transfer_n_per_m: Vec<f64>,
-    pub(crate) heave_mass_kg: f64,
-    pub(crate) description: String,
+/// The stand-in: the library's spring-pendulum vessel of the C11-class hull, with p2's roll
+/// period and damping at Fn = 0.
+pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<SpringPendulumVessel> {
+    Ok(SpringPendulumVessel::from_hull(
+        &p2_restoring(ctx)?.ship,
+        ctx.p2.roll_period_s,
+        ctx.p2.damping_fn0.beta1_per_s,
+    )?)
 }
 
-pub(crate) fn stand_in(ctx: &Context) -> anyhow::Result<StandIn> {
-    let ship = &p2_restoring(ctx)?.ship;
-    let p = ship.particulars();
-    let t_roll = ctx.p2.roll_period_s;
-    let beta1 = ctx.p2.damping_fn0.beta1_per_s;
-    let mass = p.displacement_kg;
-    let pendulum_length = equivalent_pendulum_length_m(t_roll);
-    let inertia = mass * (GYRATION_OVER_BEAM * p.beam_m).powi(2);
-    let pendulum_mass = inertia / (pendulum_length * pendulum_length);
-    let waterplane = p.waterplane_area_m2;
-    let stiffness = RHO * GRAVITY_M_S2 * waterplane;
-    let total = mass + pendulum_mass;
-    let heave_omega = (stiffness / total).sqrt();
-    let wavenumbers: Vec<f64> = (0..TRANSFER_POINTS)
-        .map(|i| (i as f64 * TRANSFER_DOMEGA).powi(2) / GRAVITY_M_S2)
-        .collect();
-    let transfer_n_per_m =
-        ship.hull()
-            .heave_froude_krylov_n_per_m(p.draught_m, &wavenumbers, RHO)?;
-    let at_lpp = interpolate(
-        &transfer_n_per_m,
-        (GRAVITY_M_S2 * std::f64::consts::TAU / ship.perpendiculars().lpp_m()).sqrt(),
-    );
-    let model = SpringPendulum {
-        mass_m_kg: mass,
-        pendulum_mass_kg: pendulum_mass,
-        length_m: pendulum_length,
-        stiffness_n_m: stiffness,
-        heave_damping: 2.0 * HEAVE_DAMPING_RATIO * heave_omega * total,
-        roll_damping: beta1 * inertia,
-        amplitude_m: 0.0,
-        omega: 1.0,
-    }
-    .validated()?;
-    let description = format!(
+/// What the stand-in is and what it was built from, for the report.
+pub(crate) fn describe(v: &SpringPendulumVessel) -> String {
+    let m = v.model();
+    let stiffness = m.stiffness_n_m;
+    let at_lpp = v.transfer_at_lpp_n_per_m();
+    format!(
         "Stand-in vessel (not MARIN's X, Y, Z, whose data are not public), from the C11-class \
          hull of real lines (the DTC's mesh transformed to the C11's Cb and scaled to its Lpp, B and T; \
          p2 Figure 4): \
-         M = ρ∇ = {mass:.3e} kg; pendulum length l = gT²/4π² = {pendulum_length:.1} m from \
+         M = ρ∇ = {mass:.3e} kg; pendulum length l = gT²/4π² = {length:.1} m from \
          T_roll = {t_roll} s (p1 §1.3.1); pendulum mass from the roll inertia \
-         M({GYRATION_OVER_BEAM}B)², m = {pendulum_mass:.3e} kg; heave stiffness ρ g A_wp with the \
+         M({gyration}B)², m = {pendulum_mass:.3e} kg; heave stiffness ρ g A_wp with the \
          hull's waterplane A_wp = {waterplane:.0} m² (k = {stiffness:.3e} N/m, heave frequency \
          {heave_omega:.3} rad/s, added mass neglected); heave damping ratio \
-         {HEAVE_DAMPING_RATIO}; roll damping c = β1 I with p2's β1 = {beta1}. Heave force per \
+         {zeta}; roll damping c = β1 I with p2's β1 = {beta1}. Heave force per \
          unit wave amplitude S(ω): Froude–Krylov on the hull's wetted surface (the incident \
          pressure integrated over the mesh), which, unlike a box's, does not vanish at λ = L \
          (S at λ = Lpp: {at_lpp:.3e} N/m, {:.0} % of ρ g A_wp). None of these is tuned to \
          p1's results.",
-        100.0 * at_lpp / stiffness
-    );
-    Ok(StandIn {
-        model,
-        transfer_n_per_m,
-        heave_mass_kg: total,
-        description,
-    })
-}
-
-impl StandIn {
-    /// Heave force per unit wave amplitude at wave frequency ω (rad/s), N/m: the hull's
-    /// Froude–Krylov force, linearly interpolated in ω (0 beyond the table).
-    pub(crate) fn transfer(&self, omega: f64) -> f64 {
-        interpolate(&self.transfer_n_per_m, omega)
-    }
-}
-
-/// `table` (on [`TRANSFER_DOMEGA`] steps from 0) at ω, linearly; 0 beyond it.
-fn interpolate(table: &[f64], omega: f64) -> f64 {
-    let u = omega / TRANSFER_DOMEGA;
-    let i = u.floor();
-    if !(i >= 0.0) || i as usize + 1 >= table.len() {
-        return 0.0;
-    }
-    let (i, f) = (i as usize, u - i);
-    table[i] * (1.0 - f) + table[i + 1] * f
+        100.0 * at_lpp / stiffness,
+        mass = m.mass_m_kg,
+        length = m.length_m,
+        t_roll = v.roll_period_s(),
+        gyration = SpringPendulumVessel::GYRATION_OVER_BEAM,
+        pendulum_mass = m.pendulum_mass_kg,
+        waterplane = v.waterplane_area_m2(),
+        heave_omega = v.heave_omega_rad_s(),
+        zeta = SpringPendulumVessel::HEAVE_DAMPING_RATIO,
+        beta1 = v.beta1_per_s(),
+    )
 }
 
 /// The C11-class hull's roll model for p1's seas: p2's damping at Fn = 0 and the hull's ΔGM
-/// curve over ±10 m of effective elevation as a table (held beyond it; p1's steepest seas reach
-/// past the ±6 m of p2's polynomial fit).
+/// curve over ±10 m of effective elevation (every 0.5 m) as a table, held beyond it (p1's
+/// steepest seas reach past the ±6 m of p2's polynomial fit).
 pub(crate) fn roll_model_for_p1(ctx: &Context) -> anyhow::Result<RollModel> {
-    let restoring = p2_restoring(ctx)?;
-    let ship = &restoring.ship;
-    let y: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
-    let dgm: Vec<f64> = ship
-        .delta_gm_curve(&y, ship.perpendiculars().lpp_m())?
-        .into_iter()
-        .map(|p| p.1)
-        .collect();
-    let damping = ctx.p2.damping_fn0;
-    Ok(RollModel::new(
-        damping.beta1_per_s,
-        damping.beta3_s_per_rad2,
-        ctx.p2.omega0_rad_s(),
-        ship.particulars().gm_m,
-        Restoring::OddPolynomial(std::array::from_fn(|i| restoring.gz_fit.coefficients[i])),
-        GmVariation::Table {
-            y_m: y,
-            delta_gm_m: dgm,
-        },
-    )?)
+    let elevations_m: Vec<f64> = (-20..=20).map(|i| 0.5 * f64::from(i)).collect();
+    Ok(c11_roll_ship(ctx)?.roll_model_with_hull_gm(&p2_restoring(ctx)?.ship, &elevations_m)?)
 }
 
 /// Fig 1.5: threshold wave amplitudes (p1 eqs 1.7–1.8) against wave frequency for three speeds.
 pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
     let id = "p1-fig1.5";
     let v = stand_in(ctx)?;
-    let omega0 = v.model.pendulum_frequency();
+    let omega0 = v.model().pendulum_frequency();
     let minima = threshold_figure(ctx, id, &v)?;
     let r = &ctx.reference;
     report
@@ -158,7 +89,7 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
              p1 reports, for its vessels, resonance likely below {} rad/s with thresholds from \
              about {} m to {} m; only the shape can be compared: a deep minimum where the encounter \
              frequency is twice the roll frequency, rising steeply on both sides.",
-            v.description,
+            describe(&v),
             r.p1("/fig1.5/resonance_range_rad_s/1")?,
             r.p1("/fig1.5/threshold_wave_amplitude_m/0")?,
             r.p1("/fig1.5/threshold_wave_amplitude_m/1")?,
@@ -185,9 +116,13 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
 
 /// The threshold curves at 0, 4 and 8 m/s in head seas; returns each speed's smallest
 /// threshold as (speed m/s, ω rad/s, amplitude m).
-fn threshold_figure(ctx: &Context, id: &str, v: &StandIn) -> anyhow::Result<Vec<(f64, f64, f64)>> {
-    let lin = v.model.linearised();
-    let omega0 = v.model.pendulum_frequency();
+fn threshold_figure(
+    ctx: &Context,
+    id: &str,
+    v: &SpringPendulumVessel,
+) -> anyhow::Result<Vec<(f64, f64, f64)>> {
+    let lin = v.model().linearised();
+    let omega0 = v.model().pendulum_frequency();
     let omega: Vec<f64> = (0..=210).map(|i| 0.15 + 0.005 * f64::from(i)).collect();
     let mut table = CsvTable::new().column("omega_rad_s", omega.clone());
     let mut series = Vec::new();
@@ -200,10 +135,10 @@ fn threshold_figure(ctx: &Context, id: &str, v: &StandIn) -> anyhow::Result<Vec<
                 let a_lin = lin.threshold_a_lin(we / omega0);
                 threshold_wave_amplitude_m(
                     a_lin,
-                    v.model.length_m,
+                    v.model().length_m,
                     we,
-                    v.heave_mass_kg,
-                    v.transfer(w),
+                    v.heave_mass_kg(),
+                    v.heave_transfer_n_per_m(w),
                 )
             })
             .collect();
@@ -260,7 +195,7 @@ pub fn random_seas(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
          (p1 §1.5.6). Beside it, in the same sea, the 1-DOF roll of p2 eq 18 with the same \
          hull's own GZ and ΔGM (as in Fig 1.10), driven by Grim's effective wave, from 1°. We \
          call a run resonant when the roll exceeds 10°.",
-            v.description
+            describe(&v)
         ));
     for (u10, figure) in [(21.0, "p1-fig1.8-ship"), (22.0, "p1-fig1.9-ship")] {
         let run = simulate_sea(&v, &one_dof, lpp, u10, duration, dt)?;
@@ -288,9 +223,11 @@ struct SeaRun {
     max_roll_1dof: f64,
 }
 
-/// Both models in the PM sea of `u10` (seed 1008), RK4 at `dt` for `duration` s.
+/// Both models in the PM sea of `u10` (seed 1008), RK4 at `dt` for `duration` s, by the
+/// library's runner: every step seen for the largest roll (and the 1-DOF model's stop past
+/// [`ONE_DOF_STOP_DEG`], after that state is recorded), rows every [`ROW_EVERY`] steps.
 fn simulate_sea(
-    v: &StandIn,
+    v: &SpringPendulumVessel,
     one_dof: &RollModel,
     lpp: f64,
     u10: f64,
@@ -302,64 +239,48 @@ fn simulate_sea(
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1_008);
     let bins = Discretisation::random_frequencies(&sea, 500, &mut rng)?;
     let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng);
-    let force = wave.filtered(|w| v.transfer(w) / v.heave_mass_kg)?;
+    let force = wave.filtered(|w| v.heave_transfer_n_per_m(w) / v.heave_mass_kg())?;
     let effective = wave.filtered(|w| grim.transfer(w))?;
-    let system = ForcedSpringPendulum {
-        model: &v.model,
-        floor_acceleration: |t: f64| force.elevation_m(t),
-    };
-    let (mut t, mut heave, mut roll) = (vec![0.0], vec![0.01], vec![1.0]);
-    let mut max_roll: f64 = 1.0;
+    let grid = TimeGrid::new(duration, dt, 1)?;
     let driven = DrivenRoll {
         model: one_dof,
         excitation: |t: f64| effective.elevation_m(t),
     };
-    let mut roll_1dof = vec![1.0];
-    let mut max_roll_1dof: f64 = 1.0;
-    rk4_integrate(
-        &driven,
-        0.0,
-        [1f64.to_radians(), 0.0],
-        dt,
-        (duration / dt) as usize,
-        |time, x| {
-            let r = x[0].to_degrees();
-            max_roll_1dof = max_roll_1dof.max(r.abs());
-            if ((time / dt).round() as usize).is_multiple_of(5) {
-                roll_1dof.push(r);
-            }
-            // Past capsize the 1-DOF model has no meaning: stop at 60°.
-            if r.abs() > 60.0 {
-                ControlFlow::Break(())
-            } else {
-                ControlFlow::Continue(())
-            }
-        },
-    )?;
-    rk4_integrate(
-        &system,
-        0.0,
-        [0.01, 0.0, 1f64.to_radians(), 0.0],
-        dt,
-        (duration / dt) as usize,
-        |time, x| {
-            let r = x[2].to_degrees();
-            max_roll = max_roll.max(r.abs());
-            if ((time / dt).round() as usize).is_multiple_of(5) {
-                t.push(time);
-                heave.push(x[0]);
-                roll.push(r);
-            }
-            ControlFlow::Continue(())
-        },
-    )?;
+    let mut roll_1dof = (
+        BlowUp::non_finite(),
+        LargestAbs::with_start(0),
+        Every::new(ROW_EVERY, Rows::new())?,
+        BlowUp::beyond(0, ONE_DOF_STOP_DEG.to_radians()),
+    );
+    let x0 = [1f64.to_radians(), 0.0];
+    run_path(&mut Rk4Path::new(&driven, dt)?, x0, &grid, &mut roll_1dof);
+    finite_path(&roll_1dof.0)?;
+    let system = ForcedSpringPendulum {
+        model: v.model(),
+        floor_acceleration: |t: f64| force.elevation_m(t),
+    };
+    let mut pendulum = (
+        BlowUp::non_finite(),
+        LargestAbs::with_start(2),
+        Every::new(ROW_EVERY, Rows::new())?,
+    );
+    let x0 = [0.01, 0.0, 1f64.to_radians(), 0.0];
+    run_path(&mut Rk4Path::new(&system, dt)?, x0, &grid, &mut pendulum);
+    finite_path(&pendulum.0)?;
+    let rows = pendulum.2.into_inner().into_rows();
     Ok(SeaRun {
-        t,
-        heave,
-        roll,
-        roll_1dof,
-        max_roll,
-        max_roll_1dof,
+        t: rows.iter().map(|r| r.0).collect(),
+        heave: rows.iter().map(|r| r.1[0]).collect(),
+        roll: rows.iter().map(|r| r.1[2].to_degrees()).collect(),
+        roll_1dof: roll_1dof
+            .2
+            .inner()
+            .rows()
+            .iter()
+            .map(|r| r.1[0].to_degrees())
+            .collect(),
+        max_roll: pendulum.1.value().to_degrees(),
+        max_roll_1dof: roll_1dof.1.value().to_degrees(),
     })
 }
 
