@@ -38,6 +38,10 @@
 //!   ([`SimulationSpec::from_toml_str`], docs/simulate.md) and run by [`SimulationSpec::run`]
 //!   → [`Simulation`]: each model's experiment described to the runners
 //!   (`pararoll_integrate::run_path`, [`RollEnsemble`]), what `pararoll simulate` prints.
+//! - [`SpringPendulumVessel`]: p1's heave–roll spring-pendulum (p1 eqs 1.5–1.8) with its
+//!   parameters and its heave force from a hull mesh, for a vessel whose effective parameters
+//!   are not public (the stand-in of p1 Figs 1.5, 1.8–1.10); [`RollShip::roll_model_with_hull_gm`],
+//!   the 1-DOF roll with the hull's own ΔGM curve as a table.
 //! - [`reject_non_finite`]: TOML's `nan` and `inf` refused by path, for every config reader.
 //! - [`threshold_map`]: the significant wave height at which roll turns mean-square unstable,
 //!   against mean period and speed, from the moment system's growth rate about the upright
@@ -73,6 +77,7 @@ mod ship_restoring;
 mod simulation;
 mod simulation_spec;
 mod spec;
+mod spring_pendulum_vessel;
 mod stationary_protocol;
 mod threshold_map;
 mod threshold_observer;
@@ -109,6 +114,7 @@ pub use simulation_spec::{
 pub use spec::{
     AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
 };
+pub use spring_pendulum_vessel::SpringPendulumVessel;
 pub use stationary_protocol::{
     BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS,
     Protocol, Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s,
