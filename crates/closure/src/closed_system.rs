@@ -198,13 +198,7 @@ impl ClosedMomentSystem {
     /// when the system would have more than [`MAX_EQUATIONS`] equations (checked before any
     /// are generated).
     pub fn new(sde: &PolynomialSde, k: usize) -> Result<Self, ClosureError> {
-        if !(1..=8).contains(&k) {
-            return Err(ClosureError::OutOfRange {
-                name: "closure order",
-                value: k as f64,
-                allowed: "1..=8",
-            });
-        }
+        pararoll_numeric::count_within("closure order", k, 1..=8, "1..=8")?;
         let n = sde.dimension();
         check_equation_count(n, k)?;
         let indices = up_to_order(n, k);

@@ -63,3 +63,13 @@ pub enum ClosureError {
         iterations: usize,
     },
 }
+
+impl From<pararoll_numeric::OutOfRange> for ClosureError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
+}

@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 
 use nalgebra::DMatrix;
 use pararoll_integrate::{Rk4Scratch, rk4_step_dyn};
-use pararoll_numeric::{DifferenceStep, forward_difference_jacobian};
+use pararoll_numeric::{DifferenceStep, above, at_least, forward_difference_jacobian};
 
 use crate::solve::Diagnostics;
 use crate::{ClosedMomentSystem, ClosureError};
@@ -338,29 +338,20 @@ fn check_steady_options(
             )));
         }
     }
-    let bad = |name: &'static str, value: f64, allowed: &'static str| {
-        Err(ClosureError::OutOfRange {
-            name,
-            value,
-            allowed,
-        })
-    };
-    if !(o.dt_s.is_finite() && o.dt_s > 0.0) {
-        return bad("dt_s", o.dt_s, "(0, inf) s");
-    }
-    if !(o.window_s.is_finite() && o.window_s >= 10.0 * o.dt_s) {
-        return bad("window_s", o.window_s, "at least 10 dt_s, finite");
-    }
-    if !(o.max_time_s.is_finite() && o.max_time_s >= o.window_s) {
-        return bad(
-            "duration_s (longest transient)",
-            o.max_time_s,
-            "at least window_s, finite",
-        );
-    }
-    if !(o.tolerance.is_finite() && o.tolerance > 0.0) {
-        return bad("tolerance", o.tolerance, "(0, inf)");
-    }
+    above("dt_s", o.dt_s, 0.0, "(0, inf) s")?;
+    at_least(
+        "window_s",
+        o.window_s,
+        10.0 * o.dt_s,
+        "at least 10 dt_s, finite",
+    )?;
+    at_least(
+        "duration_s (longest transient)",
+        o.max_time_s,
+        o.window_s,
+        "at least window_s, finite",
+    )?;
+    above("tolerance", o.tolerance, 0.0, "(0, inf)")?;
     Ok(())
 }
 

@@ -1,8 +1,8 @@
 //! Adaptive Dormand–Prince 5(4) with dense output and event location.
 
-use crate::error::check_step;
 use crate::ode::all_finite;
 use crate::{IntegrateError, OdeSystem};
+use pararoll_numeric::positive;
 
 /// Tolerances and limits of [`DormandPrince::solve`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -246,8 +246,8 @@ impl DormandPrince {
     /// Checks the tolerances and that `t_end_s` > `t0_s` (s, both finite); returns the largest
     /// step, s (infinite when `max_step_s` is NaN).
     fn check(&self, t0_s: f64, t_end_s: f64) -> Result<f64, IntegrateError> {
-        check_step("rel_tol", self.rel_tol)?;
-        check_step("abs_tol", self.abs_tol)?;
+        positive("rel_tol", self.rel_tol)?;
+        positive("abs_tol", self.abs_tol)?;
         if !(t_end_s > t0_s && t_end_s.is_finite() && t0_s.is_finite()) {
             return Err(IntegrateError::OutOfRange {
                 name: "t_end_s",

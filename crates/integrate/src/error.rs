@@ -50,14 +50,17 @@ pub enum IntegrateError {
     },
 }
 
-pub(crate) fn check_step(name: &'static str, value: f64) -> Result<f64, IntegrateError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(IntegrateError::OutOfRange {
-            name,
-            value,
-            allowed: "(0, inf), finite",
-        })
+impl From<pararoll_numeric::OutOfRange> for IntegrateError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
     }
+}
+
+/// A step, duration or tolerance: finite and > 0 ([`pararoll_numeric::positive`]).
+pub(crate) fn check_step(name: &'static str, value: f64) -> Result<f64, IntegrateError> {
+    Ok(pararoll_numeric::positive(name, value)?)
 }

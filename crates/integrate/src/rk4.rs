@@ -2,9 +2,9 @@
 
 use std::ops::ControlFlow;
 
-use crate::error::check_step;
 use crate::ode::{all_finite, axpy};
 use crate::{IntegrateError, OdeSystem};
+use pararoll_numeric::positive;
 
 /// One RK4 step of size `h` from (t, x). Global error O(h⁴).
 #[inline]
@@ -38,7 +38,7 @@ pub fn rk4_integrate<S, const N: usize>(
 where
     S: OdeSystem<N> + ?Sized,
 {
-    let h = check_step("h_s", h_s)?;
+    let h = positive("h_s", h_s)?;
     let mut x = x0;
     let mut t = t0_s;
     for i in 1..=steps {

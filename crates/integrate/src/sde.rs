@@ -44,7 +44,7 @@ impl SdeStepper {
     /// # Errors
     /// [`crate::IntegrateError::OutOfRange`] unless `dt_s` is finite and > 0.
     pub fn new(scheme: SdeScheme, dt_s: f64) -> Result<Self, crate::IntegrateError> {
-        let dt = crate::error::check_step("dt_s", dt_s)?;
+        let dt = pararoll_numeric::positive("dt_s", dt_s)?;
         Ok(Self {
             scheme,
             dt,

@@ -22,8 +22,10 @@
 //! Nelder–Mead set up from a start and per-coordinate steps (`nelder_mead`).
 //!
 //! One validator set for scalar parameters ([`positive`], [`non_negative`], [`finite`],
-//! [`at_least`], [`count_at_least`]) with one error shape, [`OutOfRange`]: each layer's error
-//! type has an `OutOfRange { name, value, allowed }` variant and converts from it.
+//! [`at_least`], [`above`], [`in_range`] for any interval, [`count_at_least`] and
+//! [`count_within`] for counts) with one error shape, [`OutOfRange`]: each layer's error type
+//! has an `OutOfRange { name, value, allowed }` variant and converts from it. The real-valued
+//! validators refuse NaN and ±inf whatever their bounds.
 //!
 //! With the `serde` feature, the module `exact_length` holds the serde helpers that read
 //! a fixed-length array of numbers and refuse any other length (`exact_length::array`,
@@ -90,4 +92,7 @@ pub use unit_intervals::{
     MeanInterval, jackknife_interval, mean_interval, normal_density, normal_quantile,
     student_t_quantile,
 };
-pub use validate::{OutOfRange, at_least, count_at_least, finite, non_negative, positive};
+pub use validate::{
+    OutOfRange, above, at_least, count_at_least, count_within, finite, in_range, non_negative,
+    positive,
+};

@@ -1,7 +1,8 @@
 //! Level crossings: Rice's formula from spectral moments, and counting from a series.
 
+use pararoll_numeric::{above, in_range};
+
 use crate::RiskError;
-use crate::error::check;
 
 /// Rice's up-crossing rate of level `level` by a zero-mean stationary Gaussian process with
 /// spectral moments m0 (variance) and m2: ν⁺(a) = (1/2π)√(m2/m0) e^{−a²/(2 m0)}, crossings per
@@ -10,9 +11,9 @@ use crate::error::check;
 /// # Errors
 /// [`RiskError::OutOfRange`] unless m0, m2 > 0 and the level is finite.
 pub fn rice_upcrossing_rate(m0: f64, m2: f64, level: f64) -> Result<f64, RiskError> {
-    check("m0", m0, m0 > 0.0, "(0, inf)")?;
-    check("m2", m2, m2 > 0.0, "(0, inf)")?;
-    check("level", level, true, "finite")?;
+    above("m0", m0, 0.0, "(0, inf)")?;
+    above("m2", m2, 0.0, "(0, inf)")?;
+    in_range("level", level, .., "finite")?;
     Ok((m2 / m0).sqrt() / std::f64::consts::TAU * (-level * level / (2.0 * m0)).exp())
 }
 
@@ -29,7 +30,7 @@ pub fn counted_upcrossing_rate(samples: &[f64], dt_s: f64, level: f64) -> Result
             got: samples.len(),
         });
     }
-    check("dt_s", dt_s, dt_s > 0.0, "(0, inf)")?;
+    above("dt_s", dt_s, 0.0, "(0, inf)")?;
     let count = samples
         .windows(2)
         .filter(|w| w[0] < level && w[1] >= level)

@@ -34,19 +34,12 @@ pub enum RiskError {
     Quadrature(#[from] NumericError),
 }
 
-pub(crate) fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    allowed: &'static str,
-) -> Result<f64, RiskError> {
-    if value.is_finite() && ok {
-        Ok(value)
-    } else {
-        Err(RiskError::OutOfRange {
-            name,
-            value,
-            allowed,
-        })
+impl From<pararoll_numeric::OutOfRange> for RiskError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
     }
 }

@@ -1,6 +1,8 @@
 //! Extreme-value fits: block maxima (GEV, Gumbel) and peaks over threshold (GPD), by maximum
 //! likelihood, with return levels and delta-method confidence intervals.
 
+use pararoll_numeric::{above, in_range};
+
 use crate::RiskError;
 use crate::numeric::{hessian, minimise};
 
@@ -96,12 +98,8 @@ impl ExtremeFit {
         data: &[f64],
         threshold: Option<f64>,
     ) -> Result<Self, RiskError> {
-        if data.iter().any(|v| !v.is_finite()) {
-            return Err(RiskError::OutOfRange {
-                name: "data",
-                value: f64::NAN,
-                allowed: "finite values",
-            });
+        for &v in data {
+            in_range("data", v, .., "finite values")?;
         }
         match model {
             ExtremeModel::Gev | ExtremeModel::Gumbel => Self::fit_block_maxima(model, data),
@@ -271,7 +269,7 @@ impl ExtremeFit {
     /// [`RiskError::OutOfRange`] for a period not > 1 (or, for GPD, one whose expected number
     /// of exceedances is below 1).
     pub fn return_level(&self, period: f64) -> Result<(f64, f64, f64), RiskError> {
-        crate::error::check("period", period, period > 1.0, "(1, inf)")?;
+        above("period", period, 1.0, "(1, inf)")?;
         let p: Vec<f64> = match self.model {
             ExtremeModel::Gev => vec![self.location, self.scale, self.shape],
             ExtremeModel::Gumbel => vec![self.location, self.scale],

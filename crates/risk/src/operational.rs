@@ -1,9 +1,11 @@
 //! Operational risk over many sea states: a scatter diagram, or a Markov chain of sea states.
 
+use std::ops::Bound::Excluded;
+
 use nalgebra::{DMatrix, DVector};
+use pararoll_numeric::{above, at_least, in_range};
 
 use crate::RiskError;
-use crate::error::check;
 
 /// The long-run rate Σ p_i λ_i of events over sea states with probabilities `p` (normalised
 /// here) and per-state rates λ (1/h).
@@ -20,11 +22,11 @@ pub fn scatter_rate_per_h(probabilities: &[f64], rates_per_h: &[f64]) -> Result<
         });
     }
     for (&p, &l) in probabilities.iter().zip(rates_per_h) {
-        check("probability", p, p >= 0.0, "[0, inf)")?;
-        check("rate_per_h", l, l >= 0.0, "[0, inf)")?;
+        at_least("probability", p, 0.0, "[0, inf)")?;
+        at_least("rate_per_h", l, 0.0, "[0, inf)")?;
     }
     let total: f64 = probabilities.iter().sum();
-    check("sum of probabilities", total, total > 0.0, "> 0")?;
+    above("sum of probabilities", total, 0.0, "> 0")?;
     Ok(probabilities
         .iter()
         .zip(rates_per_h)
@@ -56,21 +58,12 @@ pub fn markov_modulated_risk(
     }
     for i in 0..n {
         let row: f64 = rates_q_per_h.row(i).sum();
-        check("Q row sum", row, row.abs() < 1e-9, "0 (a rate matrix)")?;
-        check(
-            "event rate",
-            event_rates_per_h[i],
-            event_rates_per_h[i] >= 0.0,
-            "[0, inf)",
-        )?;
-        check(
-            "initial probability",
-            initial[i],
-            initial[i] >= 0.0,
-            "[0, inf)",
-        )?;
+        let zero = (Excluded(-1e-9), Excluded(1e-9));
+        in_range("Q row sum", row, zero, "0 (a rate matrix)")?;
+        at_least("event rate", event_rates_per_h[i], 0.0, "[0, inf)")?;
+        at_least("initial probability", initial[i], 0.0, "[0, inf)")?;
     }
-    let t = check("exposure_h", exposure_h, exposure_h >= 0.0, "[0, inf)")?;
+    let t = at_least("exposure_h", exposure_h, 0.0, "[0, inf)")?;
     let m = (rates_q_per_h
         - DMatrix::from_diagonal(&DVector::from_column_slice(event_rates_per_h)))
         * t;

@@ -3,6 +3,10 @@
 //! are not Poisson, and even declustered counts can vary between paths more than a Poisson
 //! law allows. The paths are the independent units (docs/theory.md, "Rates that are true").
 
+use std::ops::Bound::Excluded;
+
+use pararoll_numeric::{above, in_range};
+
 use crate::RiskError;
 use crate::poisson::chi_squared_quantile;
 
@@ -52,13 +56,7 @@ impl PathCountRate {
                 got: 0,
             });
         }
-        if !(hours_per_path.is_finite() && hours_per_path > 0.0) {
-            return Err(RiskError::OutOfRange {
-                name: "hours_per_path",
-                value: hours_per_path,
-                allowed: "(0, inf) h",
-            });
-        }
+        above("hours_per_path", hours_per_path, 0.0, "(0, inf) h")?;
         let dispersion = dispersion(counts);
         let events: usize = counts.iter().sum();
         let exposure_h = paths as f64 * hours_per_path;
@@ -106,20 +104,13 @@ pub(crate) fn garwood_rate_interval(
     exposure_h: f64,
     confidence: f64,
 ) -> Result<(f64, f64), RiskError> {
-    if !(confidence > 0.0 && confidence < 1.0) {
-        return Err(RiskError::OutOfRange {
-            name: "confidence",
-            value: confidence,
-            allowed: "(0, 1)",
-        });
-    }
-    if !(exposure_h.is_finite() && exposure_h > 0.0) {
-        return Err(RiskError::OutOfRange {
-            name: "exposure_h",
-            value: exposure_h,
-            allowed: "(0, inf) h",
-        });
-    }
+    in_range(
+        "confidence",
+        confidence,
+        (Excluded(0.0), Excluded(1.0)),
+        "(0, 1)",
+    )?;
+    above("exposure_h", exposure_h, 0.0, "(0, inf) h")?;
     let alpha = 1.0 - confidence;
     let lower = if events > 0.0 {
         chi_squared_quantile(2.0 * events, 0.5 * alpha)? / (2.0 * exposure_h)

@@ -1,6 +1,8 @@
 //! Non-Gaussian PDF families of p2 eqs 25–26 fitted to moments by the objective of eqs 27–28.
 
-use pararoll_numeric::{DifferenceStep, LevenbergMarquardt, integrate_with_tolerance};
+use pararoll_numeric::{
+    DifferenceStep, LevenbergMarquardt, above, at_least, integrate_with_tolerance,
+};
 
 use crate::RiskError;
 use crate::numeric::minimise;
@@ -164,7 +166,7 @@ impl FittedPdf {
     /// # Errors
     /// [`RiskError::OutOfRange`] for a negative level; quadrature errors.
     pub fn exceedance(&self, level: f64) -> Result<f64, RiskError> {
-        crate::error::check("level", level, level >= 0.0, "[0, inf)")?;
+        at_least("level", level, 0.0, "[0, inf)")?;
         if level == 0.0 {
             return Ok(1.0);
         }
@@ -225,20 +227,15 @@ fn check_moments(moments: &[f64], weights: &[f64]) -> Result<(), RiskError> {
             allowed: "2 to 6 finite moments with one finite weight each",
         });
     }
-    let m2 = moments[1];
-    if !(m2 > moments[0] * moments[0]) {
-        return Err(RiskError::OutOfRange {
-            name: "E[X^2]",
-            value: m2,
-            allowed: "> E[X]^2 (a positive variance)",
-        });
-    }
-    if moments.len() >= 4 && moments[3] < m2 * m2 {
-        return Err(RiskError::OutOfRange {
-            name: "E[X^4]",
-            value: moments[3],
-            allowed: ">= E[X^2]^2",
-        });
+    // Every moment is finite here, so the finite-valued validators keep these conditions.
+    let m2 = above(
+        "E[X^2]",
+        moments[1],
+        moments[0] * moments[0],
+        "> E[X]^2 (a positive variance)",
+    )?;
+    if moments.len() >= 4 {
+        at_least("E[X^4]", moments[3], m2 * m2, ">= E[X^2]^2")?;
     }
     Ok(())
 }

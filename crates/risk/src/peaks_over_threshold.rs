@@ -36,11 +36,12 @@
 //! both do: the coverage is at least γ (conservative, like Bonferroni's α/2 each; 0.99 was
 //! measured at γ = 0.95 in 200 repetitions, against 0.955 for the S interval alone).
 
-use pararoll_numeric::bracketed_root;
+use std::ops::Bound::Excluded;
+
+use pararoll_numeric::{above, at_least, bracketed_root, in_range, positive};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 
 use crate::RiskError;
-use crate::error::check;
 use crate::extremes::mean_residual_life;
 
 /// Largest L = −ln S searched: e^{−700} ≈ 1e−304 is reported as S = 0.
@@ -240,17 +241,12 @@ impl PeaksOverThreshold {
         observed_h: f64,
         per_path_counts: Option<&[usize]>,
     ) -> Result<Self, RiskError> {
-        let u = check("threshold_rad", threshold_rad, true, "finite")?;
-        let hours = check(
-            "observed_h",
-            observed_h,
-            observed_h > 0.0,
-            "(0, inf), finite",
-        )?;
+        let u = in_range("threshold_rad", threshold_rad, .., "finite")?;
+        let hours = positive("observed_h", observed_h)?;
         let mut excesses = Vec::with_capacity(peaks_rad.len());
         for &p in peaks_rad {
-            let y = check("peaks_rad", p, p > u, "finite and > threshold_rad")? - u;
-            excesses.push(check("peaks_rad − threshold_rad", y, y > 0.0, "> 0")?);
+            let y = above("peaks_rad", p, u, "finite and > threshold_rad")? - u;
+            excesses.push(above("peaks_rad − threshold_rad", y, 0.0, "> 0")?);
         }
         if excesses.len() < Self::MIN_PEAKS {
             return Err(RiskError::TooFewData {
@@ -298,10 +294,10 @@ impl PeaksOverThreshold {
     /// # Errors
     /// [`RiskError::OutOfRange`] for a confidence outside (0, 1).
     pub fn cluster_rate_interval_per_h(&self, confidence: f64) -> Result<(f64, f64), RiskError> {
-        check(
+        in_range(
             "confidence",
             confidence,
-            confidence > 0.0 && confidence < 1.0,
+            (Excluded(0.0), Excluded(1.0)),
             "(0, 1)",
         )?;
         crate::path_counts::garwood_rate_interval(
@@ -342,10 +338,10 @@ impl PeaksOverThreshold {
         confidence: f64,
     ) -> Result<(f64, f64), RiskError> {
         let y_c = self.excess_of(level_rad)?;
-        check(
+        in_range(
             "confidence",
             confidence,
-            confidence > 0.0 && confidence < 1.0,
+            (Excluded(0.0), Excluded(1.0)),
             "(0, 1)",
         )?;
         if y_c == 0.0 {
@@ -383,10 +379,10 @@ impl PeaksOverThreshold {
     /// # Errors
     /// As [`Self::survival_interval`].
     pub fn rate_interval(&self, level_rad: f64, confidence: f64) -> Result<TailRate, RiskError> {
-        check(
+        in_range(
             "confidence",
             confidence,
-            confidence > 0.0 && confidence < 1.0,
+            (Excluded(0.0), Excluded(1.0)),
             "(0, 1)",
         )?;
         let each = confidence.sqrt();
@@ -436,14 +432,14 @@ impl PeaksOverThreshold {
 
     /// c − u for a valid level c.
     fn excess_of(&self, level_rad: f64) -> Result<f64, RiskError> {
-        let c = check(
+        let c = at_least(
             "level_rad",
             level_rad,
-            level_rad >= self.threshold_rad,
+            self.threshold_rad,
             "[threshold_rad, inf), finite",
         )?;
         let y = (c - self.threshold_rad).max(0.0);
-        check("level_rad − threshold_rad", y, true, "finite")
+        Ok(in_range("level_rad − threshold_rad", y, .., "finite")?)
     }
 
     /// The profile deviance 2(ℓ̂ − max_ξ ℓ(σ(ξ, L), ξ)) of S(y_c) = e^{−L}, with

@@ -1,9 +1,11 @@
 //! Exceedance risk of a Poisson process (p1 eq 1.31) and rates from censored waiting times.
 
+use std::ops::Bound::Excluded;
+
+use pararoll_numeric::{above, in_range, non_negative, positive};
 use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
 
 use crate::RiskError;
-use crate::error::check;
 
 /// Degrees of freedom above which [`chi_squared_quantile`] uses Wilson–Hilferty's cube-root
 /// normal approximation: statrs's incomplete-gamma series needs O(√ν) terms and never ends
@@ -30,18 +32,8 @@ pub(crate) fn chi_squared_quantile(dof: f64, p: f64) -> Result<f64, RiskError> {
 /// # Errors
 /// [`RiskError::OutOfRange`] for a negative or non-finite rate or exposure.
 pub fn probability_of_exceedance(rate_per_h: f64, exposure_h: f64) -> Result<f64, RiskError> {
-    let l = check(
-        "rate_per_h",
-        rate_per_h,
-        rate_per_h >= 0.0,
-        "[0, inf), finite",
-    )?;
-    let t = check(
-        "exposure_h",
-        exposure_h,
-        exposure_h >= 0.0,
-        "[0, inf), finite",
-    )?;
+    let l = non_negative("rate_per_h", rate_per_h)?;
+    let t = non_negative("exposure_h", exposure_h)?;
     Ok(-(-l * t).exp_m1())
 }
 
@@ -94,12 +86,7 @@ impl RateEstimate {
         let mut exposure = 0.0;
         let mut events = 0;
         for o in observations {
-            exposure += check(
-                "duration_h",
-                o.duration_h,
-                o.duration_h >= 0.0,
-                "[0, inf), finite",
-            )?;
+            exposure += non_negative("duration_h", o.duration_h)?;
             events += usize::from(o.event);
         }
         Self::from_counts(events, exposure, confidence)
@@ -113,13 +100,13 @@ impl RateEstimate {
     /// [`RiskError::OutOfRange`] for an exposure not > 0 or not finite, or a confidence
     /// outside (0, 1).
     pub fn from_counts(events: usize, exposure_h: f64, confidence: f64) -> Result<Self, RiskError> {
-        check(
+        in_range(
             "confidence",
             confidence,
-            confidence > 0.0 && confidence < 1.0,
+            (Excluded(0.0), Excluded(1.0)),
             "(0, 1)",
         )?;
-        let exposure = check("total exposure_h", exposure_h, exposure_h > 0.0, "> 0")?;
+        let exposure = above("total exposure_h", exposure_h, 0.0, "> 0")?;
         let alpha = 1.0 - confidence;
         let d = events as f64;
         let lower = if events == 0 {
@@ -157,14 +144,9 @@ pub fn paper_corrected_rate(
             got: 0,
         });
     }
-    let tmax = check(
-        "max_duration_h",
-        max_duration_h,
-        max_duration_h > 0.0,
-        "(0, inf), finite",
-    )?;
+    let tmax = positive("max_duration_h", max_duration_h)?;
     let mean = observations.iter().map(|o| o.duration_h).sum::<f64>() / observations.len() as f64;
-    check("mean waiting time", mean, mean > 0.0, "> 0")?;
+    above("mean waiting time", mean, 0.0, "> 0")?;
     Ok((1.0 / mean - 1.0 / tmax).max(0.0))
 }
 
@@ -177,12 +159,7 @@ pub fn paper_corrected_risk(
     exposure_h: f64,
     added_fraction: f64,
 ) -> Result<f64, RiskError> {
-    let f = check(
-        "added_fraction",
-        added_fraction,
-        (0.0..=1.0).contains(&added_fraction),
-        "[0, 1]",
-    )?;
+    let f = in_range("added_fraction", added_fraction, 0.0..=1.0, "[0, 1]")?;
     Ok((probability_of_exceedance(corrected_rate_per_h, exposure_h)? + f).min(1.0))
 }
 

@@ -1,7 +1,7 @@
 //! Mathieu characteristic values a_n(q), b_n(q) from Fourier-series eigenproblems.
 
 use nalgebra::DMatrix;
-use pararoll_numeric::finite;
+use pararoll_numeric::{count_within, finite};
 
 use crate::ShipError;
 
@@ -31,13 +31,8 @@ pub enum MathieuFamily {
 /// [`ShipError::OutOfRange`] for a non-finite q, n > 40, or n = 0 for the odd family.
 pub fn mathieu_characteristic(family: MathieuFamily, n: usize, q: f64) -> Result<f64, ShipError> {
     finite("q", q)?;
-    if n > 40 || (family == MathieuFamily::Odd && n == 0) {
-        return Err(ShipError::OutOfRange {
-            name: "order",
-            value: n as f64,
-            allowed: "0..=40 for a_n, 1..=40 for b_n",
-        });
-    }
+    let lowest = usize::from(family == MathieuFamily::Odd);
+    count_within("order", n, lowest..=40, "0..=40 for a_n, 1..=40 for b_n")?;
     let even_index = n.is_multiple_of(2);
     let mut m = DMatrix::<f64>::zeros(TERMS, TERMS);
     let wave = |k: usize| -> f64 {

@@ -5,7 +5,7 @@ use pararoll_integrate::{OdeSystem, SdeSystem};
 
 use crate::roll_algebra::{RollAlgebra, ScalarAlgebra, estrin16, horner};
 use crate::{ShapingFilter, ShipError};
-use pararoll_numeric::{finite, interpolate_held, non_negative, positive};
+use pararoll_numeric::{above, finite, in_range, interpolate_held, non_negative, positive};
 
 /// The calm-water restoring curve GZ(φ)/GM as a function of roll φ (rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -51,8 +51,8 @@ fn check_table(name: &'static str, x: &[f64], y: &[f64]) -> Result<(), ShipError
             "a table of >= 2 points, as many values as abscissae",
         );
     }
-    if let Some(v) = x.iter().chain(y).find(|v| !v.is_finite()) {
-        return bad(*v, "finite abscissae and values");
+    for &v in x.iter().chain(y) {
+        in_range(name, v, .., "finite abscissae and values")?;
     }
     if let Some(w) = x.windows(2).find(|w| !(w[1] > w[0])) {
         return bad(
@@ -76,23 +76,17 @@ pub const TABLE_ZERO_TOLERANCE: f64 = 1e-6;
 pub fn check_gz_table(name: &'static str, heels_rad: &[f64], gz: &[f64]) -> Result<(), ShipError> {
     check_table(name, heels_rad, gz)?;
     let pi = std::f64::consts::PI;
-    if let Some(h) = heels_rad.iter().find(|h| h.abs() > pi) {
-        return Err(ShipError::OutOfRange {
-            name,
-            value: *h,
-            allowed: "heels within [-pi, pi] rad (±180°)",
-        });
+    for &h in heels_rad {
+        in_range(name, h, -pi..=pi, "heels within [-pi, pi] rad (±180°)")?;
     }
     let (first, last) = (heels_rad[0], heels_rad[heels_rad.len() - 1]);
     if first <= 0.0 && last >= 0.0 {
-        let at_zero = interpolate_held(heels_rad, gz, 0.0);
-        if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
-            return Err(ShipError::OutOfRange {
-                name,
-                value: at_zero,
-                allowed: "GZ(0) = 0 within 1e-6 (an upright ship has no heeling arm)",
-            });
-        }
+        in_range(
+            name,
+            interpolate_held(heels_rad, gz, 0.0),
+            -TABLE_ZERO_TOLERANCE..=TABLE_ZERO_TOLERANCE,
+            "GZ(0) = 0 within 1e-6 (an upright ship has no heeling arm)",
+        )?;
     }
     Ok(())
 }
@@ -129,12 +123,8 @@ impl RollModel {
     ) -> Result<Self, ShipError> {
         match &restoring {
             Restoring::OddPolynomial(g) => {
-                if g.iter().any(|v| !v.is_finite()) {
-                    return Err(ShipError::OutOfRange {
-                        name: "gamma",
-                        value: f64::NAN,
-                        allowed: "finite coefficients",
-                    });
+                for &v in g {
+                    in_range("gamma", v, .., "finite coefficients")?;
                 }
             }
             Restoring::Table {
@@ -153,24 +143,18 @@ impl RollModel {
         }
         match &gm_variation {
             GmVariation::Polynomial(r) => {
-                if let Some(bad) = r.iter().find(|v| !v.is_finite()) {
-                    return Err(ShipError::OutOfRange {
-                        name: "rho",
-                        value: *bad,
-                        allowed: "finite coefficients",
-                    });
+                for &v in r {
+                    in_range("rho", v, .., "finite coefficients")?;
                 }
             }
             GmVariation::Table { y_m, delta_gm_m } => {
                 check_table("gm variation table", y_m, delta_gm_m)?;
-                let at_zero = interpolate_held(y_m, delta_gm_m, 0.0);
-                if !(at_zero.abs() <= TABLE_ZERO_TOLERANCE) {
-                    return Err(ShipError::OutOfRange {
-                        name: "gm variation table",
-                        value: at_zero,
-                        allowed: "ΔGM(0) = 0 within 1e-6 m (no wave, no GM change; the table held at its ends must still give 0 at y = 0)",
-                    });
-                }
+                in_range(
+                    "gm variation table",
+                    interpolate_held(y_m, delta_gm_m, 0.0),
+                    -TABLE_ZERO_TOLERANCE..=TABLE_ZERO_TOLERANCE,
+                    "ΔGM(0) = 0 within 1e-6 m (no wave, no GM change; the table held at its ends must still give 0 at y = 0)",
+                )?;
             }
         }
         let gm_fast = match &gm_variation {
@@ -186,15 +170,12 @@ impl RollModel {
             beta1: non_negative("beta1", beta1)?,
             beta3: non_negative("beta3", beta3)?,
             omega0: positive("omega0", omega0)?,
-            gm_m: if gm_m.is_finite() && gm_m > 0.0 {
-                gm_m
-            } else {
-                return Err(ShipError::OutOfRange {
-                    name: "gm_m",
-                    value: gm_m,
-                    allowed: "(0, inf) m, finite: an upright ship (GM > 0 is stable in calm water)",
-                });
-            },
+            gm_m: above(
+                "gm_m",
+                gm_m,
+                0.0,
+                "(0, inf) m, finite: an upright ship (GM > 0 is stable in calm water)",
+            )?,
             restoring,
             gm_variation,
         })

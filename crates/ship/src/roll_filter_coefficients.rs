@@ -7,7 +7,7 @@ use nalgebra::DMatrix;
 use pararoll_closure::{
     ClosedMomentSystem, ClosureError, PolynomialSde, SteadyState, SteadyStateOptions,
 };
-use pararoll_numeric::{companion_stationary_covariance, non_negative, polynomial_roots};
+use pararoll_numeric::{companion_stationary_covariance, in_range, non_negative, polynomial_roots};
 
 use crate::roll::noise_intensity;
 use crate::{GmVariation, Restoring, RollModel, ShapingFilter, ShipError};
@@ -77,12 +77,8 @@ impl RollFilterCoefficients {
     pub fn validate(&self) -> Result<(), ShipError> {
         self.model()?;
         non_negative("k", self.k)?;
-        if let Some(&a) = self.alpha.iter().find(|v| !v.is_finite()) {
-            return Err(ShipError::OutOfRange {
-                name: "alpha",
-                value: a,
-                allowed: "finite coefficients",
-            });
+        for &a in &self.alpha {
+            in_range("alpha", a, .., "finite coefficients")?;
         }
         Ok(())
     }
@@ -138,34 +134,16 @@ impl RollFilterCoefficients {
         let n = 2 + self.alpha.len();
         match start {
             RollFilterStart::AllMoments(v) => {
-                if !v.is_finite() {
-                    return Err(ShipError::OutOfRange {
-                        name: "all-moments start",
-                        value: *v,
-                        allowed: "finite",
-                    });
-                }
-                Ok(vec![*v; sys.len()])
+                let v = in_range("all-moments start", *v, .., "finite")?;
+                Ok(vec![v; sys.len()])
             }
             RollFilterStart::Consistent {
                 roll_variance_rad2,
                 filter_covariance,
                 even_perturbation,
             } => {
-                if !(roll_variance_rad2.is_finite() && *roll_variance_rad2 >= 0.0) {
-                    return Err(ShipError::OutOfRange {
-                        name: "roll_variance_rad2",
-                        value: *roll_variance_rad2,
-                        allowed: "[0, inf), finite",
-                    });
-                }
-                if !even_perturbation.is_finite() {
-                    return Err(ShipError::OutOfRange {
-                        name: "even_perturbation",
-                        value: *even_perturbation,
-                        allowed: "finite",
-                    });
-                }
+                non_negative("roll_variance_rad2", *roll_variance_rad2)?;
+                in_range("even_perturbation", *even_perturbation, .., "finite")?;
                 let m = self.alpha.len();
                 if filter_covariance.nrows() != m || filter_covariance.ncols() != m {
                     return Err(ClosureError::Inconsistent(format!(

@@ -17,8 +17,10 @@
 //! - Itô equation dA = m(A) dt + σ(A) dB with
 //!   m(A) = −β1 A/2 − (3/8) β3 ω(A)² A³ + (κ(A) A/8)(3 − d ln ω/d ln A) and σ²(A) = κ(A) A²/4.
 
+use std::ops::Bound::{Excluded, Included};
+
 use nalgebra::{Complex, DMatrix};
-use pararoll_numeric::{finite, polynomial_roots, positive, solve_lyapunov};
+use pararoll_numeric::{above, finite, in_range, polynomial_roots, positive, solve_lyapunov};
 
 use crate::{RollModel, ShapingFilter, ShipError};
 
@@ -217,15 +219,12 @@ fn output_variance_m2(alpha: &[f64], gain: f64) -> Result<f64, ShipError> {
     let p = solve_lyapunov(&a, &q).map_err(|_| {
         ShipError::Inconsistent("the filter's Lyapunov equation is singular (unstable filter)")
     })?;
-    let v = p[(0, 0)];
-    if !(v.is_finite() && v > 0.0) {
-        return Err(bad(
-            "filter output variance (m^2)",
-            v,
-            "a finite positive stationary variance",
-        ));
-    }
-    Ok(v)
+    Ok(above(
+        "filter output variance (m^2)",
+        p[(0, 0)],
+        0.0,
+        "a finite positive stationary variance",
+    )?)
 }
 
 impl StochasticAveraging {
@@ -269,9 +268,8 @@ impl StochasticAveraging {
     /// # Errors
     /// [`ShipError::OutOfRange`] naming `amplitude cap (rad)` outside (0, π].
     pub fn with_amplitude_cap_rad(&self, cap_rad: f64) -> Result<Self, ShipError> {
-        if !(cap_rad > 0.0 && cap_rad <= std::f64::consts::PI) {
-            return Err(bad("amplitude cap (rad)", cap_rad, "(0, pi] rad"));
-        }
+        let zero_to_pi = (Excluded(0.0), Included(std::f64::consts::PI));
+        in_range("amplitude cap (rad)", cap_rad, zero_to_pi, "(0, pi] rad")?;
         Self::build(
             self.model.clone(),
             self.alpha.clone(),
@@ -303,14 +301,12 @@ impl StochasticAveraging {
             variance_m2,
             cap_rad: 0.0,
         };
-        let upright = s.stiffness(0.0);
-        if !(upright > 0.0 && upright.is_finite()) {
-            return Err(bad(
-                "upright stiffness",
-                upright,
-                "GZ slope at 0 + E[ΔGM]/GM > 0 (the ship must be stable upright)",
-            ));
-        }
+        let upright = above(
+            "upright stiffness",
+            s.stiffness(0.0),
+            0.0,
+            "GZ slope at 0 + E[ΔGM]/GM > 0 (the ship must be stable upright)",
+        )?;
         s.cap_rad = s.find_cap(upright);
         Ok(s)
     }
@@ -388,14 +384,12 @@ impl StochasticAveraging {
     }
 
     fn check_amplitude(&self, a: f64) -> Result<f64, ShipError> {
-        if !(a >= 0.0 && a <= self.cap_rad) {
-            return Err(bad(
-                "amplitude (rad)",
-                a,
-                "[0, amplitude cap] rad (see amplitude_cap_rad)",
-            ));
-        }
-        Ok(a)
+        Ok(in_range(
+            "amplitude (rad)",
+            a,
+            0.0..=self.cap_rad,
+            "[0, amplitude cap] rad (see amplitude_cap_rad)",
+        )?)
     }
 
     /// The one-sided spectral density of the filter output at the current gain,

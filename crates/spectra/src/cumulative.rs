@@ -1,5 +1,7 @@
 //! The cumulative energy E(ω) = ∫₀^ω S dω' of a spectrum and its inverse (energy quantiles).
 
+use std::ops::Bound::Excluded;
+
 use crate::moments::integrate_band;
 use crate::{SpectralShape, Spectrum, SpectrumError};
 
@@ -104,13 +106,8 @@ impl<'a, S: Spectrum + ?Sized> CumulativeEnergy<'a, S> {
     /// # Errors
     /// [`SpectrumError::OutOfRange`] for a fraction outside (0, 1), and quadrature errors.
     pub fn quantile(&self, fraction: f64) -> Result<f64, SpectrumError> {
-        if !(fraction > 0.0 && fraction < 1.0) {
-            return Err(SpectrumError::OutOfRange {
-                name: "fraction",
-                value: fraction,
-                allowed: "(0, 1)",
-            });
-        }
+        let open_unit = (Excluded(0.0), Excluded(1.0));
+        pararoll_numeric::in_range("fraction", fraction, open_unit, "(0, 1)")?;
         let target = fraction * self.variance;
         let j = self.cumulative.partition_point(|&c| c <= target).max(1) - 1;
         let mut lo = self.nodes[j];

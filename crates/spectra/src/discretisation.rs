@@ -37,14 +37,12 @@ pub struct Discretisation {
 pub const UNIFORM_DEFAULT_TRUNCATION: f64 = 1e-4;
 
 fn component_count(n: usize) -> Result<usize, SpectrumError> {
-    if n == 0 || n > 1_000_000 {
-        return Err(SpectrumError::OutOfRange {
-            name: "components",
-            value: n as f64,
-            allowed: "1 to 1e6 (more cosines than a record has frequencies add cost, not accuracy)",
-        });
-    }
-    Ok(n)
+    Ok(pararoll_numeric::count_within(
+        "components",
+        n,
+        1..=1_000_000,
+        "1 to 1e6 (more cosines than a record has frequencies add cost, not accuracy)",
+    )?)
 }
 
 impl Discretisation {

@@ -1,7 +1,7 @@
 //! JONSWAP spectrum of a fetch-limited sea (p1 eq 1.22) and its (Hs, Tp, γ) form.
 
 use crate::{G_M_S2, SpectralMoments, SpectralShape, Spectrum, SpectrumError};
-use pararoll_numeric::{at_least, positive};
+use pararoll_numeric::{at_least, in_range, positive};
 
 /// Width σ of the peak enhancement below the peak, ω ≤ ωp (p1 eq 1.22).
 pub const JONSWAP_SIGMA_BELOW_PEAK: f64 = 0.07;
@@ -89,12 +89,13 @@ impl Jonswap {
         let hs = positive("hs_m", hs_m)?;
         let tp = positive("tp_s", tp_s)?;
         let gamma = at_least("gamma", gamma, 1.0, "[1, inf), finite")?;
-        if normalisation == JonswapNormalisation::Standard && gamma > JONSWAP_STANDARD_MAX_GAMMA {
-            return Err(SpectrumError::OutOfRange {
-                name: "gamma",
-                value: gamma,
-                allowed: "[1, 10] with the standard (1 − 0.287 ln γ) normalisation; use the exact normalisation beyond",
-            });
+        if normalisation == JonswapNormalisation::Standard {
+            in_range(
+                "gamma",
+                gamma,
+                ..=JONSWAP_STANDARD_MAX_GAMMA,
+                "[1, 10] with the standard (1 − 0.287 ln γ) normalisation; use the exact normalisation beyond",
+            )?;
         }
         let omega_p = std::f64::consts::TAU / tp;
         let pm_level = 5.0 / 16.0 * hs * hs * omega_p.powi(4);

@@ -38,13 +38,7 @@ impl SpectrumSum {
     /// # Errors
     /// [`SpectrumError::OutOfRange`] (parameter `components`) when `parts` is empty.
     pub fn new(parts: Vec<Arc<dyn Spectrum>>) -> Result<Self, SpectrumError> {
-        if parts.is_empty() {
-            return Err(SpectrumError::OutOfRange {
-                name: "components",
-                value: 0.0,
-                allowed: "at least one spectrum",
-            });
-        }
+        pararoll_numeric::count_at_least("components", parts.len(), 1, "at least one spectrum")?;
         Ok(Self { parts })
     }
 

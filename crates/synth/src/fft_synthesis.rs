@@ -6,7 +6,7 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
 use crate::{Superposition, SynthError};
-use pararoll_numeric::{finite, positive};
+use pararoll_numeric::{count_within, finite, positive};
 
 /// The frequency grid of an FFT record: N samples at dt, lines at kΔω with Δω = 2π/(N dt).
 /// A superposition whose frequencies all lie on it repeats with period N·dt. The grid keeps
@@ -124,13 +124,7 @@ impl Superposition {
     pub fn sample_fft(&self, t0_s: f64, grid: &FftGrid, n: usize) -> Result<Vec<f64>, SynthError> {
         let t0 = finite("t0_s", t0_s)?;
         let big_n = grid.samples();
-        if n > big_n {
-            return Err(SynthError::OutOfRange {
-                name: "samples",
-                value: n as f64,
-                allowed: "at most the grid's N samples",
-            });
-        }
+        count_within("samples", n, ..=big_n, "at most the grid's N samples")?;
         if !self.is_on_grid(grid) {
             return self.sample_uniform(t0, grid.dt_s(), n);
         }

@@ -3,7 +3,7 @@
 use rand::{Rng, RngExt};
 
 use crate::SynthError;
-use pararoll_numeric::positive;
+use pararoll_numeric::{at_least, count_within, positive};
 
 /// A continuous-time Markov chain with rate matrix Q (1/s): Q_ij ≥ 0 for i ≠ j is the rate of
 /// switching from sea state i to j, and Q_ii = −Σ_{j≠i} Q_ij. The holding time in state i is
@@ -51,15 +51,12 @@ impl SeaStateChain {
             let mut out = 0.0;
             for j in 0..n {
                 if i != j {
-                    let q = rates[i][j];
-                    if !(q.is_finite() && q >= 0.0) {
-                        return Err(SynthError::OutOfRange {
-                            name: "rates",
-                            value: q,
-                            allowed: "off-diagonal rates finite and >= 0 (1/s)",
-                        });
-                    }
-                    out += q;
+                    out += at_least(
+                        "rates",
+                        rates[i][j],
+                        0.0,
+                        "off-diagonal rates finite and >= 0 (1/s)",
+                    )?;
                 }
             }
             if n > 1 && out == 0.0 {
@@ -131,13 +128,12 @@ impl SeaStateChain {
         rng: &mut R,
     ) -> Result<Vec<Stay>, SynthError> {
         let duration = positive("duration_s", duration_s)?;
-        if initial >= self.len() {
-            return Err(SynthError::OutOfRange {
-                name: "initial",
-                value: initial as f64,
-                allowed: "a state index below the number of states",
-            });
-        }
+        count_within(
+            "initial",
+            initial,
+            ..self.len(),
+            "a state index below the number of states",
+        )?;
         let mut path = vec![Stay {
             start_s: 0.0,
             state: initial,

@@ -1,7 +1,7 @@
 //! A non-stationary sea: a Markov chain switching between stationary sea states (p1 §1.5.3).
 
 use crate::{Stay, Superposition, SynthError};
-use pararoll_numeric::positive;
+use pararoll_numeric::{count_within, positive};
 
 /// η(t) that follows the sea state of a simulated [`crate::SeaStateChain`] path, each state
 /// with its own [`Superposition`], t in s, η in m.
@@ -40,9 +40,12 @@ impl NonStationarySea {
             _ => return Err(bad(0.0, "a path whose first stay starts at t = 0")),
         }
         for (i, stay) in path.iter().enumerate() {
-            if stay.state >= regimes.len() {
-                return Err(bad(stay.state as f64, "states with a regime each"));
-            }
+            count_within(
+                "path",
+                stay.state,
+                ..regimes.len(),
+                "states with a regime each",
+            )?;
             if i > 0 && !(stay.start_s > path[i - 1].start_s) {
                 return Err(bad(stay.start_s, "stays in increasing time order"));
             }

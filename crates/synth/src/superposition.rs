@@ -4,7 +4,7 @@ use pararoll_spectra::Discretisation;
 use rand::{Rng, RngExt};
 
 use crate::SynthError;
-use pararoll_numeric::{finite, non_negative, positive};
+use pararoll_numeric::{finite, in_range, non_negative, positive};
 
 /// Most samples [`Superposition::sample_record`] returns (800 MB of f64).
 pub const MAX_RECORD_SAMPLES: usize = 100_000_000;
@@ -114,12 +114,8 @@ impl Superposition {
     /// [`SynthError::OutOfRange`] (parameter `gain`) where the gain is not finite.
     pub fn filtered(&self, gain: impl Fn(f64) -> f64) -> Result<Self, SynthError> {
         let g: Vec<f64> = self.omega_rad_s.iter().map(|&w| gain(w)).collect();
-        if let Some(&bad) = g.iter().find(|v| !v.is_finite()) {
-            return Err(SynthError::OutOfRange {
-                name: "gain",
-                value: bad,
-                allowed: "a finite gain at every component frequency",
-            });
+        for &v in &g {
+            in_range("gain", v, .., "a finite gain at every component frequency")?;
         }
         Ok(Self::from_parts(
             self.omega_rad_s.clone(),
@@ -204,21 +200,18 @@ impl Superposition {
         positive("dt_s", dt_s)?;
         non_negative("duration_s", duration_s)?;
         let samples = (duration_s / dt_s).floor() + 1.0;
-        if !(samples <= MAX_RECORD_SAMPLES as f64) {
-            return Err(SynthError::OutOfRange {
-                name: "samples (duration_s / dt_s + 1)",
-                value: samples,
-                allowed: "at most 1e8: a longer record needs more memory than it is worth; split it",
-            });
-        }
-        let work = samples * self.len() as f64;
-        if !(work <= MAX_RECORD_WORK) {
-            return Err(SynthError::OutOfRange {
-                name: "samples × components",
-                value: work,
-                allowed: "at most 1e11 (minutes of one core): fewer components or samples",
-            });
-        }
+        in_range(
+            "samples (duration_s / dt_s + 1)",
+            samples,
+            ..=MAX_RECORD_SAMPLES as f64,
+            "at most 1e8: a longer record needs more memory than it is worth; split it",
+        )?;
+        in_range(
+            "samples × components",
+            samples * self.len() as f64,
+            ..=MAX_RECORD_WORK,
+            "at most 1e11 (minutes of one core): fewer components or samples",
+        )?;
         self.sample_uniform(0.0, dt_s, samples as usize)
     }
 
@@ -230,13 +223,7 @@ impl Superposition {
     /// [`SynthError::OutOfRange`] for a non-finite `t0_s` or a `dt_s` that is not finite and
     /// > 0.
     pub fn sample_uniform(&self, t0_s: f64, dt_s: f64, n: usize) -> Result<Vec<f64>, SynthError> {
-        if !t0_s.is_finite() {
-            return Err(SynthError::OutOfRange {
-                name: "t0_s",
-                value: t0_s,
-                allowed: "any finite time",
-            });
-        }
+        in_range("t0_s", t0_s, .., "any finite time")?;
         positive("dt_s", dt_s)?;
         let m = self.len();
         let (rot_c, rot_s): (Vec<f64>, Vec<f64>) = self

@@ -2,6 +2,7 @@
 //! wave elevation amidships into a GM variation.
 
 use crate::SynthError;
+use pararoll_numeric::{count_at_least, in_range};
 
 /// A memoryless map y = g(x) applied sample by sample.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,12 +26,10 @@ impl NonMemoryTransform {
     /// [`SynthError::OutOfRange`] (parameter `coefficients`) when `c` is empty or holds a
     /// non-finite value.
     pub fn polynomial(c: Vec<f64>) -> Result<Self, SynthError> {
-        if c.is_empty() || c.iter().any(|v| !v.is_finite()) {
-            return Err(SynthError::OutOfRange {
-                name: "coefficients",
-                value: c.iter().copied().find(|v| !v.is_finite()).unwrap_or(0.0),
-                allowed: "at least one finite coefficient",
-            });
+        let allowed = "at least one finite coefficient";
+        count_at_least("coefficients", c.len(), 1, allowed)?;
+        for &v in &c {
+            in_range("coefficients", v, .., allowed)?;
         }
         Ok(Self::Polynomial(c))
     }

@@ -4,7 +4,7 @@ use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
 use crate::SynthError;
-use pararoll_numeric::{count_at_least, positive};
+use pararoll_numeric::{count_at_least, in_range, positive};
 
 /// The taper applied to each segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -105,13 +105,7 @@ impl WelchPsd {
     pub fn estimate(samples: &[f64], dt_s: f64, options: WelchOptions) -> Result<Self, SynthError> {
         let dt = positive("dt_s", dt_s)?;
         let n = count_at_least("segment_len", options.segment_len, 4, "at least 4 samples")?;
-        if !(0.0..1.0).contains(&options.overlap) {
-            return Err(SynthError::OutOfRange {
-                name: "overlap",
-                value: options.overlap,
-                allowed: "[0, 1)",
-            });
-        }
+        in_range("overlap", options.overlap, 0.0..1.0, "[0, 1)")?;
         if samples.len() < n {
             return Err(SynthError::TooShort {
                 len: samples.len(),

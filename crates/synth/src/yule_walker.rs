@@ -3,7 +3,7 @@
 
 use crate::{DiscreteArma, SynthError};
 use pararoll_numeric::integrate_with_tolerance;
-use pararoll_numeric::positive;
+use pararoll_numeric::{count_at_least, positive};
 use pararoll_spectra::{CumulativeEnergy, Spectrum, SpectrumError};
 
 /// An AR(P) model z_t = Σ a_k z_{t−k} + ε_t sampled every dt, fitted by Yule–Walker.
@@ -34,13 +34,7 @@ pub fn yule_walker<S: Spectrum + ?Sized>(
     order: usize,
     dt_s: f64,
 ) -> Result<YuleWalkerFit, SynthError> {
-    if order == 0 {
-        return Err(SynthError::OutOfRange {
-            name: "order",
-            value: 0.0,
-            allowed: "at least 1",
-        });
-    }
+    count_at_least("order", order, 1, "at least 1")?;
     positive("dt_s", dt_s)?;
     let shape = spectrum.shape();
     let energy = CumulativeEnergy::new(spectrum)?;
