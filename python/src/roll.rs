@@ -6,12 +6,11 @@
 use numpy::PyArray1;
 use pararoll_assess::RollEnsemble;
 use pararoll_closure::{SteadySource, SteadyStateOptions, moment_name};
-use pararoll_hull::RestoringSampling;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::arguments::{MAX_POINTS, MAX_THRESHOLDS, floats, floats_n};
-use crate::errors::{assess_error, hull_error, value_error};
+use crate::errors::{assess_error, value_error};
 use crate::filter::Filter;
 use crate::hull::LoadedHull;
 
@@ -107,25 +106,17 @@ impl RollShip {
         beta3_s_per_rad2: f64,
         rho_order: usize,
     ) -> PyResult<Self> {
-        let lpp_m = hull.inner.perpendiculars().lpp_m();
-        // GM > 0 (an upright ship) is checked once, by the hull's fit, before it samples.
-        let sampling = RestoringSampling {
-            rho_order,
-            ..RestoringSampling::p2(lpp_m)
-        };
-        let fit = py
-            .detach(|| hull.inner.restoring_fit(&sampling))
-            .map_err(hull_error)?;
-        let inner = pararoll_assess::RollShip {
-            lpp_m,
-            gm_m: fit.gm_m,
-            roll_period_s,
-            beta1_per_s,
-            beta3_s_per_rad2,
-            gamma: fit.gamma(),
-            rho: fit.rho_fit.coefficients,
-        };
-        inner.validate().map_err(value_error)?;
+        let inner = py
+            .detach(|| {
+                pararoll_assess::RollShip::from_loaded_hull(
+                    &hull.inner,
+                    rho_order,
+                    roll_period_s,
+                    beta1_per_s,
+                    beta3_s_per_rad2,
+                )
+            })
+            .map_err(assess_error)?;
         Ok(Self { inner })
     }
 

@@ -17,8 +17,9 @@ pub enum AssessError {
     /// The text of an assessment or a simulation is not valid TOML of its shape.
     #[error("invalid TOML: {0}")]
     Toml(String),
-    /// A field of the assessment out of its range or in conflict with another; the message
-    /// starts with the field's path in the file (`ship.gm_m`, `sea_states[2].hs`, …).
+    /// A field of an assessment, a simulation or a merged shard out of its range or in
+    /// conflict with another; the message starts with the field's path in the file
+    /// (`ship.gm_m`, `sea_states[2].hs`, …).
     #[error("{0}")]
     Config(String),
     /// The work an assessment asks for exceeds a stated limit.
@@ -74,4 +75,15 @@ pub enum AssessError {
         /// What failed.
         source: Box<AssessError>,
     },
+}
+
+/// numeric's validator error as the assessment's [`AssessError::OutOfRange`], the same shape.
+impl From<pararoll_numeric::OutOfRange> for AssessError {
+    fn from(e: pararoll_numeric::OutOfRange) -> Self {
+        Self::OutOfRange {
+            name: e.name,
+            value: e.value,
+            allowed: e.allowed,
+        }
+    }
 }

@@ -6,9 +6,12 @@ use crate::ROLL_FILTER_STATES;
 
 /// What a sub-group of lockstep paths shows its observers at one observation (every
 /// `record_every` steps after the burn-in): W paths side by side, W the f64 lanes of the SIMD
-/// level `S`. Only the first `live` lanes hold paths of the ensemble; the others repeat them and
-/// their results are dropped. Every live lane is inside |φ| ≤ π and finite: a path that leaves
-/// is the runner's concern ([`crate::AssessError::BlownUp`]), not an observer's.
+/// level `S`. Only the first `live` lanes hold paths of the sub-group; the others repeat paths
+/// of the same group of [`crate::LANES`] (not necessarily of this sub-group), and their
+/// results are dropped. Every live lane is inside |φ| ≤ π and finite: a path that leaves is the
+/// runner's concern ([`crate::AssessError::BlownUp`]), not an observer's. Only the runner makes
+/// one.
+#[non_exhaustive]
 pub struct LaneObservation<'a, S: pulp::Simd, const W: usize> {
     /// The states of p2 eq 20 (X1 roll in rad, X2 roll rate in rad/s, X3…X8 the filter's states,
     /// X3 the effective elevation in m), one vector of the W paths each.
@@ -17,6 +20,8 @@ pub struct LaneObservation<'a, S: pulp::Simd, const W: usize> {
     pub roll_rad: [f64; W],
     /// Lanes that hold paths of the ensemble (1 ≤ live ≤ W).
     pub live: usize,
+    /// Which observation this is, from 1 (the first after the burn-in).
+    pub observation: usize,
     /// Time from the path's start, s (burn-in included).
     pub t_s: f64,
     /// Whether the observation is in the second half of the path's observations (more than
@@ -29,6 +34,7 @@ impl<S: pulp::Simd, const W: usize> std::fmt::Debug for LaneObservation<'_, S, W
         f.debug_struct("LaneObservation")
             .field("roll_rad", &self.roll_rad)
             .field("live", &self.live)
+            .field("observation", &self.observation)
             .field("t_s", &self.t_s)
             .field("second_half", &self.second_half)
             .finish_non_exhaustive()
@@ -147,7 +153,8 @@ pub trait LaneObserver: Sync {
         let _ = (group, roll_rad);
     }
 
-    /// The results of the sub-group's `live` paths, in lane order.
+    /// The results of the sub-group's `live` paths, in lane order: exactly `live` of them (a
+    /// run whose observer returns another number fails with [`crate::AssessError::Config`]).
     fn finish<S: pulp::Simd>(&self, group: Self::Group<S>, live: usize) -> Vec<Self::Path>;
 }
 

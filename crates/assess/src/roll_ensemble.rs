@@ -108,23 +108,6 @@ impl RollEnsemble {
     }
 }
 
-fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    allowed: &'static str,
-) -> Result<(), AssessError> {
-    if value.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(AssessError::OutOfRange {
-            name,
-            value,
-            allowed,
-        })
-    }
-}
-
 impl RollEnsemble {
     /// Observed steps per path (after the burn-in).
     pub fn steps(&self) -> usize {
@@ -154,56 +137,39 @@ impl RollEnsemble {
     /// # Errors
     /// [`AssessError::OutOfRange`] naming the field; [`AssessError::TooMuchWork`].
     pub fn validate(&self) -> Result<(), AssessError> {
-        check("dt_s", self.dt_s, self.dt_s > 0.0, "(0, inf) s")?;
-        check(
-            "duration_s",
-            self.duration_s,
-            self.duration_s >= self.dt_s * self.record_every.max(1) as f64,
-            "at least one observation (record_every × dt_s) s",
-        )?;
-        check(
+        use pararoll_numeric::{at_least, count_at_least, finite, in_range, positive};
+        positive("dt_s", self.dt_s)?;
+        let one_observation = self.dt_s * self.record_every.max(1) as f64;
+        let allowed = "at least one observation (record_every × dt_s) s";
+        at_least("duration_s", self.duration_s, one_observation, allowed)?;
+        let open = |r: f64| (std::ops::Bound::Excluded(-r), std::ops::Bound::Excluded(r));
+        in_range(
             "initial_roll_rad",
             self.initial_roll_rad,
-            self.initial_roll_rad.abs() < PI,
+            open(PI),
             "(-π, π) rad",
         )?;
-        check(
-            "initial_roll_rate_rad_s",
-            self.initial_roll_rate_rad_s,
-            true,
-            "any finite rate, rad/s",
-        )?;
-        check(
+        finite("initial_roll_rate_rad_s", self.initial_roll_rate_rad_s)?;
+        in_range(
             "start_spread_rad",
             self.start_spread_rad,
-            (0.0..0.5).contains(&self.start_spread_rad),
+            0.0..0.5,
             "[0, 0.5) rad",
         )?;
-        check(
-            "burn_in_s",
-            self.burn_in_s,
-            self.burn_in_s >= 0.0,
-            "[0, inf) s",
-        )?;
+        at_least("burn_in_s", self.burn_in_s, 0.0, "[0, inf) s")?;
         if let Some(gap) = self.decluster_gap_s {
-            check("decluster_gap_s", gap, gap >= 0.0, "[0, inf) s, or none")?;
+            at_least("decluster_gap_s", gap, 0.0, "[0, inf) s, or none")?;
         }
-        if self.record_every == 0 {
-            return Err(AssessError::OutOfRange {
-                name: "record_every",
-                value: 0.0,
-                allowed: "1 or more steps",
-            });
+        count_at_least("record_every", self.record_every, 1, "1 or more steps")?;
+        if let Some(every) = self.trace_every {
+            count_at_least("trace_every", every, 1, "1 or more steps, or none")?;
         }
-        if self.trace_every == Some(0) {
-            return Err(AssessError::OutOfRange {
-                name: "trace_every",
-                value: 0.0,
-                allowed: "1 or more steps, or none",
-            });
-        }
-        for c in &self.thresholds_rad {
-            check("thresholds_rad", *c, *c > 0.0 && *c < PI, "(0, π) rad")?;
+        for &c in &self.thresholds_rad {
+            let open_at_zero = (
+                std::ops::Bound::Excluded(0.0),
+                std::ops::Bound::Excluded(PI),
+            );
+            in_range("thresholds_rad", c, open_at_zero, "(0, π) rad")?;
         }
         if self.realisations == 0 || self.realisations > MAX_REALISATIONS {
             return Err(AssessError::TooMuchWork {
@@ -349,7 +315,9 @@ impl RollEnsemble {
     /// number of shards, or a range that is empty or beyond `realisations`;
     /// [`AssessError::Ship`] or [`AssessError::Filter`] for a filter that is not 6th order or
     /// not stable; [`AssessError::BlownUp`] when a path leaves |φ| ≤ π (or turns non-finite) at
-    /// an observation, naming the lowest such realisation (the fold's results are dropped).
+    /// an observation, naming the lowest such realisation (`fold` has then been called with
+    /// the other paths' results, and the accumulator is dropped); [`AssessError::Config`] for
+    /// an observer whose [`LaneObserver::finish`] returns another number of results than paths.
     #[allow(clippy::too_many_arguments)]
     pub fn fold_with<O: LaneObserver, A>(
         &self,
@@ -398,6 +366,7 @@ impl RollEnsemble {
             })
         };
         let mut blown: Option<(usize, f64)> = None;
+        let mut miscounted: Option<(usize, usize)> = None;
         let total = indices.len();
         let tell = |groups_done: usize, _: usize| {
             if let Some(p) = progress {
@@ -413,6 +382,11 @@ impl RollEnsemble {
             accumulator,
             group,
             |acc, g, paths| {
+                let live = (total - g * LANES).min(LANES);
+                if paths.len() != live {
+                    miscounted.get_or_insert((paths.len(), live));
+                    return;
+                }
                 for (l, (p, failed)) in paths.into_iter().enumerate() {
                     let realisation = indices[g * LANES + l];
                     if let Some(t_s) = failed {
@@ -423,6 +397,12 @@ impl RollEnsemble {
             },
             Some(&tell),
         );
+        if let Some((got, live)) = miscounted {
+            return Err(AssessError::Config(format!(
+                "the observer returned {got} results for a group of {live} paths: \
+                 LaneObserver::finish must return one per live path"
+            )));
+        }
         match blown {
             Some((realisation, t_s)) => Err(AssessError::BlownUp { realisation, t_s }),
             None => Ok(folded),
@@ -634,6 +614,7 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
                             state: &state,
                             roll_rad: phi,
                             live,
+                            observation: done / l.every,
                             t_s,
                             second_half: done > half,
                         };

@@ -1,7 +1,7 @@
 //! What the roll model of p2 eqs 18–21 needs of a ship.
 
 use pararoll_filter::LinearFilter;
-use pararoll_hull::{Hydrostatics, LoadedHull};
+use pararoll_hull::{Hydrostatics, LoadedHull, RestoringSampling};
 use pararoll_ship::{GmVariation, Restoring, RollFilterCoefficients, RollModel};
 
 use crate::AssessError;
@@ -106,6 +106,41 @@ impl RollShip {
 }
 
 impl RollShip {
+    /// The ship of a loaded hull: its Lpp and calm-water GM, and γ and ρ fitted to its calm GZ
+    /// curve and its ΔGM curve sampled as p2 does ([`RestoringSampling::p2`], ρ with
+    /// `rho_order` terms), with the given roll period (s) and damping (β1 in 1/s, β3 in
+    /// s/rad², p2 eq 18).
+    ///
+    /// # Errors
+    /// [`AssessError::Hull`] for a GM not > 0 (an upright ship, checked before any sampling),
+    /// a `rho_order` outside 1..=12 or a failed fit; [`AssessError::OutOfRange`] naming the
+    /// field for a roll period or damping out of [`RollShip::validate`]'s ranges.
+    pub fn from_loaded_hull<H: Hydrostatics>(
+        hull: &LoadedHull<H>,
+        rho_order: usize,
+        roll_period_s: f64,
+        beta1_per_s: f64,
+        beta3_s_per_rad2: f64,
+    ) -> Result<Self, AssessError> {
+        let lpp_m = hull.perpendiculars().lpp_m();
+        let sampling = RestoringSampling {
+            rho_order,
+            ..RestoringSampling::p2(lpp_m)
+        };
+        let fit = hull.restoring_fit(&sampling)?;
+        let ship = Self {
+            lpp_m,
+            gm_m: fit.gm_m,
+            roll_period_s,
+            beta1_per_s,
+            beta3_s_per_rad2,
+            gamma: fit.gamma(),
+            rho: fit.rho_fit.coefficients,
+        };
+        ship.validate()?;
+        Ok(ship)
+    }
+
     /// Natural roll frequency ω0 = 2π/T, rad/s.
     pub fn omega0_rad_s(&self) -> f64 {
         std::f64::consts::TAU / self.roll_period_s

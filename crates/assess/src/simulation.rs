@@ -116,8 +116,7 @@ impl SimulationSpec {
     ///
     /// # Errors
     /// [`AssessError::Config`] for a shard of a simulation that is not
-    /// [`SimulationSpec::shardable`], for more than one realisation of a deterministic model
-    /// or a filter of another order than p2's; [`AssessError::BlownUp`] when a path of the
+    /// [`SimulationSpec::shardable`]; [`AssessError::BlownUp`] when a path of the
     /// summary's ensemble leaves the finite range (the rows of CSV output stop there instead,
     /// [`Simulation::blow_ups`]); the errors of the models and runners.
     pub fn run(
@@ -127,23 +126,23 @@ impl SimulationSpec {
     ) -> Result<Simulation, AssessError> {
         if shard.is_some() && !self.shardable() {
             return Err(AssessError::Config(
-                "--shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)".into(),
+                "a shard needs output = \"summary\" and a roll model with a filter excitation (an ensemble)".into(),
             ));
         }
-        let one = |r| self.deterministic(r);
+        let one = |r| vec![r];
         let (state_names, realisations) = match &self.model {
             ModelSpec::Mathieu(t) => {
                 let m = t.model;
                 let sys = |t: f64, x: &[f64; 2]| m.rhs(t, x);
-                (names(&ROLL), one(self.run_ode(&sys, t.cli.initial, 0)?)?)
+                (names(&ROLL), one(self.run_ode(&sys, t.keys.initial, 0)?))
             }
             ModelSpec::ParametricPendulum(t) => (
                 names(&ROLL),
-                one(self.run_ode(&t.model, t.cli.initial, 0)?)?,
+                one(self.run_ode(&t.model, t.keys.initial, 0)?),
             ),
             ModelSpec::SpringPendulum(t) => (
                 names(&["z_m", "z_dot_m_s", "phi_rad", "phi_dot_rad_s"]),
-                one(self.run_ode(&t.model, t.cli.initial, 2)?)?,
+                one(self.run_ode(&t.model, t.keys.initial, 2)?),
             ),
             ModelSpec::SpringDoublePendulum(t) => (
                 names(&[
@@ -154,18 +153,18 @@ impl SimulationSpec {
                     "phi2_rad",
                     "phi2_dot_rad_s",
                 ]),
-                one(self.run_ode(&t.model, t.cli.initial, 2)?)?,
+                one(self.run_ode(&t.model, t.keys.initial, 2)?),
             ),
             ModelSpec::Roll(t) => {
-                let (model, initial) = (&t.model, t.cli.initial);
-                match &t.cli.excitation {
+                let (model, initial) = (&t.model, t.keys.initial);
+                match &t.keys.excitation {
                     ExcitationSpec::Regular { amplitude_m, omega } => {
                         let (a, w) = (*amplitude_m, *omega);
                         let sys = DrivenRoll {
                             model,
                             excitation: move |t: f64| a * (w * t).cos(),
                         };
-                        (names(&ROLL), one(self.run_ode(&sys, initial, 0)?)?)
+                        (names(&ROLL), one(self.run_ode(&sys, initial, 0)?))
                     }
                     ExcitationSpec::Filter(filter) => (
                         roll_filter_names(),
@@ -178,20 +177,6 @@ impl SimulationSpec {
             state_names,
             realisations,
         })
-    }
-
-    /// One deterministic realisation; refused when the spec asks for more than one.
-    fn deterministic(
-        &self,
-        r: SimulatedRealisation,
-    ) -> Result<Vec<SimulatedRealisation>, AssessError> {
-        if self.realisations > 1 {
-            return Err(AssessError::Config(
-                "realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")"
-                    .into(),
-            ));
-        }
-        Ok(vec![r])
     }
 
     /// One realisation of `model` from `x0`: the experiment described (its observers on the
@@ -256,17 +241,11 @@ impl SimulationSpec {
         initial: [f64; 2],
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<Vec<SimulatedRealisation>, AssessError> {
-        if filter.order() != FILTER_ORDER {
-            return Err(AssessError::Config(format!(
-                "model.excitation: the roll + filter SDE is built for p2's {FILTER_ORDER}th-order filter; got order {}",
-                filter.order()
-            )));
-        }
         match self.output {
             SimulationOutput::Summary => {
                 self.roll_filter_summary(shard, model, filter, initial, progress)
             }
-            SimulationOutput::Csv => self.roll_filter_rows(model, filter, initial),
+            SimulationOutput::Csv => self.roll_filter_rows(model, filter, initial, progress),
         }
     }
 
@@ -327,6 +306,7 @@ impl SimulationSpec {
         model: &RollModel,
         filter: &LinearFilter,
         initial: [f64; 2],
+        progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<Vec<SimulatedRealisation>, AssessError> {
         let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
         let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, self.dt_s)?;
@@ -342,7 +322,7 @@ impl SimulationSpec {
                     let guard = BlowUp::beyond(0, std::f64::consts::PI);
                     self.realisation(index, &mut path, x0, 0, guard)
                 },
-                None,
+                progress,
             )
             .into_iter()
             .collect()

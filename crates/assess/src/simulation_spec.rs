@@ -13,31 +13,99 @@ use serde::{Deserialize, Deserializer};
 
 use crate::AssessError;
 
-/// A whole simulation request, checked ([`SimulationSpec::from_toml_str`]).
+/// A whole simulation request, checked when it is made: a value of this type passed every
+/// check of [`SimulationSpec::from_toml_str`] (deserialising one checks it too).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(try_from = "SimulationToml")]
+pub struct SimulationSpec {
+    pub(crate) duration_s: f64,
+    pub(crate) dt_s: f64,
+    pub(crate) record_every: usize,
+    pub(crate) seed: u64,
+    pub(crate) realisations: usize,
+    pub(crate) output: SimulationOutput,
+    pub(crate) threshold_deg: f64,
+    pub(crate) model: ModelSpec,
+}
+
+/// The simulation file's keys as written, before the checks (docs/simulate.md).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SimulationSpec {
-    /// Simulated time, s.
-    pub duration_s: f64,
-    /// Time step, s.
-    pub dt_s: f64,
-    /// Keep every this many steps in CSV output (default 1).
+struct SimulationToml {
+    duration_s: f64,
+    dt_s: f64,
     #[serde(default = "one")]
-    pub record_every: usize,
-    /// Master seed of the ensemble (default 0).
+    record_every: usize,
     #[serde(default)]
-    pub seed: u64,
-    /// Number of realisations (default 1); more than one needs a random excitation.
+    seed: u64,
     #[serde(default = "one")]
-    pub realisations: usize,
-    /// `csv` (every recorded state of every realisation) or `summary` (the statistics).
+    realisations: usize,
     #[serde(default)]
-    pub output: SimulationOutput,
-    /// Roll threshold for the outcome, degrees (default 20).
+    output: SimulationOutput,
     #[serde(default = "twenty")]
-    pub threshold_deg: f64,
-    /// The model.
-    pub model: ModelSpec,
+    threshold_deg: f64,
+    model: ModelSpec,
+}
+
+impl TryFrom<SimulationToml> for SimulationSpec {
+    type Error = AssessError;
+
+    fn try_from(t: SimulationToml) -> Result<Self, AssessError> {
+        let spec = Self {
+            duration_s: t.duration_s,
+            dt_s: t.dt_s,
+            record_every: t.record_every,
+            seed: t.seed,
+            realisations: t.realisations,
+            output: t.output,
+            threshold_deg: t.threshold_deg,
+            model: t.model,
+        };
+        spec.check()?;
+        Ok(spec)
+    }
+}
+
+impl SimulationSpec {
+    /// Simulated time, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// Time step, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// Steps between observations (the CSV rows and the statistics; default 1).
+    pub fn record_every(&self) -> usize {
+        self.record_every
+    }
+
+    /// Master seed of the ensemble (default 0); realisation i uses the stream (seed, i).
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Number of realisations (default 1; more than one only with a random excitation).
+    pub fn realisations(&self) -> usize {
+        self.realisations
+    }
+
+    /// What is kept of each realisation (default CSV rows).
+    pub fn output(&self) -> SimulationOutput {
+        self.output
+    }
+
+    /// Roll threshold of the first exceedance, degrees (default 20).
+    pub fn threshold_deg(&self) -> f64 {
+        self.threshold_deg
+    }
+
+    /// The model, its start and excitation.
+    pub fn model(&self) -> &ModelSpec {
+        &self.model
+    }
 }
 
 fn one() -> usize {
@@ -86,7 +154,7 @@ pub struct ModelTable<T, X> {
     /// The validated model.
     pub model: T,
     /// The start state and, for roll, the excitation.
-    pub cli: X,
+    pub keys: X,
 }
 
 /// The keys of a `[model]` table that belong to the simulation, not to the model.
@@ -98,14 +166,14 @@ pub trait SimulationKeys: DeserializeOwned {
 impl<'de, T: DeserializeOwned, X: SimulationKeys> Deserialize<'de> for ModelTable<T, X> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let mut model = toml::Table::deserialize(d)?;
-        let mut cli = toml::Table::new();
+        let mut keys = toml::Table::new();
         for key in X::KEYS {
             if let Some(v) = model.remove(*key) {
-                cli.insert((*key).to_owned(), v);
+                keys.insert((*key).to_owned(), v);
             }
         }
         Ok(Self {
-            cli: X::deserialize(toml::Value::Table(cli)).map_err(D::Error::custom)?,
+            keys: X::deserialize(toml::Value::Table(keys)).map_err(D::Error::custom)?,
             model: T::deserialize(toml::Value::Table(model)).map_err(D::Error::custom)?,
         })
     }
@@ -167,13 +235,14 @@ impl SimulationSpec {
     ///
     /// # Errors
     /// [`AssessError::Toml`] for a non-finite number or a key out of place,
-    /// [`AssessError::Integrate`] for a time grid out of range, [`AssessError::Config`] or
-    /// [`AssessError::TooMuchWork`] for the rest, each naming its key.
+    /// [`AssessError::Integrate`] for a time grid out of range, [`AssessError::Config`] for
+    /// the rest (more than one realisation of a deterministic model, a filter of another
+    /// order than p2's, more work or rows than the limits), each naming its key.
     pub fn from_toml_str(text: &str) -> Result<Self, AssessError> {
         crate::reject_non_finite(text)?;
-        let spec: Self = toml::from_str(text).map_err(|e| AssessError::Toml(e.to_string()))?;
-        spec.check()?;
-        Ok(spec)
+        let raw: SimulationToml =
+            toml::from_str(text).map_err(|e| AssessError::Toml(e.to_string()))?;
+        Self::try_from(raw)
     }
 
     /// The time grid of every realisation.
@@ -217,10 +286,34 @@ impl SimulationSpec {
         let rows = path_steps / self.record_every as f64;
         if self.output == SimulationOutput::Csv && rows > MAX_RECORDED_ROWS {
             return Err(config(format!(
-                "output = \"csv\" would hold {rows:.3e} rows (realisations × duration_s / (dt_s × record_every)): allowed at most 1e7; raise record_every or use output = \"summary\""
+                "output = \"csv\" would hold {rows:.3e} rows (realisations × duration_s / (dt_s × record_every)): allowed at most {MAX_RECORDED_ROWS:.0e}; raise record_every or use output = \"summary\""
             )));
         }
-        Ok(())
+        self.check_model()
+    }
+
+    /// What the model allows: more than one realisation only with a random excitation, and
+    /// that filter of p2's order.
+    fn check_model(&self) -> Result<(), AssessError> {
+        let filter = match &self.model {
+            ModelSpec::Roll(t) => match &t.keys.excitation {
+                ExcitationSpec::Filter(filter) => Some(filter),
+                ExcitationSpec::Regular { .. } => None,
+            },
+            _ => None,
+        };
+        match filter {
+            None if self.realisations > 1 => Err(config(
+                "realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")"
+                    .into(),
+            )),
+            Some(f) if f.order() != crate::FILTER_ORDER => Err(config(format!(
+                "model.excitation: the roll + filter SDE is built for p2's {}th-order filter; got order {}",
+                crate::FILTER_ORDER,
+                f.order()
+            ))),
+            _ => Ok(()),
+        }
     }
 
     /// Whether the simulation is an ensemble that can run in shards: summary output of a roll
@@ -228,7 +321,7 @@ impl SimulationSpec {
     pub fn shardable(&self) -> bool {
         let ensemble = matches!(
             &self.model,
-            ModelSpec::Roll(t) if matches!(t.cli.excitation, ExcitationSpec::Filter(_))
+            ModelSpec::Roll(t) if matches!(t.keys.excitation, ExcitationSpec::Filter(_))
         );
         ensemble && self.output == SimulationOutput::Summary
     }

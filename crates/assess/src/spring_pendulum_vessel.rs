@@ -63,20 +63,9 @@ impl SpringPendulumVessel {
         roll_period_s: f64,
         beta1_per_s: f64,
     ) -> Result<Self, AssessError> {
-        if !(roll_period_s.is_finite() && roll_period_s > 0.0) {
-            return Err(AssessError::OutOfRange {
-                name: "roll_period_s",
-                value: roll_period_s,
-                allowed: "(0, inf) s, finite",
-            });
-        }
-        if !(beta1_per_s.is_finite() && beta1_per_s >= 0.0) {
-            return Err(AssessError::OutOfRange {
-                name: "beta1_per_s",
-                value: beta1_per_s,
-                allowed: "[0, inf) 1/s, finite",
-            });
-        }
+        let allowed = "(0, inf) s, finite";
+        pararoll_numeric::above("roll_period_s", roll_period_s, 0.0, allowed)?;
+        pararoll_numeric::at_least("beta1_per_s", beta1_per_s, 0.0, "[0, inf) 1/s, finite")?;
         let p = hull.particulars();
         let rho = hull.rho_kg_m3();
         let mass = p.displacement_kg;

@@ -15,8 +15,6 @@ pub struct ThresholdObserver {
     thresholds_rad: Vec<f64>,
     /// The run length of the declustering, s.
     gap_s: f64,
-    /// Time of the first observation, s (burn-in included).
-    first_observation_s: f64,
     /// Index of the lowest threshold, whose cluster peaks are kept.
     lowest: Option<usize>,
     /// The lowest threshold, rad (+∞ without any).
@@ -59,25 +57,24 @@ pub struct ThresholdGroup {
 }
 
 impl ThresholdObserver {
-    /// The thresholds of `spec` ([`RollEnsemble::thresholds_rad`]), observed on its grid,
-    /// declustered with its run length for `model`.
+    /// The thresholds of `spec` ([`RollEnsemble::thresholds_rad`]), declustered with its run
+    /// length for `model` ([`RollEnsemble::decluster_gap_for`]).
     pub fn new(spec: &RollEnsemble, model: &RollModel) -> Self {
         let c = &spec.thresholds_rad;
         let lowest = (0..c.len()).min_by(|&a, &b| c[a].total_cmp(&c[b]));
         Self {
             thresholds_rad: c.clone(),
             gap_s: spec.decluster_gap_for(model),
-            first_observation_s: (spec.burn_in_steps() + spec.record_every) as f64 * spec.dt_s,
             lowest,
             lowest_rad: c.iter().fold(f64::INFINITY, |a, &c| a.min(c)),
         }
     }
 
-    /// The entries and clusters of an observation of roll `phi` (rad) at `t_s` of one path,
-    /// and the peak of the lowest threshold's current cluster; whether φ is beyond any
-    /// threshold.
+    /// The entries and clusters of an observation of roll `phi` (rad) at `t_s` of one path
+    /// (the first observation with `first`), and the peak of the lowest threshold's current
+    /// cluster; whether φ is beyond any threshold.
     #[inline]
-    fn observe_lane(&self, lane: &mut ThresholdLane, phi: f64, t_s: f64) -> bool {
+    fn observe_lane(&self, lane: &mut ThresholdLane, phi: f64, t_s: f64, first: bool) -> bool {
         let p = &mut lane.path;
         let mut beyond_any = false;
         for (j, c) in self.thresholds_rad.iter().enumerate() {
@@ -87,7 +84,7 @@ impl ThresholdObserver {
                 // observation starts, neither an up-crossing nor a cluster that starts in the
                 // observed window (counting it would bias the rate by the clusters' length
                 // over the path's).
-                if !lane.outside[j] && t_s != self.first_observation_s {
+                if !lane.outside[j] && !first {
                     p.entries[j] += 1;
                     p.first_entry_s[j].get_or_insert(t_s);
                     if t_s - lane.last_beyond_s[j] > self.gap_s {
@@ -140,13 +137,14 @@ impl LaneObserver for ThresholdObserver {
         g: &mut ThresholdGroup,
         at: &LaneObservation<'_, S, W>,
     ) {
-        // Lanes past the live ones repeat live paths, so the largest |φ| over all lanes is
-        // that of the live ones.
+        // The largest |φ| over all lanes, the repeated ones included: a check it triggers
+        // for a repeated path only is one that changes nothing.
         let peak = simd.reduce_max_f64s(simd.abs_f64s(at.state[0]));
         if g.beyond_any || peak > self.lowest_rad {
             g.beyond_any = false;
+            let first = at.observation == 1;
             for (lane, &phi) in g.lanes.iter_mut().zip(&at.roll_rad) {
-                g.beyond_any |= self.observe_lane(lane, phi, at.t_s);
+                g.beyond_any |= self.observe_lane(lane, phi, at.t_s, first);
             }
         }
     }

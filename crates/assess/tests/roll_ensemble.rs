@@ -4,8 +4,8 @@
 //! whose spacing is not the observations'.
 
 use pararoll_assess::{
-    FilterStart, Realisations, RollEnsemble, RollHistogram, RollSummaryObserver, RollTraceObserver,
-    SimdLevel, StateMomentsObserver, ThresholdObserver,
+    AssessError, FilterStart, Realisations, RollEnsemble, RollHistogram, RollSummaryObserver,
+    RollTraceObserver, SimdLevel, StateMomentsObserver, ThresholdObserver,
 };
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
@@ -323,4 +323,88 @@ fn state_moments_observe_the_states_they_name() {
         assert!(last.count() == y.count() && last.variance() > 0.0);
     }
     assert!(StateMomentsObserver::new([8]).is_err());
+}
+
+/// A ship that capsizes: the run fails naming the lowest realisation that left |φ| ≤ π and the
+/// observation at which it did, the same at every SIMD level and in a shard, and the same as
+/// each path stepped alone by the library's one-path runner with the same stream and normals.
+#[test]
+fn a_blown_up_path_is_named_as_the_path_alone_finds_it() {
+    use pararoll_integrate::{BlowUp, SdePath, TimeGrid, run_path};
+    let m = model();
+    let base = filter();
+    let steep = LinearFilter::new(base.alpha().to_vec(), 40.0 * base.k()).unwrap();
+    let spec = RollEnsemble {
+        filter_start: FilterStart::AtRest,
+        ..RollEnsemble::p2(12, 300.0, 3)
+    };
+    // The first realisation that blows up alone, and when (the observation after).
+    let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &steep).unwrap();
+    let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
+    let grid = TimeGrid::new(spec.duration_s, spec.dt_s, spec.record_every).unwrap();
+    let x0 = RollFilterSde::<8>::state(spec.initial_roll_rad, 0.0, &[]);
+    let alone: Vec<Option<f64>> = (0..spec.realisations)
+        .map(|i| {
+            let mut path = SdePath::new(&sde, stepper, spec.seed, i as u64);
+            let mut guard = BlowUp::beyond(0, std::f64::consts::PI);
+            run_path(&mut path, x0, &grid, &mut guard);
+            guard.at_s()
+        })
+        .collect();
+    let first = alone
+        .iter()
+        .position(Option::is_some)
+        .expect("the steep sea capsizes a path");
+    let expected = (first, alone[first].unwrap());
+    for simd in [SimdLevel::Scalar, SimdLevel::Best] {
+        let at = RollEnsemble {
+            simd,
+            ..spec.clone()
+        };
+        match at.run(&m, &steep, None) {
+            Err(AssessError::BlownUp { realisation, t_s }) => {
+                assert_eq!(
+                    (realisation, t_s.to_bits()),
+                    (expected.0, expected.1.to_bits())
+                );
+            }
+            other => panic!("expected a blow-up, got {other:?}"),
+        }
+    }
+    // A shard holding a later blown path names that one.
+    if let Some(later) = (first + 1..spec.realisations).find(|&i| alone[i].is_some()) {
+        let shards = later - first;
+        let shard = first % shards;
+        let got = spec.run_shard(shard, shards, &m, &steep, None);
+        assert!(
+            matches!(got, Err(AssessError::BlownUp { realisation, .. }) if realisation == first)
+        );
+    }
+}
+
+/// An observer that returns one result per SIMD lane instead of per path is refused, not
+/// given to the wrong realisations.
+#[test]
+fn an_observer_with_the_wrong_number_of_results_is_an_error() {
+    use pararoll_assess::pulp::Simd;
+    use pararoll_assess::{LaneObservation, LaneObserver};
+    struct PerLane;
+    impl LaneObserver for PerLane {
+        type Group<S: Simd> = ();
+        type Path = ();
+        fn start<S: Simd>(&self, _: S, _: &[usize]) {}
+        fn observe<S: Simd, const W: usize>(
+            &self,
+            _: S,
+            _: &mut (),
+            _: &LaneObservation<'_, S, W>,
+        ) {
+        }
+        fn finish<S: Simd>(&self, _: (), _: usize) -> Vec<()> {
+            vec![(); S::F64_LANES + 1]
+        }
+    }
+    let spec = RollEnsemble::p2(3, 1.0, 1);
+    let got = spec.run_with(&Realisations::All, &PerLane, &model(), &filter(), None);
+    assert!(matches!(got, Err(AssessError::Config(m)) if m.contains("one per live path")));
 }

@@ -43,20 +43,31 @@ fn a_free_pendulum_keeps_its_amplitude_and_records_its_start() {
 
 #[test]
 fn the_checks_come_before_any_work_and_name_the_key() {
-    let spec = SimulationSpec::from_toml_str(&free_pendulum("summary", 2)).unwrap();
-    let err = spec.run(None, None).unwrap_err().to_string();
+    let two = SimulationSpec::from_toml_str(&free_pendulum("summary", 2));
+    let err = two.unwrap_err().to_string();
     assert!(err.contains("realisations > 1"), "{err}");
+    let spec = SimulationSpec::from_toml_str(&free_pendulum("summary", 1)).unwrap();
     let shard = spec.run(Some((0, 2)), None).unwrap_err().to_string();
-    assert!(shard.contains("--shard"), "{shard}");
-    assert_eq!(spec.output, SimulationOutput::Summary);
+    assert!(shard.contains("a shard needs"), "{shard}");
+    assert_eq!(spec.output(), SimulationOutput::Summary);
+    // Deserialising checks too: no value of the type skips the checks.
+    let direct: Result<SimulationSpec, _> = toml::from_str(&free_pendulum("summary", 2));
+    assert!(direct.unwrap_err().to_string().contains("realisations > 1"));
     let bad = free_pendulum("csv", 1).replace("dt_s = 0.01", "dt_s = -1.0");
     assert!(matches!(
         SimulationSpec::from_toml_str(&bad),
         Err(AssessError::Integrate(_))
     ));
     let nan = free_pendulum("csv", 1).replace("h = 0.0", "h = nan");
-    assert!(SimulationSpec::from_toml_str(&nan).unwrap_err().to_string().contains("model.h"));
+    assert!(
+        SimulationSpec::from_toml_str(&nan)
+            .unwrap_err()
+            .to_string()
+            .contains("model.h")
+    );
     let rows = free_pendulum("csv", 1).replace("duration_s = 251.0", "duration_s = 2e5");
-    let err = SimulationSpec::from_toml_str(&rows).unwrap_err().to_string();
+    let err = SimulationSpec::from_toml_str(&rows)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("rows"), "{err}");
 }

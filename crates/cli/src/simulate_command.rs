@@ -51,8 +51,11 @@ impl SimulateCommand {
         let shard = self.shard.as_deref().map(parse_shard).transpose()?;
         let spec = SimulationSpec::from_toml_str(&text)
             .with_context(|| format!("{}: invalid simulation file", self.config.display()))?;
-        let bar = crate::progress::bar(spec.realisations, "realisations");
-        let tell = |done: usize, _: usize| bar.set_position(done as u64);
+        let bar = crate::progress::bar(spec.realisations(), "realisations");
+        let tell = |done: usize, total: usize| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        };
         let simulation = spec.run(shard, Some(&tell));
         bar.finish_and_clear();
         let simulation = simulation.map_err(|e| match e {
@@ -75,7 +78,7 @@ fn write_output(
     simulation: &Simulation,
 ) -> anyhow::Result<()> {
     let results = &simulation.realisations;
-    match cfg.output {
+    match cfg.output() {
         SimulationOutput::Csv => {
             writeln!(out, "realisation,t_s,{}", simulation.state_names.join(","))?;
             for r in results {
@@ -90,14 +93,14 @@ fn write_output(
                 Some((i, n)) => serde_json::json!({
                     "pararoll_partial": 1,
                     "config_fingerprint": config_fingerprint(text),
-                    "realisations_total": cfg.realisations,
+                    "realisations_total": cfg.realisations(),
                     "shard": i,
                     "shards": n,
-                    "threshold_deg": cfg.threshold_deg,
+                    "threshold_deg": cfg.threshold_deg(),
                     "realisations": results,
                 }),
                 None => serde_json::json!({
-                    "threshold_deg": cfg.threshold_deg,
+                    "threshold_deg": cfg.threshold_deg(),
                     "realisations": results,
                 }),
             };

@@ -37,13 +37,11 @@ impl HeelGrid {
     /// # Ok::<(), pararoll_hull::HullError>(())
     /// ```
     pub fn new(to_deg: f64, step_deg: f64) -> Result<Self, HullError> {
-        if !(to_deg.is_finite() && to_deg > 0.0 && to_deg <= MAX_GRID_HEEL_DEG) {
-            return Err(HullError::OutOfRange {
-                name: "to_deg",
-                value: to_deg,
-                allowed: "(0, 180] degrees",
-            });
-        }
+        let up_to_half_turn = (
+            std::ops::Bound::Excluded(0.0),
+            std::ops::Bound::Included(MAX_GRID_HEEL_DEG),
+        );
+        pararoll_numeric::in_range("to_deg", to_deg, up_to_half_turn, "(0, 180] degrees")?;
         // Heels are the intervals + 1 grid points, at most MAX_CURVE_POINTS.
         let max_intervals = (MAX_CURVE_POINTS - 1) as f64;
         let intervals = (to_deg / step_deg + 1e-9).floor();

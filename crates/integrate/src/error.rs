@@ -59,8 +59,3 @@ impl From<pararoll_numeric::OutOfRange> for IntegrateError {
         }
     }
 }
-
-/// A step, duration or tolerance: finite and > 0 ([`pararoll_numeric::positive`]).
-pub(crate) fn check_step(name: &'static str, value: f64) -> Result<f64, IntegrateError> {
-    Ok(pararoll_numeric::positive(name, value)?)
-}

@@ -71,7 +71,7 @@ impl<'a, S: ?Sized> Rk4Path<'a, S> {
     pub fn new(system: &'a S, dt_s: f64) -> Result<Self, IntegrateError> {
         Ok(Self {
             system,
-            dt_s: crate::error::check_step("dt_s", dt_s)?,
+            dt_s: pararoll_numeric::positive("dt_s", dt_s)?,
         })
     }
 }
@@ -141,8 +141,8 @@ impl TimeGrid {
     /// `duration_s` (finite, > 0), `observe_every` (≥ 1) or the step count (at most
     /// [`MAX_GRID_STEPS`]).
     pub fn new(duration_s: f64, dt_s: f64, observe_every: usize) -> Result<Self, IntegrateError> {
-        let duration_s = crate::error::check_step("duration_s", duration_s)?;
-        let dt_s = crate::error::check_step("dt_s", dt_s)?;
+        let duration_s = pararoll_numeric::positive("duration_s", duration_s)?;
+        let dt_s = pararoll_numeric::positive("dt_s", dt_s)?;
         if dt_s > duration_s {
             return Err(IntegrateError::OutOfRange {
                 name: "dt_s",
@@ -170,7 +170,7 @@ impl TimeGrid {
         dt_s: f64,
         observe_every: usize,
     ) -> Result<Self, IntegrateError> {
-        let dt_s = crate::error::check_step("dt_s", dt_s)?;
+        let dt_s = pararoll_numeric::positive("dt_s", dt_s)?;
         if observe_every == 0 {
             return Err(IntegrateError::OutOfRange {
                 name: "observe_every",

@@ -94,9 +94,10 @@ pub fn interpolate_held(x: &[f64], y: &[f64], v: f64) -> f64 {
 pub fn interpolate_uniform(table: &[f64], x0: f64, dx: f64, v: f64) -> f64 {
     let u = (v - x0) / dx;
     let i = u.floor();
-    // The last interval starts at len − 2; the comparison in f64 cannot overflow an index.
-    let last_start = table.len().saturating_sub(1) as f64;
-    if !(i >= 0.0 && i < last_start) {
+    // Intervals start at 0 … len − 2, so i < len − 1; the comparison in f64 cannot overflow
+    // an index.
+    let intervals = table.len().saturating_sub(1) as f64;
+    if !(i >= 0.0 && i < intervals) {
         return 0.0;
     }
     let (i, f) = (i as usize, u - i);
