@@ -591,7 +591,7 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
             let mut intact = true;
             self.step::<S, W>(simd, &mut rng, &mut x, l.burn_in_steps);
             let half = l.steps / 2;
-            let mut done = 0;
+            let (mut done, mut observation) = (0, 0);
             while done < l.steps {
                 // Steps up to the next observation or trace point, then those.
                 let mut run = (l.every - done % l.every).min(l.steps - done);
@@ -602,6 +602,7 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
                 done += run;
                 let phi = to_lanes::<S, W>(x[0]);
                 if done % l.every == 0 {
+                    observation += 1;
                     let t_s = (l.burn_in_steps + done) as f64 * l.dt;
                     let inside = phi[..live]
                         .iter()
@@ -614,7 +615,7 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
                             state: &state,
                             roll_rad: phi,
                             live,
-                            observation: done / l.every,
+                            observation,
                             t_s,
                             second_half: done > half,
                         };
