@@ -333,30 +333,13 @@ impl RollEnsemble {
         let indices = which.indices(self.realisations)?;
         let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
         let stationary = StationarySampler::new(filter)?;
-        let lockstep = Lockstep {
-            sde: &sde,
-            normal: Ziggurat::new(),
-            burn_in_steps: self.burn_in_steps(),
-            steps: self.steps(),
-            every: self.record_every,
-            trace_every: self.trace_every,
-            dt: self.dt_s,
-            sqrt_dt: SdeStepper::new(SdeScheme::EulerMaruyama, self.dt_s)?
-                .dt_s()
-                .sqrt(),
-        };
+        let lockstep = self.lockstep(&sde)?;
         let arch = self.simd.arch()?;
-        let omega0 = model.omega0();
         let group = |g: usize, _: &mut _| -> Vec<(O::Path, Option<f64>)> {
             let first = g * LANES;
             let live = (indices.len() - first).min(LANES);
-            // Lanes past the live ones repeat a live path; their results are dropped.
-            let index = |l: usize| indices[first + l % live];
-            let mut paths: [PathRng; LANES] =
-                std::array::from_fn(|l| PathRng::new(self.seed, index(l) as u64));
-            let starts: [[f64; ROLL_FILTER_STATES]; LANES] = std::array::from_fn(|l| {
-                self.start_state(&mut paths[l], &stationary, &lockstep.normal, omega0)
-            });
+            let mine = &indices[first..first + live];
+            let (paths, starts) = self.group_start(mine, &stationary, &lockstep.normal, model);
             arch.dispatch(LockstepPaths {
                 lockstep: lockstep.clone(),
                 observer,
@@ -407,6 +390,43 @@ impl RollEnsemble {
             Some((realisation, t_s)) => Err(AssessError::BlownUp { realisation, t_s }),
             None => Ok(folded),
         }
+    }
+
+    /// The shared set-up of a run of `sde`: the normals and the time grid.
+    fn lockstep<'s, 'm>(
+        &self,
+        sde: &'s RollFilterSde<'m, ROLL_FILTER_STATES>,
+    ) -> Result<Lockstep<'s, 'm>, AssessError> {
+        Ok(Lockstep {
+            sde,
+            normal: Ziggurat::new(),
+            burn_in_steps: self.burn_in_steps(),
+            steps: self.steps(),
+            every: self.record_every,
+            trace_every: self.trace_every,
+            dt: self.dt_s,
+            sqrt_dt: SdeStepper::new(SdeScheme::EulerMaruyama, self.dt_s)?
+                .dt_s()
+                .sqrt(),
+        })
+    }
+
+    /// The streams and start states of a group's [`LANES`] lanes, the group's realisations
+    /// `live` first (lanes past them repeat its paths; their results are dropped).
+    fn group_start(
+        &self,
+        live: &[usize],
+        stationary: &StationarySampler,
+        normal: &Ziggurat,
+        model: &RollModel,
+    ) -> ([PathRng; LANES], [[f64; ROLL_FILTER_STATES]; LANES]) {
+        let index = |l: usize| live[l % live.len()];
+        let mut paths: [PathRng; LANES] =
+            std::array::from_fn(|l| PathRng::new(self.seed, index(l) as u64));
+        let starts = std::array::from_fn(|l| {
+            self.start_state(&mut paths[l], stationary, normal, model.omega0())
+        });
+        (paths, starts)
     }
 
     /// The start of one path from its stream `rng`: the filter's (stationary or at rest), then

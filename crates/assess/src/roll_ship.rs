@@ -152,13 +152,18 @@ impl RollShip {
     /// # Errors
     /// [`AssessError::Ship`] for parameters the model rejects.
     pub fn roll_model(&self) -> Result<RollModel, AssessError> {
+        self.roll_model_of(GmVariation::Polynomial(self.rho.clone()))
+    }
+
+    /// The roll model of p2 eq 18 with this ship's damping, GM and γ, and `gm_variation`.
+    fn roll_model_of(&self, gm_variation: GmVariation) -> Result<RollModel, AssessError> {
         Ok(RollModel::new(
             self.beta1_per_s,
             self.beta3_s_per_rad2,
             self.omega0_rad_s(),
             self.gm_m,
             Restoring::OddPolynomial(self.gamma),
-            GmVariation::Polynomial(self.rho.clone()),
+            gm_variation,
         )?)
     }
 
@@ -183,17 +188,10 @@ impl RollShip {
             .into_iter()
             .map(|p| p.1)
             .collect();
-        Ok(RollModel::new(
-            self.beta1_per_s,
-            self.beta3_s_per_rad2,
-            self.omega0_rad_s(),
-            self.gm_m,
-            Restoring::OddPolynomial(self.gamma),
-            GmVariation::Table {
-                y_m: elevations_m.to_vec(),
-                delta_gm_m,
-            },
-        )?)
+        self.roll_model_of(GmVariation::Table {
+            y_m: elevations_m.to_vec(),
+            delta_gm_m,
+        })
     }
 
     /// The same model coupled with `filter` as the polynomial Itô system of p2 eq 20, for the

@@ -100,5 +100,5 @@ pub use unit_intervals::{
 };
 pub use validate::{
     OutOfRange, above, at_least, count_at_least, count_within, finite, in_range, non_negative,
-    positive,
+    open_probability, positive,
 };

@@ -123,6 +123,15 @@ pub fn in_range(
     accept(ok, value, name, value, allowed)
 }
 
+/// Accepts a probability strictly between 0 and 1, such as the confidence level of an interval.
+///
+/// # Errors
+/// [`OutOfRange`] naming `name`, allowed "(0, 1)".
+pub fn open_probability(name: &'static str, value: f64) -> Result<f64, OutOfRange> {
+    let ok = value.is_finite() && value > 0.0 && value < 1.0;
+    accept(ok, value, name, value, "(0, 1)")
+}
+
 /// Accepts a count of at least `minimum`; `allowed` says so in the caller's words.
 ///
 /// # Errors
@@ -154,6 +163,14 @@ pub fn count_within(
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn an_open_probability_excludes_its_ends() {
+        assert!(open_probability("c", 0.0).is_err() && open_probability("c", 1.0).is_err());
+        assert_eq!(open_probability("c", 0.95), Ok(0.95));
+        assert!(open_probability("c", f64::NAN).is_err());
+        assert_eq!(open_probability("c", 2.0).unwrap_err().allowed, "(0, 1)");
+    }
 
     #[test]
     fn the_edges_and_the_non_finite_values() {

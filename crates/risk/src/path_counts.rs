@@ -3,9 +3,7 @@
 //! are not Poisson, and even declustered counts can vary between paths more than a Poisson
 //! law allows. The paths are the independent units (docs/theory.md, "Rates that are true").
 
-use std::ops::Bound::Excluded;
-
-use pararoll_numeric::{above, in_range};
+use pararoll_numeric::above;
 
 use crate::RiskError;
 use crate::poisson::chi_squared_quantile;
@@ -104,12 +102,7 @@ pub(crate) fn garwood_rate_interval(
     exposure_h: f64,
     confidence: f64,
 ) -> Result<(f64, f64), RiskError> {
-    in_range(
-        "confidence",
-        confidence,
-        (Excluded(0.0), Excluded(1.0)),
-        "(0, 1)",
-    )?;
+    pararoll_numeric::open_probability("confidence", confidence)?;
     above("exposure_h", exposure_h, 0.0, "(0, inf) h")?;
     let alpha = 1.0 - confidence;
     let lower = if events > 0.0 {

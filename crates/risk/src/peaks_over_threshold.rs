@@ -36,8 +36,6 @@
 //! both do: the coverage is at least γ (conservative, like Bonferroni's α/2 each; 0.99 was
 //! measured at γ = 0.95 in 200 repetitions, against 0.955 for the S interval alone).
 
-use std::ops::Bound::Excluded;
-
 use pararoll_numeric::{above, at_least, bracketed_root, in_range, positive};
 use statrs::distribution::{ChiSquared, ContinuousCDF};
 
@@ -294,12 +292,7 @@ impl PeaksOverThreshold {
     /// # Errors
     /// [`RiskError::OutOfRange`] for a confidence outside (0, 1).
     pub fn cluster_rate_interval_per_h(&self, confidence: f64) -> Result<(f64, f64), RiskError> {
-        in_range(
-            "confidence",
-            confidence,
-            (Excluded(0.0), Excluded(1.0)),
-            "(0, 1)",
-        )?;
+        pararoll_numeric::open_probability("confidence", confidence)?;
         crate::path_counts::garwood_rate_interval(
             self.clusters as f64 / self.dispersion,
             self.observed_h / self.dispersion,
@@ -338,12 +331,7 @@ impl PeaksOverThreshold {
         confidence: f64,
     ) -> Result<(f64, f64), RiskError> {
         let y_c = self.excess_of(level_rad)?;
-        in_range(
-            "confidence",
-            confidence,
-            (Excluded(0.0), Excluded(1.0)),
-            "(0, 1)",
-        )?;
+        pararoll_numeric::open_probability("confidence", confidence)?;
         if y_c == 0.0 {
             return Ok((1.0, 1.0));
         }
@@ -379,12 +367,7 @@ impl PeaksOverThreshold {
     /// # Errors
     /// As [`Self::survival_interval`].
     pub fn rate_interval(&self, level_rad: f64, confidence: f64) -> Result<TailRate, RiskError> {
-        in_range(
-            "confidence",
-            confidence,
-            (Excluded(0.0), Excluded(1.0)),
-            "(0, 1)",
-        )?;
+        pararoll_numeric::open_probability("confidence", confidence)?;
         let each = confidence.sqrt();
         let survival = self.survival(level_rad)?;
         let (s_lo, s_hi) = self.survival_interval(level_rad, each)?;

@@ -1,7 +1,5 @@
 //! Exceedance risk of a Poisson process (p1 eq 1.31) and rates from censored waiting times.
 
-use std::ops::Bound::Excluded;
-
 use pararoll_numeric::{above, in_range, non_negative, positive};
 use statrs::distribution::{ChiSquared, ContinuousCDF, Normal};
 
@@ -100,12 +98,7 @@ impl RateEstimate {
     /// [`RiskError::OutOfRange`] for an exposure not > 0 or not finite, or a confidence
     /// outside (0, 1).
     pub fn from_counts(events: usize, exposure_h: f64, confidence: f64) -> Result<Self, RiskError> {
-        in_range(
-            "confidence",
-            confidence,
-            (Excluded(0.0), Excluded(1.0)),
-            "(0, 1)",
-        )?;
+        pararoll_numeric::open_probability("confidence", confidence)?;
         let exposure = above("total exposure_h", exposure_h, 0.0, "> 0")?;
         let alpha = 1.0 - confidence;
         let d = events as f64;
