@@ -13,7 +13,7 @@ use pararoll_ship::{
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::report::Report;
+use crate::report::{Report, Status};
 use pararoll_plot::{LineChart, Series};
 
 /// Damping ratio μ/ω0 of the stand-in.
@@ -94,7 +94,24 @@ pub fn resonant_roll(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         "deg",
         None,
         max_roll,
-    )
+    )?;
+    report.set_status(id, period_doubling_status(roll_period, roll_period_s / 2.0))
+}
+
+/// Fig 1.2's status from the physics its stand-in must show: parametric resonance is a roll at
+/// twice the GM variation's period (within 2 %); without it the stand-in reproduces nothing.
+fn period_doubling_status(roll_period_s: f64, gm_period_s: f64) -> Status {
+    let ratio = roll_period_s / gm_period_s;
+    let what = format!(
+        "p1 gives no parameters; C11 roll period with a chosen damping and a GM modulation above \
+         the Mathieu threshold 4μ/ω0; checked against the physics it stands in for: the measured \
+         roll period is {ratio:.3} times the GM period (period doubling: 2)"
+    );
+    if (ratio / 2.0 - 1.0).abs() <= 0.02 {
+        Status::StandIn(what)
+    } else {
+        Status::NotReproduced(what)
+    }
 }
 
 /// Fig 1.2's data and chart: roll (deg) and the GM variation scaled to the roll's size.
@@ -260,7 +277,24 @@ pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
         None,
         worst_drift,
     )?;
-    Ok(())
+    report.set_status(id, energy_exchange_status(max_roll_share, worst_drift))
+}
+
+/// §1.4's status from the physics its stand-in must show: at the 2:1 internal resonance most of
+/// the energy passes into roll (more than half at its peak), with the total conserved (drift
+/// below 1e-6) so that the exchange is not the integrator's.
+fn energy_exchange_status(max_roll_share: f64, drift: f64) -> Status {
+    let what = format!(
+        "p1 gives no parameters; a pendulum tuned to the 2:1 internal resonance; checked against \
+         the physics it stands in for: up to {:.0} % of the energy passes into roll, the total conserved \
+         to {drift:.1e}",
+        100.0 * max_roll_share
+    );
+    if max_roll_share > 0.5 && drift < 1e-6 {
+        Status::StandIn(what)
+    } else {
+        Status::NotReproduced(what)
+    }
 }
 
 /// The energy exchange's data and chart: heave, roll and pitch energy (J) against time.
