@@ -60,7 +60,7 @@ impl RollShip {
     ) -> PyResult<Self> {
         let gamma = floats_n::<5>(gamma, "gamma", "γ1, γ3, γ5, γ7, γ9")?;
         let rho = floats(rho, "rho", MAX_POINTS)?;
-        let inner = pararoll_assess::RollShip {
+        let inner = pararoll_assess::RollShipParams {
             lpp_m,
             gm_m,
             roll_period_s,
@@ -68,8 +68,9 @@ impl RollShip {
             beta3_s_per_rad2,
             gamma,
             rho,
-        };
-        inner.validate().map_err(value_error)?;
+        }
+        .check()
+        .map_err(value_error)?;
         Ok(Self { inner })
     }
 
@@ -123,43 +124,43 @@ impl RollShip {
     /// Length between perpendiculars, m.
     #[getter]
     fn lpp_m(&self) -> f64 {
-        self.inner.lpp_m
+        self.inner.lpp_m()
     }
 
     /// Calm-water metacentric height, m.
     #[getter]
     fn gm_m(&self) -> f64 {
-        self.inner.gm_m
+        self.inner.gm_m()
     }
 
     /// Natural roll period, s.
     #[getter]
     fn roll_period_s(&self) -> f64 {
-        self.inner.roll_period_s
+        self.inner.roll_period_s()
     }
 
     /// Linear roll damping β1, 1/s.
     #[getter]
     fn beta1_per_s(&self) -> f64 {
-        self.inner.beta1_per_s
+        self.inner.beta1_per_s()
     }
 
     /// Cubic roll damping β3, s/rad².
     #[getter]
     fn beta3_s_per_rad2(&self) -> f64 {
-        self.inner.beta3_s_per_rad2
+        self.inner.beta3_s_per_rad2()
     }
 
     /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad).
     #[getter]
     fn gamma(&self) -> Vec<f64> {
-        self.inner.gamma.to_vec()
+        self.inner.gamma().to_vec()
     }
 
     /// ρ1, ρ2, … of ΔGM, m per m^k.
     #[getter]
     fn rho(&self) -> Vec<f64> {
-        self.inner.rho.clone()
+        self.inner.rho().to_vec()
     }
 
     /// Natural roll frequency 2π/T, rad/s.
@@ -172,7 +173,13 @@ impl RollShip {
         let s = &self.inner;
         format!(
             "RollShip(lpp_m={}, gm_m={}, roll_period_s={}, beta1_per_s={}, beta3_s_per_rad2={}, gamma={:?}, rho={:?})",
-            s.lpp_m, s.gm_m, s.roll_period_s, s.beta1_per_s, s.beta3_s_per_rad2, s.gamma, s.rho
+            s.lpp_m(),
+            s.gm_m(),
+            s.roll_period_s(),
+            s.beta1_per_s(),
+            s.beta3_s_per_rad2(),
+            s.gamma(),
+            s.rho()
         )
     }
 }

@@ -4,7 +4,7 @@
 //! hull over 27 crest positions, and the closure steady state of order 3 from the consistent
 //! start.
 
-use pararoll_assess::RollShip;
+use pararoll_assess::{RollShip, RollShipParams};
 use pararoll_closure::SteadyStateOptions;
 use pararoll_filter::{FitOptions, fit_filter};
 use pararoll_hull::{DtcParticulars, HullMesh, RegularWave};
@@ -14,8 +14,8 @@ use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 use crate::best_of::best_of;
 
 /// The ship of the closure case (p2's damping, the polynomial example's γ and ρ).
-fn ship() -> RollShip {
-    RollShip {
+fn ship() -> anyhow::Result<RollShip> {
+    Ok(RollShipParams {
         lpp_m: 262.0,
         gm_m: 1.965,
         roll_period_s: 25.1,
@@ -24,6 +24,7 @@ fn ship() -> RollShip {
         gamma: [0.922, 2.717, -4.768, 2.326, -0.390],
         rho: vec![0.507, 0.037, -0.0095, -0.0031],
     }
+    .check()?)
 }
 
 /// (case name for the Python script, what it is, seconds in Rust: best of 5).
@@ -63,7 +64,7 @@ pub fn rust_cases() -> anyhow::Result<Vec<(&'static str, &'static str, f64)>> {
             .collect::<Result<Vec<f64>, _>>()
     });
 
-    let coefficients = ship().roll_filter_coefficients(&filter);
+    let coefficients = ship()?.roll_filter_coefficients(&filter);
     let closure = best_of(5, || {
         coefficients.consistent_steady_state(
             3,

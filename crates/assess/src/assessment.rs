@@ -160,7 +160,7 @@ impl Assessment {
     fn prepare(&self, state: &SeaStateSpec, ship: &RollShip) -> Result<Prepared, AssessError> {
         let a = &self.analysis;
         let spectrum =
-            state.encountered_spectrum(ship.lpp_m, self.ship.speed_m_s, self.ship.heading_deg)?;
+            state.encountered_spectrum(ship.lpp_m(), self.ship.speed_m_s, self.ship.heading_deg)?;
         let fit = fit_filter(&spectrum, FitOptions::new(FILTER_ORDER)).map_err(|e| {
             let following = self.ship.heading_deg.to_radians().cos() > 0.0;
             if following && self.ship.speed_m_s > 0.0 {

@@ -97,11 +97,11 @@ impl ShipSummary {
     pub(crate) fn of(ship: &crate::RollShip) -> Self {
         Self {
             restoring_from: String::new(),
-            lpp_m: ship.lpp_m,
-            gm_m: ship.gm_m,
+            lpp_m: ship.lpp_m(),
+            gm_m: ship.gm_m(),
             kg_m: None,
-            gamma: ship.gamma,
-            rho: ship.rho.clone(),
+            gamma: ship.gamma(),
+            rho: ship.rho().to_vec(),
             omega0_rad_s: ship.omega0_rad_s(),
         }
     }

@@ -13,8 +13,9 @@
 //!   Poisson rates (p1 eq 1.31); over the sea states the operational rate and risk. The crate
 //!   opens no file: the hull file a spec names is read by the shell into [`ResolvedInputs`]
 //!   ([`ResolvedInputs::read_with`] takes the shell's reader).
-//! - [`RollShip`]: what the roll model of p2 eqs 18–21 needs of a ship, and the one place that
-//!   turns it into the path model ([`RollShip::roll_model`]) and the polynomial SDE
+//! - [`RollShip`]: what the roll model of p2 eqs 18–21 needs of a ship, checked once from
+//!   [`RollShipParams`] (an invalid ship cannot exist), and the one place that turns it into
+//!   the path model ([`RollShip::roll_model`]) and the polynomial SDE
 //!   ([`RollShip::roll_filter_coefficients`]); [`ShipSpec::roll_ship`] makes it from a hull,
 //!   tables or polynomials.
 //! - [`RollEnsemble`]: the Monte Carlo of the roll + filter system in SIMD lanes, streaming
@@ -48,11 +49,12 @@
 //!   state ([`ThresholdMapSpec`] → [`ThresholdCell`]s).
 //!
 //! ```
-//! use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
-//! let ship = RollShip {
+//! use pararoll_assess::{RollShipParams, ThresholdMapSpec, threshold_map};
+//! let ship = RollShipParams {
 //!     lpp_m: 262.0, gm_m: 1.965, roll_period_s: 25.1, beta1_per_s: 3.64e-3, beta3_s_per_rad2: 4.25,
 //!     gamma: [1.0, 0.961, -1.625, 0.367, 0.0202], rho: vec![0.610, 0.031, -0.0030, -0.00013],
-//! };
+//! }
+//! .check()?;
 //! let spec = ThresholdMapSpec { closure_order: 2, ..ThresholdMapSpec::new(ship, vec![10.0], vec![0.0]) };
 //! let cells = threshold_map(&spec, None)?;
 //! assert!(cells[0].hs_threshold_m.unwrap() > 0.5);
@@ -103,7 +105,7 @@ pub use roll_ensemble::{
 };
 pub use roll_ensemble_result::{RollEnsembleResult, RollPath, RollPathObservers};
 pub use roll_histogram::{RollHistogram, RollHistogramObserver};
-pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip};
+pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip, RollShipParams};
 pub use roll_trace_observer::RollTraceObserver;
 pub use ship_restoring::RestoringProvenance;
 pub use simulation::{SimulatedRealisation, Simulation};

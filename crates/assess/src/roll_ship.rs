@@ -14,33 +14,68 @@ pub const FILTER_ORDER: usize = 6;
 /// states.
 pub const ROLL_FILTER_STATES: usize = 2 + FILTER_ORDER;
 
-/// A ship as the roll model sees it: length for Grim's effective wave and the Froude number,
-/// calm-water GM, roll period, damping (p2 eq 18), and the restoring polynomials γ (GZ/GM,
-/// p2 eq 18) and ρ (ΔGM against the effective elevation amidships, eq 19).
+/// The parameters of a [`RollShip`], unchecked: fill the fields, then [`RollShipParams::check`]
+/// them once into a ship (or edit a ship's [`RollShip::params`] and check again).
+///
+/// ```
+/// use pararoll_assess::{AssessError, RollShipParams};
+/// let params = RollShipParams {
+///     lpp_m: 262.0,
+///     gm_m: 1.965,
+///     roll_period_s: 25.1,
+///     beta1_per_s: 3.64e-3,
+///     beta3_s_per_rad2: 4.25,
+///     gamma: [1.0, 0.961, -1.625, 0.367, 0.0202],
+///     rho: vec![0.610, 0.031, -0.0030, -0.00013],
+/// };
+/// let ship = params.clone().check()?;
+/// assert_eq!(ship.gm_m(), 1.965);
+/// // A GM of zero is no ship: the error names the field.
+/// let upright = RollShipParams { gm_m: 0.0, ..params };
+/// assert!(matches!(upright.check(), Err(AssessError::OutOfRange { name: "gm_m", .. })));
+/// # Ok::<(), AssessError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
-pub struct RollShip {
-    /// Length between perpendiculars, m.
+pub struct RollShipParams {
+    /// Length between perpendiculars, m: (0, 1000].
     pub lpp_m: f64,
-    /// Calm-water metacentric height, m.
+    /// Calm-water metacentric height, m: (0, 100].
     pub gm_m: f64,
-    /// Natural roll period, s (ω0 = 2π/T).
+    /// Natural roll period, s (ω0 = 2π/T): (0, 600].
     pub roll_period_s: f64,
-    /// Linear roll damping β1, 1/s.
+    /// Linear roll damping β1, 1/s (p2 eq 18): ≥ 0, finite.
     pub beta1_per_s: f64,
-    /// Cubic roll damping β3, s/rad².
+    /// Cubic roll damping β3, s/rad² (p2 eq 18): ≥ 0, finite.
     pub beta3_s_per_rad2: f64,
-    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad).
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad, p2 eq 18): finite.
     pub gamma: [f64; 5],
-    /// ρ1…ρN of ΔGM (m) in the effective elevation (m, trough positive).
+    /// ρ1…ρN of ΔGM (m) in the effective elevation (m, trough positive, p2 eq 19): at least
+    /// one, finite.
     pub rho: Vec<f64>,
 }
 
-impl RollShip {
-    /// Checks every field.
+impl RollShipParams {
+    /// The ship of these parameters, once every field is checked: Lpp, GM and the roll period
+    /// positive, finite and at most 1000 m, 100 m and 600 s; β1 and β3 ≥ 0 and finite; γ and ρ
+    /// finite, with at least one ρ.
     ///
     /// # Errors
-    /// [`AssessError::OutOfRange`] naming the field.
-    pub fn validate(&self) -> Result<(), AssessError> {
+    /// [`AssessError::OutOfRange`] naming the field (`lpp_m`, `gm_m`, `roll_period_s`,
+    /// `beta1_per_s`, `beta3_s_per_rad2`, `gamma/rho`, `rho`) and its range.
+    pub fn check(self) -> Result<RollShip, AssessError> {
+        self.check_ranges()?;
+        Ok(RollShip {
+            lpp_m: self.lpp_m,
+            gm_m: self.gm_m,
+            roll_period_s: self.roll_period_s,
+            beta1_per_s: self.beta1_per_s,
+            beta3_s_per_rad2: self.beta3_s_per_rad2,
+            gamma: self.gamma,
+            rho: self.rho,
+        })
+    }
+
+    fn check_ranges(&self) -> Result<(), AssessError> {
         let positive = |name, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(())
@@ -105,6 +140,103 @@ impl RollShip {
     }
 }
 
+/// A ship as the roll model sees it: length for Grim's effective wave and the Froude number,
+/// calm-water GM, roll period, damping (p2 eq 18), and the restoring polynomials γ (GZ/GM,
+/// p2 eq 18) and ρ (ΔGM against the effective elevation amidships, eq 19).
+///
+/// Always valid: made only by [`RollShipParams::check`] (or [`RollShip::new`]) and
+/// [`RollShip::from_loaded_hull`], read through getters. A ship cannot be written as a literal
+/// nor have a field changed in place:
+///
+/// ```compile_fail,E0451
+/// let _ship = pararoll_assess::RollShip {
+///     lpp_m: 262.0,
+///     gm_m: -1.0,
+///     roll_period_s: 25.1,
+///     beta1_per_s: 3.64e-3,
+///     beta3_s_per_rad2: 4.25,
+///     gamma: [1.0, 0.0, 0.0, 0.0, 0.0],
+///     rho: vec![0.6],
+/// };
+/// ```
+///
+/// ```compile_fail,E0616
+/// # #[allow(dead_code)]
+/// fn edit(ship: &mut pararoll_assess::RollShip) {
+///     ship.gm_m = -1.0;
+/// }
+/// ```
+///
+/// To change a field, edit [`RollShip::params`] and check again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollShip {
+    lpp_m: f64,
+    gm_m: f64,
+    roll_period_s: f64,
+    beta1_per_s: f64,
+    beta3_s_per_rad2: f64,
+    gamma: [f64; 5],
+    rho: Vec<f64>,
+}
+
+impl RollShip {
+    /// The ship of `params`, checked: the same as [`RollShipParams::check`].
+    ///
+    /// # Errors
+    /// [`AssessError::OutOfRange`] naming the field, as [`RollShipParams::check`].
+    pub fn new(params: RollShipParams) -> Result<Self, AssessError> {
+        params.check()
+    }
+
+    /// This ship's parameters, to edit and [`RollShipParams::check`] again.
+    pub fn params(&self) -> RollShipParams {
+        RollShipParams {
+            lpp_m: self.lpp_m,
+            gm_m: self.gm_m,
+            roll_period_s: self.roll_period_s,
+            beta1_per_s: self.beta1_per_s,
+            beta3_s_per_rad2: self.beta3_s_per_rad2,
+            gamma: self.gamma,
+            rho: self.rho.clone(),
+        }
+    }
+
+    /// Length between perpendiculars, m.
+    pub fn lpp_m(&self) -> f64 {
+        self.lpp_m
+    }
+
+    /// Calm-water metacentric height, m.
+    pub fn gm_m(&self) -> f64 {
+        self.gm_m
+    }
+
+    /// Natural roll period, s (ω0 = 2π/T, [`RollShip::omega0_rad_s`]).
+    pub fn roll_period_s(&self) -> f64 {
+        self.roll_period_s
+    }
+
+    /// Linear roll damping β1, 1/s (p2 eq 18).
+    pub fn beta1_per_s(&self) -> f64 {
+        self.beta1_per_s
+    }
+
+    /// Cubic roll damping β3, s/rad² (p2 eq 18).
+    pub fn beta3_s_per_rad2(&self) -> f64 {
+        self.beta3_s_per_rad2
+    }
+
+    /// γ1, γ3, γ5, γ7, γ9 of GZ/GM (φ in rad, p2 eq 18).
+    pub fn gamma(&self) -> [f64; 5] {
+        self.gamma
+    }
+
+    /// ρ1…ρN of ΔGM (m) in the effective elevation (m, trough positive, p2 eq 19).
+    pub fn rho(&self) -> &[f64] {
+        &self.rho
+    }
+}
+
 impl RollShip {
     /// The ship of a loaded hull: its Lpp and calm-water GM, and γ and ρ fitted to its calm GZ
     /// curve and its ΔGM curve sampled as p2 does ([`RestoringSampling::p2`], ρ with
@@ -114,7 +246,7 @@ impl RollShip {
     /// # Errors
     /// [`AssessError::Hull`] for a GM not > 0 (an upright ship, checked before any sampling),
     /// a `rho_order` outside 1..=12 or a failed fit; [`AssessError::OutOfRange`] naming the
-    /// field for a roll period or damping out of [`RollShip::validate`]'s ranges.
+    /// field for a roll period or damping out of [`RollShipParams::check`]'s ranges.
     pub fn from_loaded_hull<H: Hydrostatics>(
         hull: &LoadedHull<H>,
         rho_order: usize,
@@ -128,7 +260,7 @@ impl RollShip {
             ..RestoringSampling::p2(lpp_m)
         };
         let fit = hull.restoring_fit(&sampling)?;
-        let ship = Self {
+        RollShipParams {
             lpp_m,
             gm_m: fit.gm_m,
             roll_period_s,
@@ -136,9 +268,8 @@ impl RollShip {
             beta3_s_per_rad2,
             gamma: fit.gamma(),
             rho: fit.rho_fit.coefficients,
-        };
-        ship.validate()?;
-        Ok(ship)
+        }
+        .check()
     }
 
     /// Natural roll frequency ω0 = 2π/T, rad/s.
@@ -232,8 +363,8 @@ mod tests {
         LoadedHull::with_gm(hull, perpendiculars, 6.0, 2.0, 1025.0).unwrap()
     }
 
-    fn ship() -> RollShip {
-        RollShip {
+    fn params() -> RollShipParams {
+        RollShipParams {
             lpp_m: 100.0,
             gm_m: 2.0,
             roll_period_s: 15.0,
@@ -242,6 +373,10 @@ mod tests {
             gamma: [1.0, -0.2, 0.0, 0.0, 0.0],
             rho: vec![0.1],
         }
+    }
+
+    fn ship() -> RollShip {
+        params().check().unwrap()
     }
 
     #[test]
@@ -265,5 +400,86 @@ mod tests {
             ship().roll_model_with_hull_gm(&hull, &[0.0, 10.0]),
             Err(AssessError::Hull(_))
         ));
+    }
+
+    /// A change to valid parameters.
+    type Edit = fn(&mut RollShipParams);
+
+    /// Every field out of its range is an [`AssessError::OutOfRange`] naming it, with the
+    /// value and the range; a valid ship's parameters check back into the same ship.
+    #[test]
+    fn invalid_params_are_the_typed_error_naming_the_field() {
+        let out_of_range = |edit: Edit| {
+            let mut p = params();
+            edit(&mut p);
+            match p.check() {
+                Err(AssessError::OutOfRange {
+                    name,
+                    value,
+                    allowed,
+                }) => (name, value, allowed),
+                other => panic!("expected OutOfRange, got {other:?}"),
+            }
+        };
+        let cases: [(Edit, &str, &str); 10] = [
+            (|p| p.lpp_m = 0.0, "lpp_m", "(0, inf), finite"),
+            (|p| p.lpp_m = 1001.0, "lpp_m", "(0, 1000] m"),
+            (|p| p.gm_m = -1.0, "gm_m", "(0, inf), finite"),
+            (|p| p.gm_m = 101.0, "gm_m", "(0, 100] m"),
+            (
+                |p| p.roll_period_s = f64::NAN,
+                "roll_period_s",
+                "(0, inf), finite",
+            ),
+            (
+                |p| p.roll_period_s = 1e308,
+                "roll_period_s",
+                "(0, 600] s (ships roll in 5–60 s)",
+            ),
+            (|p| p.beta1_per_s = -1e-3, "beta1_per_s", "[0, inf), finite"),
+            (
+                |p| p.beta3_s_per_rad2 = f64::INFINITY,
+                "beta3_s_per_rad2",
+                "[0, inf), finite",
+            ),
+            (
+                |p| p.gamma[2] = f64::NAN,
+                "gamma/rho",
+                "finite coefficients",
+            ),
+            (|p| p.rho.clear(), "rho", "at least one coefficient"),
+        ];
+        for (edit, name, allowed) in cases {
+            let got = out_of_range(edit);
+            assert_eq!((got.0, got.2), (name, allowed));
+        }
+        assert_eq!(out_of_range(|p| p.gm_m = -1.0).1, -1.0);
+        assert_eq!(out_of_range(|p| p.rho.push(f64::INFINITY)).0, "gamma/rho");
+        let ship = ship();
+        assert_eq!(ship.params(), params());
+        assert_eq!(RollShip::new(ship.params()).unwrap(), ship);
+        assert_eq!(
+            (ship.lpp_m(), ship.gm_m(), ship.roll_period_s()),
+            (100.0, 2.0, 15.0)
+        );
+        assert_eq!((ship.beta1_per_s(), ship.beta3_s_per_rad2()), (0.01, 0.1));
+        assert_eq!(ship.gamma(), [1.0, -0.2, 0.0, 0.0, 0.0]);
+        assert_eq!(ship.rho(), &[0.1]);
+    }
+
+    /// The hull's ship goes through the same check: a roll period out of range is refused.
+    #[test]
+    fn the_hulls_ship_is_checked() {
+        let hull = flared_hull();
+        assert!(matches!(
+            RollShip::from_loaded_hull(&hull, 4, 0.0, 0.01, 0.1),
+            Err(AssessError::OutOfRange {
+                name: "roll_period_s",
+                ..
+            })
+        ));
+        let ship = RollShip::from_loaded_hull(&hull, 4, 15.0, 0.01, 0.1).unwrap();
+        assert_eq!(ship.lpp_m(), 100.0);
+        assert_eq!(ship.rho().len(), 4);
     }
 }

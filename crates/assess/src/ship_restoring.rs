@@ -11,7 +11,7 @@ use pararoll_hull::{
 use serde::Serialize;
 
 use crate::spec::{MeshScale, ShipSpec};
-use crate::{AssessError, ResolvedInputs, RollShip};
+use crate::{AssessError, ResolvedInputs, RollShip, RollShipParams};
 
 /// Highest power of the ΔGM polynomial ρ (p2 eq 19).
 const RHO_ORDER: usize = 12;
@@ -198,7 +198,7 @@ impl ShipSpec {
         } else {
             self.without_hull()?
         };
-        let ship = RollShip {
+        let ship = RollShipParams {
             lpp_m: self.lpp_m.unwrap_or(f64::NAN),
             gm_m: gm,
             roll_period_s: self.roll_period_s,
@@ -206,8 +206,9 @@ impl ShipSpec {
             beta3_s_per_rad2: self.beta3,
             gamma,
             rho,
-        };
-        ship.validate().map_err(at("ship"))?;
+        }
+        .check()
+        .map_err(at("ship"))?;
         Ok((ship, provenance))
     }
 

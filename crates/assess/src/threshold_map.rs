@@ -98,14 +98,13 @@ pub fn estimated_cell_seconds(order: usize) -> f64 {
 /// [`ThresholdCell::failure`] set, never as an error of the whole map.
 ///
 /// # Errors
-/// [`AssessError::OutOfRange`] for an empty or invalid grid, a closure order outside 2..=4 or a
-/// bad ship; [`AssessError::TooMuchWork`] when the cells' [`estimated_cell_seconds`] exceed
-/// [`MAX_MAP_ESTIMATED_S`], before any work.
+/// [`AssessError::OutOfRange`] for an empty or invalid grid or a closure order outside 2..=4
+/// (the ship is valid by construction); [`AssessError::TooMuchWork`] when the cells'
+/// [`estimated_cell_seconds`] exceed [`MAX_MAP_ESTIMATED_S`], before any work.
 pub fn threshold_map(
     spec: &ThresholdMapSpec,
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
 ) -> Result<Vec<ThresholdCell>, AssessError> {
-    spec.ship.validate()?;
     if spec.t01_s.is_empty() || spec.t01_s.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
         return Err(AssessError::OutOfRange {
             name: "t01_s",
@@ -179,17 +178,17 @@ pub fn threshold_map(
 fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCell, AssessError> {
     let s = &spec.ship;
     let sea = Ittc::new(1.0, t01_s)?;
-    let effective = GrimEffectiveWave::new(sea, s.lpp_m, spec.heading_rad)?;
-    let speed = pararoll_spectra::speed_from_froude_m_s(froude, s.lpp_m);
+    let effective = GrimEffectiveWave::new(sea, s.lpp_m(), spec.heading_rad)?;
+    let speed = pararoll_spectra::speed_from_froude_m_s(froude, s.lpp_m());
     let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
     let fit = fit_filter(&encounter, FitOptions::new(FILTER_ORDER))?;
     let coefficients = RollFilterCoefficients {
-        beta1: s.beta1_per_s,
-        beta3: s.beta3_s_per_rad2,
-        omega0: std::f64::consts::TAU / s.roll_period_s,
-        gm_m: s.gm_m,
-        gamma: s.gamma,
-        rho: s.rho.clone(),
+        beta1: s.beta1_per_s(),
+        beta3: s.beta3_s_per_rad2(),
+        omega0: std::f64::consts::TAU / s.roll_period_s(),
+        gm_m: s.gm_m(),
+        gamma: s.gamma(),
+        rho: s.rho().to_vec(),
         alpha: fit.filter.alpha().to_vec(),
         k: fit.filter.k(),
     };

@@ -79,7 +79,7 @@ fn the_shipped_mesh_example_still_reads_and_loads() {
     let a = Assessment::from_toml_str(&text).unwrap();
     let (ship, provenance) = a.ship.roll_ship(&files(&a)).unwrap();
     assert_eq!(provenance.source, "mesh");
-    assert!((ship.gm_m - 1.965).abs() < 1e-9, "{}", ship.gm_m);
+    assert!((ship.gm_m() - 1.965).abs() < 1e-9, "{}", ship.gm_m());
 }
 
 /// The files the spec names, read from the examples folder.

@@ -1,6 +1,6 @@
 //! The threshold map on the shared roll system (the DTC's lines at the C11's dimensions).
 
-use pararoll_assess::{RollShip, ThresholdMapSpec, threshold_map};
+use pararoll_assess::{RollShip, RollShipParams, ThresholdMapSpec, threshold_map};
 
 /// The shipped examples/moments_roll_c11_class.toml, as the roll model sees the ship.
 fn ship() -> RollShip {
@@ -15,7 +15,7 @@ fn ship() -> RollShip {
     let c = toml::from_str::<File>(&std::fs::read_to_string(path).unwrap())
         .unwrap()
         .roll_filter;
-    RollShip {
+    RollShipParams {
         lpp_m: 262.0,
         gm_m: c.gm_m,
         roll_period_s: std::f64::consts::TAU / c.omega0,
@@ -24,6 +24,8 @@ fn ship() -> RollShip {
         gamma: c.gamma,
         rho: c.rho,
     }
+    .check()
+    .unwrap()
 }
 
 /// The threshold is lowest where the effective wave has its energy at twice the roll

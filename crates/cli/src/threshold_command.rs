@@ -45,7 +45,7 @@ impl ThresholdCommand {
         let files =
             pararoll_assess::ResolvedInputs::read_with(&cfg.ship, base, |p| std::fs::read(p))?;
         let (ship, provenance) = cfg.ship.roll_ship(&files)?;
-        let lpp_m = ship.lpp_m;
+        let lpp_m = ship.lpp_m();
         let spec = ThresholdMapSpec {
             closure_order: self.closure,
             hs_max_m: self.hs_max_m,

@@ -24,13 +24,13 @@ pub(crate) fn ship_toml(ctx: &Context) -> anyhow::Result<String> {
     };
     Ok(format!(
         "[ship]\nlpp_m = {:?}\ngm_m = {:?}\ngamma = [{}]\nrho = [{}]\nroll_period_s = {:?}\nbeta1 = {:?}\nbeta3 = {:?}\n",
-        s.lpp_m,
-        s.gm_m,
-        list(&s.gamma),
-        list(&s.rho),
-        s.roll_period_s,
-        s.beta1_per_s,
-        s.beta3_s_per_rad2
+        s.lpp_m(),
+        s.gm_m(),
+        list(&s.gamma()),
+        list(s.rho()),
+        s.roll_period_s(),
+        s.beta1_per_s(),
+        s.beta3_s_per_rad2()
     ))
 }
 

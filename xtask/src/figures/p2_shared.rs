@@ -89,7 +89,7 @@ pub fn p2_restoring(ctx: &Context) -> anyhow::Result<&P2Restoring> {
 /// and the method map.
 pub fn c11_roll_ship(ctx: &Context) -> anyhow::Result<pararoll_assess::RollShip> {
     let r = p2_restoring(ctx)?;
-    Ok(pararoll_assess::RollShip {
+    Ok(pararoll_assess::RollShipParams {
         lpp_m: r.ship.perpendiculars().lpp_m(),
         gm_m: r.ship.particulars().gm_m,
         roll_period_s: ctx.p2.roll_period_s,
@@ -97,7 +97,8 @@ pub fn c11_roll_ship(ctx: &Context) -> anyhow::Result<pararoll_assess::RollShip>
         beta3_s_per_rad2: ctx.p2.damping_fn0.beta3_s_per_rad2,
         gamma: std::array::from_fn(|i| r.gz_fit.coefficients[i]),
         rho: r.dgm_fit.coefficients.clone(),
-    })
+    }
+    .check()?)
 }
 
 /// Record length, s (p2 §4.2).

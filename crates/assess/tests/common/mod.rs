@@ -2,12 +2,12 @@
 //! coefficients pararoll fits to the C11-class hull, examples/assess_scatter_polynomials.toml)
 //! and p2's Table 1 filter.
 
-use pararoll_assess::{RollShip, TimeScales};
+use pararoll_assess::{RollShip, RollShipParams, TimeScales};
 use pararoll_filter::LinearFilter;
 
 /// The C11-class polynomial ship: 262 m, GM 1.965 m, T = 25.1 s, p2's damping at Fn = 0.
 pub fn c11_polynomial_ship() -> RollShip {
-    RollShip {
+    RollShipParams {
         lpp_m: 262.0,
         gm_m: 1.965,
         roll_period_s: 25.1,
@@ -16,6 +16,8 @@ pub fn c11_polynomial_ship() -> RollShip {
         gamma: [1.0, 0.961, -1.625, 0.367, 0.0202],
         rho: vec![0.610, 0.031, -0.0030, -0.00013],
     }
+    .check()
+    .unwrap()
 }
 
 /// p2's Table 1 filter at H1/3 = `hs_m` (the gain goes as H1/3; p2's is for 5 m).
