@@ -295,14 +295,7 @@ impl SimulationSpec {
     /// What the model allows: more than one realisation only with a random excitation, and
     /// that filter of p2's order.
     fn check_model(&self) -> Result<(), AssessError> {
-        let filter = match &self.model {
-            ModelSpec::Roll(t) => match &t.keys.excitation {
-                ExcitationSpec::Filter(filter) => Some(filter),
-                ExcitationSpec::Regular { .. } => None,
-            },
-            _ => None,
-        };
-        match filter {
+        match self.filter_excitation() {
             None if self.realisations > 1 => Err(config(
                 "realisations > 1 needs a random excitation (model.excitation.kind = \"filter\")"
                     .into(),
@@ -319,11 +312,19 @@ impl SimulationSpec {
     /// Whether the simulation is an ensemble that can run in shards: summary output of a roll
     /// model with a filter excitation.
     pub fn shardable(&self) -> bool {
-        let ensemble = matches!(
-            &self.model,
-            ModelSpec::Roll(t) if matches!(t.keys.excitation, ExcitationSpec::Filter(_))
-        );
-        ensemble && self.output == SimulationOutput::Summary
+        self.filter_excitation().is_some() && self.output == SimulationOutput::Summary
+    }
+
+    /// The filter driving a roll model (the ensemble's random excitation), if the model has
+    /// one.
+    fn filter_excitation(&self) -> Option<&LinearFilter> {
+        match &self.model {
+            ModelSpec::Roll(t) => match &t.keys.excitation {
+                ExcitationSpec::Filter(filter) => Some(filter),
+                ExcitationSpec::Regular { .. } => None,
+            },
+            _ => None,
+        }
     }
 }
 

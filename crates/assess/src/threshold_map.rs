@@ -4,7 +4,6 @@
 use rayon::prelude::*;
 
 use pararoll_filter::{FitOptions, fit_filter};
-use pararoll_ship::RollFilterCoefficients;
 use pararoll_spectra::{EncounterSpectrum, GrimEffectiveWave, Ittc};
 
 use crate::{AssessError, FILTER_ORDER, RollShip};
@@ -182,16 +181,7 @@ fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCel
     let speed = pararoll_spectra::speed_from_froude_m_s(froude, s.lpp_m());
     let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
     let fit = fit_filter(&encounter, FitOptions::new(FILTER_ORDER))?;
-    let coefficients = RollFilterCoefficients {
-        beta1: s.beta1_per_s(),
-        beta3: s.beta3_s_per_rad2(),
-        omega0: std::f64::consts::TAU / s.roll_period_s(),
-        gm_m: s.gm_m(),
-        gamma: s.gamma(),
-        rho: s.rho().to_vec(),
-        alpha: fit.filter.alpha().to_vec(),
-        k: fit.filter.k(),
-    };
+    let coefficients = s.roll_filter_coefficients(&fit.filter);
     let scale = coefficients.upright_threshold_scale(spec.closure_order, 0.02, spec.hs_max_m)?;
     Ok(ThresholdCell {
         t01_s,

@@ -38,13 +38,8 @@ impl GmWaveSampling {
     /// assert!(GmWaveSampling::new(4.0, None, 0).is_err());
     /// ```
     pub fn new(height_m: f64, length_m: Option<f64>, order: usize) -> Result<Self, HullError> {
-        if !(1..=MAX_FIT_TERMS).contains(&order) {
-            return Err(HullError::OutOfRange {
-                name: "order",
-                value: order as f64,
-                allowed: "1 to 24 (the highest power of the ΔGM polynomial)",
-            });
-        }
+        let allowed = "1 to 24 (the highest power of the ΔGM polynomial)";
+        pararoll_numeric::count_within("order", order, 1..=MAX_FIT_TERMS, allowed)?;
         let height_m = positive("height_m", height_m)?;
         if let Some(length_m) = length_m {
             RegularWave::new(positive("length_m", length_m)?, height_m, 0.0)?;
