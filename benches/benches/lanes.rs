@@ -5,7 +5,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use pararoll_assess::{RollEnsemble, SimdLevel};
+use pararoll_assess::{RollEnsembleParams, SimdLevel};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{LaneRng, PathRng, Ziggurat};
 use pararoll_ship::{RollFilterSde, RollModel};
@@ -102,11 +102,13 @@ fn roll_ensemble(c: &mut Criterion) {
         .build()
         .unwrap();
     for level in levels() {
-        let spec = RollEnsemble {
+        let spec = RollEnsembleParams {
             thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
             simd: level,
-            ..RollEnsemble::p2(8, 60.0, 1)
-        };
+            ..RollEnsembleParams::p2(8, 60.0, 1)
+        }
+        .check()
+        .unwrap();
         group.bench_function(format!("threads=1/{}", level.name()), |b| {
             b.iter(|| pool.install(|| spec.run(&model, &filter, None).unwrap()))
         });

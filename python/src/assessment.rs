@@ -181,7 +181,8 @@ fn offset_of(text: &str, line: usize, column: usize) -> usize {
 fn from_dict(config: &Bound<'_, PyDict>) -> PyResult<Assessment> {
     let value = to_json(config.as_any(), "", 0)?;
     let text = serde_json::to_string(&value).map_err(value_error)?;
-    let spec: Assessment = serde_json::from_str(&text).map_err(|e| {
+    let mut deserializer = serde_json::Deserializer::from_str(&text);
+    let checked = Assessment::from_deserializer(&mut deserializer).map_err(|e| {
         let path = key_path_at(&text, offset_of(&text, e.line(), e.column()));
         let full = e.to_string();
         let message = full
@@ -194,8 +195,7 @@ fn from_dict(config: &Bound<'_, PyDict>) -> PyResult<Assessment> {
         };
         value_error(format!("invalid assessment: {at}: {message}"))
     })?;
-    spec.validate().map_err(assess_error)?;
-    Ok(spec)
+    checked.map_err(assess_error)
 }
 
 /// Runs an assessment: sea states or a scatter diagram, filter fits, closure and Monte Carlo
@@ -236,7 +236,7 @@ pub fn assess<'py>(
     };
     let result = py
         .detach(move || {
-            let files = ResolvedInputs::read_with(&spec.ship, &base_dir, |p| std::fs::read(p))?;
+            let files = ResolvedInputs::read_with(spec.ship(), &base_dir, |p| std::fs::read(p))?;
             spec.run(&files, None)
         })
         .map_err(assess_error)?;

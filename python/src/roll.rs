@@ -4,7 +4,7 @@
 //! closure (closure crate, eqs 13–24).
 
 use numpy::PyArray1;
-use pararoll_assess::RollEnsemble;
+use pararoll_assess::RollEnsembleParams;
 use pararoll_closure::{SteadySource, SteadyStateOptions, moment_name};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -251,7 +251,7 @@ pub fn roll_ensemble<'py>(
         Some(t) => floats(t, "thresholds_deg", MAX_THRESHOLDS)?,
         None => Vec::new(),
     };
-    let ensemble = RollEnsemble {
+    let ensemble = RollEnsembleParams {
         realisations,
         seed,
         duration_s,
@@ -266,7 +266,9 @@ pub fn roll_ensemble<'py>(
         thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
         trace_every: None,
         simd: pararoll_assess::SimdLevel::Best,
-    };
+    }
+    .check()
+    .map_err(assess_error)?;
     let exposure_h = ensemble.exposure_h();
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();

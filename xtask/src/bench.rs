@@ -148,11 +148,12 @@ fn ensemble_path_steps_per_s(
     simd: pararoll_assess::SimdLevel,
 ) -> anyhow::Result<f64> {
     let (filter, model) = bench_system()?;
-    let spec = pararoll_assess::RollEnsemble {
+    let spec = pararoll_assess::RollEnsembleParams {
         thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
         simd,
-        ..pararoll_assess::RollEnsemble::p2(16 * threads, 600.0, 1)
-    };
+        ..pararoll_assess::RollEnsembleParams::p2(16 * threads, 600.0, 1)
+    }
+    .check()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;

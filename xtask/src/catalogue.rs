@@ -25,7 +25,7 @@ pub fn list_all(report: &mut Report) {
         (
             "p1-fig1.5",
             "p1 Figure 1.5",
-            Status::StandIn("MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11-class hull of real lines (mass, waterplane and Froude–Krylov heave force from the mesh); only the shape is comparable".to_owned()),
+            Status::StandIn("MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11-class hull of real lines; its status is computed from the threshold's shape".to_owned()),
         ),
         ("p1-fig1.6", "p1 Figure 1.6", drawing("sketch of the spring–double pendulum")),
         (
@@ -58,7 +58,7 @@ pub fn list_all(report: &mut Report) {
         ("p2-fig2", "p2 Figure 2", Status::Reproduced),
         ("p2-table2", "p2 Table 2", Status::Reproduced),
         ("p2-fig3", "p2 Figure 3", Status::Reproduced),
-        ("p2-fig4", "p2 Figure 4", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; sections and flare are the DTC's".to_owned())),
+        ("p2-fig4", "p2 Figure 4", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; sections and flare are the DTC's; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
         ("p2-fig5", "p2 Figures 5–7", Status::StandIn("GM variation through the ΔGM curve of the C11-class hull from real lines; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
         ("p2-table3", "p2 Table 3", Status::StandIn("the C11's offsets are not public: the DTC's real lines transformed by Lackenby's method to the C11's Cb 0.562, then scaled to its Lpp, B and T; GM set to 1.965 m; the LCB is the DTC's fraction (the C11's is not published); checked against the physics it stands in for: the C11's displacement, a crest amidships lowering GM (Fig 4), GZ close to linear (Fig 9; crates/hull/tests/form_transform.rs)".to_owned())),
         (
@@ -67,8 +67,8 @@ pub fn list_all(report: &mut Report) {
             Status::StandIn("the C11 body plan is not public: the body plan of the C11-class hull from the DTC's lines; the hull checked against the physics it stands in for in Table 3's row".to_owned()),
         ),
         ("p2-fig9", "p2 Figure 9", Status::StandIn("GZ of the C11-class hull from the DTC's real lines; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
-        ("p2-table4", "p2 Tables 4–6 (Monte Carlo columns)", Status::StandIn("superposition and SDE Monte Carlo with the C11-class hull from real lines".to_owned())),
-        ("p2-table5", "p2 Tables 5–6", Status::StandIn("closure columns with the C11-class hull from real lines (Monte Carlo columns in the Table 4 section)".to_owned())),
+        ("p2-table4", "p2 Tables 4–6 (Monte Carlo columns)", Status::StandIn("superposition and SDE Monte Carlo with the C11-class hull from real lines; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
+        ("p2-table5", "p2 Tables 5–6", Status::StandIn("closure columns with the C11-class hull from real lines (Monte Carlo columns in the Table 4 section); the hull checked against the physics it stands in for in Table 3's row".to_owned())),
         ("p2-fig10", "p2 Figures 10, 11, 18", Status::StandIn("moment transients with the C11-class hull's restoring terms; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
         ("p2-fig12", "p2 Figure 12", Status::StandIn("SDE roll with the C11-class hull from real lines; the hull checked against the physics it stands in for in Table 3's row".to_owned())),
         ("p2-fig13", "p2 Figure 13", Status::StandIn("SDE and superposition roll PDFs with the C11-class hull from real lines; the hull checked against the physics it stands in for in Table 3's row".to_owned())),

@@ -19,9 +19,10 @@ use crate::assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
-use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsemble};
+use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsembleParams};
 use crate::roll_ensemble_result::RollEnsembleResult;
-use crate::spec::{Assessment, SeaStateSpec};
+use crate::sea_state_spec::SeaStateSpec;
+use crate::spec::Assessment;
 use crate::stationary_protocol::{
     Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,
     kurtosis_interval, run_stationary,
@@ -45,7 +46,7 @@ impl Assessment {
     /// of every realisation.
     ///
     /// # Errors
-    /// [`AssessError::Config`] for the spec (as [`Assessment::validate`]) and the ship;
+    /// [`AssessError::Config`] for the ship (its restoring sources, checked as it is built);
     /// [`AssessError::TooMuchWork`] above [`MAX_PATH_STEPS`] in all; [`AssessError::SeaState`]
     /// with the first one's index when every sea state failed. A sea state that fails alone
     /// (a filter that cannot be fitted, a blown-up Monte Carlo) is listed in
@@ -57,14 +58,12 @@ impl Assessment {
         inputs: &ResolvedInputs,
         progress: Option<Progress<'_>>,
     ) -> Result<AssessmentResult, AssessError> {
-        self.validate()?;
         let started = Instant::now();
-        let a = &self.analysis;
-        let states = self.all_sea_states()?;
-        self.path_steps(states.len())?;
-        let (ship, provenance) = self.ship.roll_ship(inputs)?;
+        let a = self.analysis();
+        let states = self.sea_states();
+        let (ship, provenance) = self.ship().roll_ship(inputs)?;
         let model = ship.roll_model()?;
-        let total = states.len() * a.realisations;
+        let total = states.len() * a.realisations();
         // The fits and closures of all sea states at once (each is serial), then the Monte
         // Carlo of one sea state after another (each uses every thread), then the PDF fits
         // and rates of all at once. A sea state that fails in any phase is set aside as a
@@ -80,7 +79,7 @@ impl Assessment {
         let mut simulated = Vec::with_capacity(states.len());
         let monte_carlo_started = Instant::now();
         for (index, p) in prepared.into_iter().enumerate() {
-            let done = index * a.realisations;
+            let done = index * a.realisations();
             let tell = |d: usize, _: usize| {
                 if let Some(p) = progress {
                     p(done + d, total);
@@ -111,7 +110,7 @@ impl Assessment {
             return Err(every_sea_state_failed(&failures));
         }
         let operational =
-            operational_risk(&a.thresholds_deg, a.exposure_h, &sea_states, &failures)?;
+            operational_risk(a.thresholds_deg(), a.exposure_h(), &sea_states, &failures)?;
         let monte_carlo_path_steps = path_steps_taken(&sea_states);
         Ok(AssessmentResult {
             ship: ShipSummary {
@@ -119,7 +118,7 @@ impl Assessment {
                 kg_m: provenance.kg_m,
                 ..ShipSummary::of(&ship)
             },
-            exposure_h: a.exposure_h,
+            exposure_h: a.exposure_h(),
             sea_states,
             failed_sea_states: failures,
             operational,
@@ -132,15 +131,16 @@ impl Assessment {
     /// The most path-steps the Monte Carlo may take over `sea_states` sea states (under p2's
     /// protocol realisations × duration / p2's dt each, under the stationary one its budget
     /// `max_path_steps` each), refused above [`MAX_PATH_STEPS`] before any work.
-    fn path_steps(&self, sea_states: usize) -> Result<f64, AssessError> {
-        let a = &self.analysis;
-        let (path_steps, what) = match a.protocol {
+    pub(crate) fn path_steps(&self) -> Result<f64, AssessError> {
+        let a = self.analysis();
+        let sea_states = self.sea_states().len();
+        let (path_steps, what) = match a.protocol() {
             Protocol::P2 => (
-                (sea_states * a.realisations) as f64 * (a.duration_s / P2_DT_S),
+                (sea_states * a.realisations()) as f64 * (a.duration_s() / P2_DT_S),
                 "path-steps (sea states × analysis.realisations × analysis.duration_s / 0.001 s)",
             ),
             Protocol::Stationary => (
-                sea_states as f64 * a.max_path_steps,
+                sea_states as f64 * a.max_path_steps(),
                 "path-steps budget (sea states × analysis.max_path_steps)",
             ),
         };
@@ -158,24 +158,23 @@ impl Assessment {
     /// The serial part of one sea state before its Monte Carlo: the encountered effective
     /// wave, the fitted filter and the closure.
     fn prepare(&self, state: &SeaStateSpec, ship: &RollShip) -> Result<Prepared, AssessError> {
-        let a = &self.analysis;
-        let spectrum =
-            state.encountered_spectrum(ship.lpp_m(), self.ship.speed_m_s, self.ship.heading_deg)?;
+        let a = self.analysis();
+        let (speed_m_s, heading_deg) = (self.ship().speed_m_s(), self.ship().heading_deg());
+        let spectrum = state.encountered_spectrum(ship.lpp_m(), speed_m_s, heading_deg)?;
         let fit = fit_filter(&spectrum, FitOptions::new(FILTER_ORDER)).map_err(|e| {
-            let following = self.ship.heading_deg.to_radians().cos() > 0.0;
-            if following && self.ship.speed_m_s > 0.0 {
+            let following = heading_deg.to_radians().cos() > 0.0;
+            if following && speed_m_s > 0.0 {
                 AssessError::Config(format!(
-                    "following seas at ship.speed_m_s = {} m/s: the encounter spectrum folds onto \
+                    "following seas at ship.speed_m_s = {speed_m_s} m/s: the encounter spectrum folds onto \
                      low frequencies (ωe → 0 where the ship keeps pace with the waves), which a \
                      stable 6th-order filter cannot fit ({e}); assess head or bow seas, or \
-                     following seas at zero speed",
-                    self.ship.speed_m_s
+                     following seas at zero speed"
                 ))
             } else {
                 e.into()
             }
         })?;
-        let closure = closure_summary(ship, &fit.filter, a.closure);
+        let closure = closure_summary(ship, &fit.filter, a.closure());
         Ok(Prepared { fit, closure })
     }
 
@@ -188,17 +187,18 @@ impl Assessment {
         model: &RollModel,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<MonteCarloRun, AssessError> {
-        let a = &self.analysis;
-        let template = RollEnsemble {
-            thresholds_rad: a.thresholds_deg.iter().map(|d| d.to_radians()).collect(),
-            ..RollEnsemble::p2(
-                a.realisations,
-                a.duration_s,
-                a.seed.wrapping_add(index as u64),
+        let a = self.analysis();
+        let template = RollEnsembleParams {
+            thresholds_rad: a.thresholds_deg().iter().map(|d| d.to_radians()).collect(),
+            ..RollEnsembleParams::p2(
+                a.realisations(),
+                a.duration_s(),
+                a.seed().wrapping_add(index as u64),
             )
-        };
+        }
+        .check()?;
         let filter = &prepared.fit.filter;
-        match a.protocol {
+        match a.protocol() {
             Protocol::P2 => Ok(MonteCarloRun {
                 model: model.clone(),
                 ensemble: template.run(model, filter, Some(progress))?,
@@ -207,10 +207,10 @@ impl Assessment {
             }),
             Protocol::Stationary => {
                 let options = StationaryOptions {
-                    target_half_width: a.target_half_width,
-                    max_path_steps: a.max_path_steps,
-                    start_spread_rad: a.start_spread_deg.to_radians(),
-                    burn_in_s: a.burn_in_s,
+                    target_half_width: a.target_half_width(),
+                    max_path_steps: a.max_path_steps(),
+                    start_spread_rad: a.start_spread_deg().to_radians(),
+                    burn_in_s: a.burn_in_s(),
                 };
                 let c = &prepared.closure;
                 let run = run_stationary(
@@ -218,7 +218,7 @@ impl Assessment {
                     model,
                     filter,
                     &TimeScales {
-                        beta1_per_s: self.ship.beta1,
+                        beta1_per_s: self.ship().beta1_per_s(),
                         upright_growth_rate_per_s: c.upright_growth_rate_per_s,
                         steady_growth_rate_per_s: c.growth_rate_per_s,
                         steady_e_x1_sq_rad2: c.e_x1_sq_rad2,
@@ -244,26 +244,26 @@ impl Assessment {
         prepared: Prepared,
         run: MonteCarloRun,
     ) -> Result<SeaStateResult, AssessError> {
-        let a = &self.analysis;
+        let a = self.analysis();
         let Prepared { fit, closure } = prepared;
         let mc = &run.ensemble;
         let raw = mc.raw_roll_moments();
         let pdf = FittedPdf::fit(PdfFamily::Type2, &raw, &[1.0; 6]).ok();
         let thresholds = threshold_results(
             mc,
-            &a.thresholds_deg,
-            a.duration_s,
-            a.exposure_h,
+            a.thresholds_deg(),
+            a.duration_s(),
+            a.exposure_h(),
             pdf.as_ref(),
         )?;
         let e_x1_sq = e_x1_sq_interval(mc);
         Ok(SeaStateResult {
             sea_state: index,
-            kind: state.kind.clone(),
-            hs: state.hs,
-            tp: state.tp,
-            t01: state.t01,
-            probability: state.probability,
+            kind: state.kind().name().into(),
+            hs: state.hs_m(),
+            tp: state.tp_s(),
+            t01: state.t01_s(),
+            probability: state.probability(),
             filter: FilterSummary {
                 alpha: fit.filter.alpha().to_vec(),
                 k: fit.filter.k(),
@@ -271,9 +271,9 @@ impl Assessment {
                 at_stability_margin: fit.margin.at_bound,
             },
             monte_carlo: MonteCarloSummary {
-                protocol: a.protocol,
+                protocol: a.protocol(),
                 realisations: mc.paths.len(),
-                duration_s: a.duration_s,
+                duration_s: a.duration_s(),
                 burn_in_s: run.burn_in_s,
                 e_x1_sq_rad2: raw[1],
                 e_x1_sq_95: e_x1_sq.map(|m| m.bounds()),

@@ -56,17 +56,17 @@ pub struct SeaStateFailure {
 impl SeaStateFailure {
     pub(crate) fn new(
         index: usize,
-        state: &crate::spec::SeaStateSpec,
+        state: &crate::SeaStateSpec,
         stage: &'static str,
         error: &crate::AssessError,
     ) -> Self {
         Self {
             sea_state: index,
-            kind: state.kind.clone(),
-            hs: state.hs,
-            tp: state.tp,
-            t01: state.t01,
-            probability: state.probability,
+            kind: state.kind().name().into(),
+            hs: state.hs_m(),
+            tp: state.tp_s(),
+            t01: state.t01_s(),
+            probability: state.probability(),
             stage,
             reason: error.to_string(),
         }

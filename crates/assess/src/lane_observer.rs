@@ -82,7 +82,7 @@ pub(crate) fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
 /// A plug-in of its own: the share of each path's observations with |φ| above 2°.
 /// ```
 /// use pararoll_assess::pulp::Simd;
-/// use pararoll_assess::{LaneObservation, LaneObserver, Realisations, RollEnsemble};
+/// use pararoll_assess::{LaneObservation, LaneObserver, Realisations, RollEnsembleParams};
 /// use pararoll_filter::LinearFilter;
 /// use pararoll_ship::{GmVariation, Restoring, RollModel};
 ///
@@ -120,7 +120,7 @@ pub(crate) fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
 ///     GmVariation::Polynomial(vec![0.507, 0.037, -0.0095, -0.0031]),
 /// )?;
 /// let filter = LinearFilter::new(vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140], 0.0459)?;
-/// let ensemble = RollEnsemble::p2(4, 60.0, 7);
+/// let ensemble = RollEnsembleParams::p2(4, 60.0, 7).check()?;
 /// let shares = ensemble.run_with(&Realisations::All, &ShareBeyond2Deg, &model, &filter, None)?;
 /// assert_eq!(shares.len(), 4);
 /// assert!(shares.iter().all(|s| (0.0..=1.0).contains(s)));
@@ -146,7 +146,7 @@ pub trait LaneObserver: Sync {
     );
 
     /// Realisation 0's roll `roll_rad` (rad) at a trace point (every
-    /// [`crate::RollEnsemble::trace_every`] steps after the burn-in), called on the
+    /// [`crate::RollEnsembleParams::trace_every`] steps after the burn-in), called on the
     /// sub-group that holds realisation 0 in its first lane. Nothing by default.
     #[inline(always)]
     fn trace<S: pulp::Simd>(&self, group: &mut Self::Group<S>, roll_rad: f64) {

@@ -63,9 +63,11 @@
 #![deny(missing_docs)]
 #![doc(test(attr(deny(warnings))))]
 
+mod analysis_spec;
 mod assessment;
 mod assessment_result;
 mod error;
+mod field_check;
 mod lane_observer;
 mod moment_observers;
 mod resolved_inputs;
@@ -74,8 +76,11 @@ mod roll_ensemble_result;
 mod roll_histogram;
 mod roll_ship;
 mod roll_trace_observer;
+mod scatter_toml;
 mod sea_state;
+mod sea_state_spec;
 mod ship_restoring;
+mod ship_spec;
 mod simulation;
 mod simulation_spec;
 mod spec;
@@ -85,6 +90,7 @@ mod threshold_map;
 mod threshold_observer;
 mod toml_numbers;
 
+pub use analysis_spec::AnalysisSpec;
 pub use assessment::Progress;
 pub use assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
@@ -102,20 +108,21 @@ pub use pulp;
 pub use resolved_inputs::ResolvedInputs;
 pub use roll_ensemble::{
     FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, P2_DT_S, Realisations, RollEnsemble,
+    RollEnsembleParams,
 };
 pub use roll_ensemble_result::{RollEnsembleResult, RollPath, RollPathObservers};
 pub use roll_histogram::{RollHistogram, RollHistogramObserver};
 pub use roll_ship::{FILTER_ORDER, ROLL_FILTER_STATES, RollShip, RollShipParams};
 pub use roll_trace_observer::RollTraceObserver;
+pub use sea_state_spec::{SeaStateKind, SeaStateSpec};
 pub use ship_restoring::RestoringProvenance;
+pub use ship_spec::{MeshScale, ShipSpec};
 pub use simulation::{SimulatedRealisation, Simulation};
 pub use simulation_spec::{
     ExcitationSpec, MAX_RECORDED_ROWS, ModelSpec, ModelTable, RollKeys, SimulationKeys,
     SimulationOutput, SimulationSpec, Start,
 };
-pub use spec::{
-    AnalysisSpec, Assessment, MAX_SEA_STATES, MeshScale, ScatterSpec, SeaStateSpec, ShipSpec,
-};
+pub use spec::{Assessment, MAX_SEA_STATES};
 pub use spring_pendulum_vessel::SpringPendulumVessel;
 pub use stationary_protocol::{
     BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS,

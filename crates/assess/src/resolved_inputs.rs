@@ -5,7 +5,7 @@ use std::path::Path;
 use pararoll_hull::{HullError, HullSource};
 
 use crate::AssessError;
-use crate::spec::ShipSpec;
+use crate::ShipSpec;
 
 /// The contents of the files a spec names (`ship.offsets` or `ship.mesh`), as the shell read
 /// them. [`ResolvedInputs::read_with`] takes the shell's reader, so the shell resolves the
@@ -44,7 +44,7 @@ impl ResolvedInputs {
         base: &Path,
         mut read: impl FnMut(&Path) -> std::io::Result<Vec<u8>>,
     ) -> Result<Self, AssessError> {
-        let (offsets, path) = match (&ship.offsets, &ship.mesh) {
+        let (offsets, path) = match (ship.offsets(), ship.mesh()) {
             (None, None) => return Ok(Self::none()),
             (Some(p), None) => (true, p),
             (None, Some(p)) => (false, p),

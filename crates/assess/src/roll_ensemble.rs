@@ -21,7 +21,7 @@ use crate::{AssessError, ROLL_FILTER_STATES};
 pub const MAX_PATH_STEPS: f64 = 2e11;
 /// Most realisations one ensemble may ask for (each keeps a summary of a few hundred bytes).
 pub const MAX_REALISATIONS: usize = 1_000_000;
-/// p2's Euler–Maruyama step, s (§4.2), used by [`RollEnsemble::p2`] and by the assessment's
+/// p2's Euler–Maruyama step, s (§4.2), used by [`RollEnsembleParams::p2`] and by the assessment's
 /// work budget.
 pub const P2_DT_S: f64 = 0.001;
 /// Realisations run in parallel before they are folded into the totals.
@@ -47,8 +47,11 @@ pub enum FilterStart {
 /// dt_s, k ≥ 1). Threshold entries are also declustered into exceedance clusters: an entry
 /// starts a new cluster when the roll has stayed within the threshold for longer than
 /// `decluster_gap_s` (runs declustering).
+///
+/// These are the settings as given; [`RollEnsembleParams::check`] makes the [`RollEnsemble`]
+/// that runs them, the one way to one.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RollEnsemble {
+pub struct RollEnsembleParams {
     /// Number of realisations; realisation i uses the generator of (seed, i).
     pub realisations: usize,
     /// Master seed.
@@ -85,7 +88,7 @@ pub struct RollEnsemble {
     pub simd: SimdLevel,
 }
 
-impl RollEnsemble {
+impl RollEnsembleParams {
     /// p2's set-up: dt = 0.001 s, observed every 20 steps (0.02 s), roll starting at 5°, no
     /// burn-in (p2 §4.2).
     pub fn p2(realisations: usize, duration_s: f64, seed: u64) -> Self {
@@ -106,37 +109,13 @@ impl RollEnsemble {
             simd: SimdLevel::Best,
         }
     }
-}
 
-impl RollEnsemble {
-    /// Observed steps per path (after the burn-in).
-    pub fn steps(&self) -> usize {
-        pararoll_integrate::whole_steps(self.duration_s, self.dt_s)
-    }
-
-    /// The observed exposure of the whole ensemble, h: realisations × `duration_s` (the
-    /// burn-in excluded), the time over which its threshold entries are counted.
-    pub fn exposure_h(&self) -> f64 {
-        self.realisations as f64 * self.duration_s / 3600.0
-    }
-
-    /// Unobserved steps of the burn-in per path.
-    pub fn burn_in_steps(&self) -> usize {
-        (self.burn_in_s / self.dt_s).round() as usize
-    }
-
-    /// The run length of the declustering, s, for `model` ([`RollEnsemble::decluster_gap_s`]).
-    pub fn decluster_gap_for(&self, model: &RollModel) -> f64 {
-        self.decluster_gap_s
-            .unwrap_or(2.0 * std::f64::consts::TAU / model.omega0())
-    }
-
-    /// Checks the set-up and its size against [`MAX_PATH_STEPS`] and [`MAX_REALISATIONS`]
-    /// before any work.
+    /// The ensemble of these settings, checked, with its size against [`MAX_PATH_STEPS`]
+    /// and [`MAX_REALISATIONS`], before any work.
     ///
     /// # Errors
     /// [`AssessError::OutOfRange`] naming the field; [`AssessError::TooMuchWork`].
-    pub fn validate(&self) -> Result<(), AssessError> {
+    pub fn check(self) -> Result<RollEnsemble, AssessError> {
         use pararoll_numeric::{at_least, count_at_least, finite, in_range, positive};
         positive("dt_s", self.dt_s)?;
         let one_observation = self.dt_s * self.record_every.max(1) as f64;
@@ -189,7 +168,66 @@ impl RollEnsemble {
                 hint: "fewer or shorter realisations, or shards",
             });
         }
-        Ok(())
+        Ok(RollEnsemble(self))
+    }
+}
+
+/// An ensemble of roll + filter paths with checked settings ([`RollEnsembleParams`], which it
+/// derefs to for reading): made only by [`RollEnsembleParams::check`], so a run never meets a
+/// setting out of its range.
+///
+/// ```
+/// use pararoll_assess::RollEnsembleParams;
+/// let ensemble = RollEnsembleParams::p2(8, 60.0, 1).check()?;
+/// assert_eq!(ensemble.steps(), 60_000);
+/// let bad = RollEnsembleParams { dt_s: -1.0, ..ensemble.params().clone() };
+/// assert!(bad.check().unwrap_err().to_string().contains("dt_s"));
+/// # Ok::<(), pararoll_assess::AssessError>(())
+/// ```
+///
+/// An unchecked ensemble cannot be made:
+/// ```compile_fail
+/// use pararoll_assess::{RollEnsemble, RollEnsembleParams};
+/// let unchecked = RollEnsemble(RollEnsembleParams::p2(8, 60.0, 1));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollEnsemble(RollEnsembleParams);
+
+impl std::ops::Deref for RollEnsemble {
+    type Target = RollEnsembleParams;
+
+    fn deref(&self) -> &RollEnsembleParams {
+        &self.0
+    }
+}
+
+impl RollEnsemble {
+    /// The settings, to derive another ensemble from (`RollEnsembleParams { realisations: 8,
+    /// ..ensemble.params().clone() }.check()`).
+    pub fn params(&self) -> &RollEnsembleParams {
+        &self.0
+    }
+
+    /// Observed steps per path (after the burn-in).
+    pub fn steps(&self) -> usize {
+        pararoll_integrate::whole_steps(self.duration_s, self.dt_s)
+    }
+
+    /// The observed exposure of the whole ensemble, h: realisations × `duration_s` (the
+    /// burn-in excluded), the time over which its threshold entries are counted.
+    pub fn exposure_h(&self) -> f64 {
+        self.realisations as f64 * self.duration_s / 3600.0
+    }
+
+    /// Unobserved steps of the burn-in per path.
+    pub fn burn_in_steps(&self) -> usize {
+        (self.burn_in_s / self.dt_s).round() as usize
+    }
+
+    /// The run length of the declustering, s, for `model` ([`RollEnsembleParams::decluster_gap_s`]).
+    pub fn decluster_gap_for(&self, model: &RollModel) -> f64 {
+        self.decluster_gap_s
+            .unwrap_or(2.0 * std::f64::consts::TAU / model.omega0())
     }
 
     /// The standard observers of [`RollEnsemble::run`] for `model`: the roll's summary, the
@@ -311,7 +349,7 @@ impl RollEnsemble {
     /// own path only.
     ///
     /// # Errors
-    /// As [`RollEnsemble::validate`]; [`AssessError::OutOfRange`] for a shard not below the
+    /// [`AssessError::OutOfRange`] for a shard not below the
     /// number of shards, or a range that is empty or beyond `realisations`;
     /// [`AssessError::Ship`] or [`AssessError::Filter`] for a filter that is not 6th order or
     /// not stable; [`AssessError::BlownUp`] when a path leaves |φ| ≤ π (or turns non-finite) at
@@ -329,7 +367,6 @@ impl RollEnsemble {
         accumulator: A,
         mut fold: impl FnMut(&mut A, usize, O::Path),
     ) -> Result<A, AssessError> {
-        self.validate()?;
         let indices = which.indices(self.realisations)?;
         let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
         let stationary = StationarySampler::new(filter)?;

@@ -36,7 +36,7 @@ pub struct RollPath {
     /// seen at the observations; a path beyond c at its first observation has not crossed).
     pub entries: Vec<usize>,
     /// Exceedance clusters of |φ| > c, one count per threshold (entries declustered by runs of
-    /// [`crate::RollEnsemble::decluster_gap_s`]).
+    /// [`crate::RollEnsembleParams::decluster_gap_s`]).
     pub clusters: Vec<usize>,
     /// The largest |φ| of each cluster over the lowest threshold, rad, in time order (empty
     /// without thresholds): the peaks over threshold of a tail fit.

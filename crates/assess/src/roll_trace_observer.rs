@@ -3,7 +3,7 @@
 use crate::lane_observer::{LaneObservation, LaneObserver};
 
 /// Keeps realisation 0's roll (rad) at every trace point of the ensemble (every
-/// [`crate::RollEnsemble::trace_every`] steps after the burn-in; nothing without one): the
+/// [`crate::RollEnsembleParams::trace_every`] steps after the burn-in; nothing without one): the
 /// trace of p2 Fig 12. Every other path's trace is empty.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RollTraceObserver;

@@ -10,7 +10,8 @@ use pararoll_hull::{
 };
 use serde::Serialize;
 
-use crate::spec::{MeshScale, ShipSpec};
+use crate::field_check::config;
+use crate::ship_spec::{MeshScale, ShipSpec, ShipToml};
 use crate::{AssessError, ResolvedInputs, RollShip, RollShipParams};
 
 /// Highest power of the ΔGM polynomial ρ (p2 eq 19).
@@ -28,17 +29,12 @@ pub struct RestoringProvenance {
     pub source: String,
 }
 
-/// Fails with the field's path, as the file names it.
-fn config<T>(message: String) -> Result<T, AssessError> {
-    Err(AssessError::Config(message))
-}
-
 /// Adds the file's field names to an error of a layer crate.
 fn at(path: &str) -> impl Fn(AssessError) -> AssessError + '_ {
     move |e| AssessError::Config(format!("{path}: {e}"))
 }
 
-fn not_with_hull(ship: &ShipSpec) -> Result<(), AssessError> {
+fn not_with_hull(ship: &ShipToml) -> Result<(), AssessError> {
     for (name, given) in [
         ("gz_table", ship.gz_table.is_some()),
         ("dgm_table", ship.dgm_table.is_some()),
@@ -55,7 +51,7 @@ fn not_with_hull(ship: &ShipSpec) -> Result<(), AssessError> {
 }
 
 fn from_hull(
-    ship: &ShipSpec,
+    ship: &ShipToml,
     inputs: &ResolvedInputs,
 ) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
     not_with_hull(ship)?;
@@ -122,7 +118,7 @@ fn from_hull(
     Ok((fit.gamma(), fit.rho_fit.coefficients, gm, provenance))
 }
 
-fn gamma_from(ship: &ShipSpec, gm: f64) -> Result<([f64; 5], &'static str), AssessError> {
+fn gamma_from(ship: &ShipToml, gm: f64) -> Result<([f64; 5], &'static str), AssessError> {
     match (&ship.gz_table, &ship.gamma) {
         (Some(table), None) => {
             let heels: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
@@ -148,7 +144,7 @@ fn gamma_from(ship: &ShipSpec, gm: f64) -> Result<([f64; 5], &'static str), Asse
     }
 }
 
-fn rho_from(ship: &ShipSpec) -> Result<(Vec<f64>, &'static str), AssessError> {
+fn rho_from(ship: &ShipToml) -> Result<(Vec<f64>, &'static str), AssessError> {
     match (&ship.dgm_table, &ship.rho) {
         (Some(table), None) => {
             let z: Vec<f64> = table.iter().map(|r| r[0]).collect();
@@ -175,7 +171,7 @@ impl ShipSpec {
     /// The files the spec reads (`offsets`, `mesh`), resolved against `base` as
     /// [`ShipSpec::roll_ship`] resolves them: what an output path must never be or contain.
     pub fn input_paths(&self, base: &Path) -> Vec<std::path::PathBuf> {
-        [&self.offsets, &self.mesh]
+        [self.offsets(), self.mesh()]
             .into_iter()
             .flatten()
             .map(|p| base.join(p))
@@ -193,17 +189,18 @@ impl ShipSpec {
         &self,
         inputs: &ResolvedInputs,
     ) -> Result<(RollShip, RestoringProvenance), AssessError> {
-        let (gamma, rho, gm, provenance) = if self.offsets.is_some() || self.mesh.is_some() {
-            from_hull(self, inputs)?
+        let s = self.fields();
+        let (gamma, rho, gm, provenance) = if s.offsets.is_some() || s.mesh.is_some() {
+            from_hull(s, inputs)?
         } else {
-            self.without_hull()?
+            without_hull(s)?
         };
         let ship = RollShipParams {
-            lpp_m: self.lpp_m.unwrap_or(f64::NAN),
+            lpp_m: s.lpp_m.unwrap_or(f64::NAN),
             gm_m: gm,
-            roll_period_s: self.roll_period_s,
-            beta1_per_s: self.beta1,
-            beta3_s_per_rad2: self.beta3,
+            roll_period_s: s.roll_period_s,
+            beta1_per_s: s.beta1,
+            beta3_s_per_rad2: s.beta3,
             gamma,
             rho,
         }
@@ -211,36 +208,38 @@ impl ShipSpec {
         .map_err(at("ship"))?;
         Ok((ship, provenance))
     }
+}
 
-    fn without_hull(&self) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
-        for (name, given) in [
-            ("draught_m", self.draught_m.is_some()),
-            ("kg_m", self.kg_m.is_some()),
-            (
-                "aft_perpendicular_x_m",
-                self.aft_perpendicular_x_m.is_some(),
-            ),
-            ("mesh_axes", self.mesh_axes.is_some()),
-            ("mesh_scale", self.mesh_scale.is_some()),
-            ("mesh_origin_m", self.mesh_origin_m.is_some()),
-            ("lackenby_cb", self.lackenby_cb.is_some()),
-        ] {
-            if given {
-                return config(format!(
-                    "ship.{name}: only with ship.offsets or ship.mesh (without a hull give ship.gm_m)"
-                ));
-            }
+fn without_hull(
+    ship: &ShipToml,
+) -> Result<([f64; 5], Vec<f64>, f64, RestoringProvenance), AssessError> {
+    for (name, given) in [
+        ("draught_m", ship.draught_m.is_some()),
+        ("kg_m", ship.kg_m.is_some()),
+        (
+            "aft_perpendicular_x_m",
+            ship.aft_perpendicular_x_m.is_some(),
+        ),
+        ("mesh_axes", ship.mesh_axes.is_some()),
+        ("mesh_scale", ship.mesh_scale.is_some()),
+        ("mesh_origin_m", ship.mesh_origin_m.is_some()),
+        ("lackenby_cb", ship.lackenby_cb.is_some()),
+    ] {
+        if given {
+            return config(format!(
+                "ship.{name}: only with ship.offsets or ship.mesh (without a hull give ship.gm_m)"
+            ));
         }
-        let (Some(_), Some(gm)) = (self.lpp_m, self.gm_m) else {
-            return config("ship.lpp_m, ship.gm_m: both required without a hull".into());
-        };
-        let (gamma, gz_source) = gamma_from(self, gm)?;
-        let (rho, dgm_source) = rho_from(self)?;
-        let source = if gz_source == dgm_source {
-            gz_source.into()
-        } else {
-            format!("{gz_source} + {dgm_source}")
-        };
-        Ok((gamma, rho, gm, RestoringProvenance { kg_m: None, source }))
     }
+    let (Some(_), Some(gm)) = (ship.lpp_m, ship.gm_m) else {
+        return config("ship.lpp_m, ship.gm_m: both required without a hull".into());
+    };
+    let (gamma, gz_source) = gamma_from(ship, gm)?;
+    let (rho, dgm_source) = rho_from(ship)?;
+    let source = if gz_source == dgm_source {
+        gz_source.into()
+    } else {
+        format!("{gz_source} + {dgm_source}")
+    };
+    Ok((gamma, rho, gm, RestoringProvenance { kg_m: None, source }))
 }

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::simulation_spec::{ExcitationSpec, ModelSpec, SimulationOutput, SimulationSpec};
 use crate::{
-    AssessError, FILTER_ORDER, FilterStart, ROLL_FILTER_STATES, Realisations, RollEnsemble,
+    AssessError, FILTER_ORDER, FilterStart, ROLL_FILTER_STATES, Realisations, RollEnsembleParams,
     RollSummaryObserver, SimdLevel, ThresholdObserver,
 };
 
@@ -259,7 +259,7 @@ impl SimulationSpec {
         initial: [f64; 2],
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<Vec<SimulatedRealisation>, AssessError> {
-        let spec = RollEnsemble {
+        let spec = RollEnsembleParams {
             realisations: self.realisations,
             seed: self.seed,
             duration_s: self.duration_s,
@@ -274,7 +274,8 @@ impl SimulationSpec {
             thresholds_rad: vec![self.threshold_deg.to_radians()],
             trace_every: None,
             simd: SimdLevel::Best,
-        };
+        }
+        .check()?;
         // The summary reports the roll's moments, largest value and first exceedance only.
         let observers = (RollSummaryObserver, ThresholdObserver::new(&spec, model));
         let which = match shard {

@@ -11,7 +11,7 @@ use pararoll_ship::RollModel;
 use serde::{Deserialize, Serialize};
 
 use crate::AssessError;
-use crate::roll_ensemble::RollEnsemble;
+use crate::roll_ensemble::{RollEnsemble, RollEnsembleParams};
 use crate::roll_ensemble_result::RollEnsembleResult;
 
 /// Confidence of every interval of the protocol.
@@ -195,7 +195,6 @@ pub fn run_stationary(
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
 ) -> Result<StationaryRun, AssessError> {
     check_options(options)?;
-    template.validate()?;
     if template.steps() / template.record_every < 2 {
         return Err(AssessError::OutOfRange {
             name: "duration_s",
@@ -208,13 +207,16 @@ pub fn run_stationary(
         .unwrap_or_else(|| burn_in_s(scales, options.start_spread_rad.powi(2)));
     let steps_per_path = (burn + template.duration_s) / template.dt_s;
     let mut paths = first_paths(template.realisations, steps_per_path, options)?;
-    let at = |n: usize| RollEnsemble {
-        realisations: n,
-        burn_in_s: burn,
-        start_spread_rad: options.start_spread_rad,
-        initial_roll_rad: 0.0,
-        initial_roll_rate_rad_s: 0.0,
-        ..template.clone()
+    let at = |n: usize| {
+        RollEnsembleParams {
+            realisations: n,
+            burn_in_s: burn,
+            start_spread_rad: options.start_spread_rad,
+            initial_roll_rad: 0.0,
+            initial_roll_rate_rad_s: 0.0,
+            ..template.params().clone()
+        }
+        .check()
     };
     let offset = |done: usize, planned: usize| {
         move |d: usize, _: usize| {
@@ -223,7 +225,7 @@ pub fn run_stationary(
             }
         }
     };
-    let mut ensemble = at(paths).run_range(0..paths, model, filter, Some(&offset(0, paths)))?;
+    let mut ensemble = at(paths)?.run_range(0..paths, model, filter, Some(&offset(0, paths)))?;
     loop {
         let verdict = judge(&ensemble, options);
         let next = 2 * paths;
@@ -247,7 +249,7 @@ pub fn run_stationary(
             }
             Judged::Wider(_) => {
                 let tell = offset(paths, next);
-                ensemble.extend(at(next).run_range(paths..next, model, filter, Some(&tell))?);
+                ensemble.extend(at(next)?.run_range(paths..next, model, filter, Some(&tell))?);
                 paths = next;
             }
         }

@@ -57,7 +57,7 @@ pub struct ThresholdGroup {
 }
 
 impl ThresholdObserver {
-    /// The thresholds of `spec` ([`RollEnsemble::thresholds_rad`]), declustered with its run
+    /// The thresholds of `spec` ([`crate::RollEnsembleParams::thresholds_rad`]), declustered with its run
     /// length for `model` ([`RollEnsemble::decluster_gap_for`]).
     pub fn new(spec: &RollEnsemble, model: &RollModel) -> Self {
         let c = &spec.thresholds_rad;

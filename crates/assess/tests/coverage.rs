@@ -10,7 +10,7 @@
 //! ```
 
 use pararoll_assess::{
-    INTERVAL_CONFIDENCE, RollEnsemble, StationaryOptions, e_x1_sq_interval, run_stationary,
+    INTERVAL_CONFIDENCE, RollEnsembleParams, StationaryOptions, e_x1_sq_interval, run_stationary,
 };
 use pararoll_risk::{PathCountRate, RateEstimate};
 
@@ -29,10 +29,12 @@ fn filter() -> pararoll_filter::LinearFilter {
 /// loose enough to stop at the first paths).
 fn run(paths: usize, duration_s: f64, seed: u64) -> [[f64; 3]; 3] {
     let model = ship().roll_model().unwrap();
-    let template = RollEnsemble {
+    let template = RollEnsembleParams {
         thresholds_rad: vec![10f64.to_radians()],
-        ..RollEnsemble::p2(paths, duration_s, seed)
-    };
+        ..RollEnsembleParams::p2(paths, duration_s, seed)
+    }
+    .check()
+    .unwrap();
     let options = StationaryOptions {
         target_half_width: 0.99,
         max_path_steps: 1e12,

@@ -13,7 +13,7 @@ const SEA: &str = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
 fn refused(ship: &str) -> String {
     match Assessment::from_toml_str(&format!("[ship]\n{ship}\n{DAMPING}\n{SEA}")) {
         Err(e) => e.to_string(),
-        Ok(a) => match a.ship.roll_ship(&files(&a)) {
+        Ok(a) => match a.ship().roll_ship(&files(&a)) {
             Err(e) => e.to_string(),
             Ok(_) => panic!("accepted: {ship}"),
         },
@@ -77,12 +77,12 @@ fn the_shipped_mesh_example_still_reads_and_loads() {
     // by every geometry check, its restoring fitted.
     let text = std::fs::read_to_string(examples().join("assess_c11_class.toml")).unwrap();
     let a = Assessment::from_toml_str(&text).unwrap();
-    let (ship, provenance) = a.ship.roll_ship(&files(&a)).unwrap();
+    let (ship, provenance) = a.ship().roll_ship(&files(&a)).unwrap();
     assert_eq!(provenance.source, "mesh");
     assert!((ship.gm_m() - 1.965).abs() < 1e-9, "{}", ship.gm_m());
 }
 
 /// The files the spec names, read from the examples folder.
 fn files(a: &pararoll_assess::Assessment) -> pararoll_assess::ResolvedInputs {
-    pararoll_assess::ResolvedInputs::read_with(&a.ship, &examples(), |p| std::fs::read(p)).unwrap()
+    pararoll_assess::ResolvedInputs::read_with(a.ship(), &examples(), |p| std::fs::read(p)).unwrap()
 }

@@ -4,7 +4,7 @@
 //! - the filter part of the Monte Carlo, a linear SDE started stationary, keeps the variance
 //!   that the filter crate's Lyapunov solution gives.
 
-use pararoll_assess::{Assessment, RollEnsemble};
+use pararoll_assess::{Assessment, RollEnsembleParams};
 use pararoll_filter::LinearFilter;
 use pararoll_ship::{GmVariation, Restoring, RollModel};
 
@@ -60,10 +60,12 @@ fn the_filter_in_the_monte_carlo_keeps_its_lyapunov_variance() {
         GmVariation::Polynomial(vec![0.3]),
     )
     .unwrap();
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         record_every: 100,
-        ..RollEnsemble::p2(128, 1200.0, 5)
-    };
+        ..RollEnsembleParams::p2(128, 1200.0, 5)
+    }
+    .check()
+    .unwrap();
     let result = spec.run(&model, &filter, None).unwrap();
     // The filter's output y = X3 is started from its stationary law, so each path's time
     // average of y² estimates the stationary variance; the spread between paths gives the
@@ -93,7 +95,7 @@ fn the_filter_in_the_monte_carlo_keeps_its_lyapunov_variance() {
 /// The assessment run with the files it names read from the examples folder.
 fn run_with_examples(a: &Assessment) -> pararoll_assess::AssessmentResult {
     let files =
-        pararoll_assess::ResolvedInputs::read_with(&a.ship, &examples(), |p| std::fs::read(p))
+        pararoll_assess::ResolvedInputs::read_with(a.ship(), &examples(), |p| std::fs::read(p))
             .unwrap();
     a.run(&files, None).unwrap()
 }

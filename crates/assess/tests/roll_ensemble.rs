@@ -4,8 +4,8 @@
 //! whose spacing is not the observations'.
 
 use pararoll_assess::{
-    AssessError, FilterStart, Realisations, RollEnsemble, RollHistogram, RollSummaryObserver,
-    RollTraceObserver, SimdLevel, StateMomentsObserver, ThresholdObserver,
+    AssessError, FilterStart, Realisations, RollEnsemble, RollEnsembleParams, RollHistogram,
+    RollSummaryObserver, RollTraceObserver, SimdLevel, StateMomentsObserver, ThresholdObserver,
 };
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{PathRng, RunningMoments, SdeScheme, SdeStepper, Ziggurat};
@@ -158,11 +158,13 @@ fn assert_is_the_path_alone(path: &pararoll_assess::RollPath, r: &Reference, i: 
 
 #[test]
 fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level() {
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         thresholds_rad: vec![3f64.to_radians(), 8f64.to_radians()],
         trace_every: Some(7),
-        ..RollEnsemble::p2(11, 60.0, 5)
-    };
+        ..RollEnsembleParams::p2(11, 60.0, 5)
+    }
+    .check()
+    .unwrap();
     let (m, f) = (model(), filter());
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
@@ -175,10 +177,12 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level(
     assert_eq!(one, run(2));
     // Every SIMD level this CPU has gives the same bits (no fused multiply-adds anywhere).
     for level in SimdLevel::ALL.into_iter().filter(|l| l.arch().is_ok()) {
-        let at = RollEnsemble {
+        let at = RollEnsembleParams {
             simd: level,
-            ..spec.clone()
-        };
+            ..spec.params().clone()
+        }
+        .check()
+        .unwrap();
         assert_eq!(one, at.run(&m, &f, None).unwrap(), "level {}", level.name());
     }
     let mut pooled = RollHistogram::default();
@@ -197,13 +201,15 @@ fn lockstep_ensemble_equals_each_path_alone_for_any_thread_count_and_simd_level(
 /// observed at every step, is the same path stepped alone; a shard's paths are the full run's.
 #[test]
 fn a_start_from_rest_and_a_shard_are_the_paths_alone() {
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         thresholds_rad: vec![4f64.to_radians()],
         initial_roll_rate_rad_s: 0.02,
         filter_start: FilterStart::AtRest,
         record_every: 1,
-        ..RollEnsemble::p2(19, 30.0, 9)
-    };
+        ..RollEnsembleParams::p2(19, 30.0, 9)
+    }
+    .check()
+    .unwrap();
     let (m, f) = (model(), filter());
     let full = spec.run(&m, &f, None).unwrap();
     for (i, path) in full.paths.iter().enumerate() {
@@ -221,13 +227,15 @@ fn a_start_from_rest_and_a_shard_are_the_paths_alone() {
 /// and a range of realisations is the full run's.
 #[test]
 fn a_random_start_a_burn_in_and_the_clusters_are_the_paths_alone() {
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         thresholds_rad: vec![6f64.to_radians(), 2f64.to_radians()],
         start_spread_rad: 0.5f64.to_radians(),
         burn_in_s: 37.3,
         decluster_gap_s: Some(9.0),
-        ..RollEnsemble::p2(13, 200.0, 21)
-    };
+        ..RollEnsembleParams::p2(13, 200.0, 21)
+    }
+    .check()
+    .unwrap();
     let (m, f) = (model(), filter());
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
@@ -236,10 +244,12 @@ fn a_random_start_a_burn_in_and_the_clusters_are_the_paths_alone() {
         .install(|| spec.run(&m, &f, None).unwrap());
     assert_eq!(one, spec.run(&m, &f, None).unwrap());
     for level in SimdLevel::ALL.into_iter().filter(|l| l.arch().is_ok()) {
-        let at = RollEnsemble {
+        let at = RollEnsembleParams {
             simd: level,
-            ..spec.clone()
-        };
+            ..spec.params().clone()
+        }
+        .check()
+        .unwrap();
         assert_eq!(one, at.run(&m, &f, None).unwrap(), "level {}", level.name());
     }
     for (i, path) in one.paths.iter().enumerate() {
@@ -263,12 +273,14 @@ fn a_random_start_a_burn_in_and_the_clusters_are_the_paths_alone() {
 /// tuple's results come in index order for a shard as for the whole ensemble.
 #[test]
 fn a_subset_of_observers_keeps_the_standard_runs_values() {
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         thresholds_rad: vec![3f64.to_radians()],
         trace_every: Some(50),
         record_every: 1,
-        ..RollEnsemble::p2(11, 20.0, 9)
-    };
+        ..RollEnsembleParams::p2(11, 20.0, 9)
+    }
+    .check()
+    .unwrap();
     let (m, f) = (model(), filter());
     let full = spec.run(&m, &f, None).unwrap();
     let lean = (RollSummaryObserver, ThresholdObserver::new(&spec, &m));
@@ -311,7 +323,7 @@ fn a_subset_of_observers_keeps_the_standard_runs_values() {
 /// the ensemble's standard result where they overlap (X2, X3).
 #[test]
 fn state_moments_observe_the_states_they_name() {
-    let spec = RollEnsemble::p2(9, 10.0, 4);
+    let spec = RollEnsembleParams::p2(9, 10.0, 4).check().unwrap();
     let (m, f) = (model(), filter());
     let full = spec.run(&m, &f, None).unwrap();
     let observer = StateMomentsObserver::new([2, 1, 7]).unwrap();
@@ -334,10 +346,12 @@ fn a_blown_up_path_is_named_as_the_path_alone_finds_it() {
     let m = model();
     let base = filter();
     let steep = LinearFilter::new(base.alpha().to_vec(), 40.0 * base.k()).unwrap();
-    let spec = RollEnsemble {
+    let spec = RollEnsembleParams {
         filter_start: FilterStart::AtRest,
-        ..RollEnsemble::p2(12, 300.0, 3)
-    };
+        ..RollEnsembleParams::p2(12, 300.0, 3)
+    }
+    .check()
+    .unwrap();
     // The first realisation that blows up alone, and when (the observation after).
     let sde: RollFilterSde<'_, 8> = RollFilterSde::new(&m, &steep).unwrap();
     let stepper = SdeStepper::new(SdeScheme::EulerMaruyama, spec.dt_s).unwrap();
@@ -357,10 +371,12 @@ fn a_blown_up_path_is_named_as_the_path_alone_finds_it() {
         .expect("the steep sea capsizes a path");
     let expected = (first, alone[first].unwrap());
     for simd in [SimdLevel::Scalar, SimdLevel::Best] {
-        let at = RollEnsemble {
+        let at = RollEnsembleParams {
             simd,
-            ..spec.clone()
-        };
+            ..spec.params().clone()
+        }
+        .check()
+        .unwrap();
         match at.run(&m, &steep, None) {
             Err(AssessError::BlownUp { realisation, t_s }) => {
                 assert_eq!(
@@ -404,7 +420,7 @@ fn an_observer_with_the_wrong_number_of_results_is_an_error() {
             vec![(); S::F64_LANES + 1]
         }
     }
-    let spec = RollEnsemble::p2(3, 1.0, 1);
+    let spec = RollEnsembleParams::p2(3, 1.0, 1).check().unwrap();
     let got = spec.run_with(&Realisations::All, &PerLane, &model(), &filter(), None);
     assert!(matches!(got, Err(AssessError::Config(m)) if m.contains("one per live path")));
 }

@@ -2,26 +2,26 @@
 //! what it says: 100 ITTC sea states whose probabilities sum to 1, 100 realisations × 1 h at
 //! p2's dt (3.6e10 path-steps, inside the work budget) and a K = 3 closure.
 
-use pararoll_assess::Assessment;
+use pararoll_assess::{Assessment, SeaStateKind};
 
 #[test]
 fn the_ten_by_ten_scatter_example_is_the_documented_case() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let text = std::fs::read_to_string(root.join("examples/assess_scatter_10x10.toml")).unwrap();
     let a = Assessment::from_toml_str(&text).unwrap();
-    let states = a.all_sea_states().unwrap();
+    let states = a.sea_states();
     assert_eq!(states.len(), 100);
     assert!(
         states
             .iter()
-            .all(|s| s.kind == "ittc" && s.probability > 0.0)
+            .all(|s| s.kind() == SeaStateKind::Ittc && s.probability() > 0.0)
     );
-    let total: f64 = states.iter().map(|s| s.probability).sum();
+    let total: f64 = states.iter().map(|s| s.probability()).sum();
     assert!((total - 1.0).abs() < 1e-6, "probabilities sum to {total}");
-    assert_eq!(a.analysis.closure, 3);
+    assert_eq!(a.analysis().closure(), 3);
     let dt = pararoll_assess::P2_DT_S;
     let path_steps =
-        states.len() as f64 * a.analysis.realisations as f64 * a.analysis.duration_s / dt;
+        states.len() as f64 * a.analysis().realisations() as f64 * a.analysis().duration_s() / dt;
     assert!(
         (path_steps / 3.6e10 - 1.0).abs() < 1e-12,
         "{path_steps} path-steps"

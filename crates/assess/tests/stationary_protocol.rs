@@ -5,8 +5,8 @@
 //! declustered rates and intervals reach `assess`'s result.
 
 use pararoll_assess::{
-    AssessError, Assessment, MIN_PATHS, RollEnsemble, Stationarity, StationaryOptions, TimeScales,
-    burn_in_s, kurtosis_interval, run_stationary,
+    AssessError, Assessment, MIN_PATHS, RollEnsemble, RollEnsembleParams, Stationarity,
+    StationaryOptions, TimeScales, burn_in_s, kurtosis_interval, run_stationary,
 };
 use pararoll_ship::RollModel;
 
@@ -27,10 +27,12 @@ fn model() -> RollModel {
 }
 
 fn template(paths: usize, duration_s: f64) -> RollEnsemble {
-    RollEnsemble {
+    RollEnsembleParams {
         thresholds_rad: vec![10f64.to_radians(), 20f64.to_radians()],
-        ..RollEnsemble::p2(paths, duration_s, 7)
+        ..RollEnsembleParams::p2(paths, duration_s, 7)
     }
+    .check()
+    .unwrap()
 }
 
 #[test]
@@ -204,10 +206,7 @@ fn the_spec_refuses_bad_protocol_fields_by_name() {
         ("start_spread_deg = 0.0", "analysis.start_spread_deg"),
     ] {
         let text = format!("{SHIP_TOML}[analysis]\n{analysis}\n");
-        let e = Assessment::from_toml_str(&text)
-            .and_then(|a| a.validate().map(|_| a))
-            .unwrap_err()
-            .to_string();
+        let e = Assessment::from_toml_str(&text).unwrap_err().to_string();
         assert!(e.contains(named), "{analysis}: {e}");
     }
 }

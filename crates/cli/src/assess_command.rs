@@ -35,7 +35,7 @@ impl AssessCommand {
         // --out is written into a staging directory that replaces it only on success, and
         // only if it is new, empty or an earlier run's output; never over an input.
         let inputs = spec
-            .ship
+            .ship()
             .input_paths(self.config.parent().unwrap_or(Path::new(".")));
         let mut input_refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
         input_refs.push(&self.config);
@@ -50,13 +50,13 @@ impl AssessCommand {
             bar.set_position(done as u64);
         };
         let base = self.config.parent().unwrap_or(Path::new("."));
-        let files = ResolvedInputs::read_with(&spec.ship, base, |p| std::fs::read(p))?;
+        let files = ResolvedInputs::read_with(spec.ship(), base, |p| std::fs::read(p))?;
         let result = spec.run(&files, Some(&tell))?;
         bar.finish_and_clear();
         warn_of(&result);
         let mut json = serde_json::to_value(&result)?;
         if let Some(dir) = staged.as_ref().map(StagedDir::path) {
-            write_out_dir(dir, &result, &spec.ship, &mut json)?;
+            write_out_dir(dir, &result, spec.ship(), &mut json)?;
         }
         if let Some(dir) = staged {
             dir.commit()?;

@@ -17,7 +17,7 @@ pub fn report_markdown(
         ship.lpp_m,
         ship.gm_m,
         ship.kg_m.map_or("not given".into(), |kg| format!("{kg:.2} m")),
-        ship_spec.roll_period_s,
+        ship_spec.roll_period_s(),
         ship.restoring_from,
         voyage(ship_spec, ship.lpp_m),
         result.exposure_h
@@ -161,20 +161,21 @@ fn mean_square(e_phi2_rad2: f64) -> String {
 
 /// Speed (with its Froude number on `lpp_m`) and heading, in words.
 fn voyage(ship: &ShipSpec, lpp_m: f64) -> String {
-    let froude = pararoll_spectra::froude_number(ship.speed_m_s, lpp_m);
+    let froude = pararoll_spectra::froude_number(ship.speed_m_s(), lpp_m);
     let froude = if froude.is_finite() {
         format!(" (Fn {froude:.3})")
     } else {
         String::new()
     };
-    let seas = match ship.heading_deg {
+    let seas = match ship.heading_deg() {
         h if (h - 180.0).abs() < 1e-9 => " (head seas)",
         h if h.abs() < 1e-9 || (h - 360.0).abs() < 1e-9 => " (following seas)",
         _ => "",
     };
     format!(
         "speed {} m/s{froude}, heading {}°{seas}",
-        ship.speed_m_s, ship.heading_deg
+        ship.speed_m_s(),
+        ship.heading_deg()
     )
 }
 

@@ -167,10 +167,10 @@ proptest! {
         let base = ["assess_scatter_polynomials.toml", "assess_c11_class.toml"][which];
         let text = mutate(&example(base), &edits);
         if let Ok(spec) = pararoll_assess::Assessment::from_toml_str(&text)
-            && spec.ship.mesh.is_none()
-            && spec.ship.offsets.is_none()
+            && spec.ship().mesh().is_none()
+            && spec.ship().offsets().is_none()
         {
-            let _ = spec.ship.roll_ship(&pararoll_assess::ResolvedInputs::none());
+            let _ = spec.ship().roll_ship(&pararoll_assess::ResolvedInputs::none());
         }
     }
 

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Args;
-use pararoll_assess::{Assessment, ThresholdMapSpec, threshold_map};
+use pararoll_assess::{ShipSpec, ThresholdMapSpec, threshold_map};
 use serde_json::json;
 
 /// `pararoll moments threshold --config SHIP.toml [--closure 3] [--t01 …] [--froude …]`.
@@ -37,19 +37,17 @@ impl ThresholdCommand {
         let text = std::fs::read_to_string(&self.config)
             .with_context(|| format!("reading {}", self.config.display()))?;
         // Only `[ship]` is used, so the sea states are not required.
-        pararoll_assess::reject_non_finite(&text)
-            .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
-        let cfg: Assessment = toml::from_str(&text)
+        let ship_spec = ShipSpec::from_assessment_toml(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
         let base = self.config.parent().unwrap_or(Path::new("."));
         let files =
-            pararoll_assess::ResolvedInputs::read_with(&cfg.ship, base, |p| std::fs::read(p))?;
-        let (ship, provenance) = cfg.ship.roll_ship(&files)?;
+            pararoll_assess::ResolvedInputs::read_with(&ship_spec, base, |p| std::fs::read(p))?;
+        let (ship, provenance) = ship_spec.roll_ship(&files)?;
         let lpp_m = ship.lpp_m();
         let spec = ThresholdMapSpec {
             closure_order: self.closure,
             hs_max_m: self.hs_max_m,
-            heading_rad: cfg.ship.heading_deg.to_radians(),
+            heading_rad: ship_spec.heading_deg().to_radians(),
             ..ThresholdMapSpec::new(ship, self.t01_s.clone(), self.froude.clone())
         };
         let bar = crate::progress::bar(self.t01_s.len() * self.froude.len(), "sea states");
@@ -71,7 +69,7 @@ impl ThresholdCommand {
         serde_json::to_writer_pretty(
             &mut *out,
             &json!({
-                "closure_order": self.closure, "heading_deg": cfg.ship.heading_deg,
+                "closure_order": self.closure, "heading_deg": ship_spec.heading_deg(),
                 "restoring_from": provenance.source, "lpp_m": lpp_m,
                 "hs_max_m": self.hs_max_m,
                 "cells": rows,

@@ -95,7 +95,8 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             r.p1("/fig1.5/threshold_wave_amplitude_m/1")?,
         ))
         .figure(id);
-    for (speed, w, a) in minima {
+    let status = tongue_tip_status(&minima, omega0);
+    for &(speed, w, a, _) in &minima {
         report.quote(
             &format!("p1.fig1.5.u{speed}.min_threshold_m"),
             &format!("smallest threshold amplitude at U = {speed} m/s"),
@@ -111,16 +112,46 @@ pub fn thresholds(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             w,
         )?;
     }
-    Ok(())
+    report.set_status(id, status)
+}
+
+/// Fig 1.5's status from the physics its stand-in must show (p1 §1.3.1): at every speed the
+/// threshold's deepest point at an encounter frequency of twice the roll frequency (within
+/// 2 %: the tip of Mathieu's first tongue, not moved by the hull's heave force or the encounter
+/// map), rising on both sides (at least 2 × the minimum 20 % away in ωe).
+fn tongue_tip_status(minima: &[(f64, f64, f64, f64)], omega0: f64) -> Status {
+    let tip = |&(speed, w, _, _): &(f64, f64, f64, f64)| {
+        encounter_frequency(w, speed, std::f64::consts::PI) / (2.0 * omega0)
+    };
+    let tips: Vec<String> = minima.iter().map(|m| format!("{:.3}", tip(m))).collect();
+    let rises: Vec<String> = minima.iter().map(|m| format!("{:.1}", m.3)).collect();
+    let what = format!(
+        "MARIN's vessels X, Y, Z are not public: a spring-pendulum built from the C11-class hull \
+         of real lines (mass, waterplane and Froude–Krylov heave force from the mesh), so the \
+         levels are not comparable; checked against the physics it stands in for: the deepest \
+         threshold lies at ωe/(2ω0) = {} at 0, 4 and 8 m/s (Mathieu's tongue tip: 1), and 20 % \
+         away in ωe the threshold is {} times the minimum (rising on both sides)",
+        tips.join(", "),
+        rises.join(", ")
+    );
+    let holds = minima
+        .iter()
+        .all(|m| (tip(m) - 1.0).abs() <= 0.02 && m.3 >= 2.0);
+    if holds {
+        Status::StandIn(what)
+    } else {
+        Status::NotReproduced(what)
+    }
 }
 
 /// The threshold curves at 0, 4 and 8 m/s in head seas; returns each speed's smallest
-/// threshold as (speed m/s, ω rad/s, amplitude m).
+/// threshold as (speed m/s, ω rad/s, amplitude m, rise), the rise the smaller of the
+/// thresholds at 0.8 and 1.2 times the minimum's encounter frequency over the minimum.
 fn threshold_figure(
     ctx: &Context,
     id: &str,
     v: &SpringPendulumVessel,
-) -> anyhow::Result<Vec<(f64, f64, f64)>> {
+) -> anyhow::Result<Vec<(f64, f64, f64, f64)>> {
     let lin = v.model().linearised();
     let omega0 = v.model().pendulum_frequency();
     let omega: Vec<f64> = (0..=210).map(|i| 0.15 + 0.005 * f64::from(i)).collect();
@@ -151,7 +182,20 @@ fn threshold_figure(
                     (0, f64::INFINITY),
                     |(i0, a0), (i, &a)| if a < a0 { (i, a) } else { (i0, a0) },
                 );
-        minima.push((speed, omega[imin], amin));
+        let we = |w: f64| encounter_frequency(w, speed, std::f64::consts::PI);
+        let at_we = |target: f64| {
+            let nearest = (0..omega.len())
+                .min_by(|&i, &j| {
+                    (we(omega[i]) - target)
+                        .abs()
+                        .total_cmp(&(we(omega[j]) - target).abs())
+                })
+                .unwrap_or(imin);
+            values[nearest]
+        };
+        let tip_we = we(omega[imin]);
+        let rise = at_we(0.8 * tip_we).min(at_we(1.2 * tip_we)) / amin;
+        minima.push((speed, omega[imin], amin, rise));
         series.push(Series::line(
             format!("U = {speed} m/s"),
             omega
@@ -415,4 +459,47 @@ fn judge_random_seas(report: &mut Report, resonant: &[(f64, bool, bool)]) -> any
             Status::NotReproduced(summary)
         },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The head-seas wave frequency whose encounter frequency at `speed` is `we` (the root
+    /// of ω + ω²U/g = ωe).
+    fn wave_for(we: f64, speed: f64) -> f64 {
+        if speed == 0.0 {
+            return we;
+        }
+        let g = pararoll_numeric::GRAVITY_M_S2;
+        (-1.0 + (1.0 + 4.0 * speed / g * we).sqrt()) / (2.0 * speed / g)
+    }
+
+    #[test]
+    fn the_status_follows_the_tongue_tip() {
+        let omega0 = 0.25;
+        let at = |ratio: f64, rise: f64| -> Vec<(f64, f64, f64, f64)> {
+            [0.0, 4.0, 8.0]
+                .iter()
+                .map(|&u| (u, wave_for(ratio * 2.0 * omega0, u), 1.0, rise))
+                .collect()
+        };
+        assert!(matches!(
+            tongue_tip_status(&at(1.0, 6.0), omega0),
+            Status::StandIn(_)
+        ));
+        assert!(matches!(
+            tongue_tip_status(&at(1.015, 6.0), omega0),
+            Status::StandIn(_)
+        ));
+        // A minimum off twice the roll frequency, or a curve without a dip, is not p1's shape.
+        assert!(matches!(
+            tongue_tip_status(&at(1.05, 6.0), omega0),
+            Status::NotReproduced(_)
+        ));
+        assert!(matches!(
+            tongue_tip_status(&at(1.0, 1.5), omega0),
+            Status::NotReproduced(_)
+        ));
+    }
 }

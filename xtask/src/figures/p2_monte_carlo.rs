@@ -4,7 +4,7 @@
 //! real lines; and p2 Figs 12,
 //! 13, 15 and 16, drawn from the same ensembles.
 
-use pararoll_assess::{RollEnsemble, RollHistogram};
+use pararoll_assess::{RollEnsembleParams, RollHistogram};
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{
     Ensemble, RawPowers, Rk4Path, RunningMoments, SignalMoments, StateMoments, TimeGrid, run_path,
@@ -198,10 +198,11 @@ pub(crate) fn sde_runs(
     realisations: usize,
     seed: u64,
 ) -> anyhow::Result<Runs> {
-    let ensemble = RollEnsemble {
+    let ensemble = RollEnsembleParams {
         trace_every: Some((TRACE_DT_S / 0.001).round() as usize),
-        ..RollEnsemble::p2(realisations, DURATION_S, seed)
-    };
+        ..RollEnsembleParams::p2(realisations, DURATION_S, seed)
+    }
+    .check()?;
     let result = ensemble.run(model, filter, None)?;
     let per = result
         .paths
@@ -294,7 +295,7 @@ fn stationary_column(
     filter: &LinearFilter,
     realisations: usize,
 ) -> anyhow::Result<()> {
-    let template = RollEnsemble::p2(realisations, DURATION_S, 43);
+    let template = RollEnsembleParams::p2(realisations, DURATION_S, 43).check()?;
     let run = pararoll_assess::run_stationary(
         &template,
         model,

@@ -1,7 +1,7 @@
 //! Peak memory of a streaming ensemble: 100 realisations × 1 h of the 8-state roll + filter
 //! SDE at dt = 0.001 s (3.6·10⁸ path-steps), keeping only running moments, a histogram and
 //! extremes per realisation. Run: `/usr/bin/time -v cargo run --release -p pararoll-benches
-//! --example ensemble_memory` and read "Maximum resident set size".
+//! --bin ensemble_memory` and read "Maximum resident set size".
 
 use pararoll_filter::LinearFilter;
 use pararoll_integrate::{

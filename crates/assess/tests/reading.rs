@@ -1,0 +1,128 @@
+//! Reading an assessment checks it whole, once, before any work: each field named by its path
+//! in the file, each sea state's family and parameters, and the work limits. A value that
+//! reads is a checked value: a spectrum that builds, a ship within its ranges.
+
+use pararoll_assess::{AssessError, Assessment, SeaStateKind, ShipSpec};
+
+const SHIP: &str = "[ship]\nlpp_m = 262.0\ngm_m = 1.965\ngamma = [1.0, 0.0, 0.0, 0.0, 0.0]\n\
+                    rho = [0.3]\nroll_period_s = 25.1\nbeta1 = 3.64e-3\nbeta3 = 4.25\n";
+
+fn read(sea: &str, analysis: &str) -> Result<Assessment, AssessError> {
+    Assessment::from_toml_str(&format!("{SHIP}{sea}\n[analysis]\n{analysis}\n"))
+}
+
+fn refused(sea: &str) -> String {
+    match read(sea, "") {
+        Err(AssessError::Config(m)) => m,
+        other => panic!("{sea}: not a config error: {other:?}"),
+    }
+}
+
+#[test]
+fn a_parameter_the_family_does_not_take_or_lacks_is_refused_by_index() {
+    let ok = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
+    let m = refused(&format!(
+        "{ok}[[sea_states]]\nkind = \"pm\"\nhs = 5.0\nt01 = 9.0\n"
+    ));
+    assert_eq!(m, "sea_states[1].t01: does not apply to kind = \"pm\"");
+    let m = refused(&format!(
+        "{ok}[[sea_states]]\nkind = \"jonswap\"\nhs = 5.0\n"
+    ));
+    assert_eq!(m, "sea_states[1]: kind = \"jonswap\" needs hs and tp");
+    let m = refused("[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\ntp = 9.0\n");
+    assert_eq!(m, "sea_states[0].tp: does not apply to kind = \"ittc\"");
+    let m = refused("[[sea_states]]\nkind = \"bretschneider\"\nhs = 5.0\n");
+    assert!(
+        m.starts_with("sea_states[0].kind = \"bretschneider\": allowed"),
+        "{m}"
+    );
+}
+
+#[test]
+fn a_spectrum_its_constructor_refuses_is_refused_on_reading() {
+    // γ < 1 passes the positive check but not JONSWAP's own.
+    let m = refused("[[sea_states]]\nkind = \"jonswap\"\nhs = 5.0\ntp = 12.0\ngamma = 0.5\n");
+    assert!(m.starts_with("sea_states[0]: "), "{m}");
+    assert!(m.contains("0.5"), "{m}");
+}
+
+#[test]
+fn what_reads_is_what_was_written() {
+    let a = read(
+        "[[sea_states]]\nkind = \"jonswap\"\nhs = 4.0\ntp = 11.0\nprobability = 0.25\n",
+        "closure = 2\nthresholds_deg = [15.0]\nseed = 7\n",
+    )
+    .unwrap();
+    let st = &a.sea_states()[0];
+    assert_eq!(st.kind(), SeaStateKind::Jonswap);
+    assert_eq!(
+        (st.hs_m(), st.tp_s(), st.t01_s(), st.gamma()),
+        (Some(4.0), Some(11.0), None, None)
+    );
+    assert_eq!(st.probability(), 0.25);
+    assert_eq!(a.analysis().closure(), 2);
+    assert_eq!(a.analysis().thresholds_deg(), &[15.0]);
+    assert_eq!(a.analysis().seed(), 7);
+    // The defaults of docs/assess.md.
+    assert_eq!(a.analysis().realisations(), 20);
+    assert_eq!(a.analysis().duration_s(), 1800.0);
+    assert_eq!(a.ship().heading_deg(), 180.0);
+    assert_eq!(a.ship().speed_m_s(), 0.0);
+    // Hs 4 m of JONSWAP: m0 = Hs²/16 to the standard normalisation's few per cent.
+    let s = st.sea_spectrum().unwrap();
+    let (lo, hi, n) = (0.05, 4.0, 20_000);
+    let dw = (hi - lo) / n as f64;
+    let m0: f64 = (0..n)
+        .map(|i| s.density(lo + (i as f64 + 0.5) * dw) * dw)
+        .sum();
+    assert!((m0 / 1.0 - 1.0).abs() < 0.05, "m0 = {m0} m², Hs²/16 = 1");
+}
+
+#[test]
+fn the_work_limit_is_checked_on_reading() {
+    let sea = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
+    let e = read(
+        sea,
+        "protocol = \"p2\"\nrealisations = 1000000\nduration_s = 3.6e5\n",
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, AssessError::TooMuchWork { .. }) && e.to_string().contains("path-steps"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_ship_alone_reads_without_sea_states_and_is_checked() {
+    let ship = ShipSpec::from_assessment_toml(SHIP).unwrap();
+    assert_eq!(ship.roll_period_s(), 25.1);
+    assert_eq!(ship.beta1_per_s(), 3.64e-3);
+    let bad = SHIP.replace("roll_period_s = 25.1", "roll_period_s = 900.0");
+    let e = ShipSpec::from_assessment_toml(&bad)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("ship.roll_period_s = 900: allowed (0, 600] s"),
+        "{e}"
+    );
+    // Sea states that would not read are not read.
+    let with_bad_sea = format!("{SHIP}[[sea_states]]\nkind = \"nonsense\"\n");
+    assert!(ShipSpec::from_assessment_toml(&with_bad_sea).is_ok());
+}
+
+#[test]
+fn a_shape_error_and_a_range_error_are_told_apart() {
+    let text = format!("{SHIP}[[sea_states]]\nkind = \"ittc\"\nhs = -5.0\nt01 = 9.99\n");
+    let de = toml::Deserializer::parse(&text).unwrap();
+    let inner = Assessment::from_deserializer(de).unwrap();
+    assert_eq!(
+        inner.unwrap_err().to_string(),
+        "sea_states[0].hs = -5: allowed (0, inf)"
+    );
+    let typo = text.replace("t01 =", "t0l =");
+    let de = toml::Deserializer::parse(&typo).unwrap();
+    assert!(Assessment::from_deserializer(de).is_err());
+    // Through serde alone the check's message is the format's custom error.
+    let e = toml::from_str::<Assessment>(&text).unwrap_err().to_string();
+    assert!(e.contains("sea_states[0].hs = -5: allowed (0, inf)"), "{e}");
+}
