@@ -76,20 +76,7 @@ impl RollShipParams {
     }
 
     fn check_ranges(&self) -> Result<(), AssessError> {
-        let positive = |name, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(AssessError::OutOfRange {
-                    name,
-                    value: v,
-                    allowed: "(0, inf), finite",
-                })
-            }
-        };
-        positive("lpp_m", self.lpp_m)?;
-        positive("gm_m", self.gm_m)?;
-        positive("roll_period_s", self.roll_period_s)?;
+        use pararoll_numeric::{count_at_least, in_range, non_negative, positive};
         // Domain limits: ships, not arbitrary numbers (a roll period of 1e308 s is no ship and
         // would report zero risk from a model with no restoring).
         for (name, v, max, allowed) in [
@@ -102,40 +89,15 @@ impl RollShipParams {
                 "(0, 600] s (ships roll in 5–60 s)",
             ),
         ] {
-            if v > max {
-                return Err(AssessError::OutOfRange {
-                    name,
-                    value: v,
-                    allowed,
-                });
-            }
+            positive(name, v)?;
+            in_range(name, v, ..=max, allowed)?;
         }
-        for (name, v) in [
-            ("beta1_per_s", self.beta1_per_s),
-            ("beta3_s_per_rad2", self.beta3_s_per_rad2),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(AssessError::OutOfRange {
-                    name,
-                    value: v,
-                    allowed: "[0, inf), finite",
-                });
-            }
+        non_negative("beta1_per_s", self.beta1_per_s)?;
+        non_negative("beta3_s_per_rad2", self.beta3_s_per_rad2)?;
+        for &c in self.gamma.iter().chain(&self.rho) {
+            in_range("gamma/rho", c, .., "finite coefficients")?;
         }
-        if let Some(&bad) = self.gamma.iter().chain(&self.rho).find(|v| !v.is_finite()) {
-            return Err(AssessError::OutOfRange {
-                name: "gamma/rho",
-                value: bad,
-                allowed: "finite coefficients",
-            });
-        }
-        if self.rho.is_empty() {
-            return Err(AssessError::OutOfRange {
-                name: "rho",
-                value: 0.0,
-                allowed: "at least one coefficient",
-            });
-        }
+        count_at_least("rho", self.rho.len(), 1, "at least one coefficient")?;
         Ok(())
     }
 }

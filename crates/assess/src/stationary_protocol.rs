@@ -276,25 +276,24 @@ fn first_paths(
 }
 
 fn check_options(o: &StationaryOptions) -> Result<(), AssessError> {
-    let bad = |name, value, allowed| AssessError::OutOfRange {
-        name,
-        value,
-        allowed,
-    };
-    if !(o.target_half_width > 0.0 && o.target_half_width < 1.0) {
-        return Err(bad("target_half_width", o.target_half_width, "(0, 1)"));
-    }
+    use pararoll_numeric::{above, at_least, in_range};
+    use std::ops::Bound::Excluded;
+    in_range(
+        "target_half_width",
+        o.target_half_width,
+        (Excluded(0.0), Excluded(1.0)),
+        "(0, 1)",
+    )?;
     // A spread of 0 would leave every path upright for ever (p2 eq 20 keeps φ = 0).
-    if !(o.start_spread_rad > 0.0 && o.start_spread_rad < 0.5) {
-        return Err(bad("start_spread_rad", o.start_spread_rad, "(0, 0.5) rad"));
-    }
-    if !(o.max_path_steps.is_finite() && o.max_path_steps > 0.0) {
-        return Err(bad("max_path_steps", o.max_path_steps, "(0, inf)"));
-    }
-    if let Some(b) = o.burn_in_s
-        && !(b.is_finite() && b >= 0.0)
-    {
-        return Err(bad("burn_in_s", b, "[0, inf) s"));
+    in_range(
+        "start_spread_rad",
+        o.start_spread_rad,
+        (Excluded(0.0), Excluded(0.5)),
+        "(0, 0.5) rad",
+    )?;
+    above("max_path_steps", o.max_path_steps, 0.0, "(0, inf)")?;
+    if let Some(b) = o.burn_in_s {
+        at_least("burn_in_s", b, 0.0, "[0, inf) s")?;
     }
     Ok(())
 }

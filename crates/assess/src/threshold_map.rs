@@ -104,39 +104,24 @@ pub fn threshold_map(
     spec: &ThresholdMapSpec,
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
 ) -> Result<Vec<ThresholdCell>, AssessError> {
-    if spec.t01_s.is_empty() || spec.t01_s.iter().any(|t| !(t.is_finite() && *t > 0.0)) {
-        return Err(AssessError::OutOfRange {
-            name: "t01_s",
-            value: spec.t01_s.first().copied().unwrap_or(f64::NAN),
-            allowed: "one or more periods in (0, inf) s",
-        });
+    use pararoll_numeric::{above, count_at_least, count_within, in_range};
+    let periods = "one or more periods in (0, inf) s";
+    count_at_least("t01_s", spec.t01_s.len(), 1, periods)?;
+    for &t in &spec.t01_s {
+        above("t01_s", t, 0.0, periods)?;
     }
-    if spec.froude.is_empty()
-        || spec
-            .froude
-            .iter()
-            .any(|f| !(f.is_finite() && (0.0..=0.5).contains(f)))
-    {
-        return Err(AssessError::OutOfRange {
-            name: "froude",
-            value: spec.froude.first().copied().unwrap_or(f64::NAN),
-            allowed: "one or more Froude numbers in [0, 0.5]",
-        });
+    let froudes = "one or more Froude numbers in [0, 0.5]";
+    count_at_least("froude", spec.froude.len(), 1, froudes)?;
+    for &f in &spec.froude {
+        in_range("froude", f, 0.0..=0.5, froudes)?;
     }
-    if !(2..=4).contains(&spec.closure_order) {
-        return Err(AssessError::OutOfRange {
-            name: "closure_order",
-            value: spec.closure_order as f64,
-            allowed: "2..=4 (higher orders take minutes per cell)",
-        });
-    }
-    if !(spec.hs_max_m.is_finite() && spec.hs_max_m > 0.1) {
-        return Err(AssessError::OutOfRange {
-            name: "hs_max_m",
-            value: spec.hs_max_m,
-            allowed: "(0.1, inf) m",
-        });
-    }
+    count_within(
+        "closure_order",
+        spec.closure_order,
+        2..=4,
+        "2..=4 (higher orders take minutes per cell)",
+    )?;
+    above("hs_max_m", spec.hs_max_m, 0.1, "(0.1, inf) m")?;
     let work =
         (spec.t01_s.len() * spec.froude.len()) as f64 * estimated_cell_seconds(spec.closure_order);
     if !(work <= MAX_MAP_ESTIMATED_S) {

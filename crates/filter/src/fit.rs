@@ -92,13 +92,12 @@ impl FitOptions {
         if n == 0 || n % 2 == 1 {
             return Err(FilterError::InvalidOrder { order: n });
         }
-        if self.points < 4 * n {
-            return Err(FilterError::OutOfRange {
-                name: "points",
-                value: self.points as f64,
-                allowed: "at least 4 x order grid points",
-            });
-        }
+        pararoll_numeric::count_at_least(
+            "points",
+            self.points,
+            4 * n,
+            "at least 4 x order grid points",
+        )?;
         if let Some((lo, hi)) = self.band_rad_s
             && !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo)
         {

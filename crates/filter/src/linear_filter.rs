@@ -46,12 +46,8 @@ impl LinearFilter {
         if n == 0 || n % 2 == 1 {
             return Err(FilterError::InvalidOrder { order: n });
         }
-        if let Some(&bad) = alpha.iter().find(|a| !a.is_finite()) {
-            return Err(FilterError::OutOfRange {
-                name: "alpha",
-                value: bad,
-                allowed: "finite coefficients",
-            });
+        for &a in &alpha {
+            pararoll_numeric::in_range("alpha", a, .., "finite coefficients")?;
         }
         positive("k", k)?;
         let poles = poles_of(&alpha);
@@ -72,12 +68,8 @@ impl LinearFilter {
     pub(crate) fn from_factors(factors: &QuadraticFactors, k: f64) -> Result<Self, FilterError> {
         positive("k", k)?;
         let alpha = factors.alpha();
-        if let Some(&bad) = alpha.iter().find(|a| !a.is_finite()) {
-            return Err(FilterError::OutOfRange {
-                name: "alpha",
-                value: bad,
-                allowed: "finite coefficients",
-            });
+        for &a in &alpha {
+            pararoll_numeric::in_range("alpha", a, .., "finite coefficients")?;
         }
         let poles = factors.poles();
         if let Some(p) = poles.iter().find(|p| !(p.re < 0.0)) {

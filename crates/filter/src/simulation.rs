@@ -32,21 +32,14 @@ pub struct Recording {
 impl Recording {
     fn check(&self) -> Result<(), FilterError> {
         positive("dt_s", self.dt_s)?;
-        if self.record_every == 0 {
-            return Err(FilterError::OutOfRange {
-                name: "record_every",
-                value: 0.0,
-                allowed: "at least 1",
-            });
-        }
+        pararoll_numeric::count_at_least("record_every", self.record_every, 1, "at least 1")?;
         check_samples(self.steps / self.record_every)?;
-        if self.steps as f64 > MAX_STEPS {
-            return Err(FilterError::OutOfRange {
-                name: "steps",
-                value: self.steps as f64,
-                allowed: "at most 1e11 Euler–Maruyama steps (minutes of one core)",
-            });
-        }
+        pararoll_numeric::in_range(
+            "steps",
+            self.steps as f64,
+            ..=MAX_STEPS,
+            "at most 1e11 Euler–Maruyama steps (minutes of one core)",
+        )?;
         Ok(())
     }
 }
@@ -58,13 +51,12 @@ pub const MAX_SAMPLES: usize = 100_000_000;
 pub(crate) const MAX_STEPS: f64 = 1e11;
 
 fn check_samples(samples: usize) -> Result<(), FilterError> {
-    if samples > MAX_SAMPLES {
-        return Err(FilterError::OutOfRange {
-            name: "samples",
-            value: samples as f64,
-            allowed: "at most 1e8 samples in one record (split a longer one)",
-        });
-    }
+    pararoll_numeric::count_within(
+        "samples",
+        samples,
+        ..=MAX_SAMPLES,
+        "at most 1e8 samples in one record (split a longer one)",
+    )?;
     Ok(())
 }
 

@@ -206,13 +206,11 @@ impl<'h, H: ShiftSections> Problem<'h, H> {
         target: &FormTarget,
     ) -> Result<Self, HullError> {
         let draught_m = positive("draught_m", draught_m)?;
-        if !(target.cb > 0.0 && target.cb <= 1.0) {
-            return Err(HullError::OutOfRange {
-                name: "cb",
-                value: target.cb,
-                allowed: "(0, 1]",
-            });
-        }
+        let open_at_zero = (
+            std::ops::Bound::Excluded(0.0),
+            std::ops::Bound::Included(1.0),
+        );
+        pararoll_numeric::in_range("cb", target.cb, open_at_zero, "(0, 1]")?;
         let added = non_negative(
             "parallel_middle_body_added_m",
             target.parallel_middle_body_added_m,
@@ -243,14 +241,8 @@ impl<'h, H: ShiftSections> Problem<'h, H> {
                 allowed: format!("[0, {}]: half the hull's length", 0.5 * (x1 - x0)),
             });
         }
-        if let Some(lcb) = target.lcb_from_ap_m
-            && !lcb.is_finite()
-        {
-            return Err(HullError::OutOfRange {
-                name: "lcb_from_ap_m",
-                value: lcb,
-                allowed: "a finite distance, m",
-            });
+        if let Some(lcb) = target.lcb_from_ap_m {
+            pararoll_numeric::in_range("lcb_from_ap_m", lcb, .., "a finite distance, m")?;
         }
         Ok(Self {
             hull,

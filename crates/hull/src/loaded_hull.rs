@@ -5,7 +5,7 @@ use crate::HullError;
 use crate::hydrostatics::{FreeSurface, Hydrostatics, Immersion, Particulars, particulars_and_ycb};
 use crate::loading_checks::{check_extent, check_particulars};
 use crate::offsets::HullOffsets;
-use pararoll_numeric::{finite, positive};
+use pararoll_numeric::{at_least, count_within, finite, in_range, positive};
 
 /// A regular wave along the hull (head or following seas): η(x) = (H/2) cos(2π(x − x_c)/λ), m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,13 +25,12 @@ pub const MAX_CURVE_POINTS: usize = 10_000;
 
 /// Refuses more than [`MAX_CURVE_POINTS`] points in the argument `name`.
 fn check_curve_points(name: &'static str, points: usize) -> Result<(), HullError> {
-    if points > MAX_CURVE_POINTS {
-        return Err(HullError::OutOfRange {
-            name,
-            value: points as f64,
-            allowed: "at most MAX_CURVE_POINTS = 10000 points per curve",
-        });
-    }
+    count_within(
+        name,
+        points,
+        ..=MAX_CURVE_POINTS,
+        "at most MAX_CURVE_POINTS = 10000 points per curve",
+    )?;
     Ok(())
 }
 
@@ -62,22 +61,20 @@ impl RegularWave {
     /// position, or a steepness H/λ above [`MAX_WAVE_STEEPNESS`] (1/7).
     pub fn check(&self) -> Result<(), HullError> {
         positive("wave length_m", self.length_m)?;
-        if !(self.height_m >= 0.0 && self.height_m.is_finite()) {
-            return Err(HullError::OutOfRange {
-                name: "wave height_m",
-                value: self.height_m,
-                allowed: "[0, inf) m (crest to trough)",
-            });
-        }
+        at_least(
+            "wave height_m",
+            self.height_m,
+            0.0,
+            "[0, inf) m (crest to trough)",
+        )?;
         finite("wave crest_x_m", self.crest_x_m)?;
         let steepness = self.height_m / self.length_m;
-        if !(steepness <= MAX_WAVE_STEEPNESS) {
-            return Err(HullError::OutOfRange {
-                name: "wave steepness height_m/length_m",
-                value: steepness,
-                allowed: "[0, 1/7]: a regular wave breaks beyond H/λ = 1/7",
-            });
-        }
+        in_range(
+            "wave steepness height_m/length_m",
+            steepness,
+            ..=MAX_WAVE_STEEPNESS,
+            "[0, 1/7]: a regular wave breaks beyond H/λ = 1/7",
+        )?;
         Ok(())
     }
 
@@ -337,13 +334,8 @@ impl<H: Hydrostatics> LoadedHull<H> {
         start: Option<(f64, f64)>,
     ) -> Result<(f64, (f64, f64)), HullError> {
         let heel_rad = finite("heel_rad", heel_rad)?;
-        if !(heel_rad.abs() <= std::f64::consts::PI) {
-            return Err(HullError::OutOfRange {
-                name: "heel_rad",
-                value: heel_rad,
-                allowed: "[-pi, pi] rad (±180°)",
-            });
-        }
+        let pi = std::f64::consts::PI;
+        in_range("heel_rad", heel_rad, -pi..=pi, "[-pi, pi] rad (±180°)")?;
         if let Some(w) = wave {
             w.check()?;
         }

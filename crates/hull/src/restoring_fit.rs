@@ -67,20 +67,8 @@ impl<H: Hydrostatics> LoadedHull<H> {
     /// outside 1..=12; the errors of the curves and the fits.
     pub fn restoring_fit(&self, sampling: &RestoringSampling) -> Result<RestoringFit, HullError> {
         let gm = self.particulars().gm_m;
-        if !(gm > 0.0) {
-            return Err(HullError::OutOfRange {
-                name: "gm_m",
-                value: gm,
-                allowed: "(0, inf): an upright ship",
-            });
-        }
-        if !(1..=12).contains(&sampling.rho_order) {
-            return Err(HullError::OutOfRange {
-                name: "rho_order",
-                value: sampling.rho_order as f64,
-                allowed: "1..=12",
-            });
-        }
+        pararoll_numeric::above("gm_m", gm, 0.0, "(0, inf): an upright ship")?;
+        pararoll_numeric::count_within("rho_order", sampling.rho_order, 1..=12, "1..=12")?;
         let gz_m = self.gz_curve(&sampling.heels_rad, None)?;
         let gamma_fit = fit_gz_over_gm(&sampling.heels_rad, &gz_m, gm)?;
         let delta_gm_m: Vec<f64> = self

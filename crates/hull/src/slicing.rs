@@ -17,20 +17,8 @@ impl HullMesh {
     /// 2..=10 000 (beyond, the offsets are larger than any hydrostatics needs); the
     /// validation of [`HullOffsets::new`].
     pub fn to_offsets(&self, stations: usize, points: usize) -> Result<HullOffsets, HullError> {
-        if !(3..=10_000).contains(&stations) {
-            return Err(HullError::OutOfRange {
-                name: "stations",
-                value: stations as f64,
-                allowed: "3 to 10000",
-            });
-        }
-        if !(2..=10_000).contains(&points) {
-            return Err(HullError::OutOfRange {
-                name: "points",
-                value: points as f64,
-                allowed: "2 to 10000",
-            });
-        }
+        pararoll_numeric::count_within("stations", stations, 3..=10_000, "3 to 10000")?;
+        pararoll_numeric::count_within("points", points, 2..=10_000, "2 to 10000")?;
         let (lo, hi) = self.bounding_box_m();
         let inset = 1e-6 * (hi[0] - lo[0]);
         let (x0, x1) = (lo[0] + inset, hi[0] - inset);

@@ -143,20 +143,13 @@ impl TimeGrid {
     pub fn new(duration_s: f64, dt_s: f64, observe_every: usize) -> Result<Self, IntegrateError> {
         let duration_s = pararoll_numeric::positive("duration_s", duration_s)?;
         let dt_s = pararoll_numeric::positive("dt_s", dt_s)?;
-        if dt_s > duration_s {
-            return Err(IntegrateError::OutOfRange {
-                name: "dt_s",
-                value: dt_s,
-                allowed: "(0, duration_s] s",
-            });
-        }
-        if !(duration_s / dt_s <= MAX_GRID_STEPS) {
-            return Err(IntegrateError::OutOfRange {
-                name: "duration_s / dt_s",
-                value: duration_s / dt_s,
-                allowed: "at most 1e12 steps",
-            });
-        }
+        pararoll_numeric::in_range("dt_s", dt_s, ..=duration_s, "(0, duration_s] s")?;
+        pararoll_numeric::in_range(
+            "duration_s / dt_s",
+            duration_s / dt_s,
+            ..=MAX_GRID_STEPS,
+            "at most 1e12 steps",
+        )?;
         Self::from_steps(whole_steps(duration_s, dt_s), dt_s, observe_every)
     }
 
@@ -171,20 +164,13 @@ impl TimeGrid {
         observe_every: usize,
     ) -> Result<Self, IntegrateError> {
         let dt_s = pararoll_numeric::positive("dt_s", dt_s)?;
-        if observe_every == 0 {
-            return Err(IntegrateError::OutOfRange {
-                name: "observe_every",
-                value: 0.0,
-                allowed: "at least 1 step",
-            });
-        }
-        if !(steps as f64 <= MAX_GRID_STEPS) {
-            return Err(IntegrateError::OutOfRange {
-                name: "steps",
-                value: steps as f64,
-                allowed: "at most 1e12 steps",
-            });
-        }
+        pararoll_numeric::count_at_least("observe_every", observe_every, 1, "at least 1 step")?;
+        pararoll_numeric::in_range(
+            "steps",
+            steps as f64,
+            ..=MAX_GRID_STEPS,
+            "at most 1e12 steps",
+        )?;
         Ok(Self {
             dt_s,
             steps,

@@ -294,13 +294,7 @@ impl<O> Every<O> {
     /// # Errors
     /// [`IntegrateError::OutOfRange`] naming `every` unless it is at least 1.
     pub fn new(every: usize, inner: O) -> Result<Self, IntegrateError> {
-        if every == 0 {
-            return Err(IntegrateError::OutOfRange {
-                name: "every",
-                value: 0.0,
-                allowed: "at least 1 step",
-            });
-        }
+        pararoll_numeric::count_at_least("every", every, 1, "at least 1 step")?;
         Ok(Self { every, inner })
     }
 
