@@ -34,7 +34,7 @@ fn shape_text(shape: &[usize]) -> String {
 }
 
 /// Most roll thresholds of one ensemble (each is counted at every observation of every path).
-pub const MAX_THRESHOLDS: usize = 1_000;
+pub const MAX_THRESHOLDS: usize = pararoll_assess::MAX_THRESHOLDS;
 
 /// A `TypeError` or `ValueError` (as numpy raised it) naming the argument, caused by `e`.
 fn conversion_error(py: Python<'_>, name: &str, e: PyErr) -> PyErr {

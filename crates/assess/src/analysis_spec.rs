@@ -98,6 +98,10 @@ fn default_thresholds() -> Vec<f64> {
     vec![10.0, 20.0, 30.0]
 }
 
+/// The most roll thresholds one assessment takes (each is counted on every path at every
+/// observation).
+pub const MAX_THRESHOLDS: usize = 1000;
+
 /// `[analysis]`, checked: a closure order the roll + filter system can hold, 1 to
 /// [`crate::MAX_REALISATIONS`] realisations, a duration ≥ 0.02 s, thresholds in (0, 90)°, an
 /// exposure ≥ 0 and the stationary protocol's settings in range (checked whichever protocol
@@ -132,6 +136,12 @@ impl AnalysisSpec {
         )?;
         if a.thresholds_deg.is_empty() {
             return config("analysis.thresholds_deg: give at least one threshold".into());
+        }
+        if a.thresholds_deg.len() > MAX_THRESHOLDS {
+            return config(format!(
+                "analysis.thresholds_deg: {} thresholds: allowed at most {MAX_THRESHOLDS}",
+                a.thresholds_deg.len()
+            ));
         }
         for (j, c) in a.thresholds_deg.iter().enumerate() {
             check(

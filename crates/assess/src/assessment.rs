@@ -24,8 +24,8 @@ use crate::roll_ensemble_result::RollEnsembleResult;
 use crate::sea_state_spec::SeaStateSpec;
 use crate::spec::Assessment;
 use crate::stationary_protocol::{
-    Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval, halves_difference,
-    kurtosis_interval, run_stationary,
+    MIN_PATHS, Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval,
+    halves_difference, kurtosis_interval, run_stationary,
 };
 use crate::{AssessError, FILTER_ORDER, ResolvedInputs, RollShip};
 
@@ -150,6 +150,17 @@ impl Assessment {
                 requested: path_steps,
                 limit: MAX_PATH_STEPS,
                 hint: "fewer sea states, a smaller analysis.max_path_steps, fewer realisations or a shorter analysis.duration_s",
+            });
+        }
+        // The stationary protocol's first paths must fit one sea state's budget; with the
+        // burn-in left to the time scales, its least (none) is what is known before the fits.
+        let first = MIN_PATHS as f64 * (a.burn_in_s().unwrap_or(0.0) + a.duration_s()) / P2_DT_S;
+        if a.protocol() == Protocol::Stationary && !(first <= a.max_path_steps()) {
+            return Err(AssessError::TooMuchWork {
+                what: "path-steps of the stationary protocol's first paths ((analysis.burn_in_s + analysis.duration_s) / 0.001 s × 8 paths), against analysis.max_path_steps",
+                requested: first,
+                limit: a.max_path_steps(),
+                hint: "a shorter analysis.duration_s or burn_in_s, or a larger analysis.max_path_steps",
             });
         }
         Ok(path_steps)

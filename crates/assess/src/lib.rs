@@ -90,7 +90,7 @@ mod threshold_map;
 mod threshold_observer;
 mod toml_numbers;
 
-pub use analysis_spec::AnalysisSpec;
+pub use analysis_spec::{AnalysisSpec, MAX_THRESHOLDS};
 pub use assessment::Progress;
 pub use assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,

@@ -69,6 +69,7 @@ impl ScatterToml {
                         t01: (!use_tp).then_some(*t),
                         gamma: self.gamma,
                         probability: *p,
+                        cell: Some((i, j)),
                     });
                 }
             }

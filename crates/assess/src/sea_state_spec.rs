@@ -26,6 +26,34 @@ pub(crate) struct SeaStateToml {
     /// Probability (weight) of the sea state in the operational rate (default 1).
     #[serde(default = "one")]
     pub(crate) probability: f64,
+    /// The `[scatter]` cell (row, column) it came from; `None` for a `[[sea_states]]` entry.
+    #[serde(skip)]
+    pub(crate) cell: Option<(usize, usize)>,
+}
+
+impl SeaStateToml {
+    /// The path of field `field` as the user wrote it: `sea_states[i].hs`, or for a scatter
+    /// cell (row i, column j) `scatter.hs_m[i]`, `scatter.period_s[j]` (tp or t01),
+    /// `scatter.probability[i][j]`, `scatter.kind`, `scatter.gamma`.
+    fn path_of(&self, index: usize, field: &str) -> String {
+        match self.cell {
+            None => format!("sea_states[{index}].{field}"),
+            Some((i, j)) => match field {
+                "hs" => format!("scatter.hs_m[{i}]"),
+                "tp" | "t01" => format!("scatter.period_s[{j}] ({field})"),
+                "probability" => format!("scatter.probability[{i}][{j}]"),
+                other => format!("scatter.{other}"),
+            },
+        }
+    }
+
+    /// The sea state as a whole: `sea_states[i]`, or `scatter cell [i][j]`.
+    fn name(&self, index: usize) -> String {
+        match self.cell {
+            None => format!("sea_states[{index}]"),
+            Some((i, j)) => format!("scatter cell [{i}][{j}]"),
+        }
+    }
 }
 
 fn one() -> f64 {
@@ -65,16 +93,18 @@ pub struct SeaStateSpec {
 }
 
 impl SeaStateSpec {
-    /// Checks sea state `index` of the expanded list, its fields named `sea_states[index].…`.
+    /// Checks sea state `index` of the expanded list, its fields named as the user wrote them
+    /// (`sea_states[index].…`, or the `[scatter]` field the cell came from).
     pub(crate) fn check(index: usize, st: SeaStateToml) -> Result<Self, AssessError> {
-        let at = format!("sea_states[{index}]");
+        let at = st.name(index);
         let kind = match st.kind.as_str() {
             "pm" => SeaStateKind::PiersonMoskowitz,
             "jonswap" => SeaStateKind::Jonswap,
             "ittc" => SeaStateKind::Ittc,
             other => {
                 return config(format!(
-                    "{at}.kind = \"{other}\": allowed \"pm\", \"jonswap\" or \"ittc\""
+                    "{} = \"{other}\": allowed \"pm\", \"jonswap\" or \"ittc\"",
+                    st.path_of(index, "kind")
                 ));
             }
         };
@@ -85,16 +115,16 @@ impl SeaStateSpec {
             ("gamma", st.gamma),
         ] {
             if let Some(v) = value {
-                check(&format!("{at}.{name}"), v, v > 0.0, "(0, inf)")?;
+                check(&st.path_of(index, name), v, v > 0.0, "(0, inf)")?;
             }
         }
         check(
-            &format!("{at}.probability"),
+            &st.path_of(index, "probability"),
             st.probability,
             st.probability >= 0.0,
             "[0, inf)",
         )?;
-        let sea = sea_of(&at, kind, &st)?;
+        let sea = sea_of(index, &at, kind, &st)?;
         if let Err(e) = sea.build() {
             return config(format!("{at}: {e}"));
         }
@@ -139,10 +169,18 @@ impl SeaStateSpec {
 /// The spectrum of a sea state of family `kind`: PM takes `hs` and `tp`, JONSWAP `hs`, `tp` and
 /// optionally `gamma`, ITTC `hs` (H1/3) and `t01`; a parameter the family does not take is an
 /// error, not ignored.
-fn sea_of(at: &str, kind: SeaStateKind, st: &SeaStateToml) -> Result<SeaSpectrum, AssessError> {
+fn sea_of(
+    index: usize,
+    at: &str,
+    kind: SeaStateKind,
+    st: &SeaStateToml,
+) -> Result<SeaSpectrum, AssessError> {
     let name = kind.name();
     let not_here = |names: &[(&str, bool)]| match names.iter().find(|(_, given)| *given) {
-        Some((field, _)) => config(format!("{at}.{field}: does not apply to kind = \"{name}\"")),
+        Some((field, _)) => config(format!(
+            "{}: does not apply to kind = \"{name}\"",
+            st.path_of(index, field)
+        )),
         None => Ok(()),
     };
     let needs = |what: &str| config(format!("{at}: kind = \"{name}\" needs {what}"));

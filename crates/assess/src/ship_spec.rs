@@ -121,23 +121,33 @@ fn head_seas() -> f64 {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShipSpec(ShipToml);
 
-/// An assessment file read for its `[ship]` table alone (the other tables are not read).
+/// An assessment file read for its `[ship]` table alone: the other tables of an assessment are
+/// not read, and any other table is refused (a typo is not ignored).
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct ShipOnly {
     ship: ShipToml,
+    #[serde(rename = "sea_states")]
+    _sea_states: Option<toml::Value>,
+    #[serde(rename = "scatter")]
+    _scatter: Option<toml::Value>,
+    #[serde(rename = "analysis")]
+    _analysis: Option<toml::Value>,
 }
 
 impl ShipSpec {
     /// Checks the `[ship]` table's numeric fields, named `ship.…`.
     pub(crate) fn check(s: ShipToml) -> Result<Self, AssessError> {
-        for (name, value) in [
-            ("ship.lpp_m", s.lpp_m),
-            ("ship.draught_m", s.draught_m),
-            ("ship.gm_m", s.gm_m),
-            ("ship.kg_m", s.kg_m),
+        // The same domain as the roll model's ship (RollShipParams): ships, not arbitrary
+        // numbers.
+        for (name, value, max, allowed) in [
+            ("ship.lpp_m", s.lpp_m, 1000.0, "(0, 1000] m"),
+            ("ship.draught_m", s.draught_m, f64::INFINITY, "(0, inf) m"),
+            ("ship.gm_m", s.gm_m, 100.0, "(0, 100] m"),
+            ("ship.kg_m", s.kg_m, f64::INFINITY, "(0, inf) m"),
         ] {
             if let Some(v) = value {
-                check(name, v, v > 0.0, "(0, inf) m")?;
+                check(name, v, v > 0.0 && v <= max, allowed)?;
             }
         }
         if let Some(v) = s.aft_perpendicular_x_m {
@@ -148,13 +158,21 @@ impl ShipSpec {
                 "any finite m",
             )?;
         }
+        // The Monte Carlo steps at p2's dt = 0.001 s: from 1 s down the step would resolve a roll
+        // period by fewer than 1000 steps, and a damping above 10/s decays within 100 steps;
+        // there Euler–Maruyama, not the ship, would decide the result.
         check(
             "ship.roll_period_s",
             s.roll_period_s,
-            s.roll_period_s > 0.0 && s.roll_period_s <= 600.0,
-            "(0, 600] s (ships roll in 5–60 s)",
+            (1.0..=600.0).contains(&s.roll_period_s),
+            "[1, 600] s (ships roll in 5–60 s)",
         )?;
-        check("ship.beta1", s.beta1, s.beta1 >= 0.0, "[0, inf) 1/s")?;
+        check(
+            "ship.beta1",
+            s.beta1,
+            (0.0..=10.0).contains(&s.beta1),
+            "[0, 10] 1/s (ships: 0.001–0.1)",
+        )?;
         check("ship.beta3", s.beta3, s.beta3 >= 0.0, "[0, inf) s/rad^2")?;
         check(
             "ship.speed_m_s",
@@ -167,6 +185,13 @@ impl ShipSpec {
             s.heading_deg,
             (0.0..=360.0).contains(&s.heading_deg),
             "[0, 360] deg",
+        )?;
+        check(
+            "ship.heading_deg",
+            s.heading_deg,
+            s.heading_deg.to_radians().cos().abs() >= pararoll_spectra::BEAM_SEAS_COS,
+            "a heading other than 90 or 270 deg (beam seas: Grim's effective wave vanishes, so \
+             there is no parametric excitation to assess)",
         )?;
         Ok(Self(s))
     }

@@ -99,6 +99,13 @@ impl Assessment {
             .enumerate()
             .map(|(i, st)| SeaStateSpec::check(i, st))
             .collect::<Result<Vec<_>, _>>()?;
+        let total: f64 = sea_states.iter().map(SeaStateSpec::probability).sum();
+        if !(total.is_finite() && total > 0.0) {
+            return config(format!(
+                "sea_states: the probabilities sum to {total}: allowed a positive, finite sum \
+                 (the weights of the operational rate)"
+            ));
+        }
         let assessment = Self {
             ship,
             sea_states,

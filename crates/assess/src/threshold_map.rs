@@ -24,7 +24,7 @@ pub struct ThresholdMapSpec {
     pub heading_rad: f64,
     /// Closure order of the growth rate (3 by default; 2 is faster and cruder).
     pub closure_order: usize,
-    /// Highest significant wave height searched, m.
+    /// Highest significant wave height searched, (0.1, 100] m.
     pub hs_max_m: f64,
 }
 
@@ -121,7 +121,11 @@ pub fn threshold_map(
         2..=4,
         "2..=4 (higher orders take minutes per cell)",
     )?;
-    above("hs_max_m", spec.hs_max_m, 0.1, "(0.1, inf) m")?;
+    let open_at_tenth = (
+        std::ops::Bound::Excluded(0.1),
+        std::ops::Bound::Included(100.0),
+    );
+    in_range("hs_max_m", spec.hs_max_m, open_at_tenth, "(0.1, 100] m")?;
     let work =
         (spec.t01_s.len() * spec.froude.len()) as f64 * estimated_cell_seconds(spec.closure_order);
     if !(work <= MAX_MAP_ESTIMATED_S) {

@@ -102,7 +102,7 @@ fn the_ship_alone_reads_without_sea_states_and_is_checked() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.starts_with("ship.roll_period_s = 900: allowed (0, 600] s"),
+        e.starts_with("ship.roll_period_s = 900: allowed [1, 600] s"),
         "{e}"
     );
     // Sea states that would not read are not read.
@@ -125,4 +125,91 @@ fn a_shape_error_and_a_range_error_are_told_apart() {
     // Through serde alone the check's message is the format's custom error.
     let e = toml::from_str::<Assessment>(&text).unwrap_err().to_string();
     assert!(e.contains("sea_states[0].hs = -5: allowed (0, inf)"), "{e}");
+}
+
+#[test]
+fn a_scatter_cell_is_named_by_the_fields_the_user_wrote() {
+    let scatter = |edit: &str| {
+        let mut t = String::from(
+            "[scatter]\nkind = \"ittc\"\nhs_m = [3.0, 5.0]\nperiod_s = [8.0, 10.0]\n\
+             probability = [[0.25, 0.25], [0.25, 0.25]]\n",
+        );
+        t.push_str(edit);
+        t
+    };
+    let m = refused(&scatter("").replace("hs_m = [3.0, 5.0]", "hs_m = [-3.0, 5.0]"));
+    assert_eq!(m, "scatter.hs_m[0] = -3: allowed (0, inf)");
+    let m = refused(&scatter("").replace("period_s = [8.0, 10.0]", "period_s = [8.0, 0.0]"));
+    assert_eq!(m, "scatter.period_s[1] (t01) = 0: allowed (0, inf)");
+    let m = refused(&scatter("").replace("kind = \"ittc\"", "kind = \"itc\""));
+    assert!(m.starts_with("scatter.kind = \"itc\": allowed"), "{m}");
+    let m = refused(&scatter("period = \"tp\"\n"));
+    assert_eq!(
+        m,
+        "scatter.period_s[0] (tp): does not apply to kind = \"ittc\""
+    );
+    let jonswap = scatter("gamma = 0.5\n").replace("kind = \"ittc\"", "kind = \"jonswap\"");
+    let m = refused(&jonswap);
+    assert!(m.starts_with("scatter cell [0][0]: "), "{m}");
+}
+
+#[test]
+fn weights_budgets_headings_and_ranges_are_refused_on_reading() {
+    let zero = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\nprobability = 0.0\n";
+    let m = refused(&format!("{zero}{zero}"));
+    assert!(
+        m.starts_with("sea_states: the probabilities sum to 0"),
+        "{m}"
+    );
+    let sea = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
+    // Eight first paths of 1e9 s of burn-in cannot fit a budget of 1000 path-steps.
+    let e = read(sea, "burn_in_s = 1e9\nmax_path_steps = 1000.0\n").unwrap_err();
+    assert!(
+        matches!(e, AssessError::TooMuchWork { .. }) && e.to_string().contains("first paths"),
+        "{e}"
+    );
+    // Under p2's protocol the stationary budget does not apply.
+    assert!(read(sea, "protocol = \"p2\"\nmax_path_steps = 1000.0\n").is_ok());
+    let ship = |from: &str, to: &str| {
+        Assessment::from_toml_str(&format!("{}{sea}", SHIP.replace(from, to)))
+            .unwrap_err()
+            .to_string()
+    };
+    let e = ship("beta3 = 4.25", "beta3 = 4.25\nheading_deg = 90.0");
+    assert!(
+        e.starts_with("ship.heading_deg = 90: allowed a heading other than 90"),
+        "{e}"
+    );
+    let e = ship("gm_m = 1.965", "gm_m = 1e6");
+    assert_eq!(e, "ship.gm_m = 1e6: allowed (0, 100] m");
+    let e = ship("roll_period_s = 25.1", "roll_period_s = 1e-6");
+    assert!(
+        e.starts_with("ship.roll_period_s = 1e-6: allowed [1, 600] s"),
+        "{e}"
+    );
+    let e = ship("beta1 = 3.64e-3", "beta1 = 1e6");
+    assert!(
+        e.starts_with("ship.beta1 = 1e6: allowed [0, 10] 1/s"),
+        "{e}"
+    );
+    let many = vec!["10.0"; 1001].join(", ");
+    let m = match read(sea, &format!("thresholds_deg = [{many}]\n")) {
+        Err(AssessError::Config(m)) => m,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(
+        m,
+        "analysis.thresholds_deg: 1001 thresholds: allowed at most 1000"
+    );
+}
+
+#[test]
+fn the_ship_alone_refuses_tables_an_assessment_does_not_have() {
+    let e = ShipSpec::from_assessment_toml(&format!("{SHIP}[foo]\nx = 1\n"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("unknown field `foo`"), "{e}");
+    // The tables of an assessment are taken and not read.
+    let full = format!("{SHIP}[analysis]\nclosure = 3\n[scatter]\nkind = \"x\"\n");
+    assert!(ShipSpec::from_assessment_toml(&full).is_ok());
 }

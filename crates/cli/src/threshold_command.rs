@@ -39,6 +39,12 @@ impl ThresholdCommand {
         // Only `[ship]` is used, so the sea states are not required.
         let ship_spec = ShipSpec::from_assessment_toml(&text)
             .with_context(|| format!("{}: invalid assessment file", self.config.display()))?;
+        if ship_spec.speed_m_s() != 0.0 {
+            eprintln!(
+                "note: ship.speed_m_s = {} m/s is not used: the map spans the speeds of --froude",
+                ship_spec.speed_m_s()
+            );
+        }
         let base = self.config.parent().unwrap_or(Path::new("."));
         let files =
             pararoll_assess::ResolvedInputs::read_with(&ship_spec, base, |p| std::fs::read(p))?;

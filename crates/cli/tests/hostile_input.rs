@@ -295,7 +295,7 @@ fn nonsense_is_an_error_not_exit_zero() {
     );
     refuses(
         &["assess", "--config", &slow],
-        &["ship.roll_period_s = 1e308", "(0, 600] s"],
+        &["ship.roll_period_s = 1e308", "[1, 600] s"],
     );
     refuses(
         &[

@@ -29,6 +29,10 @@ pub struct GrimEffectiveWave<S> {
     half_length_cos_over_g: f64,
 }
 
+/// Below this |cos χ| a heading is beam seas (within 6e-5° of 90° or 270°): Grim's transfer
+/// function vanishes at every frequency, and with it the parametric excitation.
+pub const BEAM_SEAS_COS: f64 = 1e-6;
+
 impl<S: Spectrum> GrimEffectiveWave<S> {
     /// The effective wave of `wave` for a ship of length `ship_length_m` (m) at heading
     /// `heading_rad` (rad, π = head seas).
@@ -41,7 +45,7 @@ impl<S: Spectrum> GrimEffectiveWave<S> {
     pub fn new(wave: S, ship_length_m: f64, heading_rad: f64) -> Result<Self, SpectrumError> {
         let l = positive("ship_length_m", ship_length_m)?;
         let chi = finite("heading_rad", heading_rad)?;
-        if chi.cos().abs() < 1e-6 {
+        if chi.cos().abs() < BEAM_SEAS_COS {
             return Err(SpectrumError::OutOfRange {
                 name: "heading (beam seas)",
                 value: chi.to_degrees(),

@@ -59,7 +59,7 @@ pub use cumulative::CumulativeEnergy;
 pub use discretisation::{Discretisation, DiscretisationMethod, UNIFORM_DEFAULT_TRUNCATION};
 pub use encounter::{EncounterSpectrum, encounter_frequency, froude_number, speed_from_froude_m_s};
 pub use error::SpectrumError;
-pub use grim::GrimEffectiveWave;
+pub use grim::{BEAM_SEAS_COS, GrimEffectiveWave};
 pub use hertz::density_per_hz;
 pub use ittc::Ittc;
 pub use jonswap::{
