@@ -287,9 +287,9 @@ impl Assessment {
                 duration_s: a.duration_s(),
                 burn_in_s: run.burn_in_s,
                 e_x1_sq_rad2: raw[1],
-                e_x1_sq_95: e_x1_sq.map(|m| m.bounds()),
+                e_x1_sq_95: e_x1_sq.map(|m| m.bounds_at_least(0.0)),
                 kurtosis: mc.roll_kurtosis(),
-                kurtosis_95: kurtosis_interval(mc).map(|m| m.bounds()),
+                kurtosis_95: kurtosis_interval(mc).map(|m| m.bounds_at_least(1.0)),
                 stationarity: run.stationarity.clone(),
                 halves_difference_rad2: halves_difference(mc)
                     .map(|d| [d.estimate, d.bounds()[0], d.bounds()[1]]),

@@ -206,11 +206,13 @@ pub struct MonteCarloSummary {
     pub burn_in_s: f64,
     /// E\[X1²\], rad², over all observations.
     pub e_x1_sq_rad2: f64,
-    /// Its 95 % interval from the spread between paths (Student t), rad².
+    /// Its 95 % interval from the spread between paths (Student t), rad², its lower end at
+    /// least 0 (a mean square).
     pub e_x1_sq_95: Option<[f64; 2]>,
     /// E\[X1⁴\]/E\[X1²\]² (3 for a Gaussian).
     pub kurtosis: f64,
-    /// Its 95 % interval, by the jackknife over paths.
+    /// Its 95 % interval, by the jackknife over paths, its lower end at least 1 (no
+    /// distribution has a kurtosis below 1).
     pub kurtosis_95: Option<[f64; 2]>,
     /// Stationary protocol's verdict (`stationary`, `upright` or `not_stationary` with its
     /// reason); absent under p2's protocol, whose statistics carry the start.

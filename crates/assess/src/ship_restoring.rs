@@ -121,6 +121,13 @@ fn from_hull(
 fn gamma_from(ship: &ShipToml, gm: f64) -> Result<([f64; 5], &'static str), AssessError> {
     match (&ship.gz_table, &ship.gamma) {
         (Some(table), None) => {
+            // γ1 = 1 and four more coefficients (p2 eq 18): with the upright row, five rows.
+            if table.len() < 5 {
+                return config(format!(
+                    "ship.gz_table has {} rows: allowed at least 5 [heel_deg, gz_m] rows",
+                    table.len()
+                ));
+            }
             let heels: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
             let gz: Vec<f64> = table.iter().map(|r| r[1]).collect();
             pararoll_ship::check_gz_table("ship.gz_table (heels in rad)", &heels, &gz)?;

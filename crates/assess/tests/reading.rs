@@ -213,3 +213,47 @@ fn the_ship_alone_refuses_tables_an_assessment_does_not_have() {
     let full = format!("{SHIP}[analysis]\nclosure = 3\n[scatter]\nkind = \"x\"\n");
     assert!(ShipSpec::from_assessment_toml(&full).is_ok());
 }
+
+/// With two paths the Student-t half-width of E[X1²] exceeds the estimate (t = 12.7 at one
+/// degree of freedom); the reported interval stops at what is possible.
+#[test]
+fn intervals_of_few_paths_stop_at_what_is_possible() {
+    let sea = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
+    let a = read(
+        sea,
+        "protocol = \"p2\"\nrealisations = 2\nduration_s = 20.0\nclosure = 2\n",
+    )
+    .unwrap();
+    let r = a
+        .run(&pararoll_assess::ResolvedInputs::none(), None)
+        .unwrap();
+    let mc = &r.sea_states[0].monte_carlo;
+    let [lo, hi] = mc.e_x1_sq_95.unwrap();
+    eprintln!("INTERVAL {lo} {hi} {:?}", mc.kurtosis_95);
+    assert!(
+        lo >= 0.0 && lo <= mc.e_x1_sq_rad2 && mc.e_x1_sq_rad2 <= hi,
+        "{lo} {hi}"
+    );
+    if let Some([klo, khi]) = mc.kurtosis_95 {
+        assert!(klo >= 1.0 && klo <= khi, "{klo} {khi}");
+    }
+}
+
+#[test]
+fn a_gz_table_needs_five_rows() {
+    let ship = SHIP.replace(
+        "gamma = [1.0, 0.0, 0.0, 0.0, 0.0]",
+        "gz_table = [[0, 0], [10, 0.3], [20, 0.6], [30, 0.8]]",
+    );
+    let sea = "[[sea_states]]\nkind = \"ittc\"\nhs = 5.0\nt01 = 9.99\n";
+    let a = Assessment::from_toml_str(&format!("{ship}{sea}")).unwrap();
+    let e = a
+        .ship()
+        .roll_ship(&pararoll_assess::ResolvedInputs::none())
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "ship.gz_table has 4 rows: allowed at least 5 [heel_deg, gz_m] rows"
+    );
+}

@@ -27,6 +27,15 @@ impl MeanInterval {
             self.estimate + self.half_width,
         ]
     }
+
+    /// The bounds of a quantity that cannot lie below `floor` (a mean square ≥ 0, a kurtosis
+    /// ≥ 1): \[max(estimate − half-width, floor), estimate + half-width\]. With few units the
+    /// Student-t half-width can exceed the estimate; the values below `floor` it would cover
+    /// are impossible, not uncertain.
+    pub fn bounds_at_least(&self, floor: f64) -> [f64; 2] {
+        let [lo, hi] = self.bounds();
+        [lo.max(floor), hi]
+    }
 }
 
 /// The density of N(0, sd²) at `x`: exp(−z²/2) / (sd √(2π)), z = x / sd, in the inverse unit
@@ -174,6 +183,24 @@ pub fn jackknife_interval(
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    proptest! {
+        /// The cut interval keeps its upper end, never goes below the floor, and equals the
+        /// plain one when that is above the floor.
+        #[test]
+        fn bounds_at_least_cut_only_below_the_floor(
+            estimate in 0.0f64..10.0,
+            half_width in 0.0f64..20.0,
+            floor in -1.0f64..1.0,
+        ) {
+            let m = MeanInterval { estimate, half_width, units: 5 };
+            let [lo, hi] = m.bounds_at_least(floor);
+            let [plain_lo, plain_hi] = m.bounds();
+            prop_assert_eq!(hi, plain_hi);
+            prop_assert!(lo >= floor);
+            prop_assert_eq!(lo, if plain_lo >= floor { plain_lo } else { floor });
+        }
+    }
 
     #[test]
     fn the_normal_density_is_the_closed_form_and_integrates_to_one() {
