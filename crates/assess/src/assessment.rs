@@ -46,8 +46,8 @@ impl Assessment {
     /// of every realisation.
     ///
     /// # Errors
-    /// [`AssessError::Config`] for the ship (its restoring sources, checked as it is built);
-    /// [`AssessError::TooMuchWork`] above [`MAX_PATH_STEPS`] in all; [`AssessError::SeaState`]
+    /// [`AssessError::Config`] for the ship (its restoring sources, checked as it is built; the
+    /// fields and the work limits were checked as the file was read); [`AssessError::SeaState`]
     /// with the first one's index when every sea state failed. A sea state that fails alone
     /// (a filter that cannot be fitted, a blown-up Monte Carlo) is listed in
     /// [`AssessmentResult::failed_sea_states`] with its stage and reason, and gives no rate or
@@ -150,6 +150,17 @@ impl Assessment {
                 requested: path_steps,
                 limit: MAX_PATH_STEPS,
                 hint: "fewer sea states, a smaller analysis.max_path_steps, fewer realisations or a shorter analysis.duration_s",
+            });
+        }
+        // The stationary protocol's paths start as p2's template of `realisations` paths, which
+        // must fit the ensemble's own limit.
+        let template = a.realisations() as f64 * (a.duration_s() / P2_DT_S);
+        if a.protocol() == Protocol::Stationary && !(template <= MAX_PATH_STEPS) {
+            return Err(AssessError::TooMuchWork {
+                what: "path-steps of the stationary protocol's first batch (analysis.realisations × analysis.duration_s / 0.001 s)",
+                requested: template,
+                limit: MAX_PATH_STEPS,
+                hint: "fewer realisations or a shorter analysis.duration_s",
             });
         }
         // The stationary protocol's first paths must fit one sea state's budget; with the

@@ -186,9 +186,9 @@ impl RollEnsembleParams {
 /// ```
 ///
 /// An unchecked ensemble cannot be made:
-/// ```compile_fail
+/// ```compile_fail,E0423
 /// use pararoll_assess::{RollEnsemble, RollEnsembleParams};
-/// let unchecked = RollEnsemble(RollEnsembleParams::p2(8, 60.0, 1));
+/// let _unchecked = RollEnsemble(RollEnsembleParams::p2(8, 60.0, 1));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollEnsemble(RollEnsembleParams);

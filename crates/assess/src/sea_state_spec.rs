@@ -1,7 +1,7 @@
 //! A sea state of an assessment: its spectrum family and parameters and its probability. It is
-//! read from a `[[sea_states]]` entry or a positive `[scatter]` cell and checked once, named
-//! `sea_states[i]` by its index in the expanded list; a [`SeaStateSpec`] always describes a
-//! spectrum that can be built.
+//! read from a `[[sea_states]]` entry or a positive `[scatter]` cell and checked once, its
+//! fields named as the user wrote them (`sea_states[i].hs`, or `scatter.hs_m[i]` for a cell);
+//! a [`SeaStateSpec`] always describes a spectrum that can be built.
 
 use pararoll_spectra::SeaSpectrum;
 use serde::Deserialize;
@@ -176,7 +176,11 @@ fn sea_of(
     st: &SeaStateToml,
 ) -> Result<SeaSpectrum, AssessError> {
     let name = kind.name();
+    // A scatter's columns are all of one period, which `scatter.period` chose.
     let not_here = |names: &[(&str, bool)]| match names.iter().find(|(_, given)| *given) {
+        Some((field @ ("tp" | "t01"), _)) if st.cell.is_some() => config(format!(
+            "scatter.period = \"{field}\": does not apply to kind = \"{name}\""
+        )),
         Some((field, _)) => config(format!(
             "{}: does not apply to kind = \"{name}\"",
             st.path_of(index, field)

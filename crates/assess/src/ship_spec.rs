@@ -113,8 +113,9 @@ fn head_seas() -> f64 {
     180.0
 }
 
-/// `[ship]`, checked: the sizes are positive, the aft perpendicular finite, the roll period in
-/// (0, 600] s, the damping, speed ≥ 0 and the heading in [0, 360]°. Whether the restoring
+/// `[ship]`, checked: Lpp in (0, 1000] m, GM in (0, 100] m, the draught and KG positive, the aft
+/// perpendicular finite, the roll period in [1, 600] s, β1 in [0, 10] 1/s, β3 and the speed ≥ 0
+/// and the heading in [0, 360]° but not beam seas. Whether the restoring
 /// sources fit together (a hull or tables or polynomials, not two) is checked by
 /// [`ShipSpec::roll_ship`], which builds the ship from them. Made only by
 /// [`ShipSpec::from_assessment_toml`] or as part of an [`crate::Assessment`].
@@ -138,7 +139,7 @@ struct ShipOnly {
 impl ShipSpec {
     /// Checks the `[ship]` table's numeric fields, named `ship.…`.
     pub(crate) fn check(s: ShipToml) -> Result<Self, AssessError> {
-        // The same domain as the roll model's ship (RollShipParams): ships, not arbitrary
+        // Lpp and GM in the roll model's ship's domain (RollShipParams): ships, not arbitrary
         // numbers.
         for (name, value, max, allowed) in [
             ("ship.lpp_m", s.lpp_m, 1000.0, "(0, 1000] m"),
@@ -158,9 +159,10 @@ impl ShipSpec {
                 "any finite m",
             )?;
         }
-        // The Monte Carlo steps at p2's dt = 0.001 s: from 1 s down the step would resolve a roll
-        // period by fewer than 1000 steps, and a damping above 10/s decays within 100 steps;
-        // there Euler–Maruyama, not the ship, would decide the result.
+        // Tighter than the roll model's ship, because an assessment's Monte Carlo steps at p2's
+        // dt = 0.001 s: below 1 s the step would resolve a roll period by fewer than 1000 steps,
+        // and a damping above 10/s decays within 100 steps; there Euler–Maruyama, not the
+        // ship, would decide the result.
         check(
             "ship.roll_period_s",
             s.roll_period_s,

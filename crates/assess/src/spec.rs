@@ -29,10 +29,11 @@ struct AssessmentToml {
 /// `[analysis]` (closure order, Monte Carlo size, thresholds, exposure, seed). Made by
 /// [`Assessment::from_toml_str`], [`Assessment::from_deserializer`] or serde; its fields are
 /// read through getters, never set:
-/// ```compile_fail
-/// # let text = "";
-/// let mut a = pararoll_assess::Assessment::from_toml_str(text).unwrap();
-/// a.analysis.realisations = 0;
+/// ```compile_fail,E0616
+/// # #[allow(dead_code)]
+/// fn edit(a: &mut pararoll_assess::Assessment) {
+///     a.analysis = a.analysis().clone();
+/// }
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Assessment {
@@ -121,7 +122,9 @@ impl Assessment {
     }
 
     /// The sea states: the `[[sea_states]]` in order, then the positive cells of `[scatter]`
-    /// row by row; errors name them `sea_states[i]` by this index.
+    /// row by row. Their index here is the `sea_state` of the results; reading names a
+    /// `[[sea_states]]` entry's fields `sea_states[i].…` by it, and a cell's by the scatter's
+    /// own fields.
     pub fn sea_states(&self) -> &[SeaStateSpec] {
         &self.sea_states
     }

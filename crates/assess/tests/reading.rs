@@ -146,7 +146,7 @@ fn a_scatter_cell_is_named_by_the_fields_the_user_wrote() {
     let m = refused(&scatter("period = \"tp\"\n"));
     assert_eq!(
         m,
-        "scatter.period_s[0] (tp): does not apply to kind = \"ittc\""
+        "scatter.period = \"tp\": does not apply to kind = \"ittc\""
     );
     let jonswap = scatter("gamma = 0.5\n").replace("kind = \"ittc\"", "kind = \"jonswap\"");
     let m = refused(&jonswap);
@@ -166,6 +166,12 @@ fn weights_budgets_headings_and_ranges_are_refused_on_reading() {
     let e = read(sea, "burn_in_s = 1e9\nmax_path_steps = 1000.0\n").unwrap_err();
     assert!(
         matches!(e, AssessError::TooMuchWork { .. }) && e.to_string().contains("first paths"),
+        "{e}"
+    );
+    // The stationary protocol's first batch is p2's template of `realisations` paths.
+    let e = read(sea, "realisations = 200000\nduration_s = 1800.0\n").unwrap_err();
+    assert!(
+        matches!(e, AssessError::TooMuchWork { .. }) && e.to_string().contains("first batch"),
         "{e}"
     );
     // Under p2's protocol the stationary budget does not apply.
@@ -229,7 +235,6 @@ fn intervals_of_few_paths_stop_at_what_is_possible() {
         .unwrap();
     let mc = &r.sea_states[0].monte_carlo;
     let [lo, hi] = mc.e_x1_sq_95.unwrap();
-    eprintln!("INTERVAL {lo} {hi} {:?}", mc.kurtosis_95);
     assert!(
         lo >= 0.0 && lo <= mc.e_x1_sq_rad2 && mc.e_x1_sq_rad2 <= hi,
         "{lo} {hi}"

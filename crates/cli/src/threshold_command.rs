@@ -26,7 +26,7 @@ pub struct ThresholdCommand {
     /// Froude numbers.
     #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.05, 0.1, 0.15], value_name = "FN,FN,…")]
     froude: Vec<f64>,
-    /// Highest significant wave height searched, m.
+    /// Highest significant wave height searched, (0.1, 100] m.
     #[arg(long, default_value_t = 20.0, value_name = "M")]
     hs_max_m: f64,
 }
