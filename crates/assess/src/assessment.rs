@@ -128,10 +128,12 @@ impl Assessment {
         })
     }
 
-    /// The most path-steps the Monte Carlo may take over `sea_states` sea states (under p2's
-    /// protocol realisations × duration / p2's dt each, under the stationary one its budget
-    /// `max_path_steps` each), refused above [`MAX_PATH_STEPS`] before any work.
-    pub(crate) fn path_steps(&self) -> Result<f64, AssessError> {
+    /// The work limits, checked as the file is read: the most path-steps the Monte Carlo may
+    /// take over all sea states (under p2's protocol realisations × duration / p2's dt each,
+    /// under the stationary one its budget `max_path_steps` each) at most [`MAX_PATH_STEPS`],
+    /// and under the stationary protocol its first batch within [`MAX_PATH_STEPS`] and its first
+    /// [`MIN_PATHS`] paths within one sea state's budget.
+    pub(crate) fn check_work(&self) -> Result<(), AssessError> {
         let a = self.analysis();
         let sea_states = self.sea_states().len();
         let (path_steps, what) = match a.protocol() {
@@ -174,7 +176,7 @@ impl Assessment {
                 hint: "a shorter analysis.duration_s or burn_in_s, or a larger analysis.max_path_steps",
             });
         }
-        Ok(path_steps)
+        Ok(())
     }
 
     /// The serial part of one sea state before its Monte Carlo: the encountered effective

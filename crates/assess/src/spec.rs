@@ -112,7 +112,7 @@ impl Assessment {
             sea_states,
             analysis: AnalysisSpec::check(written.analysis)?,
         };
-        assessment.path_steps()?;
+        assessment.check_work()?;
         Ok(assessment)
     }
 
