@@ -19,7 +19,7 @@ use crate::assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
-use crate::roll_ensemble::{MAX_PATH_STEPS, P2_DT_S, RollEnsembleParams};
+use crate::roll_ensemble_params::{MAX_PATH_STEPS, P2_DT_S, RollEnsembleParams};
 use crate::roll_ensemble_result::RollEnsembleResult;
 use crate::sea_state_spec::SeaStateSpec;
 use crate::spec::Assessment;

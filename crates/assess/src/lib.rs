@@ -72,6 +72,7 @@ mod lane_observer;
 mod moment_observers;
 mod resolved_inputs;
 mod roll_ensemble;
+mod roll_ensemble_params;
 mod roll_ensemble_result;
 mod roll_histogram;
 mod roll_ship;
@@ -106,9 +107,9 @@ pub use pararoll_integrate::SimdLevel;
 /// plug-in observer uses the same version.
 pub use pulp;
 pub use resolved_inputs::ResolvedInputs;
-pub use roll_ensemble::{
-    FilterStart, LANES, MAX_PATH_STEPS, MAX_REALISATIONS, P2_DT_S, Realisations, RollEnsemble,
-    RollEnsembleParams,
+pub use roll_ensemble::{LANES, Realisations, RollEnsemble};
+pub use roll_ensemble_params::{
+    FilterStart, MAX_PATH_STEPS, MAX_REALISATIONS, P2_DT_S, RollEnsembleParams,
 };
 pub use roll_ensemble_result::{RollEnsembleResult, RollPath, RollPathObservers};
 pub use roll_histogram::{RollHistogram, RollHistogramObserver};

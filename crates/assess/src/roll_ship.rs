@@ -14,6 +14,13 @@ pub const FILTER_ORDER: usize = 6;
 /// states.
 pub const ROLL_FILTER_STATES: usize = 2 + FILTER_ORDER;
 
+/// Longest Lpp of a ship, m: a domain limit, not a modelling one.
+pub(crate) const MAX_LPP_M: f64 = 1000.0;
+/// Largest calm-water GM of a ship, m.
+pub(crate) const MAX_GM_M: f64 = 100.0;
+/// Longest natural roll period, s (ships roll in 5–60 s).
+pub(crate) const MAX_ROLL_PERIOD_S: f64 = 600.0;
+
 /// The parameters of a [`RollShip`], unchecked: fill the fields, then [`RollShipParams::check`]
 /// them once into a ship (or edit a ship's [`RollShip::params`] and check again).
 ///
@@ -80,12 +87,12 @@ impl RollShipParams {
         // Domain limits: ships, not arbitrary numbers (a roll period of 1e308 s is no ship and
         // would report zero risk from a model with no restoring).
         for (name, v, max, allowed) in [
-            ("lpp_m", self.lpp_m, 1000.0, "(0, 1000] m"),
-            ("gm_m", self.gm_m, 100.0, "(0, 100] m"),
+            ("lpp_m", self.lpp_m, MAX_LPP_M, "(0, 1000] m"),
+            ("gm_m", self.gm_m, MAX_GM_M, "(0, 100] m"),
             (
                 "roll_period_s",
                 self.roll_period_s,
-                600.0,
+                MAX_ROLL_PERIOD_S,
                 "(0, 600] s (ships roll in 5–60 s)",
             ),
         ] {

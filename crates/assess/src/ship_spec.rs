@@ -10,6 +10,7 @@ use serde::Deserialize;
 
 use crate::AssessError;
 use crate::field_check::check;
+use crate::roll_ship::{MAX_GM_M, MAX_LPP_M, MAX_ROLL_PERIOD_S};
 
 /// The `[ship]` table as written (docs/assess.md), before its check.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -142,9 +143,9 @@ impl ShipSpec {
         // Lpp and GM in the roll model's ship's domain (RollShipParams): ships, not arbitrary
         // numbers.
         for (name, value, max, allowed) in [
-            ("ship.lpp_m", s.lpp_m, 1000.0, "(0, 1000] m"),
+            ("ship.lpp_m", s.lpp_m, MAX_LPP_M, "(0, 1000] m"),
             ("ship.draught_m", s.draught_m, f64::INFINITY, "(0, inf) m"),
-            ("ship.gm_m", s.gm_m, 100.0, "(0, 100] m"),
+            ("ship.gm_m", s.gm_m, MAX_GM_M, "(0, 100] m"),
             ("ship.kg_m", s.kg_m, f64::INFINITY, "(0, inf) m"),
         ] {
             if let Some(v) = value {
@@ -166,7 +167,7 @@ impl ShipSpec {
         check(
             "ship.roll_period_s",
             s.roll_period_s,
-            (1.0..=600.0).contains(&s.roll_period_s),
+            (1.0..=MAX_ROLL_PERIOD_S).contains(&s.roll_period_s),
             "[1, 600] s (ships roll in 5–60 s)",
         )?;
         check(

@@ -11,7 +11,8 @@ use pararoll_ship::RollModel;
 use serde::{Deserialize, Serialize};
 
 use crate::AssessError;
-use crate::roll_ensemble::{RollEnsemble, RollEnsembleParams};
+use crate::roll_ensemble::RollEnsemble;
+use crate::roll_ensemble_params::RollEnsembleParams;
 use crate::roll_ensemble_result::RollEnsembleResult;
 
 /// Confidence of every interval of the protocol.
