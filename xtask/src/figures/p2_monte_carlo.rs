@@ -362,7 +362,7 @@ fn judge_level(report: &mut Report, levels: &[(String, f64)]) -> anyhow::Result<
         .all(|(_, r)| *r <= LEVEL_FACTOR && *r >= 1.0 / LEVEL_FACTOR);
     let status = if within {
         Status::StandIn(format!(
-            "superposition and SDE Monte Carlo with the C11-class hull (the C11's Cb, the DTC's sections); E[X1²] against p2's: {listed}"
+            "superposition and SDE Monte Carlo with the C11-class hull (the C11's Cb, the DTC's sections; the hull checked against the physics it stands in for in Table 3's row); E[X1²] against p2's: {listed}"
         ))
     } else {
         Status::Partial(format!(
