@@ -12,7 +12,9 @@ Rust crates (this package holds no numerics of its own):
   and the restoring polynomials (p2 eqs 18-19); ``LoadedHull.from_preset(DTC, mesh, ...)``
   reads the Duisburg Test Case mesh in its frame and scale (``DTC``, a ``MeshPreset``).
 - ``RollShip`` (or ``RollShip.from_hull(hull, roll_period_s, beta1_per_s, ...)``),
-  ``roll_ensemble`` (Monte Carlo of the 8-state SDE, p2 eq 20) and
+  ``roll_ensemble`` (Monte Carlo of the 8-state SDE, p2 eq 20),
+  ``roll_superposition_ensemble`` (the same roll model driven by superposition records,
+  p2 section 4.2) and
   ``closure_steady_state`` (moment closure, p2 eqs 13-24).
 - Risk: ``probability_of_exceedance`` (p1 eq 1.31), ``rate_from_waiting_times``,
   ``rate_from_counts``, ``fit_extremes``, ``fit_roll_pdf`` (p2 eqs 25-28).
@@ -49,6 +51,7 @@ from ._pararoll import (
     rate_from_counts,
     rate_from_waiting_times,
     roll_ensemble,
+    roll_superposition_ensemble,
 )
 
 __all__ = [
@@ -71,4 +74,5 @@ __all__ = [
     "rate_from_counts",
     "rate_from_waiting_times",
     "roll_ensemble",
+    "roll_superposition_ensemble",
 ]

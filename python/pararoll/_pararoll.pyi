@@ -187,6 +187,21 @@ def roll_ensemble(
     start_spread_deg: float = 0.0,
     burn_in_s: float = 0.0,
 ) -> dict[str, Any]: ...
+def roll_superposition_ensemble(
+    ship: RollShip,
+    spectrum: Spectrum,
+    *,
+    components: int = 1000,
+    realisations: int = 20,
+    duration_s: float = 1800.0,
+    seed: int = 0,
+    thresholds_deg: ArrayLike = (),
+    dt_s: float = 0.02,
+    record_every: int = 1,
+    initial_roll_deg: float = 5.0,
+    start_spread_deg: float = 0.0,
+    burn_in_s: float = 0.0,
+) -> dict[str, Any]: ...
 def closure_steady_state(ship: RollShip, filter: Filter, order: int = 3, start_roll_deg: float = 5.0) -> dict[str, Any]: ...
 def probability_of_exceedance(rate_per_h: float, exposure_h: float) -> float: ...
 def rate_from_waiting_times(durations_h: ArrayLike, events: ArrayLike, confidence: float = 0.95) -> dict[str, float]: ...

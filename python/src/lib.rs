@@ -30,6 +30,7 @@ fn _pararoll(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DTC", mesh_preset::MeshPreset::dtc())?;
     m.add_class::<roll::RollShip>()?;
     m.add_function(wrap_pyfunction!(roll::roll_ensemble, m)?)?;
+    m.add_function(wrap_pyfunction!(roll::roll_superposition_ensemble, m)?)?;
     m.add_function(wrap_pyfunction!(roll::closure_steady_state, m)?)?;
     m.add_function(wrap_pyfunction!(risk::probability_of_exceedance, m)?)?;
     m.add_function(wrap_pyfunction!(risk::rate_from_waiting_times, m)?)?;

@@ -247,34 +247,160 @@ pub fn roll_ensemble<'py>(
     start_spread_deg: f64,
     burn_in_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let thresholds_deg = match thresholds_deg {
-        Some(t) => floats(t, "thresholds_deg", MAX_THRESHOLDS)?,
-        None => Vec::new(),
-    };
-    let ensemble = RollEnsembleParams {
+    let settings = EnsembleSettings {
         realisations,
-        seed,
         duration_s,
+        seed,
         dt_s,
         record_every,
-        initial_roll_rad: initial_roll_deg.to_radians(),
-        initial_roll_rate_rad_s: 0.0,
-        start_spread_rad: start_spread_deg.to_radians(),
+        initial_roll_deg,
+        start_spread_deg,
         burn_in_s,
-        decluster_gap_s: None,
-        filter_start: pararoll_assess::FilterStart::Stationary,
-        thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
-        trace_every: None,
-        simd: pararoll_assess::SimdLevel::Best,
-    }
-    .check()
-    .map_err(assess_error)?;
-    let exposure_h = ensemble.exposure_h();
+    };
+    let (ensemble, thresholds_deg) = settings.check(thresholds_deg)?;
     let model = ship.inner.roll_model().map_err(assess_error)?;
     let lf = filter.inner.clone();
+    let exposure_h = ensemble.exposure_h();
     let result = py
         .detach(move || ensemble.run(&model, &lf, None))
         .map_err(assess_error)?;
+    ensemble_dict(py, &result, thresholds_deg, exposure_h)
+}
+
+/// p2's superposition Monte Carlo (p2 §4.2): the roll model driven, instead of by the
+/// filter, by a record per path summed from ``components`` equal-energy components of
+/// ``spectrum`` with random phases (realisation i's phases from the stream of (seed, i)),
+/// stepped by RK4, in SIMD lanes; bit-identical for any thread count. The same observers and
+/// result as ``roll_ensemble``. At most 2e11 path-steps.
+///
+/// Parameters
+/// ----------
+/// ship : RollShip
+///     The roll model.
+/// spectrum : Spectrum
+///     The spectrum of the elevation the roll model takes (Grim's effective wave in encounter
+///     frequency, m² s/rad).
+/// components : int, default 1000
+///     Number of equal-energy components (p2: 1000).
+/// realisations : int, default 20
+///     Number of independent paths.
+/// duration_s : float, default 1800.0
+///     Length of each path, s.
+/// seed : int, default 0
+///     Seed of the ensemble.
+/// thresholds_deg : array_like, default ()
+///     Roll thresholds c, degrees in (0, 180): entries into |φ| > c are counted (at most
+///     ``MAX_THRESHOLDS``).
+/// dt_s : float, default 0.02
+///     RK4 time step, s (p2: 0.02); the record is summed at half of it.
+/// record_every : int, default 1
+///     Observe every this many steps (p2: every 0.02 s).
+/// initial_roll_deg : float, default 5.0
+///     Roll at t = 0, degrees (roll rate 0): p2's start.
+/// start_spread_deg : float, default 0.0
+///     Standard deviation of a random roll start added to ``initial_roll_deg``, degrees
+///     (the rate gets ω0 times it), drawn from each path's own stream after its phases.
+/// burn_in_s : float, default 0.0
+///     Time simulated before the first observation, s.
+///
+/// Returns
+/// -------
+/// dict
+///     As ``roll_ensemble``.
+#[pyfunction]
+#[pyo3(signature = (ship, spectrum, *, components = 1000, realisations = 20, duration_s = 1800.0,
+    seed = 0, thresholds_deg = None, dt_s = 0.02, record_every = 1, initial_roll_deg = 5.0,
+    start_spread_deg = 0.0, burn_in_s = 0.0),
+    text_signature = "(ship, spectrum, *, components=1000, realisations=20, duration_s=1800.0, seed=0, thresholds_deg=(), dt_s=0.02, record_every=1, initial_roll_deg=5.0, start_spread_deg=0.0, burn_in_s=0.0)")]
+#[allow(clippy::too_many_arguments)]
+pub fn roll_superposition_ensemble<'py>(
+    py: Python<'py>,
+    ship: &RollShip,
+    spectrum: &crate::spectrum::Spectrum,
+    components: usize,
+    realisations: usize,
+    duration_s: f64,
+    seed: u64,
+    thresholds_deg: Option<&Bound<'py, PyAny>>,
+    dt_s: f64,
+    record_every: usize,
+    initial_roll_deg: f64,
+    start_spread_deg: f64,
+    burn_in_s: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let settings = EnsembleSettings {
+        realisations,
+        duration_s,
+        seed,
+        dt_s,
+        record_every,
+        initial_roll_deg,
+        start_spread_deg,
+        burn_in_s,
+    };
+    let (ensemble, thresholds_deg) = settings.check(thresholds_deg)?;
+    let model = ship.inner.roll_model().map_err(assess_error)?;
+    let wave =
+        pararoll_assess::SuperpositionWave::equal_energy(spectrum.inner.as_ref(), components)
+            .map_err(assess_error)?;
+    let exposure_h = ensemble.exposure_h();
+    let result = py
+        .detach(move || ensemble.run_superposition(&model, &wave, None))
+        .map_err(assess_error)?;
+    ensemble_dict(py, &result, thresholds_deg, exposure_h)
+}
+
+/// The ensemble settings both Monte Carlo functions take, in the user's units.
+struct EnsembleSettings {
+    realisations: usize,
+    duration_s: f64,
+    seed: u64,
+    dt_s: f64,
+    record_every: usize,
+    initial_roll_deg: f64,
+    start_spread_deg: f64,
+    burn_in_s: f64,
+}
+
+impl EnsembleSettings {
+    /// The checked ensemble and the thresholds in degrees.
+    fn check(
+        self,
+        thresholds_deg: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<(pararoll_assess::RollEnsemble, Vec<f64>)> {
+        let thresholds_deg = match thresholds_deg {
+            Some(t) => floats(t, "thresholds_deg", MAX_THRESHOLDS)?,
+            None => Vec::new(),
+        };
+        let ensemble = RollEnsembleParams {
+            realisations: self.realisations,
+            seed: self.seed,
+            duration_s: self.duration_s,
+            dt_s: self.dt_s,
+            record_every: self.record_every,
+            initial_roll_rad: self.initial_roll_deg.to_radians(),
+            initial_roll_rate_rad_s: 0.0,
+            start_spread_rad: self.start_spread_deg.to_radians(),
+            burn_in_s: self.burn_in_s,
+            decluster_gap_s: None,
+            filter_start: pararoll_assess::FilterStart::Stationary,
+            thresholds_rad: thresholds_deg.iter().map(|d| d.to_radians()).collect(),
+            trace_every: None,
+            simd: pararoll_assess::SimdLevel::Best,
+        }
+        .check()
+        .map_err(assess_error)?;
+        Ok((ensemble, thresholds_deg))
+    }
+}
+
+/// What both Monte Carlo functions return (see ``roll_ensemble``).
+fn ensemble_dict<'py>(
+    py: Python<'py>,
+    result: &pararoll_assess::RollEnsembleResult,
+    thresholds_deg: Vec<f64>,
+    exposure_h: f64,
+) -> PyResult<Bound<'py, PyDict>> {
     let raw = result.raw_roll_moments();
     let d = PyDict::new(py);
     d.set_item("raw_roll_moments", PyArray1::from_slice(py, &raw))?;

@@ -127,6 +127,26 @@ def test_roll_ensemble_is_a_function_of_the_seed(p2_filter):
     assert a["exposure_h"] == pytest.approx(4 * 300.0 / 3600.0)
 
 
+def test_superposition_ensemble_is_a_function_of_the_seed_with_roll_ensembles_keys(p2_filter):
+    ship = pararoll.RollShip(**SHIP)
+    wave = pararoll.Spectrum.ittc(5.0, 9.99).effective_wave(262.0).encounter(0.0)
+    run = lambda seed: pararoll.roll_superposition_ensemble(
+        ship, wave, components=200, realisations=5, duration_s=300.0, seed=seed, thresholds_deg=[5.0])
+    a, b, c = run(5), run(5), run(6)
+    assert np.array_equal(a["raw_roll_moments"], b["raw_roll_moments"])
+    assert not np.array_equal(a["raw_roll_moments"], c["raw_roll_moments"])
+    sde = pararoll.roll_ensemble(ship, p2_filter, realisations=2, duration_s=60.0)
+    assert set(a) == set(sde)
+    width = a["histogram_deg"][1] - a["histogram_deg"][0]
+    assert a["histogram_density_per_deg"].sum() * width == pytest.approx(1.0, abs=1e-9)
+    assert a["exposure_h"] == pytest.approx(5 * 300.0 / 3600.0)
+    assert len(a["max_abs_roll_deg"]) == 5
+    with pytest.raises(ValueError, match="component"):
+        pararoll.roll_superposition_ensemble(ship, wave, components=0)
+    with pytest.raises(ValueError, match="dt_s"):
+        pararoll.roll_superposition_ensemble(ship, wave, dt_s=-1.0)
+
+
 def test_roll_ensemble_refuses_work_beyond_its_budget(p2_filter):
     ship = pararoll.RollShip(**SHIP)
     with pytest.raises(ValueError, match="path-steps"):

@@ -25,7 +25,7 @@ CALLABLES = [(f.__name__, f) for f in FUNCTIONS] + [m for c in CLASSES for m in 
 
 
 def test_every_public_function_is_listed():
-    assert len(FUNCTIONS) == 9
+    assert len(FUNCTIONS) == 10
     assert {c.__name__ for c in CLASSES} <= set(pararoll.__all__)
 
 

@@ -173,6 +173,41 @@ fn ensemble_path_steps_per_s(
     Ok(spec.realisations as f64 * spec.steps() as f64 / t)
 }
 
+/// p2's superposition Monte Carlo through the product (`RollEnsemble::run_superposition`:
+/// 1 h paths, 1000 equal-energy components of p2's effective wave, RK4 at 0.02 s), one
+/// thread: ms per path, and ms per path of its record alone (the FFT synthesis at 0.01 s).
+fn superposition_ms_per_path() -> anyhow::Result<(f64, f64)> {
+    let (_, model) = bench_system()?;
+    let effective = GrimEffectiveWave::new(Ittc::new(5.0, 9.99)?, 262.0, std::f64::consts::PI)?;
+    let wave = pararoll_assess::SuperpositionWave::equal_energy(&effective, 1000)?;
+    let spec = pararoll_assess::RollEnsembleParams {
+        dt_s: 0.02,
+        record_every: 1,
+        ..pararoll_assess::RollEnsembleParams::p2(4, 3600.0, 1)
+    }
+    .check()?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let mut failed = None;
+    let t = best_of(3, || {
+        pool.install(|| {
+            if let Err(e) = spec.run_superposition(&model, &wave, None) {
+                failed = Some(e);
+            }
+        })
+    });
+    if let Some(e) = failed {
+        return Err(e.into());
+    }
+    let bins = Discretisation::equal_energy(&effective, 1000)?;
+    let grid = FftGrid::for_record(3600.0, 0.01)?;
+    let record = best_of(3, || {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+        let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng).snapped_to(&grid);
+        wave.sample_fft(0.0, &grid, 360_002).map(|y| y[0])
+    });
+    Ok((1e3 * t / spec.realisations as f64, 1e3 * record))
+}
+
 pub fn run(options: &Options) -> anyhow::Result<()> {
     let (ensemble_one_thread, synth) = headline()?;
     if options.peers {
@@ -239,6 +274,10 @@ fn headline() -> anyhow::Result<(f64, f64)> {
             Err(e) => println!("| `RollEnsemble::run` at {} | {e} |", level.name()),
         }
     }
+    let (per_path_ms, record_ms) = superposition_ms_per_path().context("superposition")?;
+    println!(
+        "| p2's superposition Monte Carlo through `RollEnsemble::run_superposition` (1 h, 1000 components, RK4 at 0.02 s), 1 thread | {per_path_ms:.1} ms/path, of which the record {record_ms:.1} ms |"
+    );
     println!(
         "| 3 h at 20 Hz from 1000 components (FFT) | {:.2} ms |",
         1e3 * synth

@@ -19,13 +19,14 @@ use crate::assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
 };
+use crate::ensemble_intervals::{e_x1_sq_interval, kurtosis_interval};
 use crate::roll_ensemble_params::{MAX_PATH_STEPS, P2_DT_S, RollEnsembleParams};
 use crate::roll_ensemble_result::RollEnsembleResult;
 use crate::sea_state_spec::SeaStateSpec;
 use crate::spec::Assessment;
 use crate::stationary_protocol::{
-    MIN_PATHS, Protocol, Stationarity, StationaryOptions, TimeScales, e_x1_sq_interval,
-    halves_difference, kurtosis_interval, run_stationary,
+    MIN_PATHS, Protocol, Stationarity, StationaryOptions, TimeScales, halves_difference,
+    run_stationary,
 };
 use crate::{AssessError, FILTER_ORDER, ResolvedInputs, RollShip};
 

@@ -49,6 +49,9 @@ pub enum AssessError {
     /// From the roll-model layer.
     #[error("ship: roll model: {0}")]
     Ship(#[from] pararoll_ship::ShipError),
+    /// From the wave synthesis (a superposition record).
+    #[error("wave synthesis: {0}")]
+    Synth(#[from] pararoll_synth::SynthError),
     /// From the integrators.
     #[error("simulation: {0}")]
     Integrate(#[from] pararoll_integrate::IntegrateError),

@@ -66,6 +66,72 @@ pub(crate) fn to_lanes<S: pulp::Simd, const W: usize>(v: S::f64s) -> [f64; W] {
     lanes
 }
 
+/// What a runner knows of a sub-group's paths at its observations: whether every live lane has
+/// stayed inside |φ| ≤ π (and finite), and when each lane that left did. Both runners
+/// ([`crate::RollEnsemble::run`], [`crate::RollEnsemble::run_superposition`]) show their
+/// observations through it, so the two agree on what an observation is and when a path has
+/// blown up.
+pub(crate) struct LaneWatch<const W: usize> {
+    /// Every live lane inside at every observation so far.
+    pub(crate) intact: bool,
+    /// When each lane was first seen outside, s.
+    pub(crate) left_at_s: [Option<f64>; W],
+    live: usize,
+    observation: usize,
+}
+
+impl<const W: usize> LaneWatch<W> {
+    /// A sub-group whose first `live` lanes hold paths, before its first observation.
+    pub(crate) fn new(live: usize) -> Self {
+        Self {
+            intact: true,
+            left_at_s: [None; W],
+            live,
+            observation: 0,
+        }
+    }
+
+    /// One observation at `t_s` (s from the path's start) of the states `state`: shown to
+    /// `observer` while every live lane is inside; from the first at which one is not, only
+    /// the times at which lanes leave are kept (the run fails, and the observers' results are
+    /// dropped).
+    #[inline(always)]
+    pub(crate) fn observe<S: pulp::Simd, O: LaneObserver>(
+        &mut self,
+        simd: S,
+        observer: &O,
+        group: &mut O::Group<S>,
+        state: &[S::f64s; ROLL_FILTER_STATES],
+        t_s: f64,
+        second_half: bool,
+    ) {
+        self.observation += 1;
+        let roll = to_lanes::<S, W>(state[0]);
+        let live = &roll[..self.live];
+        let inside = live
+            .iter()
+            .fold(true, |all, p| all & (p.abs() <= std::f64::consts::PI));
+        if inside && self.intact {
+            let at = LaneObservation {
+                state,
+                roll_rad: roll,
+                live: self.live,
+                observation: self.observation,
+                t_s,
+                second_half,
+            };
+            observer.observe(simd, group, &at);
+        } else if !inside {
+            self.intact = false;
+            for (left, p) in self.left_at_s.iter_mut().zip(live) {
+                if !(p.abs() <= std::f64::consts::PI) {
+                    left.get_or_insert(t_s);
+                }
+            }
+        }
+    }
+}
+
 /// A statistic of each path of a [`crate::RollEnsemble`], observed in SIMD lanes: the runner
 /// calls [`LaneObserver::start`] for each sub-group of paths, [`LaneObserver::observe`] at each
 /// of its observations, [`LaneObserver::trace`] at the trace points of realisation 0, and

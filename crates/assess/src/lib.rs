@@ -28,6 +28,9 @@
 //!   [`RollHistogramObserver`] ([`RollHistogram`]), [`ThresholdObserver`] (entries, declustered
 //!   exceedance clusters with their peaks for a tail fit, first entries) and
 //!   [`RollTraceObserver`].
+//! - [`RollEnsemble::run_superposition`]: the same ensemble and observers with the filter
+//!   replaced by a synthesised record per path ([`SuperpositionWave`], p2 §4.2's
+//!   superposition Monte Carlo), stepped by RK4.
 //! - [`run_stationary`]: the stationary protocol ([`Protocol`], [`StationaryOptions`] →
 //!   [`StationaryRun`] with a [`Stationarity`] verdict): a random small start, a burn-in from
 //!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
@@ -66,6 +69,7 @@
 mod analysis_spec;
 mod assessment;
 mod assessment_result;
+mod ensemble_intervals;
 mod error;
 mod field_check;
 mod lane_observer;
@@ -87,6 +91,7 @@ mod simulation_spec;
 mod spec;
 mod spring_pendulum_vessel;
 mod stationary_protocol;
+mod superposition_ensemble;
 mod threshold_map;
 mod threshold_observer;
 mod toml_numbers;
@@ -96,6 +101,10 @@ pub use assessment::Progress;
 pub use assessment_result::{
     AssessmentResult, AveragingSummary, ClosureSummary, FilterSummary, MonteCarloSummary,
     OperationalRisk, PdfSummary, SeaStateFailure, SeaStateResult, ShipSummary, ThresholdResult,
+};
+pub use ensemble_intervals::{
+    INTERVAL_CONFIDENCE, e_x1_sq_interval, kurtosis_interval, path_mean_squares,
+    roll_power_interval, time_average_intervals,
 };
 pub use error::AssessError;
 pub use lane_observer::{LaneObservation, LaneObserver};
@@ -126,10 +135,11 @@ pub use simulation_spec::{
 pub use spec::{Assessment, MAX_SEA_STATES};
 pub use spring_pendulum_vessel::SpringPendulumVessel;
 pub use stationary_protocol::{
-    BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, INTERVAL_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS,
-    Protocol, Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s,
-    e_x1_sq_interval, halves_difference, kurtosis_interval, path_mean_squares, run_stationary,
+    BURN_IN_TIME_CONSTANTS, HALVES_CHECK_CONFIDENCE, MAX_BURN_IN_S, MIN_PATHS, Protocol,
+    Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s, halves_difference,
+    run_stationary,
 };
+pub use superposition_ensemble::SuperpositionWave;
 pub use threshold_map::{
     ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,
     estimated_cell_seconds, threshold_map,

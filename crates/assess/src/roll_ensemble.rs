@@ -3,13 +3,11 @@
 //! ([`LaneObserver`]: by default its moments, roll histogram, entries into |φ| > c and largest
 //! roll), and folded in index order in streaming memory.
 
-use std::f64::consts::PI;
-
 use pararoll_filter::{LinearFilter, StationarySampler};
 use pararoll_integrate::{Ensemble, LaneRng, PathRng, SdeScheme, SdeStepper, Ziggurat};
 use pararoll_ship::{RollFilterSde, RollModel};
 
-use crate::lane_observer::{LaneObservation, LaneObserver, to_lanes, to_vector};
+use crate::lane_observer::{LaneObserver, LaneWatch, to_lanes, to_vector};
 use crate::moment_observers::{RollPowersObserver, RollSummaryObserver, StateMomentsObserver};
 use crate::roll_ensemble_params::{FilterStart, RollEnsembleParams};
 use crate::roll_ensemble_result::{RollEnsembleResult, RollPathObservers};
@@ -493,11 +491,10 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
             let trace = l
                 .trace_every
                 .filter(|_| sub == 0 && self.realisations[0] == 0);
-            let mut left_at_s = [None; W];
-            let mut intact = true;
+            let mut watch = LaneWatch::<W>::new(live);
             self.step::<S, W>(simd, &mut rng, &mut x, l.burn_in_steps);
             let half = l.steps / 2;
-            let (mut done, mut observation) = (0, 0);
+            let mut done = 0;
             while done < l.steps {
                 // Steps up to the next observation or trace point, then those.
                 let mut run = (l.every - done % l.every).min(l.steps - done);
@@ -506,41 +503,19 @@ impl<O: LaneObserver> LockstepPaths<'_, '_, O> {
                 }
                 self.step::<S, W>(simd, &mut rng, &mut x, run);
                 done += run;
-                let phi = to_lanes::<S, W>(x[0]);
                 if done % l.every == 0 {
-                    observation += 1;
                     let t_s = (l.burn_in_steps + done) as f64 * l.dt;
-                    let inside = phi[..live]
-                        .iter()
-                        .fold(true, |all, p| all & (p.abs() <= PI));
-                    if inside && intact {
-                        // The observers see a copy: with `x` itself borrowed, the state was
-                        // kept in memory through the stepping loop (10 % slower at scalar).
-                        let state = x;
-                        let at = LaneObservation {
-                            state: &state,
-                            roll_rad: phi,
-                            live,
-                            observation,
-                            t_s,
-                            second_half: done > half,
-                        };
-                        self.observer.observe(simd, &mut group, &at);
-                    } else if !inside {
-                        intact = false;
-                        for (left, p) in left_at_s.iter_mut().zip(&phi[..live]) {
-                            if !(p.abs() <= PI) {
-                                left.get_or_insert(t_s);
-                            }
-                        }
-                    }
+                    // The observers see a copy: with `x` itself borrowed, the state was kept
+                    // in memory through the stepping loop (10 % slower at scalar).
+                    let state = x;
+                    watch.observe(simd, self.observer, &mut group, &state, t_s, done > half);
                 }
-                if intact && trace.is_some_and(|t| done % t == 0) {
-                    self.observer.trace(&mut group, phi[0]);
+                if watch.intact && trace.is_some_and(|t| done % t == 0) {
+                    self.observer.trace(&mut group, to_lanes::<S, W>(x[0])[0]);
                 }
             }
             let paths = self.observer.finish(group, live);
-            results.extend(paths.into_iter().zip(left_at_s));
+            results.extend(paths.into_iter().zip(watch.left_at_s));
         }
         results
     }

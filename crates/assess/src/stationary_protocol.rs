@@ -6,17 +6,15 @@
 //! outcome is a [`Stationarity`] verdict, never a bare number.
 
 use pararoll_filter::LinearFilter;
-use pararoll_numeric::{MeanInterval, jackknife_interval, mean_interval};
+use pararoll_numeric::{MeanInterval, mean_interval};
 use pararoll_ship::RollModel;
 use serde::{Deserialize, Serialize};
 
 use crate::AssessError;
+use crate::ensemble_intervals::e_x1_sq_interval;
 use crate::roll_ensemble::RollEnsemble;
 use crate::roll_ensemble_params::RollEnsembleParams;
 use crate::roll_ensemble_result::RollEnsembleResult;
-
-/// Confidence of every interval of the protocol.
-pub const INTERVAL_CONFIDENCE: f64 = 0.95;
 
 /// Fewest paths the stationary protocol runs: the intervals come from the spread between
 /// paths, which needs a few of them.
@@ -139,41 +137,6 @@ pub struct StationaryRun {
     pub halves_difference: Option<MeanInterval>,
     /// The verdict.
     pub verdict: Stationarity,
-}
-
-/// E\[X1²\] of each path (its time average of φ²), rad².
-pub fn path_mean_squares(e: &RollEnsembleResult) -> Vec<f64> {
-    e.paths
-        .iter()
-        .map(|p| p.moments[0].second_moment())
-        .collect()
-}
-
-/// E\[X1²\] with its interval from independent paths, rad².
-pub fn e_x1_sq_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
-    mean_interval(&path_mean_squares(e), INTERVAL_CONFIDENCE)
-}
-
-/// The kurtosis E\[X1⁴\]/E\[X1²\]² of the pooled observations with its jackknife interval over
-/// paths.
-pub fn kurtosis_interval(e: &RollEnsembleResult) -> Option<MeanInterval> {
-    let p = &e.paths;
-    let (s2, s4, n): (f64, f64, f64) = p.iter().fold((0.0, 0.0, 0.0), |a, q| {
-        (
-            a.0 + q.roll_powers[2],
-            a.1 + q.roll_powers[4],
-            a.2 + q.roll_powers[0],
-        )
-    });
-    jackknife_interval(p.len(), INTERVAL_CONFIDENCE, |left| {
-        let (mut a, mut b, mut c) = (s2, s4, n);
-        if let Some(i) = left {
-            a -= p[i].roll_powers[2];
-            b -= p[i].roll_powers[4];
-            c -= p[i].roll_powers[0];
-        }
-        (b / c) / (a / c).powi(2)
-    })
 }
 
 /// Runs `template` (its seed, thresholds, steps and observation spacing) under the stationary

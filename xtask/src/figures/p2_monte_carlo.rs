@@ -4,15 +4,13 @@
 //! real lines; and p2 Figs 12,
 //! 13, 15 and 16, drawn from the same ensembles.
 
-use pararoll_assess::{RollEnsembleParams, RollHistogram};
-use pararoll_filter::LinearFilter;
-use pararoll_integrate::{
-    Ensemble, RawPowers, Rk4Path, RunningMoments, SignalMoments, StateMoments, TimeGrid, run_path,
+use pararoll_assess::{
+    RollEnsembleParams, RollEnsembleResult, SuperpositionWave, kurtosis_interval,
+    roll_power_interval, time_average_intervals,
 };
+use pararoll_filter::LinearFilter;
 use pararoll_risk::PdfFamily;
-use pararoll_ship::{DrivenRoll, GmVariation, Restoring, RollModel};
-use pararoll_spectra::Discretisation;
-use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
+use pararoll_ship::{GmVariation, Restoring, RollModel};
 
 use crate::context::Context;
 use crate::figures::closure_cases::{TABLE_MOMENT_UNITS, TABLE_MOMENTS};
@@ -21,100 +19,42 @@ use crate::figures::p2_shared::{p2_filter, p2_filter_fn004, p2_restoring};
 use crate::report::{Report, Status};
 use crate::shared_results::RollMoments;
 use crate::study::Damping;
-use pararoll_assess::INTERVAL_CONFIDENCE;
-use pararoll_numeric::{jackknife_interval, mean_interval};
+use pararoll_numeric::MeanInterval;
 
 const DURATION_S: f64 = 3600.0;
 /// Spacing of the roll trace kept from realisation 0 of the SDE for Fig 12, s.
 pub(crate) const TRACE_DT_S: f64 = 1.0;
 
-/// One realisation: the six time averages and, for realisation 0 of the SDE, the roll trace
-/// every [`TRACE_DT_S`] in rad.
-pub(crate) struct Run {
-    averages: [f64; 6],
-    pub(crate) trace: Vec<f64>,
-    /// Σ X1ᵏ over the samples, k = 0…6 (k = 0 counts them).
-    powers: [f64; 7],
-}
-
-/// An ensemble's realisations in index order and the histogram of X1 over all of them.
-pub(crate) struct Runs {
-    pub(crate) per: Vec<Run>,
-    pub(crate) histogram: RollHistogram,
-}
-
 /// E[X1²], E[X1⁴] and the kurtosis of an ensemble with their 95 % intervals from the
-/// realisations as independent units (pararoll-numeric's Student-t interval of a mean, and
-/// its jackknife for the kurtosis): the intervals `assess` gives, by the same code.
-pub(crate) fn roll_moments(all: &Runs) -> anyhow::Result<RollMoments> {
-    let runs = &all.per;
-    let r = runs.len();
-    let per = |k: usize| -> Vec<f64> { runs.iter().map(|x| x.powers[k] / x.powers[0]).collect() };
-    let (e2, e4) = (per(2), per(4));
+/// realisations as independent units: the intervals `assess` gives, by the same functions
+/// (pararoll-assess's ensemble statistics).
+pub(crate) fn roll_moments(all: &RollEnsembleResult) -> anyhow::Result<RollMoments> {
+    let r = all.paths.len();
     let too_few = || {
         anyhow::anyhow!(
             "no 95 % interval from {r} realisation(s): it needs at least 2, each with finite moments"
         )
     };
-    let interval = |v: &[f64]| {
-        mean_interval(v, INTERVAL_CONFIDENCE)
-            .map(|m| (m.estimate, m.half_width))
-            .ok_or_else(too_few)
-    };
-    let (s2, s4) = (e2.iter().sum::<f64>(), e4.iter().sum::<f64>());
-    let kurtosis = jackknife_interval(r, INTERVAL_CONFIDENCE, |left_out| {
-        let (n, a, b) = match left_out {
-            None => (r as f64, s2, s4),
-            Some(i) => ((r - 1) as f64, s2 - e2[i], s4 - e4[i]),
-        };
-        (b / n) / (a / n).powi(2)
-    })
-    .ok_or_else(too_few)?;
+    let pair = |m: MeanInterval| (m.estimate, m.half_width);
     Ok(RollMoments {
-        ex2: interval(&e2)?,
-        ex4: interval(&e4)?,
-        kurtosis: (kurtosis.estimate, kurtosis.half_width),
+        ex2: pair(roll_power_interval(all, 2).ok_or_else(too_few)?),
+        ex4: pair(roll_power_interval(all, 4).ok_or_else(too_few)?),
+        kurtosis: pair(kurtosis_interval(all).ok_or_else(too_few)?),
         realisations: r,
         histogram: all.histogram.clone(),
     })
 }
 
-/// E[X1ᵏ], k = 1…6, over all samples of all realisations.
-pub(crate) fn raw_moments(all: &Runs) -> Vec<f64> {
-    let runs = &all.per;
-    let count: f64 = runs.iter().map(|r| r.powers[0]).sum();
-    (1..7)
-        .map(|k| runs.iter().map(|r| r.powers[k]).sum::<f64>() / count)
-        .collect()
-}
-
-/// Per realisation: time averages of X1, X1², X2, X2², X3, X3² over the hour.
-fn averages(m: [&RunningMoments; 3]) -> [f64; 6] {
-    [
-        m[0].mean(),
-        m[0].second_moment(),
-        m[1].mean(),
-        m[1].second_moment(),
-        m[2].mean(),
-        m[2].second_moment(),
-    ]
-}
-
-/// Mean over realisations of each time average and the half-width of its 95 % interval,
-/// the realisations the independent units (pararoll-numeric's Student-t interval).
-fn ensemble(per: &[Run]) -> anyhow::Result<[(f64, f64); 6]> {
-    let mut out = [(0.0, 0.0); 6];
-    for (i, o) in out.iter_mut().enumerate() {
-        let units: Vec<f64> = per.iter().map(|p| p.averages[i]).collect();
-        let m = mean_interval(&units, INTERVAL_CONFIDENCE).ok_or_else(|| {
-            anyhow::anyhow!(
-                "no 95 % interval from {} realisation(s): it needs at least 2, each with finite averages",
-                per.len()
-            )
-        })?;
-        *o = (m.estimate, m.half_width);
-    }
-    Ok(out)
+/// The six rows of p2 Tables 4–6 (E[X1], E[X1²], E[X2], E[X2²], E[X3], E[X3²]): the mean over
+/// realisations of each time average and the half-width of its 95 % interval.
+fn table_rows(e: &RollEnsembleResult) -> anyhow::Result<[(f64, f64); 6]> {
+    let rows = time_average_intervals(e).ok_or_else(|| {
+        anyhow::anyhow!(
+            "no 95 % interval from {} realisation(s): it needs at least 2, each with finite averages",
+            e.paths.len()
+        )
+    })?;
+    Ok(rows.map(|m| (m.estimate, m.half_width)))
 }
 
 /// The roll model of p2 eq 18 for the C11-class hull with p2's `damping` and roll period.
@@ -131,63 +71,23 @@ pub(crate) fn model(ctx: &Context, damping: Damping) -> anyhow::Result<RollModel
     )?)
 }
 
+/// The superposition column through the product's ensemble (pararoll-assess): p2's set-up
+/// with the filter replaced by a record of 1000 equal-energy components per realisation, RK4
+/// at dt = 0.02 s, observed every step.
 fn superposition_runs<S: pararoll_spectra::Spectrum>(
     model: &RollModel,
     effective: &S,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Runs> {
-    let dt = 0.02;
-    let grid_dt = 0.5 * dt;
-    let grid = FftGrid::for_record(DURATION_S, grid_dt)?;
-    let n = (DURATION_S / grid_dt) as usize + 2;
-    let bins = Discretisation::equal_energy(effective, 1000)?;
-    let results = Ensemble { realisations, seed }.run(
-        |_, rng| -> anyhow::Result<(Run, RollHistogram)> {
-            let wave = Superposition::new(&bins, AmplitudeRule::Fixed, rng).snapped_to(&grid);
-            let y = wave.sample_fft(0.0, &grid, n.min(grid.samples()))?;
-            let sys = DrivenRoll {
-                model,
-                excitation: |t: f64| y[((t / grid_dt).round() as usize).min(y.len() - 1)],
-            };
-            let steps = (DURATION_S / dt) as usize;
-            let grid = TimeGrid::from_steps(steps, dt, 1)?;
-            let mut observed = (
-                StateMoments::new(0),
-                StateMoments::new(1),
-                SignalMoments::new(&sys.excitation),
-                RollHistogram::default(),
-                RawPowers::<7>::new(0),
-            );
-            run_path(
-                &mut Rk4Path::new(&sys, dt)?,
-                [5f64.to_radians(), 0.0],
-                &grid,
-                &mut observed,
-            );
-            let (roll, rate, wave, histogram, powers) = observed;
-            let m = [roll.moments(), rate.moments(), wave.moments()];
-            Ok((
-                Run {
-                    averages: averages(m),
-                    trace: Vec::new(),
-                    powers: powers.sums(),
-                },
-                histogram,
-            ))
-        },
-        None,
-    );
-    let mut runs = Runs {
-        per: Vec::with_capacity(realisations),
-        histogram: RollHistogram::default(),
-    };
-    for r in results {
-        let (run, h) = r?;
-        runs.histogram.merge(&h);
-        runs.per.push(run);
+) -> anyhow::Result<RollEnsembleResult> {
+    let ensemble = RollEnsembleParams {
+        dt_s: 0.02,
+        record_every: 1,
+        ..RollEnsembleParams::p2(realisations, DURATION_S, seed)
     }
-    Ok(runs)
+    .check()?;
+    let wave = SuperpositionWave::equal_energy(effective, 1000)?;
+    Ok(ensemble.run_superposition(model, &wave, None)?)
 }
 
 /// The 8-state SDE through the product's ensemble (pararoll-assess): p2's set-up, observed
@@ -197,26 +97,13 @@ pub(crate) fn sde_runs(
     filter: &LinearFilter,
     realisations: usize,
     seed: u64,
-) -> anyhow::Result<Runs> {
+) -> anyhow::Result<RollEnsembleResult> {
     let ensemble = RollEnsembleParams {
         trace_every: Some((TRACE_DT_S / 0.001).round() as usize),
         ..RollEnsembleParams::p2(realisations, DURATION_S, seed)
     }
     .check()?;
-    let result = ensemble.run(model, filter, None)?;
-    let per = result
-        .paths
-        .into_iter()
-        .map(|p| Run {
-            averages: averages(p.moments.each_ref()),
-            trace: p.trace,
-            powers: p.roll_powers,
-        })
-        .collect();
-    Ok(Runs {
-        per,
-        histogram: result.histogram,
-    })
+    Ok(ensemble.run(model, filter, None)?)
 }
 
 /// Tables 4 (Fn = 0) and 6 (Fn = 0.04), superposition and SDE columns.
@@ -257,7 +144,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
             superposition_runs(&m, &p2.effective, realisations, 40)?
         };
         let sde = sde_runs(&m, filter, realisations, 42)?;
-        let moments = ensemble(&sde.per)?;
+        let moments = table_rows(&sde)?;
         let variance = moments[1].0 - moments[0].0.powi(2);
         if id == "table4" {
             rolling = judge_parametric_roll(report, variance)?;
@@ -275,7 +162,7 @@ pub fn tables(ctx: &Context, report: &mut Report) -> anyhow::Result<()> {
         )?;
         for (kind, runs) in [("superposition", &sup), ("sde", &sde)] {
             let paper = ctx.reference.p2(&format!("/{table}/{kind}/E[X1^2]"))?;
-            levels.push((format!("{id} {kind}"), ensemble(&runs.per)?[1].0 / paper));
+            levels.push((format!("{id} {kind}"), table_rows(runs)?[1].0 / paper));
         }
         simulated.push((sup, sde, variance));
     }
@@ -394,10 +281,10 @@ fn quote_runs(
     ctx: &Context,
     report: &mut Report,
     [id, fn_key, table]: [&str; 3],
-    kinds: [(&str, &Runs); 2],
+    kinds: [(&str, &RollEnsembleResult); 2],
 ) -> anyhow::Result<()> {
     for (kind, runs) in kinds {
-        for (i, (mean, half)) in ensemble(&runs.per)?.iter().enumerate() {
+        for (i, (mean, half)) in table_rows(runs)?.iter().enumerate() {
             let name = TABLE_MOMENTS[i].0;
             let unit = TABLE_MOMENT_UNITS[i];
             let key = format!("p2.{id}.{kind}.{name}");
@@ -426,10 +313,10 @@ fn quote_runs(
 fn monte_carlo_figures(
     ctx: &Context,
     report: &mut Report,
-    simulated: &[(Runs, Runs, f64)],
+    simulated: &[(RollEnsembleResult, RollEnsembleResult, f64)],
 ) -> anyhow::Result<()> {
     if let Some((sup, sde, variance)) = simulated.first() {
-        roll_trace_figure(ctx, report, &sde.per[0].trace)?;
+        roll_trace_figure(ctx, report, &sde.paths[0].trace)?;
         roll_pdf_figure(ctx, report, sup, sde, *variance)?;
         let type2_better = fitted_pdf_figure(
             ctx,
@@ -437,7 +324,7 @@ fn monte_carlo_figures(
             "p2-fig15",
             "0",
             &sde.histogram,
-            &raw_moments(sde),
+            &sde.raw_roll_moments(),
             *variance,
             &[PdfFamily::Type1, PdfFamily::Type2],
             "SDE moments",
@@ -456,7 +343,7 @@ fn monte_carlo_figures(
             "p2-fig16",
             "0.04",
             &sde.histogram,
-            &raw_moments(sde),
+            &sde.raw_roll_moments(),
             *variance,
             &[PdfFamily::Type2],
             "SDE moments",

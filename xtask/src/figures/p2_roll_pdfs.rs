@@ -8,8 +8,9 @@ use pararoll_risk::{FitObjective, FittedPdf, PdfFamily};
 
 use crate::context::Context;
 use crate::csv_table::CsvTable;
-use crate::figures::p2_monte_carlo::{Runs, TRACE_DT_S, roll_moments};
+use crate::figures::p2_monte_carlo::{TRACE_DT_S, roll_moments};
 use crate::report::{Report, Status};
+use pararoll_assess::RollEnsembleResult;
 
 /// p2 Figs 14–16: PDFs of type 1 (eq 25) and type 2 (eq 26) fitted to raw moments of X1
 /// (orders 1–6), beside the SDE histogram. Returns whether type 2 lies closer to the histogram
@@ -188,7 +189,7 @@ pub(crate) fn roll_trace_figure(
 /// interval (jackknife over realisations): above 3 heavy-tailed and sharply peaked as p2
 /// describes, below 3 lighter-tailed than a Gaussian, within the interval of 3 Gaussian-like;
 /// and whether every route is heavy-tailed.
-fn tail_shape(routes: &[(&str, &Runs)]) -> anyhow::Result<(String, bool)> {
+fn tail_shape(routes: &[(&str, &RollEnsembleResult)]) -> anyhow::Result<(String, bool)> {
     let mut heavy = true;
     let mut parts = Vec::new();
     for (name, runs) in routes {
@@ -211,8 +212,8 @@ fn tail_shape(routes: &[(&str, &Runs)]) -> anyhow::Result<(String, bool)> {
 pub(crate) fn roll_pdf_figure(
     ctx: &Context,
     report: &mut Report,
-    sup_runs: &Runs,
-    sde_runs: &Runs,
+    sup_runs: &RollEnsembleResult,
+    sde_runs: &RollEnsembleResult,
     variance_rad2: f64,
 ) -> anyhow::Result<()> {
     let id = "p2-fig13";
