@@ -17,7 +17,7 @@ pub fn roll_filter_system() -> Result<(LinearFilter, RollModel), SystemError> {
         roll_filter: RollFilterCoefficients,
     }
     let c = toml::from_str::<File>(include_str!("../roll_filter_system.toml"))?.roll_filter;
-    Ok((LinearFilter::new(c.alpha.clone(), c.k)?, c.model()?))
+    Ok((LinearFilter::new(c.alpha.clone(), c.k)?, c.model().clone()))
 }
 
 /// Why [`roll_filter_system`] could not be built.

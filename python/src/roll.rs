@@ -271,7 +271,8 @@ pub fn roll_ensemble<'py>(
 /// filter, by a record per path summed from ``components`` equal-energy components of
 /// ``spectrum`` with random phases (realisation i's phases from the stream of (seed, i)),
 /// stepped by RK4, in SIMD lanes; bit-identical for any thread count. The same observers and
-/// result as ``roll_ensemble``. At most 2e11 path-steps.
+/// result as ``roll_ensemble``. At most 2e11 path-steps, and at most 2**25 record samples per
+/// path (2 (burn_in_s + duration_s) / dt_s + 1: 93 h of path at dt_s = 0.02).
 ///
 /// Parameters
 /// ----------
@@ -466,7 +467,10 @@ pub fn closure_steady_state<'py>(
     order: usize,
     start_roll_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let coefficients = ship.inner.roll_filter_coefficients(&filter.inner);
+    let coefficients = ship
+        .inner
+        .roll_filter_coefficients(&filter.inner)
+        .map_err(value_error)?;
     let (system, steady) = py
         .detach(move || {
             coefficients.consistent_steady_state(

@@ -47,7 +47,7 @@ proptest! {
         ).unwrap();
         let lf = LinearFilter::new(c.alpha.clone(), c.k).unwrap();
         let ship: RollFilterSde<'_, 8> = RollFilterSde::new(&model, &lf).unwrap();
-        let poly = c.sde().unwrap();
+        let poly = c.sde();
         let x = RollFilterSde::<8>::state(phi, rate, &filter);
         let a = ship.drift(0.0, &x);
         for (i, p) in poly.drift().iter().enumerate() {

@@ -8,7 +8,7 @@ use anyhow::Context as _;
 use pararoll_closure::ClosedMomentSystem;
 use pararoll_filter::{FitOptions, LinearFilter, fit_filter};
 use pararoll_integrate::{SdeScheme, SdeStepper};
-use pararoll_ship::RollFilterCoefficients;
+use pararoll_ship::{RollFilterCoefficients, RollFilterParams};
 use pararoll_ship::{RollFilterSde, RollModel};
 use pararoll_spectra::{Discretisation, GrimEffectiveWave, Ittc, PiersonMoskowitz};
 use pararoll_synth::{AmplitudeRule, FftGrid, Superposition};
@@ -36,7 +36,7 @@ fn bench_system() -> anyhow::Result<(LinearFilter, RollModel)> {
     }
     let path = crate::project_root().join("benches/roll_filter_system.toml");
     let c = toml::from_str::<File>(&std::fs::read_to_string(&path)?)?.roll_filter;
-    Ok((LinearFilter::new(c.alpha.clone(), c.k)?, c.model()?))
+    Ok((LinearFilter::new(c.alpha.clone(), c.k)?, c.model().clone()))
 }
 
 fn sde_path_steps_per_s() -> anyhow::Result<f64> {
@@ -79,7 +79,7 @@ fn synthesis_seconds() -> anyhow::Result<f64> {
 }
 
 fn closure_seconds(k: usize) -> anyhow::Result<f64> {
-    let c = RollFilterCoefficients {
+    let c = RollFilterParams {
         beta1: 3.64e-3,
         beta3: 4.25,
         omega0: std::f64::consts::TAU / 25.1,
@@ -91,11 +91,12 @@ fn closure_seconds(k: usize) -> anyhow::Result<f64> {
         ],
         alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
         k: 0.0459,
-    };
-    let sde = c.sde()?;
+    }
+    .check()?;
+    let sde = c.sde();
     let mut out = Ok(());
     let t = best_of(3, || {
-        let sys = ClosedMomentSystem::new(&sde, k).expect("valid closure order");
+        let sys = ClosedMomentSystem::new(sde, k).expect("valid closure order");
         let start = vec![0.0; sys.len()];
         if let Err(e) = sys.steady_newton(&start) {
             out = Err(e);

@@ -64,7 +64,7 @@ pub fn rust_cases() -> anyhow::Result<Vec<(&'static str, &'static str, f64)>> {
             .collect::<Result<Vec<f64>, _>>()
     });
 
-    let coefficients = ship()?.roll_filter_coefficients(&filter);
+    let coefficients = ship()?.roll_filter_coefficients(&filter)?;
     let closure = best_of(5, || {
         coefficients.consistent_steady_state(
             3,

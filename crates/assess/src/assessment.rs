@@ -537,13 +537,13 @@ fn closure_summary(
     filter: &pararoll_filter::LinearFilter,
     order: usize,
 ) -> ClosureSummary {
-    let found = ship
-        .roll_filter_coefficients(filter)
-        .consistent_steady_state(
+    let found = ship.roll_filter_coefficients(filter).and_then(|c| {
+        c.consistent_steady_state(
             order,
             START_ROLL_DEG.to_radians().powi(2),
             &SteadyStateOptions::default(),
-        );
+        )
+    });
     match found {
         Ok((sys, st)) => ClosureSummary {
             order,

@@ -1,5 +1,5 @@
 //! The statistics of a [`RollEnsembleResult`] with their intervals, the paths the independent
-//! units (docs/assess.md, "Statistics"): the ensemble means of each path's time averages
+//! units (never the correlated observations within a path): the ensemble means of each path's time averages
 //! (p2 Tables 4–6), the raw moments of roll, and the pooled kurtosis by the jackknife. The
 //! filter-driven and the superposition ensemble are summarised by these same functions.
 
@@ -121,19 +121,19 @@ mod tests {
     }
 
     proptest! {
-        /// Paths of equal length: the table's rows are the naive means of each path's
-        /// averages, E[X1²] from the power sums is E[X1²] from the moments, and the pooled
-        /// kurtosis is E[X1⁴]/E[X1²]² of the per-path means.
+        /// Paths of unequal length: the table's rows are the naive means of each path's
+        /// averages, E[X1²] from the power sums is E[X1²] from the moments, and the kurtosis
+        /// is that of all observations pooled, E[X1⁴]/E[X1²]² over every sample.
         #[test]
         fn the_intervals_agree_with_the_naive_means(
-            paths in prop::collection::vec(prop::collection::vec(-1.0f64..1.0, 12), 2..7),
+            paths in prop::collection::vec(prop::collection::vec(-1.0f64..1.0, 3..20), 2..7),
         ) {
             let e = ensemble(&paths);
             let n = paths.len() as f64;
             let rows = time_average_intervals(&e).unwrap();
             for (row, scale) in [(0, 1.0), (2, 0.5), (4, 2.0)] {
-                let mean = paths.iter().map(|r| scale * r.iter().sum::<f64>() / 12.0).sum::<f64>() / n;
-                let sq = paths.iter().map(|r| r.iter().map(|x| (scale * x).powi(2)).sum::<f64>() / 12.0).sum::<f64>() / n;
+                let mean = paths.iter().map(|r| scale * r.iter().sum::<f64>() / r.len() as f64).sum::<f64>() / n;
+                let sq = paths.iter().map(|r| r.iter().map(|x| (scale * x).powi(2)).sum::<f64>() / r.len() as f64).sum::<f64>() / n;
                 prop_assert!((rows[row].estimate - mean).abs() < 1e-12, "{row}: {} against {mean}", rows[row].estimate);
                 prop_assert!(close(rows[row + 1].estimate, sq), "{row}: {} against {sq}", rows[row + 1].estimate);
                 prop_assert_eq!(rows[row].units, paths.len());
@@ -142,11 +142,23 @@ mod tests {
             let from_moments = e_x1_sq_interval(&e).unwrap();
             prop_assert!(close(e2.estimate, from_moments.estimate));
             prop_assert!(close(e2.half_width, from_moments.half_width));
-            let e4 = roll_power_interval(&e, 4).unwrap();
+            let all: Vec<f64> = paths.concat();
+            let pooled = |k: i32| all.iter().map(|x| x.powi(k)).sum::<f64>() / all.len() as f64;
             let k = kurtosis_interval(&e).unwrap();
-            prop_assert!(close(k.estimate, e4.estimate / (e2.estimate * e2.estimate)));
+            prop_assert!(close(k.estimate, pooled(4) / pooled(2).powi(2)), "{} against {}", k.estimate, pooled(4) / pooled(2).powi(2));
             prop_assert!(k.half_width >= 0.0);
         }
+    }
+
+    #[test]
+    fn identical_paths_leave_no_spread() {
+        let e = ensemble(&[
+            vec![0.1, -0.3, 0.2],
+            vec![0.1, -0.3, 0.2],
+            vec![0.1, -0.3, 0.2],
+        ]);
+        assert!(kurtosis_interval(&e).unwrap().half_width.abs() < 1e-12);
+        assert!(roll_power_interval(&e, 4).unwrap().half_width.abs() < 1e-15);
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! The plug-in observers of the lockstep roll + filter ensemble ([`crate::RollEnsemble`]): a
-//! trait every statistic of a path implements, monomorphised into each SIMD dispatch level's
+//! The plug-in observers of the lockstep roll ensembles ([`crate::RollEnsemble::run`] driven by
+//! the filter, [`crate::RollEnsemble::run_superposition`] by a record): a trait every statistic
+//! of a path implements, monomorphised into each SIMD dispatch level's
 //! stepping loop, and its tuples, which observe together.
 
 use crate::ROLL_FILTER_STATES;
@@ -14,7 +15,8 @@ use crate::ROLL_FILTER_STATES;
 #[non_exhaustive]
 pub struct LaneObservation<'a, S: pulp::Simd, const W: usize> {
     /// The states of p2 eq 20 (X1 roll in rad, X2 roll rate in rad/s, X3…X8 the filter's states,
-    /// X3 the effective elevation in m), one vector of the W paths each.
+    /// X3 the effective elevation in m), one vector of the W paths each. Under a superposition
+    /// record X3 is the record's elevation (m) and X4…X8 are 0.
     pub state: &'a [S::f64s; ROLL_FILTER_STATES],
     /// The roll of each lane, rad (the lanes of `state[0]`).
     pub roll_rad: [f64; W],

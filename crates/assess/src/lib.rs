@@ -34,8 +34,11 @@
 //! - [`run_stationary`]: the stationary protocol ([`Protocol`], [`StationaryOptions`] →
 //!   [`StationaryRun`] with a [`Stationarity`] verdict): a random small start, a burn-in from
 //!   the system's time scales ([`burn_in_s`]), paths added until the interval of E\[X1²\] from
-//!   independent paths ([`e_x1_sq_interval`]) meets its target, and a two-halves check;
-//!   [`kurtosis_interval`] by the jackknife over paths.
+//!   independent paths ([`e_x1_sq_interval`]) meets its target, and a two-halves check.
+//! - The statistics of any [`RollEnsembleResult`], with intervals from the paths as
+//!   independent units at [`INTERVAL_CONFIDENCE`]: [`time_average_intervals`] (the rows of p2
+//!   Tables 4–6), [`roll_power_interval`] (E\[X1ᵏ\]), [`e_x1_sq_interval`] and
+//!   [`kurtosis_interval`] (the jackknife over paths).
 //! - [`SimulationSpec`]: one simulation of a model of either paper (p1's Mathieu equation,
 //!   parametric pendulum, spring-pendulum and spring–double pendulum; p2's roll model under a
 //!   regular wave or the 6th-order filter), read and checked from TOML
@@ -139,7 +142,7 @@ pub use stationary_protocol::{
     Stationarity, StationaryOptions, StationaryRun, TimeScales, burn_in_s, halves_difference,
     run_stationary,
 };
-pub use superposition_ensemble::SuperpositionWave;
+pub use superposition_ensemble::{MAX_SUPERPOSITION_SAMPLES, SuperpositionWave};
 pub use threshold_map::{
     ALMOST_SURE_OVER_MEAN_SQUARE_HS, MAX_MAP_ESTIMATED_S, ThresholdCell, ThresholdMapSpec,
     estimated_cell_seconds, threshold_map,

@@ -28,7 +28,7 @@ pub type RollPathObservers = (
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollPath {
     /// Running moments of the observed X1 (roll, rad), X2 (roll rate, rad/s) and X3 (the
-    /// filter's first state, the effective elevation, m).
+    /// effective elevation, m: the filter's first state, or the superposition record).
     pub moments: [RunningMoments; 3],
     /// Σ X1ᵏ over the observations, k = 0…6 (k = 0 counts them).
     pub roll_powers: [f64; 7],

@@ -2,7 +2,9 @@
 
 use pararoll_filter::LinearFilter;
 use pararoll_hull::{Hydrostatics, LoadedHull, RestoringSampling};
-use pararoll_ship::{GmVariation, Restoring, RollFilterCoefficients, RollModel};
+use pararoll_ship::{
+    GmVariation, Restoring, RollFilterCoefficients, RollFilterParams, RollModel, ShipError,
+};
 
 use crate::AssessError;
 
@@ -297,8 +299,15 @@ impl RollShip {
     /// The same model coupled with `filter` as the polynomial Itô system of p2 eq 20, for the
     /// moment equations: the drift agrees with [`RollShip::roll_model`] driven by the filter
     /// (tested in the workspace's `roll_filter_models_agree`).
-    pub fn roll_filter_coefficients(&self, filter: &LinearFilter) -> RollFilterCoefficients {
-        RollFilterCoefficients {
+    ///
+    /// # Errors
+    /// The errors of [`RollFilterParams::check`] (for this ship only a filter whose order is
+    /// not even and ≥ 2).
+    pub fn roll_filter_coefficients(
+        &self,
+        filter: &LinearFilter,
+    ) -> Result<RollFilterCoefficients, ShipError> {
+        RollFilterParams {
             beta1: self.beta1_per_s,
             beta3: self.beta3_s_per_rad2,
             omega0: self.omega0_rad_s(),
@@ -308,6 +317,7 @@ impl RollShip {
             alpha: filter.alpha().to_vec(),
             k: filter.k(),
         }
+        .check()
     }
 }
 

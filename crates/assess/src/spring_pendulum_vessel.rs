@@ -4,7 +4,7 @@
 
 use pararoll_hull::{HullMesh, LoadedHull};
 use pararoll_numeric::{GRAVITY_M_S2, interpolate_uniform};
-use pararoll_ship::{SpringPendulum, equivalent_pendulum_length_m};
+use pararoll_ship::{SpringPendulum, SpringPendulumParams, equivalent_pendulum_length_m};
 
 use crate::AssessError;
 
@@ -81,7 +81,7 @@ impl SpringPendulumVessel {
         let transfer_n_per_m =
             hull.hull()
                 .heave_froude_krylov_n_per_m(p.draught_m, &wavenumbers, rho)?;
-        let model = SpringPendulum {
+        let model = SpringPendulumParams {
             mass_m_kg: mass,
             pendulum_mass_kg: pendulum_mass,
             length_m: length,
@@ -91,7 +91,7 @@ impl SpringPendulumVessel {
             amplitude_m: 0.0,
             omega: 1.0,
         }
-        .validated()?;
+        .check()?;
         let omega_lpp =
             (GRAVITY_M_S2 * std::f64::consts::TAU / hull.perpendiculars().lpp_m()).sqrt();
         let transfer_at_lpp_n_per_m = interpolate_table(&transfer_n_per_m, omega_lpp);

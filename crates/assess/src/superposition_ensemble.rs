@@ -19,6 +19,11 @@ use crate::{AssessError, ROLL_FILTER_STATES};
 /// Realisations run in parallel before they are folded into the result.
 const BLOCK: usize = 64;
 
+/// The most samples of one path's record (at half the time step, burn-in included): 2²⁵, about
+/// 93 h of path at p2's dt = 0.02 s. A group holds one record and the interleaved records of a
+/// SIMD sub-group (up to 8 lanes, 2.1 GiB at the limit) per thread.
+pub const MAX_SUPERPOSITION_SAMPLES: usize = 1 << 25;
+
 /// The excitation of a superposition run: the components of a spectrum of the effective wave
 /// (or of any elevation the roll model takes as y, m), each realisation with its own phases.
 #[derive(Debug, Clone)]
@@ -56,19 +61,21 @@ impl SuperpositionWave {
 impl RollEnsemble {
     /// Runs the ensemble of `model` driven by `wave` instead of a filter: realisation i draws
     /// its phases from its own stream (the ensemble's seed and i, `realisation_rng`), sums its
-    /// record on the FFT grid of half the time step (each component's frequency snapped to the
-    /// grid, so that RK4's stages fall on samples), and steps (φ, φ̇) by RK4 at `dt_s` from the
-    /// ensemble's start (its spread drawn after the phases), observed by the standard
-    /// observers ([`RollEnsemble::observers`]) after the burn-in, every `record_every` steps.
-    /// X3 of an observation is the record's elevation, m; X4…X8 are 0 (a record has no filter
-    /// states), and `filter_start` does not apply. [`LANES`] paths step in lockstep, in SIMD
-    /// lanes of the ensemble's `simd` level, each lane doing the operations of the path alone
-    /// (RK4 by `pararoll_integrate::rk4_step`'s formula, the acceleration of
-    /// [`RollModel::acceleration_simd`]), so the result is bit-identical for any thread count
-    /// and dispatch level. `progress(done, total)` after each group of paths.
+    /// record by one inverse FFT at half the time step (each component's frequency snapped to
+    /// the FFT grid, which makes the sum exact; the half step puts RK4's stages on samples),
+    /// and steps (φ, φ̇) by RK4 at `dt_s` from the ensemble's start (its spread drawn after the
+    /// phases), observed by the standard observers ([`RollEnsemble::observers`]) after the
+    /// burn-in, every `record_every` steps. X3 of an observation is the record's elevation, m;
+    /// X4…X8 are 0 (a record has no filter states), and `filter_start` does not apply.
+    /// [`LANES`] paths step in lockstep, in SIMD lanes of the ensemble's `simd` level, each
+    /// lane doing the operations of the path alone (RK4 by `pararoll_integrate::rk4_step`'s
+    /// formula, the acceleration of [`RollModel::acceleration_simd`]), so the result is
+    /// bit-identical for any thread count and dispatch level on one machine.
+    /// `progress(done, total)` after each group of paths.
     ///
     /// # Errors
-    /// [`AssessError::Synth`] for a record longer than the synthesis allows;
+    /// [`AssessError::TooMuchWork`] for a path whose record would pass
+    /// [`MAX_SUPERPOSITION_SAMPLES`] (checked before any allocation);
     /// [`AssessError::Integrate`] for a `simd` level the CPU lacks; [`AssessError::BlownUp`]
     /// when a path leaves |φ| ≤ π (or turns non-finite) at an observation, naming the lowest
     /// such realisation.
@@ -78,37 +85,36 @@ impl RollEnsemble {
         wave: &SuperpositionWave,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
-        let observers = self.observers(model);
         let (burn_in, steps) = (self.burn_in_steps(), self.steps());
-        let record_dt_s = 0.5 * self.dt_s;
-        let grid = FftGrid::for_record((burn_in + steps) as f64 * self.dt_s, record_dt_s)?;
-        let samples = (2 * (burn_in + steps) + 1).min(grid.samples());
+        check_record_samples(2.0 * (burn_in + steps) as f64 + 1.0)?;
         let arch = self.simd.arch()?;
+        let observers = self.observers(model);
+        let record_dt_s = 0.5 * self.dt_s;
+        // One sample past the last stage, so that the grid's period covers it.
+        let span_s = (burn_in + steps) as f64 * self.dt_s + record_dt_s;
+        let grid = FftGrid::for_record(span_s, record_dt_s)?;
+        let records = Records {
+            bins: &wave.bins,
+            grid: &grid,
+            samples: (2 * (burn_in + steps) + 1).min(grid.samples()),
+            ensemble: self,
+            omega0: model.omega0(),
+        };
         let total = self.realisations;
         let group = |g: usize, _: &mut _| -> Result<Vec<(_, Option<f64>)>, AssessError> {
             let first = g * LANES;
-            let live = (total - first).min(LANES);
-            let mut records = Vec::with_capacity(live);
-            let mut starts = Vec::with_capacity(live);
-            for i in first..first + live {
-                let mut rng = realisation_rng(self.seed, i as u64);
-                let phases = Superposition::new(&wave.bins, AmplitudeRule::Fixed, &mut rng);
-                records.push(phases.snapped_to(&grid).sample_fft(0.0, &grid, samples)?);
-                starts.push(self.superposition_start(&mut rng, model.omega0()));
-            }
-            let realisations: Vec<usize> = (first..first + live).collect();
-            Ok(arch.dispatch(DrivenLanes {
+            let realisations: Vec<usize> = (first..total.min(first + LANES)).collect();
+            arch.dispatch(DrivenLanes {
                 model,
                 observer: &observers,
                 records: &records,
-                starts: &starts,
                 realisations: &realisations,
                 burn_in,
                 steps,
                 every: self.record_every,
                 trace_every: self.trace_every.filter(|_| first == 0),
                 dt_s: self.dt_s,
-            }))
+            })
         };
         let tell = |groups_done: usize, _: usize| {
             if let Some(p) = progress {
@@ -167,16 +173,71 @@ impl RollEnsemble {
     }
 }
 
+/// A record of `samples` samples per path against [`MAX_SUPERPOSITION_SAMPLES`].
+fn check_record_samples(samples: f64) -> Result<(), AssessError> {
+    if samples > MAX_SUPERPOSITION_SAMPLES as f64 {
+        return Err(AssessError::TooMuchWork {
+            what: "record samples per path (2 (burn_in_s + duration_s) / dt_s + 1)",
+            requested: samples,
+            limit: MAX_SUPERPOSITION_SAMPLES as f64,
+            hint: "shorter paths and more realisations",
+        });
+    }
+    Ok(())
+}
+
+/// Each path's result of a group and the time it left |φ| ≤ π, if it did.
+type GroupResults<O> = Result<Vec<(<O as LaneObserver>::Path, Option<f64>)>, AssessError>;
+
+/// How each path's record and start are made: its phases and then its start spread from its
+/// own stream, its record by one inverse FFT on `grid`.
+struct Records<'a> {
+    bins: &'a Discretisation,
+    grid: &'a FftGrid,
+    /// Samples of each record, at t = 0, dt/2, dt, …
+    samples: usize,
+    ensemble: &'a RollEnsemble,
+    omega0: f64,
+}
+
+impl Records<'_> {
+    /// The records of the paths `realisations` (at most W) interleaved (sample j of lane l at
+    /// j·W + l, so that one sample of every lane is one vector), lanes past them repeating
+    /// them, and each lane's start (φ, φ̇). One record is held apart at a time.
+    fn interleaved<const W: usize>(
+        &self,
+        realisations: &[usize],
+    ) -> Result<(Vec<f64>, [[f64; 2]; W]), AssessError> {
+        let (n, live) = (self.samples, realisations.len());
+        let mut out = vec![0.0; n * W];
+        let mut starts = [[0.0; 2]; W];
+        for (l, &i) in realisations.iter().enumerate() {
+            let mut rng = realisation_rng(self.ensemble.seed, i as u64);
+            let phases = Superposition::new(self.bins, AmplitudeRule::Fixed, &mut rng);
+            let record = phases.snapped_to(self.grid).sample_fft(0.0, self.grid, n)?;
+            for (j, y) in record.iter().enumerate() {
+                out[j * W + l] = *y;
+            }
+            starts[l] = self.ensemble.superposition_start(&mut rng, self.omega0);
+        }
+        for l in live..W {
+            starts[l] = starts[l % live];
+            for j in 0..n {
+                out[j * W + l] = out[j * W + l % live];
+            }
+        }
+        Ok((out, starts))
+    }
+}
+
 /// A group of up to [`LANES`] superposition paths stepped to the end and observed, written as
 /// a [`pulp::WithSimd`] whose body is inlined into each dispatch level's `#[target_feature]`
 /// function; the paths go in sub-groups of the level's f64 vector width.
 struct DrivenLanes<'a, O> {
     model: &'a RollModel,
     observer: &'a O,
-    /// The record of each live path, m, at t = 0, dt/2, dt, …
-    records: &'a [Vec<f64>],
-    /// The start (φ, φ̇) of each live path.
-    starts: &'a [[f64; 2]],
+    records: &'a Records<'a>,
+    /// The group's realisations, ascending.
     realisations: &'a [usize],
     burn_in: usize,
     steps: usize,
@@ -187,8 +248,7 @@ struct DrivenLanes<'a, O> {
 }
 
 impl<O: LaneObserver> pulp::WithSimd for DrivenLanes<'_, O> {
-    /// Each live path's result and the time it left |φ| ≤ π, if it did.
-    type Output = Vec<(O::Path, Option<f64>)>;
+    type Output = GroupResults<O>;
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) -> Self::Output {
@@ -203,21 +263,6 @@ impl<O: LaneObserver> pulp::WithSimd for DrivenLanes<'_, O> {
 }
 
 impl<O: LaneObserver> DrivenLanes<'_, O> {
-    /// The records of the sub-group's W lanes from path `sub`, interleaved (sample j of lane l
-    /// at j·W + l, so that one sample of every lane is one vector); lanes past the group's
-    /// paths repeat its paths.
-    fn interleaved<const W: usize>(&self, sub: usize) -> Vec<f64> {
-        let live = self.records.len();
-        let n = self.records[0].len();
-        let mut out = vec![0.0; n * W];
-        for (l, lane) in (0..W).map(|l| (l, &self.records[(sub + l) % live])) {
-            for (j, y) in lane.iter().enumerate() {
-                out[j * W + l] = *y;
-            }
-        }
-        out
-    }
-
     /// One RK4 step of the W lanes (φ, φ̇) with the record's samples `y(j)` at the stage
     /// times (2n, 2n + 1 and 2n + 2 for the step from n·dt): `rk4_step`'s operations in its
     /// order, lane by lane.
@@ -261,22 +306,19 @@ impl<O: LaneObserver> DrivenLanes<'_, O> {
     /// [`LaneWatch`], which catches a path outside |φ| ≤ π, after which the sub-group is only
     /// stepped, to find when its other paths leave.
     #[inline(always)]
-    fn run<S: pulp::Simd, const W: usize>(self, simd: S) -> Vec<(O::Path, Option<f64>)> {
-        let live_paths = self.records.len();
-        let mut results = Vec::with_capacity(live_paths);
-        for sub in (0..live_paths).step_by(W) {
-            let live = (live_paths - sub).min(W);
-            let record = self.interleaved::<W>(sub);
+    fn run<S: pulp::Simd, const W: usize>(self, simd: S) -> GroupResults<O> {
+        let mut results = Vec::with_capacity(self.realisations.len());
+        for sub in (0..self.realisations.len()).step_by(W) {
+            let live = (self.realisations.len() - sub).min(W);
+            let (record, starts) = self
+                .records
+                .interleaved::<W>(&self.realisations[sub..sub + live])?;
             let last = record.len() / W - 1;
             let y = |j: usize| -> S::f64s {
                 let j = j.min(last);
                 to_vector::<S, W>(std::array::from_fn(|l| record[j * W + l]))
             };
-            let start = |k: usize| {
-                to_vector::<S, W>(std::array::from_fn(|l| {
-                    self.starts[(sub + l) % live_paths][k]
-                }))
-            };
+            let start = |k: usize| to_vector::<S, W>(std::array::from_fn(|l| starts[l][k]));
             let mut x = (start(0), start(1));
             let mut group = self
                 .observer
@@ -303,6 +345,6 @@ impl<O: LaneObserver> DrivenLanes<'_, O> {
             let paths = self.observer.finish(group, live);
             results.extend(paths.into_iter().zip(watch.left_at_s));
         }
-        results
+        Ok(results)
     }
 }

@@ -170,7 +170,7 @@ fn cell(spec: &ThresholdMapSpec, t01_s: f64, froude: f64) -> Result<ThresholdCel
     let speed = pararoll_spectra::speed_from_froude_m_s(froude, s.lpp_m());
     let encounter = EncounterSpectrum::new(effective, speed, spec.heading_rad)?;
     let fit = fit_filter(&encounter, FitOptions::new(FILTER_ORDER))?;
-    let coefficients = s.roll_filter_coefficients(&fit.filter);
+    let coefficients = s.roll_filter_coefficients(&fit.filter)?;
     let scale = coefficients.upright_threshold_scale(spec.closure_order, 0.02, spec.hs_max_m)?;
     Ok(ThresholdCell {
         t01_s,

@@ -43,17 +43,25 @@ fn ensemble(realisations: usize, duration_s: f64) -> RollEnsemble {
     .unwrap()
 }
 
+/// What the reference keeps of one path: Σ φ², the largest |φ|, Σ y² over the observations,
+/// the trace, and the time of the first observation outside |φ| ≤ π.
+struct Reference {
+    sums: [f64; 3],
+    trace: Vec<f64>,
+    left_at_s: Option<f64>,
+}
+
 /// One path as documented: its phases from realisation i's stream, the components snapped to
 /// the FFT grid of dt/2 and summed directly at each sample (no FFT), RK4 written out, the
 /// burn-in unobserved, then every `record_every` steps: Σ φ², the largest |φ|, Σ y² and the
-/// trace.
-fn reference_path(spec: &RollEnsemble, m: &RollModel, i: usize) -> ([f64; 3], Vec<f64>) {
+/// trace; the path stops at the first observation outside |φ| ≤ π.
+fn reference_path(spec: &RollEnsemble, m: &RollModel, spectrum: &Ittc, i: usize) -> Reference {
     let h = 0.5 * spec.dt_s;
     let burn = (spec.burn_in_s / spec.dt_s).round() as usize;
     let steps = (spec.duration_s / spec.dt_s) as usize;
-    let total_s = (burn + steps) as f64 * spec.dt_s;
-    let grid = FftGrid::for_record(total_s, h).unwrap();
-    let bins = Discretisation::equal_energy(&sea(), COMPONENTS).unwrap();
+    let span_s = (burn + steps) as f64 * spec.dt_s + h;
+    let grid = FftGrid::for_record(span_s, h).unwrap();
+    let bins = Discretisation::equal_energy(spectrum, COMPONENTS).unwrap();
     let mut rng = realisation_rng(spec.seed, i as u64);
     let wave = Superposition::new(&bins, AmplitudeRule::Fixed, &mut rng).snapped_to(&grid);
     let y = |t: f64| {
@@ -65,7 +73,11 @@ fn reference_path(spec: &RollEnsemble, m: &RollModel, i: usize) -> ([f64; 3], Ve
         [spec.initial_roll_rad, spec.initial_roll_rate_rad_s],
         spec.dt_s,
     );
-    let (mut sums, mut trace) = ([0.0; 3], Vec::new());
+    let mut out = Reference {
+        sums: [0.0; 3],
+        trace: Vec::new(),
+        left_at_s: None,
+    };
     for n in 1..=burn + steps {
         let t = (n - 1) as f64 * dt;
         let k1 = f(t, x);
@@ -85,15 +97,54 @@ fn reference_path(spec: &RollEnsemble, m: &RollModel, i: usize) -> ([f64; 3], Ve
             continue;
         };
         if done % spec.record_every == 0 {
-            sums[0] += x[0] * x[0];
-            sums[1] = sums[1].max(x[0].abs());
-            sums[2] += y(n as f64 * dt).powi(2);
+            if !(x[0].abs() <= std::f64::consts::PI) {
+                out.left_at_s = Some(n as f64 * dt);
+                return out;
+            }
+            out.sums[0] += x[0] * x[0];
+            out.sums[1] = out.sums[1].max(x[0].abs());
+            out.sums[2] += y(n as f64 * dt).powi(2);
         }
-        if done % 25 == 0 {
-            trace.push(x[0]);
+        if spec.trace_every.is_some_and(|e| done % e == 0) {
+            out.trace.push(x[0]);
         }
     }
-    (sums, trace)
+    out
+}
+
+/// Each listed path of `spec` against the reference: its observation count, Σ φ², largest
+/// |φ|, Σ y² and (realisation 0) its trace.
+fn check_against_reference(spec: &RollEnsemble, m: &RollModel, paths: &[usize]) {
+    let wave = SuperpositionWave::equal_energy(&sea(), COMPONENTS).unwrap();
+    let result = spec.run_superposition(m, &wave, None).unwrap();
+    assert_eq!(result.paths.len(), spec.realisations);
+    let observations = (spec.duration_s / spec.dt_s) as usize / spec.record_every;
+    for &i in paths {
+        let r = reference_path(spec, m, &sea(), i);
+        let p = &result.paths[i];
+        assert_eq!(p.roll_powers[0], observations as f64);
+        assert!(
+            close(p.roll_powers[2], r.sums[0], 1e-9),
+            "{i}: Σφ² {} against {}",
+            p.roll_powers[2],
+            r.sums[0]
+        );
+        assert!(close(p.max_abs_roll_rad, r.sums[1], 1e-9));
+        let e_y2 = p.moments[2].second_moment() * observations as f64;
+        assert!(
+            close(e_y2, r.sums[2], 1e-9),
+            "{i}: Σy² {e_y2} against {}",
+            r.sums[2]
+        );
+        if i == 0 {
+            assert_eq!(p.trace.len(), r.trace.len());
+            for (a, b) in p.trace.iter().zip(&r.trace) {
+                assert!(close(*a, *b, 1e-9), "trace {a} against {b}");
+            }
+        } else {
+            assert!(p.trace.is_empty());
+        }
+    }
 }
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -102,41 +153,21 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 
 #[test]
 fn each_path_is_the_documented_record_and_rk4_loop() {
-    let (spec, m) = (
-        ensemble(3, 120.0),
-        model(vec![0.507, 0.037, -0.0095, -0.0031]),
-    );
-    let wave = SuperpositionWave::equal_energy(&sea(), COMPONENTS).unwrap();
-    assert_eq!(wave.components(), COMPONENTS);
-    let result = spec.run_superposition(&m, &wave, None).unwrap();
-    assert_eq!(result.paths.len(), 3);
-    for i in [0, 2] {
-        let (sums, trace) = reference_path(&spec, &m, i);
-        let p = &result.paths[i];
-        let observations = 3000.0; // 120 s of 0.02 s steps, every 2nd observed
-        assert_eq!(p.roll_powers[0], observations);
-        assert!(
-            close(p.roll_powers[2], sums[0], 1e-9),
-            "{i}: Σφ² {} against {}",
-            p.roll_powers[2],
-            sums[0]
-        );
-        assert!(close(p.max_abs_roll_rad, sums[1], 1e-9));
-        let e_y2 = p.moments[2].second_moment() * observations;
-        assert!(
-            close(e_y2, sums[2], 1e-9),
-            "{i}: Σy² {e_y2} against {}",
-            sums[2]
-        );
-        if i == 0 {
-            assert_eq!(p.trace.len(), trace.len());
-            for (a, b) in p.trace.iter().zip(&trace) {
-                assert!(close(*a, *b, 1e-9), "trace {a} against {b}");
-            }
-        } else {
-            assert!(p.trace.is_empty());
-        }
+    let m = model(vec![0.507, 0.037, -0.0095, -0.0031]);
+    // Two groups of lanes (path 9 is the second group's second), a burn-in and a trace.
+    check_against_reference(&ensemble(11, 120.0), &m, &[0, 2, 9]);
+    // 1024 steps: twice that is a power of two, so the record's grid must reach one sample
+    // past the last stage (the last step's k4 and the last observation's y).
+    let whole = RollEnsembleParams {
+        dt_s: 0.02,
+        record_every: 1,
+        trace_every: Some(64),
+        ..RollEnsembleParams::p2(2, 20.48, 4)
     }
+    .check()
+    .unwrap();
+    assert_eq!(whole.steps(), 1024);
+    check_against_reference(&whole, &m, &[0, 1]);
 }
 
 #[test]
@@ -235,23 +266,46 @@ fn the_lanes_are_the_paths_alone_bit_for_bit() {
 }
 
 #[test]
-fn a_path_that_leaves_the_physical_range_is_named() {
+fn a_path_that_leaves_the_physical_range_is_named_as_the_reference_finds_it() {
     let m = model(vec![40.0]);
     let spec = RollEnsembleParams {
         dt_s: 0.02,
         record_every: 1,
-        ..RollEnsembleParams::p2(3, 1800.0, 5)
+        ..RollEnsembleParams::p2(10, 600.0, 5)
     }
     .check()
     .unwrap();
-    let wave = SuperpositionWave::equal_energy(&Ittc::new(8.0, 9.99).unwrap(), COMPONENTS).unwrap();
+    let rough = Ittc::new(8.0, 9.99).unwrap();
+    let wave = SuperpositionWave::equal_energy(&rough, COMPONENTS).unwrap();
+    let first = (0..10)
+        .find_map(|i| {
+            reference_path(&spec, &m, &rough, i)
+                .left_at_s
+                .map(|t| (i, t))
+        })
+        .expect("the reference blows up");
     match spec.run_superposition(&m, &wave, None) {
         Err(AssessError::BlownUp { realisation, t_s }) => {
-            assert!(realisation < 3);
-            assert!(t_s > 0.0 && t_s <= 1800.0);
+            assert_eq!(realisation, first.0);
+            assert!((t_s - first.1).abs() < 1e-9, "{t_s} against {}", first.1);
         }
         other => panic!("expected a blow-up, got {other:?}"),
     }
+}
+
+#[test]
+fn a_record_past_its_limit_is_refused_before_any_allocation() {
+    let m = model(vec![0.5]);
+    let spec = RollEnsembleParams {
+        dt_s: 0.0001,
+        ..RollEnsembleParams::p2(1, 3600.0, 1)
+    }
+    .check()
+    .unwrap();
+    let wave = SuperpositionWave::equal_energy(&sea(), COMPONENTS).unwrap();
+    let e = spec.run_superposition(&m, &wave, None).unwrap_err();
+    assert!(matches!(e, AssessError::TooMuchWork { .. }), "{e}");
+    assert!(e.to_string().contains("record samples per path"), "{e}");
 }
 
 #[test]

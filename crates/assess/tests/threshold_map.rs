@@ -22,7 +22,7 @@ fn ship() -> RollShip {
         beta1_per_s: c.beta1,
         beta3_s_per_rad2: c.beta3,
         gamma: c.gamma,
-        rho: c.rho,
+        rho: c.rho.clone(),
     }
     .check()
     .unwrap()

@@ -119,7 +119,7 @@ pub(crate) fn parse_config(text: &str) -> anyhow::Result<(MomentsConfig, Polynom
     let cfg: MomentsConfig = toml::from_str(text)?;
     let sde = match (&cfg.sde, &cfg.roll_filter) {
         (Some(s), None) => s.clone(),
-        (None, Some(c)) => c.sde()?,
+        (None, Some(c)) => c.sde().clone(),
         _ => bail!("give exactly one of [sde] or [roll_filter]"),
     };
     Ok((cfg, sde))

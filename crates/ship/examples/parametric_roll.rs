@@ -7,10 +7,10 @@
 use std::time::Instant;
 
 use pararoll_closure::{ClosedMomentSystem, SteadyStateOptions};
-use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
+use pararoll_ship::{RollFilterParams, RollFilterStart};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let c = RollFilterCoefficients {
+    let c = RollFilterParams {
         beta1: 3.64e-3,
         beta3: 4.25,
         omega0: 0.25032610785576037,
@@ -30,11 +30,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         alpha: vec![0.828, 0.935, 0.424, 0.227, 0.0490, 0.0140],
         k: 0.0459,
-    };
+    }
+    .check()?;
     let p = c.filter_stationary_covariance()?;
     for k in [2usize, 3, 4] {
         let t0 = Instant::now();
-        let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
+        let sys = ClosedMomentSystem::new(c.sde(), k)?;
         let start = |v: f64| {
             c.start(
                 &sys,

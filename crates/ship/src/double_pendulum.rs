@@ -6,11 +6,12 @@ use pararoll_numeric::GRAVITY_M_S2;
 use crate::ShipError;
 use pararoll_numeric::{non_negative, positive};
 
-/// A mass M on a spring k (damping b) carrying two pendulums m_i, l_i (damping c_i) that swing
-/// in perpendicular planes: i = 1 roll, i = 2 pitch (p1 §1.4). State
-/// (z, ż, φ1, φ̇1, φ2, φ̇2), SI units.
+/// The parameters of p1 eqs 1.9–1.12 as given (with the `serde` feature, the model's table);
+/// [`SpringDoublePendulumParams::check`] makes the [`SpringDoublePendulum`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpringDoublePendulum {
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SpringDoublePendulumParams {
     /// M, kg.
     pub mass_kg: f64,
     /// Spring stiffness k, N/m.
@@ -18,19 +19,69 @@ pub struct SpringDoublePendulum {
     /// Heave damping b, N·s/m (0 in p1's analysis).
     pub heave_damping: f64,
     /// Pendulum masses m_1 (roll), m_2 (pitch), kg.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "pararoll_numeric::exact_length::array")
+    )]
     pub pendulum_mass_kg: [f64; 2],
     /// Pendulum lengths l_1, l_2, m.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "pararoll_numeric::exact_length::array")
+    )]
     pub length_m: [f64; 2],
     /// Pendulum damping c_1, c_2, m/s (per unit mass and length, as in p1 eq 1.12b–c).
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "pararoll_numeric::exact_length::array")
+    )]
     pub pendulum_damping: [f64; 2],
 }
 
-impl SpringDoublePendulum {
-    /// Validates the parameters.
+/// A mass M on a spring k (damping b) carrying two pendulums m_i, l_i (damping c_i) that swing
+/// in perpendicular planes: i = 1 roll, i = 2 pitch (p1 §1.4). State
+/// (z, ż, φ1, φ̇1, φ2, φ̇2), SI units. Checked parameters ([`SpringDoublePendulumParams`],
+/// which it derefs to for reading), made only by [`SpringDoublePendulumParams::check`] or by
+/// deserialising its table, which checks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "SpringDoublePendulumParams",
+        into = "SpringDoublePendulumParams"
+    )
+)]
+pub struct SpringDoublePendulum(SpringDoublePendulumParams);
+
+impl std::ops::Deref for SpringDoublePendulum {
+    type Target = SpringDoublePendulumParams;
+
+    fn deref(&self) -> &SpringDoublePendulumParams {
+        &self.0
+    }
+}
+
+impl TryFrom<SpringDoublePendulumParams> for SpringDoublePendulum {
+    type Error = ShipError;
+
+    fn try_from(p: SpringDoublePendulumParams) -> Result<Self, ShipError> {
+        p.check()
+    }
+}
+
+impl From<SpringDoublePendulum> for SpringDoublePendulumParams {
+    fn from(m: SpringDoublePendulum) -> Self {
+        m.0
+    }
+}
+
+impl SpringDoublePendulumParams {
+    /// The model of these parameters, checked.
     ///
     /// # Errors
     /// [`ShipError::OutOfRange`] for a mass, stiffness or length not > 0 or a negative damping.
-    pub fn validated(self) -> Result<Self, ShipError> {
+    pub fn check(self) -> Result<SpringDoublePendulum, ShipError> {
         positive("mass_kg", self.mass_kg)?;
         positive("stiffness_n_m", self.stiffness_n_m)?;
         non_negative("heave_damping", self.heave_damping)?;
@@ -39,9 +90,11 @@ impl SpringDoublePendulum {
             positive("length_m", self.length_m[i])?;
             non_negative("pendulum_damping", self.pendulum_damping[i])?;
         }
-        Ok(self)
+        Ok(SpringDoublePendulum(self))
     }
+}
 
+impl SpringDoublePendulum {
     /// The uncoupled frequencies (ω0 heave, ω1 roll, ω2 pitch) of p1 eq 1.14d, rad/s.
     pub fn frequencies(&self) -> [f64; 3] {
         let total = self.mass_kg + self.pendulum_mass_kg[0] + self.pendulum_mass_kg[1];

@@ -76,7 +76,9 @@ mod stability_chart;
 mod stochastic_averaging;
 
 pub use characteristic::{MathieuFamily, mathieu_characteristic};
-pub use double_pendulum::{LinearisedDoublePendulum, SpringDoublePendulum};
+pub use double_pendulum::{
+    LinearisedDoublePendulum, SpringDoublePendulum, SpringDoublePendulumParams,
+};
 pub use error::ShipError;
 pub use mathieu::{DampedMathieu, FloquetMultipliers};
 pub use outcome::{RollOutcome, run_to_outcome};
@@ -87,13 +89,13 @@ pub use roll::{
 };
 pub use roll_algebra::{LaneAlgebra, RollAlgebra, ScalarAlgebra};
 #[cfg(feature = "closure")]
-pub use roll_filter_coefficients::{RollFilterCoefficients, RollFilterStart};
+pub use roll_filter_coefficients::{RollFilterCoefficients, RollFilterParams, RollFilterStart};
 #[cfg(feature = "closure")]
 pub use roll_polynomial::PolynomialAlgebra;
 pub use shaping_filter::ShapingFilter;
 pub use spring_pendulum::{
-    ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, equivalent_pendulum_length_m,
-    threshold_wave_amplitude_m,
+    ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, SpringPendulumParams,
+    equivalent_pendulum_length_m, threshold_wave_amplitude_m,
 };
 pub use stability_chart::{
     ChartPoint, chart_aq, chart_ratio_p, floquet_threshold, one_dof_threshold,

@@ -1,7 +1,8 @@
 //! The roll + filter system of p2 eq 20 from plain coefficients (polynomial restoring and GM
-//! variation, a filter's α and k), for the moment closure: its polynomial Itô SDE (from the one
-//! definition, [`RollModel::polynomial_sde`]), the starts of its moments, the upright growth
-//! rate and threshold, and the steady state.
+//! variation, a filter's α and k), for the moment closure: the coefficients as given
+//! ([`RollFilterParams`]) and checked ([`RollFilterCoefficients`]), with its polynomial Itô SDE
+//! (from the one definition, [`RollModel::polynomial_sde`]), the starts of its moments, the
+//! upright growth rate and threshold, and the steady state.
 
 use nalgebra::DMatrix;
 use pararoll_closure::{
@@ -12,12 +13,14 @@ use pararoll_numeric::{companion_stationary_covariance, in_range, non_negative, 
 use crate::roll::noise_intensity;
 use crate::{GmVariation, Restoring, RollModel, ShapingFilter, ShipError};
 
-/// Coefficients of p2 eqs 18–21: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3. With the
-/// `serde` feature it reads the `[roll_filter]` table of a moments TOML (docs/moments.md).
+/// Coefficients of p2 eqs 18–21 as given: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3.
+/// With the `serde` feature it is the `[roll_filter]` table of a moments TOML
+/// (docs/moments.md). Nothing is checked until [`RollFilterParams::check`] makes the
+/// [`RollFilterCoefficients`] the closure runs on.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub struct RollFilterCoefficients {
+pub struct RollFilterParams {
     /// Linear damping β1, 1/s.
     pub beta1: f64,
     /// Cubic damping β3, s/rad².
@@ -40,6 +43,94 @@ pub struct RollFilterCoefficients {
     pub k: f64,
 }
 
+impl ShapingFilter for RollFilterParams {
+    fn alpha(&self) -> &[f64] {
+        &self.alpha
+    }
+
+    fn gain(&self) -> f64 {
+        self.k
+    }
+}
+
+impl RollFilterParams {
+    /// The checked coefficients, with their roll model (p2 eqs 18–19: odd-polynomial restoring
+    /// γ, polynomial GM variation ρ) and their polynomial Itô SDE (p2 eq 20) built once.
+    ///
+    /// # Errors
+    /// [`ShipError::OutOfRange`] naming the coefficient as in the config: `beta1`, `beta3`
+    /// (≥ 0), `omega0`, `gm_m` (> 0: an upright ship is stable in calm water), `gamma` or `rho`
+    /// (finite), `k` (≥ 0), `alpha` (finite); [`ShipError::Inconsistent`] for a filter order
+    /// that is not even and ≥ 2.
+    pub fn check(self) -> Result<RollFilterCoefficients, ShipError> {
+        let model = RollModel::new(
+            self.beta1,
+            self.beta3,
+            self.omega0,
+            self.gm_m,
+            Restoring::OddPolynomial(self.gamma),
+            GmVariation::Polynomial(self.rho.clone()),
+        )?;
+        non_negative("k", self.k)?;
+        for &a in &self.alpha {
+            in_range("alpha", a, .., "finite coefficients")?;
+        }
+        let sde = model.polynomial_sde(&self)?;
+        Ok(RollFilterCoefficients {
+            params: self,
+            model,
+            sde,
+        })
+    }
+}
+
+/// Checked coefficients of p2 eqs 18–21 ([`RollFilterParams`], which it derefs to for reading),
+/// made only by [`RollFilterParams::check`] (or by deserialising the `[roll_filter]` table,
+/// which checks), with the roll model and the polynomial Itô SDE they define.
+///
+/// An unchecked value cannot be made:
+/// ```compile_fail,E0063
+/// use pararoll_ship::{RollFilterCoefficients, RollFilterParams};
+/// let params = RollFilterParams {
+///     beta1: 0.004, beta3: 4.25, omega0: 0.25, gm_m: 1.965,
+///     gamma: [1.0, 0.0, 0.0, 0.0, 0.0], rho: vec![0.3], alpha: vec![1.0, 0.5], k: 1.0,
+/// };
+/// let _unchecked = RollFilterCoefficients { params };
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(try_from = "RollFilterParams", into = "RollFilterParams")
+)]
+pub struct RollFilterCoefficients {
+    params: RollFilterParams,
+    model: RollModel,
+    sde: PolynomialSde,
+}
+
+impl TryFrom<RollFilterParams> for RollFilterCoefficients {
+    type Error = ShipError;
+
+    fn try_from(params: RollFilterParams) -> Result<Self, ShipError> {
+        params.check()
+    }
+}
+
+impl From<RollFilterCoefficients> for RollFilterParams {
+    fn from(c: RollFilterCoefficients) -> Self {
+        c.params
+    }
+}
+
+impl std::ops::Deref for RollFilterCoefficients {
+    type Target = RollFilterParams;
+
+    fn deref(&self) -> &RollFilterParams {
+        &self.params
+    }
+}
+
 impl ShapingFilter for RollFilterCoefficients {
     fn alpha(&self) -> &[f64] {
         &self.alpha
@@ -51,49 +142,24 @@ impl ShapingFilter for RollFilterCoefficients {
 }
 
 impl RollFilterCoefficients {
-    /// The roll model of these coefficients (p2 eqs 18–19): odd-polynomial restoring γ,
-    /// polynomial GM variation ρ.
-    ///
-    /// # Errors
-    /// The errors of [`RollModel::new`]: [`ShipError::OutOfRange`] naming `beta1`, `beta3`
-    /// (≥ 0), `omega0`, `gm_m` (> 0: an upright ship is stable in calm water), `gamma` or `rho`
-    /// (finite).
-    pub fn model(&self) -> Result<RollModel, ShipError> {
-        RollModel::new(
-            self.beta1,
-            self.beta3,
-            self.omega0,
-            self.gm_m,
-            Restoring::OddPolynomial(self.gamma),
-            GmVariation::Polynomial(self.rho.clone()),
-        )
+    /// The coefficients as given, to derive others from (`RollFilterParams { k: 2.0,
+    /// ..c.params().clone() }.check()`).
+    pub fn params(&self) -> &RollFilterParams {
+        &self.params
     }
 
-    /// Checks the physical ranges: those of [`RollFilterCoefficients::model`], and k ≥ 0 and
-    /// α finite.
-    ///
-    /// # Errors
-    /// [`ShipError::OutOfRange`] naming the coefficient as in the config (`gm_m`, `omega0`, `k`).
-    pub fn validate(&self) -> Result<(), ShipError> {
-        self.model()?;
-        non_negative("k", self.k)?;
-        for &a in &self.alpha {
-            in_range("alpha", a, .., "finite coefficients")?;
-        }
-        Ok(())
+    /// The roll model of these coefficients (p2 eqs 18–19): odd-polynomial restoring γ,
+    /// polynomial GM variation ρ.
+    pub fn model(&self) -> &RollModel {
+        &self.model
     }
 
     /// The Itô SDE of p2 eq 20 ([`RollModel::polynomial_sde`] of [`RollFilterCoefficients::model`]
     /// driven by this filter):
     /// dX1 = X2 dt, dX2 = −(β1 X2 + β3 X2³ + ω0² Σ γ X1^{2n−1} + (ω0²/GM) Σ ρ_n X3ⁿ X1) dt,
     /// dX_{2+i} = (X_{3+i} − α_i X3) dt (+ √π k dW in filter state n/2).
-    ///
-    /// # Errors
-    /// The errors of [`RollFilterCoefficients::validate`] and [`RollModel::polynomial_sde`]
-    /// (an odd or empty filter).
-    pub fn sde(&self) -> Result<PolynomialSde, ShipError> {
-        self.validate()?;
-        self.model()?.polynomial_sde(self)
+    pub fn sde(&self) -> &PolynomialSde {
+        &self.sde
     }
 }
 
@@ -183,7 +249,7 @@ impl RollFilterCoefficients {
     /// The errors of [`ClosedMomentSystem::new`], [`ClosedMomentSystem::steady_newton`] and
     /// [`ClosedMomentSystem::largest_growth_rate_per_s`].
     pub fn upright_growth_rate_per_s(&self, order: usize) -> Result<f64, ShipError> {
-        let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
+        let sys = ClosedMomentSystem::new(self.sde(), order)?;
         let upright = self.start(
             &sys,
             &RollFilterStart::Consistent {
@@ -241,10 +307,11 @@ impl RollFilterCoefficients {
             });
         }
         let growth = |s: f64| {
-            Self {
+            RollFilterParams {
                 k: self.k * s,
-                ..self.clone()
+                ..self.params.clone()
             }
+            .check()?
             .upright_growth_rate_per_s(order)
         };
         if growth(max_scale)? < 0.0 {
@@ -282,7 +349,7 @@ impl RollFilterCoefficients {
         roll_variance_rad2: f64,
         options: &SteadyStateOptions,
     ) -> Result<(ClosedMomentSystem, SteadyState), ShipError> {
-        let sys = ClosedMomentSystem::new(&self.sde()?, order)?;
+        let sys = ClosedMomentSystem::new(self.sde(), order)?;
         let filter_covariance = self.filter_stationary_covariance()?;
         let start = |v: f64| {
             self.start(
@@ -317,5 +384,32 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("gamma") && e.contains("exactly 5"), "{e}");
+    }
+
+    #[test]
+    fn a_table_out_of_range_is_refused_as_it_is_read_naming_the_key() {
+        let table = |gm: &str, k: &str, alpha: &str| {
+            format!(
+                "beta1 = 0.004\nbeta3 = 4.25\nomega0 = 0.25\ngm_m = {gm}\ngamma = [1, 0, 0, 0, 0]\nrho = [0.3]\nalpha = {alpha}\nk = {k}"
+            )
+        };
+        let read = |t: String| toml::from_str::<RollFilterCoefficients>(&t);
+        let c = read(table("1.965", "1.0", "[1.0, 0.5]")).unwrap();
+        assert_eq!(c.gm_m, 1.965);
+        assert_eq!(c.model().omega0(), 0.25);
+        assert_eq!(
+            c.sde(),
+            c.model().polynomial_sde(c.params()).as_ref().unwrap()
+        );
+        for (t, key) in [
+            (table("-1", "1.0", "[1.0, 0.5]"), "gm_m"),
+            (table("1.965", "-1.0", "[1.0, 0.5]"), "k"),
+            (table("1.965", "1.0", "[1.0, 0.5, 0.2]"), "even"),
+        ] {
+            let e = read(t).unwrap_err().to_string();
+            assert!(e.contains(key), "{key}: {e}");
+        }
+        let back: RollFilterParams = c.clone().into();
+        assert_eq!(back.check().unwrap(), c);
     }
 }

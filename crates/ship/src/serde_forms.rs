@@ -7,10 +7,7 @@
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::{
-    DampedMathieu, GmVariation, ParametricPendulum, Restoring, RollModel, SpringDoublePendulum,
-    SpringPendulum,
-};
+use crate::{DampedMathieu, GmVariation, ParametricPendulum, Restoring, RollModel};
 
 /// Serde for a model with public fields: a table of exactly those fields (each optionally
 /// renamed), deserialised through the validating function `$check`. The destructuring is
@@ -54,30 +51,6 @@ validated_table!(
     |p| ParametricPendulum::new(p.b, p.omega0, p.h, p.omega),
     { b: f64, omega0: f64, h: f64, omega: f64 }
 );
-
-validated_table!(SpringPendulum, SpringPendulum::validated, {
-    #[serde(rename = "mass_kg")]
-    mass_m_kg: f64,
-    pendulum_mass_kg: f64,
-    length_m: f64,
-    stiffness_n_m: f64,
-    heave_damping: f64,
-    roll_damping: f64,
-    amplitude_m: f64,
-    omega: f64,
-});
-
-validated_table!(SpringDoublePendulum, SpringDoublePendulum::validated, {
-    mass_kg: f64,
-    stiffness_n_m: f64,
-    heave_damping: f64,
-    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
-    pendulum_mass_kg: [f64; 2],
-    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
-    length_m: [f64; 2],
-    #[serde(deserialize_with = "pararoll_numeric::exact_length::array")]
-    pendulum_damping: [f64; 2],
-});
 
 /// A restoring or GM table: abscissae and values.
 #[derive(Deserialize, Serialize)]
@@ -192,6 +165,9 @@ impl Serialize for RollModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{
+        SpringDoublePendulum, SpringDoublePendulumParams, SpringPendulum, SpringPendulumParams,
+    };
     use proptest::prelude::*;
 
     fn roll_toml(extra: &str) -> String {
@@ -288,17 +264,17 @@ mod tests {
             let back: ParametricPendulum =
                 toml::from_str(&toml::to_string(&pendulum).unwrap()).unwrap();
             prop_assert_eq!(back, pendulum);
-            let spring = SpringPendulum {
+            let spring = SpringPendulumParams {
                 mass_m_kg: masses[0], pendulum_mass_kg: masses[1], length_m: lengths[0],
                 stiffness_n_m: c * 10.0, heave_damping: b, roll_damping: b, amplitude_m: 0.01,
                 omega,
-            }.validated().unwrap();
+            }.check().unwrap();
             let back: SpringPendulum = toml::from_str(&toml::to_string(&spring).unwrap()).unwrap();
             prop_assert_eq!(back, spring);
-            let double = SpringDoublePendulum {
+            let double = SpringDoublePendulumParams {
                 mass_kg: masses[0], stiffness_n_m: c * 10.0, heave_damping: b,
                 pendulum_mass_kg: masses, length_m: lengths, pendulum_damping: [b, b],
-            }.validated().unwrap();
+            }.check().unwrap();
             let back: SpringDoublePendulum =
                 toml::from_str(&toml::to_string(&double).unwrap()).unwrap();
             prop_assert_eq!(back, double);

@@ -6,13 +6,14 @@ use pararoll_numeric::GRAVITY_M_S2;
 use crate::ShipError;
 use pararoll_numeric::{non_negative, positive};
 
-/// p1 eq 1.5: a mass M on a damped spring (stiffness k, damping b) carrying a pendulum of mass m,
-/// length l and rotational damping c, on a floor moved as α cos ωt:
-/// (M + m)(z̈ − αω² cos ωt) + b ż + k z + m l (φ̈ sin φ + φ̇² cos φ) = 0,
-/// m l² φ̈ + c φ̇ + m g l sin φ + m l (z̈ − αω² cos ωt) sin φ = 0. SI units; state (z, ż, φ, φ̇).
+/// The parameters of p1 eq 1.5 as given (with the `serde` feature, the model's table under the
+/// names of docs/simulate.md); [`SpringPendulumParams::check`] makes the [`SpringPendulum`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpringPendulum {
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SpringPendulumParams {
     /// Oscillator mass M, kg.
+    #[cfg_attr(feature = "serde", serde(rename = "mass_kg"))]
     pub mass_m_kg: f64,
     /// Pendulum mass m, kg.
     pub pendulum_mass_kg: f64,
@@ -30,13 +31,58 @@ pub struct SpringPendulum {
     pub omega: f64,
 }
 
-impl SpringPendulum {
-    /// Validates the parameters.
+/// p1 eq 1.5: a mass M on a damped spring (stiffness k, damping b) carrying a pendulum of mass m,
+/// length l and rotational damping c, on a floor moved as α cos ωt:
+/// (M + m)(z̈ − αω² cos ωt) + b ż + k z + m l (φ̈ sin φ + φ̇² cos φ) = 0,
+/// m l² φ̈ + c φ̇ + m g l sin φ + m l (z̈ − αω² cos ωt) sin φ = 0. SI units; state (z, ż, φ, φ̇).
+/// Checked parameters ([`SpringPendulumParams`], which it derefs to for reading), made only by
+/// [`SpringPendulumParams::check`] or by deserialising its table, which checks.
+///
+/// ```compile_fail,E0423
+/// use pararoll_ship::{SpringPendulum, SpringPendulumParams};
+/// let p = SpringPendulumParams {
+///     mass_m_kg: 1.0, pendulum_mass_kg: 1.0, length_m: -1.0, stiffness_n_m: 1.0,
+///     heave_damping: 0.0, roll_damping: 0.0, amplitude_m: 0.0, omega: 1.0,
+/// };
+/// let _unchecked = SpringPendulum(p);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(try_from = "SpringPendulumParams", into = "SpringPendulumParams")
+)]
+pub struct SpringPendulum(SpringPendulumParams);
+
+impl std::ops::Deref for SpringPendulum {
+    type Target = SpringPendulumParams;
+
+    fn deref(&self) -> &SpringPendulumParams {
+        &self.0
+    }
+}
+
+impl TryFrom<SpringPendulumParams> for SpringPendulum {
+    type Error = ShipError;
+
+    fn try_from(p: SpringPendulumParams) -> Result<Self, ShipError> {
+        p.check()
+    }
+}
+
+impl From<SpringPendulum> for SpringPendulumParams {
+    fn from(m: SpringPendulum) -> Self {
+        m.0
+    }
+}
+
+impl SpringPendulumParams {
+    /// The model of these parameters, checked.
     ///
     /// # Errors
     /// [`ShipError::OutOfRange`] for masses, length, stiffness or ω not > 0, or negative
     /// damping or amplitude.
-    pub fn validated(self) -> Result<Self, ShipError> {
+    pub fn check(self) -> Result<SpringPendulum, ShipError> {
         positive("mass_m_kg", self.mass_m_kg)?;
         positive("pendulum_mass_kg", self.pendulum_mass_kg)?;
         positive("length_m", self.length_m)?;
@@ -45,7 +91,15 @@ impl SpringPendulum {
         non_negative("roll_damping", self.roll_damping)?;
         non_negative("amplitude_m", self.amplitude_m)?;
         positive("omega", self.omega)?;
-        Ok(self)
+        Ok(SpringPendulum(self))
+    }
+}
+
+impl SpringPendulum {
+    /// The parameters, to derive another model from (`SpringPendulumParams { omega: 2.0,
+    /// ..*m.params() }.check()`).
+    pub fn params(&self) -> &SpringPendulumParams {
+        &self.0
     }
 
     /// Eigenfrequency ω0 = √(k/(M + m)) of the oscillator, rad/s.

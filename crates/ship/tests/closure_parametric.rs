@@ -13,7 +13,7 @@ use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
 fn filter_covariance_is_the_closures_filter_steady_state() {
     let c = dtc_c11dims();
     let lyapunov = c.filter_stationary_covariance().unwrap();
-    let sys = ClosedMomentSystem::new(&c.sde().unwrap(), 2).unwrap();
+    let sys = ClosedMomentSystem::new(c.sde(), 2).unwrap();
     let start = c
         .start(
             &sys,
@@ -78,7 +78,7 @@ fn position(sys: &ClosedMomentSystem, pairs: &[(usize, u8)]) -> usize {
 #[test]
 fn gaussian_closure_keeps_roll_uncorrelated_and_lets_it_decay() {
     let c = dtc_c11dims();
-    let sys = ClosedMomentSystem::new(&c.sde().unwrap(), 2).unwrap();
+    let sys = ClosedMomentSystem::new(c.sde(), 2).unwrap();
     let p = filter_covariance(&c);
     let cross: Vec<usize> = (0..2)
         .flat_map(|r| (2..8).map(move |f| (r, f)))

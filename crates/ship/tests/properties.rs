@@ -5,8 +5,8 @@ use std::ops::ControlFlow;
 use pararoll_integrate::rk4_integrate;
 use pararoll_ship::{
     DampedMathieu, GmVariation, MathieuFamily, ParametricPendulum, Restoring, RollModel,
-    RollOutcome, SpringDoublePendulum, SpringPendulum, floquet_threshold, mathieu_characteristic,
-    one_dof_threshold, run_to_outcome,
+    RollOutcome, SpringDoublePendulumParams, SpringPendulumParams, floquet_threshold,
+    mathieu_characteristic, one_dof_threshold, run_to_outcome,
 };
 use proptest::prelude::*;
 
@@ -31,14 +31,14 @@ proptest! {
     fn spring_double_pendulum_conserves_energy(
         z0 in -0.5f64..0.5, phi1 in -0.6f64..0.6, phi2 in -0.3f64..0.3, l1 in 2.0f64..20.0, l2 in 2.0f64..40.0,
     ) {
-        let sdp = SpringDoublePendulum {
+        let sdp = SpringDoublePendulumParams {
             mass_kg: 1000.0,
             stiffness_n_m: 4000.0,
             heave_damping: 0.0,
             pendulum_mass_kg: [50.0, 200.0],
             length_m: [l1, l2],
             pendulum_damping: [0.0, 0.0],
-        }.validated().unwrap();
+        }.check().unwrap();
         let x0 = [z0, 0.0, phi1, 0.0, phi2, 0.1];
         let e0 = sdp.energies(&x0)[3];
         let mut worst: f64 = 0.0;
@@ -164,7 +164,7 @@ fn capsize_and_threshold_are_diagnosed_outcomes() {
 #[test]
 fn spring_pendulum_threshold_has_its_closed_form_at_eta_two() {
     // With q² = 1 (k = (M + m) g/l) and κ = 0, η = 2: A = −4/3, B = 0, so a_lin = 1.5 κ0.
-    let sp = SpringPendulum {
+    let sp = SpringPendulumParams {
         mass_m_kg: 1.0,
         pendulum_mass_kg: 1.0,
         length_m: 1.0,
@@ -174,17 +174,17 @@ fn spring_pendulum_threshold_has_its_closed_form_at_eta_two() {
         amplitude_m: 0.01,
         omega: 2.0,
     }
-    .validated()
+    .check()
     .unwrap();
     let lin = sp.linearised();
     assert!((lin.q2 - 1.0).abs() < 1e-12);
     assert!((lin.threshold_a_lin(2.0) - 1.5 * lin.kappa0).abs() < 1e-12);
     assert!(
-        SpringPendulum {
+        SpringPendulumParams {
             length_m: 0.0,
-            ..sp
+            ..*sp.params()
         }
-        .validated()
+        .check()
         .is_err()
     );
 }

@@ -12,7 +12,7 @@ use pararoll_closure::{
     moments_from_cumulants, up_to_order,
 };
 use pararoll_filter::LinearFilter;
-use pararoll_ship::{RollFilterCoefficients, RollFilterStart};
+use pararoll_ship::{RollFilterCoefficients, RollFilterParams, RollFilterStart};
 use serde::Deserialize;
 
 use crate::context::Context;
@@ -82,7 +82,7 @@ fn e_x1sq_spread(states: &[[f64; 6]]) -> f64 {
 /// p2's way: RK4 from every moment = 0.01 for 3000 s, the average of the last 30 %.
 fn p2_start_case(c: &RollFilterCoefficients, k: usize) -> anyhow::Result<Case> {
     let t0 = Instant::now();
-    let sys = ClosedMomentSystem::new(&c.sde()?, k)?;
+    let sys = ClosedMomentSystem::new(c.sde(), k)?;
     let initial = c.start(&sys, &RollFilterStart::AllMoments(P2_START))?;
     let (moments, raw, oscillation, transient, method) =
         match sys.transient(&initial, P2_DT_S, P2_TRANSIENT_S, 100) {
@@ -219,7 +219,7 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
     let p2 = p2_filter(ctx)?;
     let restoring = p2_restoring(ctx)?;
     let coefficients = |beta1: f64, f: &LinearFilter| -> anyhow::Result<RollFilterCoefficients> {
-        Ok(RollFilterCoefficients {
+        Ok(RollFilterParams {
             beta1,
             beta3: ctx.p2.damping_fn0.beta3_s_per_rad2,
             omega0: ctx.p2.omega0_rad_s(),
@@ -228,7 +228,8 @@ fn systems(ctx: &Context) -> anyhow::Result<Vec<(&'static str, RollFilterCoeffic
             rho: restoring.dgm_fit.coefficients.clone(),
             alpha: f.alpha().to_vec(),
             k: f.k(),
-        })
+        }
+        .check()?)
     };
     let fit_004 = &p2_filter_fn004(ctx)?.fit.filter;
     Ok(vec![

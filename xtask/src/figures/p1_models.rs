@@ -8,7 +8,8 @@ use pararoll_integrate::{
     run_path,
 };
 use pararoll_ship::{
-    ParametricPendulum, SpringDoublePendulum, chart_ratio_p, floquet_threshold, one_dof_threshold,
+    ParametricPendulum, SpringDoublePendulumParams, chart_ratio_p, floquet_threshold,
+    one_dof_threshold,
 };
 
 use crate::context::Context;
@@ -223,7 +224,7 @@ pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
     let (mass, m1, m2, l1): (f64, f64, f64, f64) = (1000.0, 50.0, 100.0, 10.0);
     let omega_roll: f64 = (GRAVITY_M_S2 / l1).sqrt();
     let omega_heave = 2.0 * omega_roll;
-    let sdp = SpringDoublePendulum {
+    let sdp = SpringDoublePendulumParams {
         mass_kg: mass,
         stiffness_n_m: (mass + m1 + m2) * omega_heave * omega_heave,
         heave_damping: 0.0,
@@ -231,7 +232,7 @@ pub fn energy_exchange(ctx: &Context, report: &mut Report) -> anyhow::Result<()>
         length_m: [l1, GRAVITY_M_S2 / (omega_heave * omega_heave)],
         pendulum_damping: [0.0, 0.0],
     }
-    .validated()?;
+    .check()?;
     let x0 = [0.5, 0.0, 0.01, 0.0, 0.2, 0.0];
     let e0 = sdp.energies(&x0)[3];
     let dt = 0.005;
