@@ -203,7 +203,10 @@ struct Records<'a> {
 impl Records<'_> {
     /// The records of the paths `realisations` (at most W) interleaved (sample j of lane l at
     /// j·W + l, so that one sample of every lane is one vector), lanes past them repeating
-    /// them, and each lane's start (φ, φ̇). One record is held apart at a time.
+    /// them, and each lane's start (φ, φ̇). One record is held apart at a time. Kept out of
+    /// the SIMD stepping function (four alternated `cargo xtask bench` runs: 13.4–15.2 ms per
+    /// path, against 13.2–14.1 when every record of a group was made before the dispatch).
+    #[inline(never)]
     fn interleaved<const W: usize>(
         &self,
         realisations: &[usize],
