@@ -221,7 +221,8 @@ impl RollShip {
 /// -------
 /// dict
 ///     ``raw_roll_moments`` (E[φ^k], k = 1…6, rad^k), ``e_x1_sq_rad2`` (E[φ²], rad²),
-///     ``kurtosis`` (-), ``thresholds_deg`` (deg), ``entries`` (raw up-crossings per
+///     ``kurtosis`` (-, None for a roll that stays 0), ``thresholds_deg`` (deg),
+///     ``entries`` (raw up-crossings per
 ///     threshold), ``clusters`` (entries declustered by runs of two roll periods),
 ///     ``clusters_per_path`` (one row per path),
 ///     ``exposure_h`` (h, all paths), ``max_abs_roll_deg`` (deg, per path), and the pooled
@@ -271,8 +272,8 @@ pub fn roll_ensemble<'py>(
 /// filter, by a record per path summed from ``components`` equal-energy components of
 /// ``spectrum`` with random phases (realisation i's phases from the stream of (seed, i)),
 /// stepped by RK4, in SIMD lanes; bit-identical for any thread count. The same observers and
-/// result as ``roll_ensemble``. At most 2e11 path-steps, and at most 2**25 record samples per
-/// path (2 (burn_in_s + duration_s) / dt_s + 1: 93 h of path at dt_s = 0.02).
+/// result as ``roll_ensemble``. At most 2e11 path-steps, and at most 2**23 record samples per
+/// path (2 (burn_in_s + duration_s) / dt_s + 1: 23 h of path at dt_s = 0.02).
 ///
 /// Parameters
 /// ----------
@@ -406,7 +407,9 @@ fn ensemble_dict<'py>(
     let d = PyDict::new(py);
     d.set_item("raw_roll_moments", PyArray1::from_slice(py, &raw))?;
     d.set_item("e_x1_sq_rad2", raw[1])?;
-    d.set_item("kurtosis", result.roll_kurtosis())?;
+    // E[φ⁴]/E[φ²]² is undefined for a roll that stays 0: None, never NaN.
+    let kurtosis = Some(result.roll_kurtosis()).filter(|k| k.is_finite());
+    d.set_item("kurtosis", kurtosis)?;
     let entries: Vec<usize> = (0..thresholds_deg.len())
         .map(|j| result.entries(j))
         .collect();

@@ -71,6 +71,26 @@ impl RollEnsemble {
         (self.burn_in_s / self.dt_s).round() as usize
     }
 
+    /// The time step against `model`'s time scale: at most a twentieth of its natural roll
+    /// period, beyond which a step resolves no roll cycle and a run returns numbers that are the
+    /// step's, not the ship's (or reports a capsize).
+    ///
+    /// # Errors
+    /// [`AssessError::Config`] naming `dt_s`.
+    pub fn check_step_for(&self, model: &RollModel) -> Result<(), AssessError> {
+        let period_s = std::f64::consts::TAU / model.omega0();
+        if self.dt_s > period_s / 20.0 {
+            return Err(AssessError::Config(format!(
+                "dt_s = {} s: allowed at most a twentieth of the roll period ({:.4} s for this \
+                 ship's {:.3} s)",
+                self.dt_s,
+                period_s / 20.0,
+                period_s
+            )));
+        }
+        Ok(())
+    }
+
     /// The run length of the declustering, s, for `model` ([`RollEnsembleParams::decluster_gap_s`]).
     pub fn decluster_gap_for(&self, model: &RollModel) -> f64 {
         self.decluster_gap_s
@@ -196,7 +216,8 @@ impl RollEnsemble {
     /// own path only.
     ///
     /// # Errors
-    /// [`AssessError::OutOfRange`] for a shard not below the
+    /// [`AssessError::Config`] naming `dt_s` for a step over a twentieth of the roll period
+    /// ([`RollEnsemble::check_step_for`]); [`AssessError::OutOfRange`] for a shard not below the
     /// number of shards, or a range that is empty or beyond `realisations`;
     /// [`AssessError::Ship`] or [`AssessError::Filter`] for a filter that is not 6th order or
     /// not stable; [`AssessError::BlownUp`] when a path leaves |φ| ≤ π (or turns non-finite) at
@@ -214,6 +235,7 @@ impl RollEnsemble {
         accumulator: A,
         mut fold: impl FnMut(&mut A, usize, O::Path),
     ) -> Result<A, AssessError> {
+        self.check_step_for(model)?;
         let indices = which.indices(self.realisations)?;
         let sde: RollFilterSde<'_, ROLL_FILTER_STATES> = RollFilterSde::new(model, filter)?;
         let stationary = StationarySampler::new(filter)?;

@@ -19,10 +19,11 @@ use crate::{AssessError, ROLL_FILTER_STATES};
 /// Realisations run in parallel before they are folded into the result.
 const BLOCK: usize = 64;
 
-/// The most samples of one path's record (at half the time step, burn-in included): 2²⁵, about
-/// 93 h of path at p2's dt = 0.02 s. A group holds one record and the interleaved records of a
-/// SIMD sub-group (up to 8 lanes, 2.1 GiB at the limit) per thread.
-pub const MAX_SUPERPOSITION_SAMPLES: usize = 1 << 25;
+/// The most samples of one path's record (at half the time step, burn-in included): 2²³, about
+/// 23 h of path at p2's dt = 0.02 s. Each worker thread holds one record and the interleaved
+/// records of a SIMD sub-group: at the limit 0.4 GB under AVX2, 0.6 GB under AVX-512, plus
+/// the FFT's buffers.
+pub const MAX_SUPERPOSITION_SAMPLES: usize = 1 << 23;
 
 /// The excitation of a superposition run: the components of a spectrum of the effective wave
 /// (or of any elevation the roll model takes as y, m), each realisation with its own phases.
@@ -74,7 +75,8 @@ impl RollEnsemble {
     /// `progress(done, total)` after each group of paths.
     ///
     /// # Errors
-    /// [`AssessError::TooMuchWork`] for a path whose record would pass
+    /// [`AssessError::Config`] naming `dt_s` for a step over a twentieth of the roll period
+    /// ([`RollEnsemble::check_step_for`]); [`AssessError::TooMuchWork`] for a path whose record would pass
     /// [`MAX_SUPERPOSITION_SAMPLES`] (checked before any allocation);
     /// [`AssessError::Integrate`] for a `simd` level the CPU lacks; [`AssessError::BlownUp`]
     /// when a path leaves |φ| ≤ π (or turns non-finite) at an observation, naming the lowest
@@ -85,6 +87,7 @@ impl RollEnsemble {
         wave: &SuperpositionWave,
         progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     ) -> Result<RollEnsembleResult, AssessError> {
+        self.check_step_for(model)?;
         let (burn_in, steps) = (self.burn_in_steps(), self.steps());
         check_record_samples(2.0 * (burn_in + steps) as f64 + 1.0)?;
         let arch = self.simd.arch()?;

@@ -309,6 +309,27 @@ fn a_record_past_its_limit_is_refused_before_any_allocation() {
 }
 
 #[test]
+fn a_step_that_resolves_no_roll_cycle_is_refused_by_name() {
+    let m = model(vec![0.5]);
+    let spec = RollEnsembleParams {
+        dt_s: 5.0,
+        record_every: 1,
+        ..RollEnsembleParams::p2(1, 3600.0, 1)
+    }
+    .check()
+    .unwrap();
+    let wave = SuperpositionWave::equal_energy(&sea(), COMPONENTS).unwrap();
+    let e = spec
+        .run_superposition(&m, &wave, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("dt_s = 5 s") && e.contains("twentieth"),
+        "{e}"
+    );
+}
+
+#[test]
 fn a_wave_without_components_is_refused_by_name() {
     let e = SuperpositionWave::equal_energy(&sea(), 0).unwrap_err();
     assert!(matches!(e, AssessError::Spectrum(_)), "{e}");

@@ -89,7 +89,9 @@ pub use roll::{
 };
 pub use roll_algebra::{LaneAlgebra, RollAlgebra, ScalarAlgebra};
 #[cfg(feature = "closure")]
-pub use roll_filter_coefficients::{RollFilterCoefficients, RollFilterParams, RollFilterStart};
+pub use roll_filter_coefficients::{
+    MAX_FILTER_ORDER, RollFilterCoefficients, RollFilterParams, RollFilterStart,
+};
 #[cfg(feature = "closure")]
 pub use roll_polynomial::PolynomialAlgebra;
 pub use shaping_filter::ShapingFilter;

@@ -13,6 +13,11 @@ use pararoll_numeric::{companion_stationary_covariance, in_range, non_negative, 
 use crate::roll::noise_intensity;
 use crate::{GmVariation, Restoring, RollModel, ShapingFilter, ShipError};
 
+/// The longest filter [`RollFilterParams::check`] takes: with more states even a closure of
+/// order 2 passes the moment system's 1000 equations, and the polynomial SDE's size grows with
+/// the square of the state count before that limit is met.
+pub const MAX_FILTER_ORDER: usize = 40;
+
 /// Coefficients of p2 eqs 18–21 as given: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3.
 /// With the `serde` feature it is the `[roll_filter]` table of a moments TOML
 /// (docs/moments.md). Nothing is checked until [`RollFilterParams::check`] makes the
@@ -60,8 +65,8 @@ impl RollFilterParams {
     /// # Errors
     /// [`ShipError::OutOfRange`] naming the coefficient as in the config: `beta1`, `beta3`
     /// (≥ 0), `omega0`, `gm_m` (> 0: an upright ship is stable in calm water), `gamma` or `rho`
-    /// (finite), `k` (≥ 0), `alpha` (finite); [`ShipError::Inconsistent`] for a filter order
-    /// that is not even and ≥ 2.
+    /// (finite), `k` (≥ 0), `alpha` (finite, an even number of coefficients from 2 to
+    /// [`MAX_FILTER_ORDER`]), `rho` (at least one coefficient).
     pub fn check(self) -> Result<RollFilterCoefficients, ShipError> {
         let model = RollModel::new(
             self.beta1,
@@ -72,8 +77,23 @@ impl RollFilterParams {
             GmVariation::Polynomial(self.rho.clone()),
         )?;
         non_negative("k", self.k)?;
+        let order = self.alpha.len();
+        if order == 0 || order % 2 == 1 || order > MAX_FILTER_ORDER {
+            return Err(ShipError::OutOfRange {
+                name: "alpha (its length, the filter order)",
+                value: order as f64,
+                allowed: "an even number of coefficients from 2 to 40",
+            });
+        }
         for &a in &self.alpha {
             in_range("alpha", a, .., "finite coefficients")?;
+        }
+        if self.rho.is_empty() {
+            return Err(ShipError::OutOfRange {
+                name: "rho (its length)",
+                value: 0.0,
+                allowed: "at least one coefficient ([0.0] for no GM variation)",
+            });
         }
         let sde = model.polynomial_sde(&self)?;
         Ok(RollFilterCoefficients {
@@ -404,7 +424,16 @@ mod tests {
         for (t, key) in [
             (table("-1", "1.0", "[1.0, 0.5]"), "gm_m"),
             (table("1.965", "-1.0", "[1.0, 0.5]"), "k"),
-            (table("1.965", "1.0", "[1.0, 0.5, 0.2]"), "even"),
+            (table("1.965", "1.0", "[1.0, 0.5, 0.2]"), "alpha"),
+            (table("1.965", "1.0", "[]"), "alpha"),
+            (
+                table("1.965", "1.0", &format!("{:?}", vec![0.1; 42])),
+                "alpha",
+            ),
+            (
+                table("1.965", "1.0", "[1.0, 0.5]").replace("rho = [0.3]", "rho = []"),
+                "rho",
+            ),
         ] {
             let e = read(t).unwrap_err().to_string();
             assert!(e.contains(key), "{key}: {e}");

@@ -83,7 +83,7 @@ impl SpringPendulumParams {
     /// [`ShipError::OutOfRange`] for masses, length, stiffness or ω not > 0, or negative
     /// damping or amplitude.
     pub fn check(self) -> Result<SpringPendulum, ShipError> {
-        positive("mass_m_kg", self.mass_m_kg)?;
+        positive("mass_kg", self.mass_m_kg)?;
         positive("pendulum_mass_kg", self.pendulum_mass_kg)?;
         positive("length_m", self.length_m)?;
         positive("stiffness_n_m", self.stiffness_n_m)?;
