@@ -407,9 +407,7 @@ fn ensemble_dict<'py>(
     let d = PyDict::new(py);
     d.set_item("raw_roll_moments", PyArray1::from_slice(py, &raw))?;
     d.set_item("e_x1_sq_rad2", raw[1])?;
-    // E[φ⁴]/E[φ²]² is undefined for a roll that stays 0: None, never NaN.
-    let kurtosis = Some(result.roll_kurtosis()).filter(|k| k.is_finite());
-    d.set_item("kurtosis", kurtosis)?;
+    d.set_item("kurtosis", result.roll_kurtosis())?;
     let entries: Vec<usize> = (0..thresholds_deg.len())
         .map(|j| result.entries(j))
         .collect();

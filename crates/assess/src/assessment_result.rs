@@ -209,8 +209,8 @@ pub struct MonteCarloSummary {
     /// Its 95 % interval from the spread between paths (Student t), rad², its lower end at
     /// least 0 (a mean square).
     pub e_x1_sq_95: Option<[f64; 2]>,
-    /// E\[X1⁴\]/E\[X1²\]² (3 for a Gaussian).
-    pub kurtosis: f64,
+    /// E\[X1⁴\]/E\[X1²\]² (3 for a Gaussian); `None` (null) for a roll that stays 0.
+    pub kurtosis: Option<f64>,
     /// Its 95 % interval, by the jackknife over paths, its lower end at least 1 (no
     /// distribution has a kurtosis below 1).
     pub kurtosis_95: Option<[f64; 2]>,

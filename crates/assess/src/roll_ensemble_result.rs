@@ -80,10 +80,11 @@ impl RollEnsembleResult {
     }
 
     /// The roll's kurtosis E\[X1⁴\] / E\[X1²\]² over all observations of all paths (3 for a
-    /// Gaussian roll; p2 Table 6).
-    pub fn roll_kurtosis(&self) -> f64 {
+    /// Gaussian roll; p2 Table 6); `None` where it is undefined, for a roll that stays 0 (or no
+    /// observations).
+    pub fn roll_kurtosis(&self) -> Option<f64> {
         let raw = self.raw_roll_moments();
-        raw[3] / (raw[1] * raw[1])
+        Some(raw[3] / (raw[1] * raw[1])).filter(|k| k.is_finite())
     }
 
     /// Entries into |φ| > c over all paths, for threshold `j`.

@@ -119,9 +119,10 @@ fn monte_carlo_line(mc: &pararoll_assess::MonteCarloSummary) -> String {
         _ => "",
     };
     format!(
-        "Monte Carlo, {protocol}: E[φ²] = {}{interval}, kurtosis {:.2}.{verdict}{flag}",
+        "Monte Carlo, {protocol}: E[φ²] = {}{interval}, kurtosis {}.{verdict}{flag}",
         mean_square(mc.e_x1_sq_rad2),
         mc.kurtosis
+            .map_or_else(|| "undefined (no roll)".to_owned(), |k| format!("{k:.2}"))
     )
 }
 

@@ -89,12 +89,10 @@ pub use roll::{
 };
 pub use roll_algebra::{LaneAlgebra, RollAlgebra, ScalarAlgebra};
 #[cfg(feature = "closure")]
-pub use roll_filter_coefficients::{
-    MAX_FILTER_ORDER, RollFilterCoefficients, RollFilterParams, RollFilterStart,
-};
+pub use roll_filter_coefficients::{RollFilterCoefficients, RollFilterParams, RollFilterStart};
 #[cfg(feature = "closure")]
 pub use roll_polynomial::PolynomialAlgebra;
-pub use shaping_filter::ShapingFilter;
+pub use shaping_filter::{MAX_FILTER_ORDER, ShapingFilter};
 pub use spring_pendulum::{
     ForcedSpringPendulum, LinearisedSpringPendulum, SpringPendulum, SpringPendulumParams,
     equivalent_pendulum_length_m, threshold_wave_amplitude_m,

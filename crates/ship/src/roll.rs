@@ -342,11 +342,7 @@ impl<'a, const N: usize> RollFilterSde<'a, N> {
                 "the state size must be 2 + the filter order",
             ));
         }
-        if filter.order() == 0 || filter.order() % 2 == 1 {
-            return Err(ShipError::Inconsistent(
-                "the filter order must be even and >= 2",
-            ));
-        }
+        crate::shaping_filter::check_filter_order(filter.order())?;
         for &a in filter.alpha() {
             finite("filter alpha", a)?;
         }

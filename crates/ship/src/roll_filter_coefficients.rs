@@ -13,11 +13,6 @@ use pararoll_numeric::{companion_stationary_covariance, in_range, non_negative, 
 use crate::roll::noise_intensity;
 use crate::{GmVariation, Restoring, RollModel, ShapingFilter, ShipError};
 
-/// The longest filter [`RollFilterParams::check`] takes: with more states even a closure of
-/// order 2 passes the moment system's 1000 equations, and the polynomial SDE's size grows with
-/// the square of the state count before that limit is met.
-pub const MAX_FILTER_ORDER: usize = 40;
-
 /// Coefficients of p2 eqs 18–21 as given: X1 = φ, X2 = φ̇, X3… the filter state with y1 = X3.
 /// With the `serde` feature it is the `[roll_filter]` table of a moments TOML
 /// (docs/moments.md). Nothing is checked until [`RollFilterParams::check`] makes the
@@ -66,7 +61,8 @@ impl RollFilterParams {
     /// [`ShipError::OutOfRange`] naming the coefficient as in the config: `beta1`, `beta3`
     /// (≥ 0), `omega0`, `gm_m` (> 0: an upright ship is stable in calm water), `gamma` or `rho`
     /// (finite), `k` (≥ 0), `alpha` (finite, an even number of coefficients from 2 to
-    /// [`MAX_FILTER_ORDER`]), `rho` (at least one coefficient).
+    /// [`crate::MAX_FILTER_ORDER`], checked by [`RollModel::polynomial_sde`] before it builds
+    /// anything), `rho` (at least one coefficient).
     pub fn check(self) -> Result<RollFilterCoefficients, ShipError> {
         let model = RollModel::new(
             self.beta1,
@@ -77,14 +73,6 @@ impl RollFilterParams {
             GmVariation::Polynomial(self.rho.clone()),
         )?;
         non_negative("k", self.k)?;
-        let order = self.alpha.len();
-        if order == 0 || order % 2 == 1 || order > MAX_FILTER_ORDER {
-            return Err(ShipError::OutOfRange {
-                name: "alpha (its length, the filter order)",
-                value: order as f64,
-                allowed: "an even number of coefficients from 2 to 40",
-            });
-        }
         for &a in &self.alpha {
             in_range("alpha", a, .., "finite coefficients")?;
         }
@@ -286,15 +274,9 @@ impl RollFilterCoefficients {
     /// uses too.
     ///
     /// # Errors
-    /// [`ShipError::Inconsistent`] for an odd or empty filter, or an unstable one (a pole with
-    /// Re s ≥ 0: it has no stationary law).
+    /// [`ShipError::Inconsistent`] for an unstable filter (a pole with Re s ≥ 0: it has no
+    /// stationary law); the order was checked when the coefficients were.
     pub fn filter_stationary_covariance(&self) -> Result<DMatrix<f64>, ShipError> {
-        let m = self.alpha.len();
-        if m == 0 || m % 2 == 1 {
-            return Err(ShipError::Inconsistent(
-                "the filter order must be even and >= 2",
-            ));
-        }
         if polynomial_roots(&self.alpha).iter().any(|p| !(p.re < 0.0)) {
             return Err(ShipError::Inconsistent(
                 "the filter is unstable (a pole with Re s >= 0): it has no stationary covariance",

@@ -85,12 +85,7 @@ impl RollModel {
         &self,
         filter: &F,
     ) -> Result<PolynomialSde, ShipError> {
-        let order = filter.order();
-        if order == 0 || order % 2 == 1 {
-            return Err(ShipError::Inconsistent(
-                "the filter order must be even and >= 2",
-            ));
-        }
+        let order = crate::shaping_filter::check_filter_order(filter.order())?;
         for &a in filter.alpha() {
             finite("filter alpha", a)?;
         }

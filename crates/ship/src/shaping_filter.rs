@@ -52,6 +52,27 @@ impl ShapingFilter for pararoll_filter::LinearFilter {
     }
 }
 
+/// The longest filter the roll + filter system takes: with more states even a closure of
+/// order 2 passes the moment system's 1000 equations, and the polynomial SDE's size grows with
+/// the square of the state count before that limit is met.
+pub const MAX_FILTER_ORDER: usize = 40;
+
+/// The one check of a filter's order (the number of its α coefficients) for p2 eq 20: even,
+/// from 2 to [`MAX_FILTER_ORDER`].
+///
+/// # Errors
+/// [`crate::ShipError::OutOfRange`] naming the filter order as `alpha`'s length.
+pub(crate) fn check_filter_order(order: usize) -> Result<usize, crate::ShipError> {
+    if order == 0 || order % 2 == 1 || order > MAX_FILTER_ORDER {
+        return Err(crate::ShipError::OutOfRange {
+            name: "filter order (alpha's length)",
+            value: order as f64,
+            allowed: "an even number of coefficients from 2 to 40",
+        });
+    }
+    Ok(order)
+}
+
 #[cfg(test)]
 mod tests {
     use super::ShapingFilter;

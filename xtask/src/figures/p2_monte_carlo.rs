@@ -5,7 +5,7 @@
 //! 13, 15 and 16, drawn from the same ensembles.
 
 use pararoll_assess::{
-    RollEnsembleParams, RollEnsembleResult, SuperpositionWave, kurtosis_interval,
+    RollEnsembleParams, RollEnsembleResult, SuperpositionWave, e_x1_sq_interval, kurtosis_interval,
     roll_power_interval, time_average_intervals,
 };
 use pararoll_filter::LinearFilter;
@@ -37,7 +37,7 @@ pub(crate) fn roll_moments(all: &RollEnsembleResult) -> anyhow::Result<RollMomen
     };
     let pair = |m: MeanInterval| (m.estimate, m.half_width);
     Ok(RollMoments {
-        ex2: pair(roll_power_interval(all, 2).ok_or_else(too_few)?),
+        ex2: pair(e_x1_sq_interval(all).ok_or_else(too_few)?),
         ex4: pair(roll_power_interval(all, 4).ok_or_else(too_few)?),
         kurtosis: pair(kurtosis_interval(all).ok_or_else(too_few)?),
         realisations: r,
